@@ -1,0 +1,69 @@
+cmake_minimum_required(VERSION 3.22)
+project(Tsuchi VERSION 0.1.0 DESCRIPTION "Plugin-based material point method for geomechanics"
+        LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(TSUCHI_WERROR "Treat compiler warnings as errors (CI builds)" OFF)
+option(TSUCHI_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(TSUCHI_SANITIZE "Build with address and undefined-behaviour sanitizers" OFF)
+
+# One layout for the build tree and the install tree: bin/tsuchi, lib/libtsuchi.so,
+# lib/tsuchi/plugins/libtsuchi_<name>.so. The loader finds plugins beside libtsuchi.
+include(GNUInstallDirs)
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/lib)
+set(TSUCHI_PLUGIN_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/lib/tsuchi/plugins)
+
+find_package(OpenMP REQUIRED)
+find_package(Eigen3 REQUIRED NO_MODULE)
+find_package(yaml-cpp REQUIRED)
+find_package(spdlog REQUIRED)
+find_package(HDF5 REQUIRED COMPONENTS C)
+
+add_library(tsuchi_warnings INTERFACE)
+# -Wno-restrict: GCC 12 reports false -Wrestrict positives inside std::string's operator+
+# at -O2 and above (GCC bug 105329).
+target_compile_options(tsuchi_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow
+                       $<$<CXX_COMPILER_ID:GNU>:-Wno-restrict>
+                       $<$<BOOL:${TSUCHI_WERROR}>:-Werror>)
+if(TSUCHI_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+if(TSUCHI_BUILD_TESTS)
+  find_package(GTest REQUIRED)
+  include(GoogleTest)
+  enable_testing()
+endif()
+# tsuchi_add_plugin_test(<plugin> SOURCES ...): a plugin's own GoogleTest, in its folder.
+function(tsuchi_add_plugin_test name)
+  if(NOT TSUCHI_BUILD_TESTS)
+    return()
+  endif()
+  cmake_parse_arguments(ARG "" "" "SOURCES" ${ARGN})
+  add_executable(test_plugin_${name} ${ARG_SOURCES})
+  target_link_libraries(test_plugin_${name} PRIVATE tsuchi::core tsuchi_test_support
+                        tsuchi_warnings GTest::gtest_main)
+  add_dependencies(test_plugin_${name} tsuchi_${name})
+  gtest_discover_tests(test_plugin_${name} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+add_subdirectory(core)
+if(TSUCHI_BUILD_TESTS)
+  add_subdirectory(tests/support)
+endif()
+include(share/cmake/TsuchiPlugin.cmake)
+add_subdirectory(plugins)
+add_subdirectory(apps)
+if(TSUCHI_BUILD_TESTS)
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,5 @@
+add_executable(tsuchi_app tsuchi.cpp bench.cpp)
+set_target_properties(tsuchi_app PROPERTIES OUTPUT_NAME tsuchi
+  BUILD_RPATH "$ORIGIN/../lib" INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
+target_link_libraries(tsuchi_app PRIVATE tsuchi::core tsuchi_warnings spdlog::spdlog)
+install(TARGETS tsuchi_app RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -1,0 +1,89 @@
+// `tsuchi bench`: a 2-D linear-elastic block on a fixed base under gravity (linear shapes,
+// MUSL), run through the real scenario reader and plugins; reports particle-steps per second
+// on each thread count asked for and the particle storage per particle.
+#include <omp.h>
+#include <spdlog/spdlog.h>
+#include <sys/resource.h>
+
+#include <chrono>
+#include <cmath>
+#include <iostream>
+#include <sstream>
+
+#include "app.hpp"
+#include "tsuchi/error.hpp"
+#include "tsuchi/scenario.hpp"
+
+namespace tsuchi::app {
+
+namespace {
+std::string scenario_text(long particles) {
+  // 2 x 2 particles per cell; a block of nx x ny cells with nx = 2 ny.
+  const long cells = std::max(1L, particles / 4);
+  const long ny = std::max(1L, static_cast<long>(std::lround(std::sqrt(cells / 2.0))));
+  const long nx = std::max(1L, cells / ny);
+  const double h = 0.01;
+  std::ostringstream s;
+  s << "tsuchi: 1\ntitle: bench\ndimension: 2\n"
+    << "grid: {origin: [0, 0], extent: [" << (nx + 4) * h << ", " << (ny + 4) * h
+    << "], cell_size: " << h << "}\n"
+    << "shape_function: linear\n"
+    << "materials:\n  - {name: block, law: linear_elastic, density: 2000, youngs_modulus: 1.0e7, "
+       "poisson_ratio: 0.3}\n"
+    << "bodies:\n  - {material: block, particles_per_cell: 2, box: {min: [" << 2 * h << ", "
+    << 2 * h << "], max: [" << (nx + 2) * h << ", " << (ny + 2) * h << "]}}\n"
+    << "conditions:\n  - {type: velocity, face: y_min, velocity_x: 0, velocity_y: 0}\n"
+    << "  - {type: velocity, box_min: [0, 0], box_max: [" << (nx + 4) * h << ", " << 2 * h
+    << "], velocity_y: 0}\n"
+    << "  - {type: gravity, acceleration: [0, -9.81]}\n"
+    << "time: {duration: 1.0, courant: 0.5}\n";
+  return s.str();
+}
+}  // namespace
+
+int bench(const std::vector<std::string>& args) {
+  long particles = 140000, steps = 100;
+  std::vector<int> threads{1, 2};
+  for (std::size_t i = 0; i < args.size(); ++i) {
+    if (args[i] == "--particles" && i + 1 < args.size())
+      particles = std::stol(args[++i]);
+    else if (args[i] == "--steps" && i + 1 < args.size())
+      steps = std::stol(args[++i]);
+    else if (args[i] == "--threads" && i + 1 < args.size()) {
+      threads.clear();
+      std::stringstream list(args[++i]);
+      std::string item;
+      while (std::getline(list, item, ',')) threads.push_back(std::stoi(item));
+    } else {
+      throw InputError("bench: unknown option " + args[i] +
+                       " (--particles N, --steps N, --threads 1,2)");
+    }
+  }
+  if (particles < 4 || steps < 1) throw InputError("bench: --particles >= 4 and --steps >= 1");
+  const std::string text = scenario_text(particles);
+  std::cout << "tsuchi bench: 2-D linear elastic, linear shapes, MUSL, " << steps << " steps\n";
+  double first_rate = 0.0;
+  for (int t : threads) {
+    omp_set_num_threads(t);
+    Registry registry;
+    auto sim = load_scenario_text(text, "bench.yaml", registry);
+    auto& solver = dynamic_cast<SimulationOf<2>&>(*sim).solver;
+    solver.initialize();
+    solver.advance(solver.time_step());  // warm-up
+    const auto start = std::chrono::steady_clock::now();
+    for (long k = 0; k < steps; ++k) solver.advance(solver.time_step());
+    const double seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    const double rate = static_cast<double>(solver.particles.count) * steps / seconds;
+    if (first_rate == 0.0) first_rate = rate;
+    rusage usage{};
+    getrusage(RUSAGE_SELF, &usage);
+    std::cout << "  particles " << solver.particles.count << "  threads " << solver.threads_used()
+              << "  " << rate / 1e6 << " M particle-steps/s  (speed-up " << rate / first_rate
+              << ")  arrays " << solver.bytes_per_particle() << " B/particle  peak RSS "
+              << usage.ru_maxrss / 1024.0 << " MiB\n";
+  }
+  return 0;
+}
+
+}  // namespace tsuchi::app

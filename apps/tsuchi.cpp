@@ -1,0 +1,154 @@
+// The `tsuchi` command line: run, check, plugins, bench.
+// Exit codes: 0 success, 2 bad input (scenario, plugin, parameters, usage), 3 the run failed.
+#include <spdlog/spdlog.h>
+
+#include <cstdlib>
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include "app.hpp"
+#include "tsuchi/error.hpp"
+#include "tsuchi/registry.hpp"
+#include "tsuchi/scenario.hpp"
+
+namespace {
+
+using namespace tsuchi;
+
+constexpr const char* kUsage =
+    "usage: tsuchi <command> [options]\n"
+    "  run FILE [--out DIR] [--quiet]   run a scenario, writing HDF5/XDMF fields and CSV series\n"
+    "  check FILE                       validate a scenario and print it with every default\n"
+    "  plugins [--json]                 list the plugins found, their files and parameters\n"
+    "  bench [--particles N] [--steps N] [--threads N,M]\n"
+    "                                   particle-steps per second of a 2-D elastic problem\n"
+    "Plugins are searched in the scenario's plugin_path, then TSUCHI_PLUGIN_PATH, then\n"
+    "<libdir>/tsuchi/plugins. Exit codes: 0 done, 2 bad input, 3 the run failed.\n";
+
+struct UsageError : InputError {
+  using InputError::InputError;
+};
+
+int run(const std::vector<std::string>& args) {
+  std::string file, out;
+  bool quiet = false;
+  for (std::size_t i = 0; i < args.size(); ++i) {
+    if (args[i] == "--out" && i + 1 < args.size())
+      out = args[++i];
+    else if (args[i] == "--quiet")
+      quiet = true;
+    else if (!args[i].empty() && args[i][0] == '-')
+      throw UsageError("unknown option " + args[i] + " for run");
+    else if (file.empty())
+      file = args[i];
+    else
+      throw UsageError("run takes one scenario file");
+  }
+  if (file.empty()) throw UsageError("run needs a scenario file: tsuchi run FILE");
+  if (quiet) spdlog::set_level(spdlog::level::warn);
+  Registry registry;
+  auto sim = load_scenario(file, registry);
+  RunOptions options;
+  options.output_directory = out;
+  spdlog::info("running '{}' ({}-D, {} s) into {}", sim->title, sim->dimension(),
+               sim->time.duration, out.empty() ? sim->output.directory : out);
+  const RunSummary s = sim->run(options);
+  spdlog::info("done: {} steps to t = {:.6g} s in {:.2f} s; output in {}", s.steps, s.time,
+               s.wall_seconds, s.output_directory);
+  return 0;
+}
+
+int check(const std::vector<std::string>& args) {
+  if (args.size() != 1) throw UsageError("check takes one scenario file: tsuchi check FILE");
+  Registry registry;
+  auto sim = load_scenario(args[0], registry);
+  std::cout << "# " << args[0] << ": valid. The scenario with every default filled in:\n"
+            << sim->resolved_yaml;
+  return 0;
+}
+
+int plugins(const std::vector<std::string>& args) {
+  bool json = false;
+  for (const auto& a : args) {
+    if (a == "--json")
+      json = true;
+    else
+      throw UsageError("unknown option " + a + " for plugins");
+  }
+  Registry registry;
+  registry.load_directories(Registry::default_search_path());
+  const PluginKind kinds[] = {PluginKind::law, PluginKind::shape, PluginKind::condition};
+  if (json) {
+    std::cout << "{\n  \"abi_version\": " << TSUCHI_ABI_VERSION << ",\n  \"search_path\": [";
+    const auto& dirs = registry.searched();
+    for (std::size_t i = 0; i < dirs.size(); ++i)
+      std::cout << (i ? ", " : "") << "\"" << json_escape(dirs[i]) << "\"";
+    std::cout << "],\n  \"plugins\": [";
+    bool first = true;
+    for (PluginKind kind : kinds)
+      for (const PluginEntry* e : registry.entries(kind)) {
+        std::cout << (first ? "\n" : ",\n") << "    {\"kind\": \"" << key_of(kind)
+                  << "\", \"name\": \"" << json_escape(e->name) << "\", \"file\": \""
+                  << json_escape(e->file) << "\", \"doc\": \"" << json_escape(e->doc)
+                  << "\",\n     \"parameters\": " << schema_to_json(e->schema, 5) << "}";
+        first = false;
+      }
+    std::cout << "\n  ]\n}\n";
+    return 0;
+  }
+  std::cout << "Plugin directories searched:\n";
+  for (const auto& d : registry.searched()) std::cout << "  " << d << "\n";
+  for (PluginKind kind : kinds) {
+    std::cout << "\n" << to_string(kind) << "s:\n";
+    for (const PluginEntry* e : registry.entries(kind)) {
+      std::cout << "  " << e->name << " - " << e->doc << "\n    file: " << e->file << "\n";
+      for (const ParameterSpec& s : e->schema.specs()) {
+        std::cout << "    " << s.name << " (" << to_string(s.type)
+                  << (s.unit.empty() || s.unit == "1" ? "" : ", " + s.unit) << ")";
+        if (s.default_value)
+          std::cout << " = " << format_value(*s.default_value);
+        else if (s.optional)
+          std::cout << ", optional";
+        else
+          std::cout << ", required";
+        const std::string range = s.range_str();
+        if (!range.empty()) std::cout << ", " << range;
+        std::cout << ": " << s.doc << "\n";
+      }
+    }
+  }
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  spdlog::set_pattern("[%H:%M:%S] %v");
+  std::vector<std::string> args(argv + 1, argv + argc);
+  if (args.empty() || args[0] == "-h" || args[0] == "--help" || args[0] == "help") {
+    std::cout << kUsage;
+    return args.empty() ? 2 : 0;
+  }
+  const std::string command = args[0];
+  args.erase(args.begin());
+  try {
+    if (command == "run") return run(args);
+    if (command == "check") return check(args);
+    if (command == "plugins") return plugins(args);
+    if (command == "bench") return tsuchi::app::bench(args);
+    throw UsageError("unknown command '" + command + "' (run, check, plugins, bench)");
+  } catch (const UsageError& e) {
+    std::cerr << "tsuchi: error: " << e.what() << "\n" << kUsage;
+    return 2;
+  } catch (const tsuchi::InputError& e) {
+    std::cerr << "tsuchi: error: " << e.what() << "\n";
+    return 2;
+  } catch (const tsuchi::RunError& e) {
+    std::cerr << "tsuchi: run failed: " << e.what() << "\n";
+    return 3;
+  } catch (const std::exception& e) {
+    std::cerr << "tsuchi: run failed: " << e.what() << "\n";
+    return 3;
+  }
+}

@@ -1,0 +1,21 @@
+add_library(tsuchi SHARED
+  src/expression.cpp
+  src/node_set.cpp
+  src/output.cpp
+  src/registry.cpp
+  src/scenario.cpp
+  src/schema.cpp
+  src/simulation.cpp
+  src/solver.cpp
+  src/yaml_reader.cpp)
+add_library(tsuchi::core ALIAS tsuchi)
+target_include_directories(tsuchi PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(tsuchi
+  PUBLIC OpenMP::OpenMP_CXX
+  PRIVATE tsuchi_warnings yaml-cpp spdlog::spdlog ${HDF5_C_LIBRARIES} ${CMAKE_DL_LIBS})
+target_include_directories(tsuchi PRIVATE ${HDF5_C_INCLUDE_DIRS})
+set_target_properties(tsuchi PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
+install(TARGETS tsuchi LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(DIRECTORY include/tsuchi DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})

@@ -1,0 +1,52 @@
+#pragma once
+// Boundary-condition plugin interface. A condition acts at named points (hooks) of the step on
+// the grid nodes or particles it selects, and records the force it applied (its reaction).
+#include <string>
+#include <vector>
+
+#include "tsuchi/grid.hpp"
+#include "tsuchi/particles.hpp"
+#include "tsuchi/shape.hpp"
+
+namespace tsuchi {
+
+enum Hook : unsigned {
+  kNodalMomentum = 1u << 0,     // after eq. 60: mass and velocity (momentum / mass) on the grid
+  kNodalForce = 1u << 1,        // after eq. 61a: add external nodal forces (eq. 61b)
+  kGridVelocity = 1u << 2,      // after eqs. 62-63: constrain v^L and a
+  kRemappedVelocity = 1u << 3,  // after eq. 66 (MUSL): constrain v^{k+1}
+};
+const char* hook_name(Hook hook);
+
+struct StepContext {
+  Index step = 0;     // step number, from 0
+  double time = 0.0;  // simulated time at the start of the step [s]
+  double dt = 0.0;    // [s]
+};
+
+template <int Dim>
+struct StepView {
+  Grid<Dim>& grid;
+  const Particles<Dim>& particles;
+  const StencilTable<Dim>& stencils;
+  StepContext context;
+};
+
+template <int Dim>
+class BoundaryCondition {
+ public:
+  virtual ~BoundaryCondition() = default;
+  virtual unsigned hooks() const = 0;  // bit mask of Hook
+  // Called once before the first step (select node sets, check they are not empty).
+  virtual void initialize(const GridGeometry<Dim>& grid, const Particles<Dim>& particles) {
+    (void)grid;
+    (void)particles;
+  }
+  virtual void apply(Hook hook, StepView<Dim>& view) = 0;
+  // Names of the reaction components this condition records (e.g. "force_x"), and a pointer
+  // to their values for the last step (reaction_names().size() of them) [N; N/m in 2-D].
+  virtual std::vector<std::string> reaction_names() const { return {}; }
+  virtual const double* reactions() const { return nullptr; }
+};
+
+}  // namespace tsuchi

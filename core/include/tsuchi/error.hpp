@@ -1,0 +1,31 @@
+#pragma once
+// Errors: exceptions with context. The app turns each kind into one line and an exit code:
+// InputError -> 2 (bad scenario, plugin or parameter), RunError -> 3 (the run failed).
+#include <stdexcept>
+#include <string>
+
+namespace tsuchi {
+
+// Where in a scenario file something was written (1-based line and column; 0 = unknown).
+struct SourceLocation {
+  std::string file;
+  int line = 0;
+  int column = 0;
+  std::string str() const;  // "file:line:column" (or just "file" when unknown)
+};
+
+// Bad input: a scenario key, a parameter value, a plugin file or name.
+class InputError : public std::runtime_error {
+ public:
+  explicit InputError(const std::string& what) : std::runtime_error(what) {}
+  InputError(const SourceLocation& where, const std::string& what)
+      : std::runtime_error(where.str() + ": " + what) {}
+};
+
+// A run that started and then failed (NaN stress, particle left the grid, plugin error).
+class RunError : public std::runtime_error {
+ public:
+  explicit RunError(const std::string& what) : std::runtime_error(what) {}
+};
+
+}  // namespace tsuchi

@@ -1,0 +1,54 @@
+#pragma once
+// Output: HDF5 particle fields at chosen times with an XDMF index that ParaView opens, and CSV
+// time series of global quantities and of the conditions' reactions. Every file is written
+// under a temporary name and renamed, so an interrupted run never leaves a corrupt file.
+#include <string>
+#include <vector>
+
+#include "tsuchi/solver.hpp"
+
+namespace tsuchi {
+
+// Global quantities of the current state (sums taken in particle order: deterministic).
+template <int Dim>
+struct GlobalQuantities {
+  double kinetic_energy = 0.0;   // sum 1/2 m v^2 [J]
+  double internal_energy = 0.0;  // stress work stored or dissipated in the particles [J]
+  double mass = 0.0;             // [kg]
+  Vec<Dim> momentum{};           // [kg m/s]
+};
+template <int Dim>
+GlobalQuantities<Dim> global_quantities(const Particles<Dim>& particles);
+
+template <int Dim>
+class OutputWriter {
+ public:
+  // Creates the directory. Nothing is written until the first call below.
+  OutputWriter(std::string directory, const Solver<Dim>& solver);
+  void write_fields(const Solver<Dim>& solver);              // fields_NNNNNN.h5 and fields.xdmf
+  void record_series(const Solver<Dim>& solver, double dt);  // one row, kept in memory
+  void flush_series() const;                                 // series.csv and reactions.csv
+  const std::string& directory() const { return directory_; }
+  // Fraction of wall time spent writing (for the performance figures).
+  double seconds_writing() const { return seconds_writing_; }
+
+ private:
+  struct Snapshot {
+    std::string file;
+    double time;
+    Index step;
+    Index count;
+  };
+  std::string directory_;
+  std::vector<std::string> state_names_;  // union over materials
+  std::vector<Snapshot> snapshots_;
+  std::vector<std::string> reaction_columns_;
+  std::vector<std::vector<double>> series_rows_;
+  std::vector<std::vector<double>> reaction_rows_;
+  double seconds_writing_ = 0.0;
+};
+
+// Write `text` to `path` through a temporary file and a rename.
+void write_file_atomically(const std::string& path, const std::string& text);
+
+}  // namespace tsuchi

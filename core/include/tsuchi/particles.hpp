@@ -1,0 +1,70 @@
+#pragma once
+// Material points as structure-of-arrays: one contiguous array per field. Particles of one
+// material occupy one contiguous range, so a constitutive law is called once per batch.
+// In 2-D (plane strain) mass and volume are per unit thickness (kg/m, m^2).
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "tsuchi/types.hpp"
+
+namespace tsuchi {
+
+struct MaterialRange {
+  Index begin = 0, end = 0;  // particles [begin, end)
+  Index state_offset = 0;    // first state value of particle `begin` in Particles::state
+  int state_count = 0;       // state variables per particle
+};
+
+template <int Dim>
+struct Particles {
+  Index count = 0;
+  std::vector<double> position;              // Dim per particle [m]
+  std::vector<double> reference_position;    // Dim per particle: position at t = 0 [m]
+  std::vector<double> velocity;              // Dim per particle [m/s]
+  std::vector<double> mass;                  // [kg]
+  std::vector<double> volume;                // [m^3]
+  std::vector<double> density;               // [kg/m^3]
+  std::vector<double> stress;                // 6 per particle (Voigt, tension positive) [Pa]
+  std::vector<double> strain;                // 6 per particle: sum of strain increments [1]
+  std::vector<double> deformation_gradient;  // Dim*Dim per particle, row-major F_ij
+  std::vector<double> initial_half_width;    // Dim per particle: l0 [m]
+  std::vector<double> half_width;            // Dim per particle: current l [m]
+  std::vector<double> internal_energy;       // work done on the particle by stress [J]
+  std::vector<std::int32_t> material;        // material index (scenario order)
+  std::vector<double> state;                 // per-material blocks, see MaterialRange
+  std::vector<MaterialRange> materials;
+
+  void resize(Index n) {
+    count = n;
+    position.assign(n * Dim, 0.0);
+    reference_position.assign(n * Dim, 0.0);
+    velocity.assign(n * Dim, 0.0);
+    mass.assign(n, 0.0);
+    volume.assign(n, 0.0);
+    density.assign(n, 0.0);
+    stress.assign(n * kVoigt, 0.0);
+    strain.assign(n * kVoigt, 0.0);
+    deformation_gradient.assign(n * Dim * Dim, 0.0);
+    for (Index p = 0; p < n; ++p)
+      for (int d = 0; d < Dim; ++d) deformation_gradient[p * Dim * Dim + d * Dim + d] = 1.0;
+    initial_half_width.assign(n * Dim, 0.0);
+    half_width.assign(n * Dim, 0.0);
+    internal_energy.assign(n, 0.0);
+    material.assign(n, 0);
+  }
+
+  // Bytes held per particle by the particle arrays (capacity, not size).
+  double bytes_per_particle() const {
+    if (count == 0) return 0.0;
+    const double bytes =
+        8.0 * (position.capacity() + reference_position.capacity() + velocity.capacity() +
+               mass.capacity() + volume.capacity() + density.capacity() + stress.capacity() +
+               strain.capacity() + deformation_gradient.capacity() + initial_half_width.capacity() +
+               half_width.capacity() + internal_energy.capacity() + state.capacity()) +
+        4.0 * material.capacity();
+    return bytes / static_cast<double>(count);
+  }
+};
+
+}  // namespace tsuchi

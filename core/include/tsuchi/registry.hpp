@@ -1,0 +1,119 @@
+#pragma once
+// The registry of plugin implementations (constitutive laws, shape functions, boundary
+// conditions) and the loader that fills it from plugin shared libraries.
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "tsuchi/abi.hpp"
+#include "tsuchi/condition.hpp"
+#include "tsuchi/law.hpp"
+#include "tsuchi/schema.hpp"
+#include "tsuchi/shape.hpp"
+
+namespace tsuchi {
+
+enum class PluginKind { law, shape, condition };
+const char* to_string(PluginKind kind);  // "constitutive law", ...
+const char* key_of(PluginKind kind);     // "law", "shape", "condition"
+
+template <int Dim>
+using ShapeFactory = std::function<std::unique_ptr<ShapeFunction<Dim>>(const ParameterSet&)>;
+template <int Dim>
+using ConditionFactory =
+    std::function<std::unique_ptr<BoundaryCondition<Dim>>(const ParameterSet&)>;
+
+struct PluginEntry {
+  PluginKind kind = PluginKind::law;
+  std::string name;  // what a scenario writes
+  std::string doc;   // one line
+  std::string file;  // the shared library it came from
+  Schema schema;
+  std::function<std::unique_ptr<ConstitutiveLaw>(const ParameterSet&)> make_law;
+  ShapeFactory<2> make_shape_2d;
+  ShapeFactory<3> make_shape_3d;
+  ConditionFactory<2> make_condition_2d;
+  ConditionFactory<3> make_condition_3d;
+
+  template <int Dim>
+  const ShapeFactory<Dim>& shape_factory() const {
+    if constexpr (Dim == 2)
+      return make_shape_2d;
+    else
+      return make_shape_3d;
+  }
+  template <int Dim>
+  const ConditionFactory<Dim>& condition_factory() const {
+    if constexpr (Dim == 2)
+      return make_condition_2d;
+    else
+      return make_condition_3d;
+  }
+};
+
+struct LoadedLibrary {
+  std::string file;
+  std::string name;
+  std::uint32_t abi_version = 0;
+  std::string build_mode;
+};
+
+class Registry {
+ public:
+  // --- Called by plugins from their entry point ---
+  // Law: a class constructible from a ParameterSet.
+  template <class Law>
+  void add_law(const std::string& name, const std::string& doc, Schema schema) {
+    PluginEntry e = entry(PluginKind::law, name, doc, std::move(schema));
+    e.make_law = [](const ParameterSet& p) { return std::make_unique<Law>(p); };
+    add(std::move(e));
+  }
+  // Shape function / condition: a class template on the dimension.
+  template <template <int> class Shape>
+  void add_shape(const std::string& name, const std::string& doc, Schema schema) {
+    PluginEntry e = entry(PluginKind::shape, name, doc, std::move(schema));
+    e.make_shape_2d = [](const ParameterSet& p) { return std::make_unique<Shape<2>>(p); };
+    e.make_shape_3d = [](const ParameterSet& p) { return std::make_unique<Shape<3>>(p); };
+    add(std::move(e));
+  }
+  template <template <int> class Condition>
+  void add_condition(const std::string& name, const std::string& doc, Schema schema) {
+    PluginEntry e = entry(PluginKind::condition, name, doc, std::move(schema));
+    e.make_condition_2d = [](const ParameterSet& p) { return std::make_unique<Condition<2>>(p); };
+    e.make_condition_3d = [](const ParameterSet& p) { return std::make_unique<Condition<3>>(p); };
+    add(std::move(e));
+  }
+
+  // --- Loading ---
+  // Load one plugin library: checks the ABI version and build mode first, opens with
+  // RTLD_LOCAL. Throws InputError naming the file on any failure.
+  void load_library(const std::string& file);
+  // Load every plugin library (libtsuchi_*.so) in the directories, in order. A file name
+  // found in an earlier directory shadows the same name in later ones.
+  void load_directories(const std::vector<std::string>& directories);
+  // The default search path: TSUCHI_PLUGIN_PATH entries, then the build tree or install
+  // prefix's plugin directory.
+  static std::vector<std::string> default_search_path();
+
+  // --- Look-up ---
+  // The entry of that kind and name, or an InputError at `where` that lists the registered
+  // names, the nearest match and the directories searched.
+  const PluginEntry& find(PluginKind kind, const std::string& name,
+                          const SourceLocation& where) const;
+  std::vector<const PluginEntry*> entries(PluginKind kind) const;
+  const std::vector<PluginEntry>& all() const { return entries_; }
+  const std::vector<LoadedLibrary>& libraries() const { return libraries_; }
+  const std::vector<std::string>& searched() const { return searched_; }
+
+ private:
+  PluginEntry entry(PluginKind kind, const std::string& name, const std::string& doc,
+                    Schema schema) const;
+  void add(PluginEntry e);
+  std::vector<PluginEntry> entries_;
+  std::vector<LoadedLibrary> libraries_;
+  std::vector<std::string> searched_;
+  std::string loading_;  // file being registered
+};
+
+}  // namespace tsuchi

@@ -1,0 +1,73 @@
+#pragma once
+// Scenario files: YAML, `tsuchi: 1`, SI units, every key checked. load_scenario() reads a file,
+// loads the plugins it needs, validates every block against its schema and builds the model.
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "tsuchi/registry.hpp"
+#include "tsuchi/solver.hpp"
+
+namespace tsuchi {
+
+struct TimeSettings {
+  double duration = 0.0;  // [s]
+  double dt = 0.0;        // fixed time step [s]; 0 = automatic (Courant)
+  double courant = 0.5;
+};
+
+struct OutputSettings {
+  std::string directory;         // where results go
+  double field_interval = 0.0;   // [s] between HDF5 field outputs (always at start and end)
+  double series_interval = 0.0;  // [s] between rows of the CSV time series; 0 = every step
+};
+
+struct RunOptions {
+  std::string output_directory;  // overrides output.directory when not empty
+  bool progress = true;          // a progress line on long runs
+  bool write_output = true;
+};
+
+struct RunSummary {
+  Index steps = 0;
+  double time = 0.0;
+  double wall_seconds = 0.0;
+  std::string output_directory;
+};
+
+// A loaded scenario, whatever its dimension.
+class Simulation {
+ public:
+  virtual ~Simulation() = default;
+  virtual int dimension() const = 0;
+  // Run to the end, writing output; on failure write what was computed, then rethrow.
+  virtual RunSummary run(const RunOptions& options) = 0;
+
+  std::string file;  // scenario file
+  std::string title;
+  std::string resolved_yaml;  // the scenario with every default filled in
+  TimeSettings time;
+  OutputSettings output;
+};
+
+template <int Dim>
+class SimulationOf : public Simulation {
+ public:
+  int dimension() const override { return Dim; }
+  RunSummary run(const RunOptions& options) override;
+  // Run calling `observer` after every step (tests and probes).
+  RunSummary run(const RunOptions& options,
+                 const std::function<void(const Solver<Dim>&)>& observer);
+
+  Solver<Dim> solver;
+};
+
+// Read, validate and build. Plugins are loaded from the scenario's plugin_path, then
+// TSUCHI_PLUGIN_PATH, then the build/install plugin directory. Throws InputError.
+std::unique_ptr<Simulation> load_scenario(const std::string& file, Registry& registry);
+// Same, from text (`file` is used in messages and to resolve relative paths).
+std::unique_ptr<Simulation> load_scenario_text(const std::string& text, const std::string& file,
+                                               Registry& registry);
+
+}  // namespace tsuchi

@@ -1,0 +1,107 @@
+#pragma once
+// Parameter schemas: every plugin declares its parameters (name, type, unit, default, allowed
+// range, one-line doc) in one place. The scenario reader validates a block against the schema
+// and hands the plugin a ParameterSet; `tsuchi plugins` and `tsuchi check` print the schemas.
+#include <limits>
+#include <map>
+#include <optional>
+#include <string>
+#include <variant>
+#include <vector>
+
+#include "tsuchi/error.hpp"
+
+namespace tsuchi {
+
+enum class ParamType { real, integer, boolean, string, real_list };
+const char* to_string(ParamType type);
+
+using ParamValue = std::variant<double, long, bool, std::string, std::vector<double>>;
+
+struct ParameterSpec {
+  std::string name;
+  ParamType type = ParamType::real;
+  std::string unit;  // SI unit ("Pa", "m/s", "1" for dimensionless, "" for none)
+  std::string doc;   // one line
+  std::optional<ParamValue> default_value;  // none = required, unless optional
+  bool optional = false;                    // may be left out (no default; has() is false)
+  double min = -std::numeric_limits<double>::infinity();
+  double max = std::numeric_limits<double>::infinity();
+  bool min_inclusive = true;
+  bool max_inclusive = true;
+  std::vector<std::string> choices;  // allowed strings (empty = any)
+  int list_length = 0;               // required length of a real_list (0 = any, -1 = dimension)
+
+  std::string range_str() const;  // "[0, inf)", "one of: a, b", ...
+};
+
+// Fluent builder used by plugins:  schema.real("youngs_modulus", "Pa", "...").above(0);
+class Schema {
+ public:
+  class Entry {
+   public:
+    explicit Entry(ParameterSpec& spec) : spec_(spec) {}
+    Entry& at_least(double v);
+    Entry& above(double v);
+    Entry& at_most(double v);
+    Entry& below(double v);
+    Entry& fallback(ParamValue v);  // the default value
+    Entry& one_of(std::vector<std::string> choices);
+    Entry& length(int n);  // for real_list; -1 = the problem's dimension
+    Entry& optional();     // may be left out, with no default
+
+   private:
+    ParameterSpec& spec_;
+  };
+
+  Entry real(const std::string& name, const std::string& unit, const std::string& doc);
+  Entry integer(const std::string& name, const std::string& doc);
+  Entry boolean(const std::string& name, const std::string& doc);
+  Entry string(const std::string& name, const std::string& doc);
+  Entry real_list(const std::string& name, const std::string& unit, const std::string& doc);
+
+  const std::vector<ParameterSpec>& specs() const { return specs_; }
+  const ParameterSpec* find(const std::string& name) const;
+
+ private:
+  Entry add(ParameterSpec spec);
+  std::vector<ParameterSpec> specs_;
+};
+
+// Validated parameter values for one plugin instance. Look-ups by name happen when objects are
+// created, never inside the time step.
+class ParameterSet {
+ public:
+  void set(const std::string& name, ParamValue value, SourceLocation where);
+
+  double real(const std::string& name) const;
+  long integer(const std::string& name) const;
+  bool boolean(const std::string& name) const;
+  const std::string& string(const std::string& name) const;
+  const std::vector<double>& real_list(const std::string& name) const;
+  bool has(const std::string& name) const { return values_.count(name) != 0; }
+
+  // Location of the value (or of the block, for defaults): for errors raised by plugins.
+  const SourceLocation& where(const std::string& name) const;
+  // Throw an InputError at the value's location (used by plugins for cross-checks).
+  [[noreturn]] void fail(const std::string& name, const std::string& message) const;
+
+  const std::map<std::string, ParamValue>& values() const { return values_; }
+  SourceLocation block_location;  // where the plugin's block starts
+
+ private:
+  const ParamValue& get(const std::string& name) const;
+  std::map<std::string, ParamValue> values_;
+  std::map<std::string, SourceLocation> where_;
+};
+
+std::string format_value(const ParamValue& value);  // YAML/JSON-compatible text
+std::string json_escape(const std::string& text);
+std::string schema_to_json(const Schema& schema, int indent);
+
+// Levenshtein distance, for "did you mean" suggestions.
+std::size_t edit_distance(const std::string& a, const std::string& b);
+// The nearest of `names` to `name` (empty when nothing is reasonably close).
+std::string nearest_name(const std::string& name, const std::vector<std::string>& names);
+
+}  // namespace tsuchi

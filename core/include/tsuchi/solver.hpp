@@ -1,0 +1,86 @@
+#pragma once
+// The explicit MPM solver. One step (advance) reads top to bottom like the seed's equations
+// 2.2.1-60 to 70; USF, USL and MUSL (the default) are options of the same loop.
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "tsuchi/condition.hpp"
+#include "tsuchi/grid.hpp"
+#include "tsuchi/law.hpp"
+#include "tsuchi/particles.hpp"
+#include "tsuchi/shape.hpp"
+
+namespace tsuchi {
+
+enum class Scheme { usf, usl, musl };
+const char* to_string(Scheme scheme);
+
+template <int Dim>
+class Solver {
+ public:
+  // --- The model (filled by the scenario reader or by a test) ---
+  Particles<Dim> particles;
+  Grid<Dim> grid;
+  std::unique_ptr<ShapeFunction<Dim>> shape;
+  std::vector<std::unique_ptr<ConstitutiveLaw>> laws;  // one per entry of particles.materials
+  std::vector<std::string> material_names;
+  std::vector<std::unique_ptr<BoundaryCondition<Dim>>> conditions;
+  std::vector<std::string> condition_names;
+  Scheme scheme = Scheme::musl;
+  double courant = 0.5;   // C in dt = C h / max_p(c_p + |v_p|)
+  double fixed_dt = 0.0;  // > 0: use this time step instead [s]
+
+  // --- State of the run ---
+  double time = 0.0;
+  Index step = 0;
+  StencilTable<Dim> stencils;
+
+  // Allocate scratch, check the model, initialise the conditions. Call once before stepping.
+  void initialize();
+  // The time step for the current state (fixed, or the Courant condition).
+  double time_step() const;
+  // One explicit step of length dt (eqs. 60-70). Throws RunError on NaN or a particle that
+  // left the grid.
+  void advance(double dt);
+
+  // Threads used by the last parallel phase (to check thread-count independence).
+  int threads_used() const { return threads_used_; }
+  // Heap bytes per particle held by particles, stencils and the scatter bins.
+  double bytes_per_particle() const;
+
+ private:
+  void evaluate_shape_functions();  // N_i(X_p), G_ip
+  void bin_particles();             // strips for the scatter
+  void clear_grid();
+  void map_to_grid(bool mass, bool momentum, bool force);  // eqs. 60, 61a
+  void compute_nodal_velocity();                           // v_i = (m v)_i / m_i
+  void apply_conditions(Hook hook, double dt);
+  void update_grid(double dt);       // eqs. 62-63
+  void update_particles(double dt);  // eqs. 64-65
+  void remap_velocity();             // eq. 66
+  void update_stress(double dt);     // eqs. 67-70
+
+  struct Chunk {  // a batch for one constitutive-law call
+    int material;
+    Index begin, end;
+  };
+  std::vector<Chunk> chunks_;
+  int strip_axis_ = 0;
+  int strip_width_ = 1;                   // cells per strip
+  std::vector<Index> strip_begin_;        // particles of strip s: sorted_[strip_begin_[s] ..)
+  std::vector<Index> sorted_;             // particle indices sorted by strip (stable)
+  std::vector<double> scratch_;           // per-thread work arrays for the stress update
+  std::vector<double> material_modulus_;  // current max wave modulus per material [Pa]
+  std::vector<double> chunk_modulus_;     // per chunk, reduced in a fixed order
+  std::vector<Index> chunk_failure_;
+  std::vector<std::string> chunk_message_;
+  int scratch_threads_ = 0;
+  int threads_used_ = 1;
+  bool initialized_ = false;
+};
+
+extern template class Solver<2>;
+extern template class Solver<3>;
+
+}  // namespace tsuchi

@@ -1,0 +1,25 @@
+#pragma once
+// Basic types shared by the core and the plugins.
+#include <array>
+#include <cstddef>
+#include <cstdint>
+
+namespace tsuchi {
+
+using Index = std::int64_t;   // particle and node counts and indices
+using NodeId = std::int32_t;  // flat node index inside one grid (stencil tables)
+
+template <int Dim>
+using Vec = std::array<double, Dim>;
+
+// Stresses and strains are stored as 6 Voigt components in this order for both 2-D (plane
+// strain: zz is the out-of-plane component, yz = xz = 0) and 3-D. Shear components are
+// tensor components (eps_xy, not the engineering gamma_xy = 2 eps_xy). Tension is positive.
+inline constexpr int kVoigt = 6;
+enum Voigt : int { XX = 0, YY = 1, ZZ = 2, YZ = 3, XZ = 4, XY = 5 };
+
+// Rotation increments (spin W times dt, W = (L - L^T)/2) as 3 components:
+// w[0] = W_yz, w[1] = W_xz, w[2] = W_xy. In 2-D only W_xy is non-zero.
+inline constexpr int kSpin = 3;
+
+}  // namespace tsuchi

@@ -1,0 +1,193 @@
+#include "tsuchi/expression.hpp"
+
+#include <cctype>
+#include <cmath>
+#include <stdexcept>
+#include <vector>
+
+namespace tsuchi {
+
+struct Expression::Node {
+  enum Kind { number, var_x, var_y, var_z, add, sub, mul, div, pow, neg, func } kind = number;
+  double value = 0.0;
+  double (*fn)(double) = nullptr;
+  std::shared_ptr<const Node> a, b;
+
+  double eval(double x, double y, double z) const {
+    switch (kind) {
+      case number:
+        return value;
+      case var_x:
+        return x;
+      case var_y:
+        return y;
+      case var_z:
+        return z;
+      case add:
+        return a->eval(x, y, z) + b->eval(x, y, z);
+      case sub:
+        return a->eval(x, y, z) - b->eval(x, y, z);
+      case mul:
+        return a->eval(x, y, z) * b->eval(x, y, z);
+      case div:
+        return a->eval(x, y, z) / b->eval(x, y, z);
+      case pow:
+        return std::pow(a->eval(x, y, z), b->eval(x, y, z));
+      case neg:
+        return -a->eval(x, y, z);
+      case func:
+        return fn(a->eval(x, y, z));
+    }
+    return 0.0;
+  }
+};
+
+namespace {
+using NodePtr = std::shared_ptr<const Expression::Node>;
+
+NodePtr make(Expression::Node::Kind kind, NodePtr a = nullptr, NodePtr b = nullptr) {
+  auto n = std::make_shared<Expression::Node>();
+  n->kind = kind;
+  n->a = std::move(a);
+  n->b = std::move(b);
+  return n;
+}
+
+class Parser {
+ public:
+  explicit Parser(const std::string& text) : s_(text) {}
+  NodePtr parse() {
+    NodePtr n = sum();
+    skip();
+    if (i_ != s_.size()) fail("unexpected '" + std::string(1, s_[i_]) + "'");
+    return n;
+  }
+
+ private:
+  [[noreturn]] void fail(const std::string& what) const {
+    throw std::invalid_argument("column " + std::to_string(i_) + " of expression '" + s_ +
+                                "': " + what);
+  }
+  void skip() {
+    while (i_ < s_.size() && std::isspace(static_cast<unsigned char>(s_[i_]))) ++i_;
+  }
+  bool accept(char c) {
+    skip();
+    if (i_ < s_.size() && s_[i_] == c) {
+      ++i_;
+      return true;
+    }
+    return false;
+  }
+  NodePtr sum() {
+    NodePtr n = product();
+    for (;;) {
+      if (accept('+'))
+        n = make(Expression::Node::add, n, product());
+      else if (accept('-'))
+        n = make(Expression::Node::sub, n, product());
+      else
+        return n;
+    }
+  }
+  NodePtr product() {
+    NodePtr n = unary();
+    for (;;) {
+      if (accept('*'))
+        n = make(Expression::Node::mul, n, unary());
+      else if (accept('/'))
+        n = make(Expression::Node::div, n, unary());
+      else
+        return n;
+    }
+  }
+  NodePtr unary() {
+    if (accept('-')) return make(Expression::Node::neg, unary());
+    if (accept('+')) return unary();
+    return power();
+  }
+  NodePtr power() {
+    NodePtr n = primary();
+    if (accept('^')) return make(Expression::Node::pow, n, unary());  // right-associative
+    return n;
+  }
+  NodePtr primary() {
+    skip();
+    if (i_ >= s_.size()) fail("expression ends too early");
+    if (accept('(')) {
+      NodePtr n = sum();
+      if (!accept(')')) fail("missing ')'");
+      return n;
+    }
+    const char c = s_[i_];
+    if (std::isdigit(static_cast<unsigned char>(c)) || c == '.') {
+      std::size_t used = 0;
+      const double v = std::stod(s_.substr(i_), &used);
+      i_ += used;
+      auto n = std::make_shared<Expression::Node>();
+      n->value = v;
+      return n;
+    }
+    if (std::isalpha(static_cast<unsigned char>(c))) {
+      const std::size_t start = i_;
+      while (i_ < s_.size() && (std::isalnum(static_cast<unsigned char>(s_[i_])) || s_[i_] == '_'))
+        ++i_;
+      const std::string name = s_.substr(start, i_ - start);
+      if (name == "x") return make(Expression::Node::var_x);
+      if (name == "y") return make(Expression::Node::var_y);
+      if (name == "z") return make(Expression::Node::var_z);
+      if (name == "pi") {
+        auto n = std::make_shared<Expression::Node>();
+        n->value = M_PI;
+        return n;
+      }
+      static const struct {
+        const char* name;
+        double (*fn)(double);
+      } functions[] = {{"sin", [](double v) { return std::sin(v); }},
+                       {"cos", [](double v) { return std::cos(v); }},
+                       {"tan", [](double v) { return std::tan(v); }},
+                       {"exp", [](double v) { return std::exp(v); }},
+                       {"log", [](double v) { return std::log(v); }},
+                       {"sqrt", [](double v) { return std::sqrt(v); }},
+                       {"abs", [](double v) { return std::fabs(v); }}};
+      for (const auto& f : functions) {
+        if (name != f.name) continue;
+        if (!accept('(')) fail("'" + name + "' needs an argument in parentheses");
+        auto n = std::make_shared<Expression::Node>();
+        n->kind = Expression::Node::func;
+        n->fn = f.fn;
+        n->a = sum();
+        if (!accept(')')) fail("missing ')'");
+        return n;
+      }
+      i_ = start;
+      fail("unknown name '" + name + "' (known: x, y, z, pi, sin, cos, tan, exp, log, sqrt, abs)");
+    }
+    fail("unexpected '" + std::string(1, c) + "'");
+  }
+
+  const std::string& s_;
+  std::size_t i_ = 0;
+};
+}  // namespace
+
+Expression Expression::parse(const std::string& text) {
+  Expression e;
+  e.root_ = Parser(text).parse();
+  return e;
+}
+
+Expression Expression::constant(double value) {
+  auto n = std::make_shared<Node>();
+  n->value = value;
+  Expression e;
+  e.root_ = n;
+  return e;
+}
+
+double Expression::operator()(double x, double y, double z) const {
+  return root_->eval(x, y, z);
+}
+
+}  // namespace tsuchi

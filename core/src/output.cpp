@@ -1,0 +1,275 @@
+#include "tsuchi/output.hpp"
+
+#include <hdf5.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <sstream>
+
+#include "tsuchi/error.hpp"
+
+namespace tsuchi {
+
+namespace fs = std::filesystem;
+
+void write_file_atomically(const std::string& path, const std::string& text) {
+  const std::string tmp = path + ".tmp";
+  {
+    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+    if (!out) throw RunError("cannot write " + tmp);
+    out << text;
+    out.flush();
+    if (!out) throw RunError("writing " + tmp + " failed (disk full?)");
+  }
+  std::error_code ec;
+  fs::rename(tmp, path, ec);
+  if (ec) throw RunError("cannot rename " + tmp + " to " + path + ": " + ec.message());
+}
+
+template <int Dim>
+GlobalQuantities<Dim> global_quantities(const Particles<Dim>& P) {
+  GlobalQuantities<Dim> q;
+  for (Index p = 0; p < P.count; ++p) {
+    double v2 = 0.0;
+    for (int d = 0; d < Dim; ++d) {
+      const double v = P.velocity[p * Dim + d];
+      v2 += v * v;
+      q.momentum[d] += P.mass[p] * v;
+    }
+    q.kinetic_energy += 0.5 * P.mass[p] * v2;
+    q.internal_energy += P.internal_energy[p];
+    q.mass += P.mass[p];
+  }
+  return q;
+}
+
+namespace {
+const char* const kVoigtNames[kVoigt] = {"xx", "yy", "zz", "yz", "xz", "xy"};
+
+class H5File {
+ public:
+  explicit H5File(const std::string& path) {
+    id_ = H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
+    if (id_ < 0) throw RunError("cannot create HDF5 file " + path);
+  }
+  ~H5File() {
+    if (id_ >= 0) H5Fclose(id_);
+  }
+  void close() {
+    if (id_ >= 0 && H5Fclose(id_) < 0) throw RunError("closing an HDF5 file failed");
+    id_ = -1;
+  }
+  void write(const std::string& name, const double* data, Index rows, int columns) {
+    write_typed(name, H5T_NATIVE_DOUBLE, H5T_IEEE_F64LE, data, rows, columns);
+  }
+  void write(const std::string& name, const std::int32_t* data, Index rows) {
+    write_typed(name, H5T_NATIVE_INT32, H5T_STD_I32LE, data, rows, 1);
+  }
+  void attribute(const std::string& name, double value) {
+    hid_t space = H5Screate(H5S_SCALAR);
+    hid_t attr = H5Acreate2(id_, name.c_str(), H5T_IEEE_F64LE, space, H5P_DEFAULT, H5P_DEFAULT);
+    H5Awrite(attr, H5T_NATIVE_DOUBLE, &value);
+    H5Aclose(attr);
+    H5Sclose(space);
+  }
+
+ private:
+  void write_typed(const std::string& name, hid_t memtype, hid_t filetype, const void* data,
+                   Index rows, int columns) {
+    hsize_t dims[2] = {static_cast<hsize_t>(rows), static_cast<hsize_t>(columns)};
+    hid_t space = H5Screate_simple(columns == 1 ? 1 : 2, dims, nullptr);
+    hid_t set =
+        H5Dcreate2(id_, name.c_str(), filetype, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+    const herr_t status =
+        set >= 0 ? H5Dwrite(set, memtype, H5S_ALL, H5S_ALL, H5P_DEFAULT, data) : -1;
+    if (set >= 0) H5Dclose(set);
+    H5Sclose(space);
+    if (status < 0) throw RunError("writing HDF5 dataset " + name + " failed");
+  }
+  hid_t id_ = -1;
+};
+
+std::string csv_number(double v) {
+  std::ostringstream s;
+  s << std::setprecision(10) << v;
+  return s.str();
+}
+}  // namespace
+
+template <int Dim>
+OutputWriter<Dim>::OutputWriter(std::string directory, const Solver<Dim>& solver)
+    : directory_(std::move(directory)) {
+  std::error_code ec;
+  fs::create_directories(directory_, ec);
+  if (ec) throw InputError("cannot create output directory " + directory_ + ": " + ec.message());
+  (void)solver;
+  for (std::size_t m = 0; m < solver.laws.size(); ++m)
+    for (const auto& v : solver.laws[m]->state_variables())
+      if (std::find(state_names_.begin(), state_names_.end(), v.name) == state_names_.end())
+        state_names_.push_back(v.name);
+  for (std::size_t c = 0; c < solver.conditions.size(); ++c)
+    for (const auto& r : solver.conditions[c]->reaction_names())
+      reaction_columns_.push_back(solver.condition_names[c] + "." + r);
+  H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);  // errors are reported by exceptions
+}
+
+template <int Dim>
+void OutputWriter<Dim>::write_fields(const Solver<Dim>& solver) {
+  const auto start = std::chrono::steady_clock::now();
+  const Particles<Dim>& P = solver.particles;
+  const Index n = P.count;
+  char name[64];
+  std::snprintf(name, sizeof name, "fields_%06lld.h5", static_cast<long long>(snapshots_.size()));
+  const std::string path = (fs::path(directory_) / name).string();
+  {
+    H5File file(path + ".tmp");
+    file.attribute("time", solver.time);
+    file.attribute("step", static_cast<double>(solver.step));
+    std::vector<double> buffer(n * 3, 0.0);
+    auto padded = [&](const std::vector<double>& v, const char* dataset) {
+      for (Index p = 0; p < n; ++p)
+        for (int d = 0; d < 3; ++d) buffer[p * 3 + d] = d < Dim ? v[p * Dim + d] : 0.0;
+      file.write(dataset, buffer.data(), n, 3);
+    };
+    padded(P.position, "position");
+    padded(P.reference_position, "reference_position");
+    padded(P.velocity, "velocity");
+    padded(P.half_width, "half_width");
+    file.write("mass", P.mass.data(), n, 1);
+    file.write("volume", P.volume.data(), n, 1);
+    file.write("density", P.density.data(), n, 1);
+    file.write("internal_energy", P.internal_energy.data(), n, 1);
+    file.write("material", P.material.data(), n);
+    file.write("deformation_gradient", P.deformation_gradient.data(), n, Dim * Dim);
+    buffer.resize(n);
+    for (int k = 0; k < kVoigt; ++k) {
+      for (Index p = 0; p < n; ++p) buffer[p] = P.stress[p * kVoigt + k];
+      file.write(std::string("stress_") + kVoigtNames[k], buffer.data(), n, 1);
+      for (Index p = 0; p < n; ++p) buffer[p] = P.strain[p * kVoigt + k];
+      file.write(std::string("strain_") + kVoigtNames[k], buffer.data(), n, 1);
+    }
+    for (Index p = 0; p < n; ++p) {
+      const double* s = &P.stress[p * kVoigt];
+      buffer[p] = -(s[XX] + s[YY] + s[ZZ]) / 3.0;
+    }
+    file.write("pressure", buffer.data(), n, 1);
+    for (const std::string& var : state_names_) {
+      std::fill(buffer.begin(), buffer.end(), NAN);  // NaN where the material lacks it
+      for (std::size_t m = 0; m < P.materials.size(); ++m) {
+        const auto vars = solver.laws[m]->state_variables();
+        for (std::size_t k = 0; k < vars.size(); ++k) {
+          if (vars[k].name != var) continue;
+          const MaterialRange& r = P.materials[m];
+          for (Index q = r.begin; q < r.end; ++q)
+            buffer[q] = P.state[r.state_offset + (q - r.begin) * r.state_count + k];
+        }
+      }
+      file.write("state_" + var, buffer.data(), n, 1);
+    }
+    file.close();
+  }
+  std::error_code ec;
+  fs::rename(path + ".tmp", path, ec);
+  if (ec) throw RunError("cannot rename " + path + ".tmp: " + ec.message());
+  snapshots_.push_back({name, solver.time, solver.step, n});
+
+  // XDMF index over every snapshot written so far.
+  std::ostringstream x;
+  x << "<?xml version=\"1.0\" ?>\n<Xdmf Version=\"3.0\">\n <Domain>\n"
+    << "  <Grid Name=\"particles\" GridType=\"Collection\" CollectionType=\"Temporal\">\n";
+  for (const Snapshot& s : snapshots_) {
+    auto item = [&](const std::string& dataset, int columns, const char* type = "Float",
+                    int precision = 8) {
+      std::ostringstream d;
+      d << "<DataItem Dimensions=\"" << s.count
+        << (columns > 1 ? " " + std::to_string(columns) : "") << "\" NumberType=\"" << type
+        << "\" Precision=\"" << precision << "\" Format=\"HDF\">" << s.file << ":/" << dataset
+        << "</DataItem>";
+      return d.str();
+    };
+    x << "   <Grid Name=\"step " << s.step << "\" GridType=\"Uniform\">\n"
+      << "    <Time Value=\"" << std::setprecision(12) << s.time << "\"/>\n"
+      << "    <Topology TopologyType=\"Polyvertex\" NumberOfElements=\"" << s.count << "\"/>\n"
+      << "    <Geometry GeometryType=\"XYZ\">" << item("position", 3) << "</Geometry>\n";
+    auto attribute = [&](const std::string& dataset, const char* kind, int columns,
+                         const char* type = "Float", int precision = 8) {
+      x << "    <Attribute Name=\"" << dataset << "\" AttributeType=\"" << kind
+        << "\" Center=\"Node\">" << item(dataset, columns, type, precision) << "</Attribute>\n";
+    };
+    attribute("velocity", "Vector", 3);
+    attribute("reference_position", "Vector", 3);
+    attribute("half_width", "Vector", 3);
+    for (const char* f : {"mass", "volume", "density", "internal_energy", "pressure"})
+      attribute(f, "Scalar", 1);
+    attribute("material", "Scalar", 1, "Int", 4);
+    for (int k = 0; k < kVoigt; ++k) {
+      attribute(std::string("stress_") + kVoigtNames[k], "Scalar", 1);
+      attribute(std::string("strain_") + kVoigtNames[k], "Scalar", 1);
+    }
+    for (const std::string& var : state_names_) attribute("state_" + var, "Scalar", 1);
+    x << "   </Grid>\n";
+  }
+  x << "  </Grid>\n </Domain>\n</Xdmf>\n";
+  write_file_atomically((fs::path(directory_) / "fields.xdmf").string(), x.str());
+  flush_series();
+  seconds_writing_ +=
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+template <int Dim>
+void OutputWriter<Dim>::record_series(const Solver<Dim>& solver, double dt) {
+  const GlobalQuantities<Dim> q = global_quantities(solver.particles);
+  std::vector<double> row{
+      solver.time,       static_cast<double>(solver.step),     dt,    q.kinetic_energy,
+      q.internal_energy, q.kinetic_energy + q.internal_energy, q.mass};
+  for (int d = 0; d < Dim; ++d) row.push_back(q.momentum[d]);
+  series_rows_.push_back(std::move(row));
+  if (!reaction_columns_.empty()) {
+    std::vector<double> r{solver.time, static_cast<double>(solver.step)};
+    for (const auto& c : solver.conditions) {
+      const double* values = c->reactions();
+      const std::size_t count = c->reaction_names().size();
+      for (std::size_t k = 0; k < count; ++k) r.push_back(values ? values[k] : NAN);
+    }
+    reaction_rows_.push_back(std::move(r));
+  }
+}
+
+template <int Dim>
+void OutputWriter<Dim>::flush_series() const {
+  std::ostringstream s;
+  s << "time,step,dt,kinetic_energy,internal_energy,total_energy,mass";
+  for (int d = 0; d < Dim; ++d)
+    s << ",momentum_"
+      << "xyz"[d];
+  s << "\n";
+  for (const auto& row : series_rows_) {
+    for (std::size_t k = 0; k < row.size(); ++k) s << (k ? "," : "") << csv_number(row[k]);
+    s << "\n";
+  }
+  write_file_atomically((fs::path(directory_) / "series.csv").string(), s.str());
+  if (reaction_columns_.empty()) return;
+  std::ostringstream r;
+  r << "time,step";
+  for (const auto& c : reaction_columns_) r << "," << c;
+  r << "\n";
+  for (const auto& row : reaction_rows_) {
+    for (std::size_t k = 0; k < row.size(); ++k) r << (k ? "," : "") << csv_number(row[k]);
+    r << "\n";
+  }
+  write_file_atomically((fs::path(directory_) / "reactions.csv").string(), r.str());
+}
+
+template struct GlobalQuantities<2>;
+template struct GlobalQuantities<3>;
+template GlobalQuantities<2> global_quantities(const Particles<2>&);
+template GlobalQuantities<3> global_quantities(const Particles<3>&);
+template class OutputWriter<2>;
+template class OutputWriter<3>;
+
+}  // namespace tsuchi

@@ -1,0 +1,168 @@
+// Plugin registry and loader.
+#include "tsuchi/registry.hpp"
+
+#include <dlfcn.h>
+
+#include <algorithm>
+#include <cstdlib>
+#include <filesystem>
+#include <set>
+#include <sstream>
+
+namespace tsuchi {
+
+namespace fs = std::filesystem;
+
+const char* to_string(PluginKind kind) {
+  switch (kind) {
+    case PluginKind::law:
+      return "constitutive law";
+    case PluginKind::shape:
+      return "shape function";
+    case PluginKind::condition:
+      return "boundary condition";
+  }
+  return "?";
+}
+
+const char* key_of(PluginKind kind) {
+  switch (kind) {
+    case PluginKind::law:
+      return "law";
+    case PluginKind::shape:
+      return "shape";
+    case PluginKind::condition:
+      return "condition";
+  }
+  return "?";
+}
+
+PluginEntry Registry::entry(PluginKind kind, const std::string& name, const std::string& doc,
+                            Schema schema) const {
+  PluginEntry e;
+  e.kind = kind;
+  e.name = name;
+  e.doc = doc;
+  e.file = loading_.empty() ? "(built in)" : loading_;
+  e.schema = std::move(schema);
+  return e;
+}
+
+void Registry::add(PluginEntry e) {
+  for (const PluginEntry& other : entries_)
+    if (other.kind == e.kind && other.name == e.name)
+      throw InputError(std::string(to_string(e.kind)) + " '" + e.name +
+                       "' is registered twice: by " + other.file + " and by " + e.file +
+                       "; remove one of the two files from the plugin search path");
+  entries_.push_back(std::move(e));
+}
+
+void Registry::load_library(const std::string& file) {
+  // RTLD_LOCAL: a plugin's own symbols never satisfy another plugin's references.
+  void* handle = dlopen(file.c_str(), RTLD_NOW | RTLD_LOCAL);
+  if (!handle) {
+    const char* why = dlerror();
+    throw InputError("cannot load plugin file " + file + ": " + (why ? why : "unknown error"));
+  }
+  using Entry = const tsuchi_plugin_descriptor* (*)();
+  auto entry_point = reinterpret_cast<Entry>(dlsym(handle, "tsuchi_plugin_entry"));
+  if (!entry_point)
+    throw InputError("file " + file +
+                     " is not a Tsuchi plugin: it has no tsuchi_plugin_entry symbol (define it "
+                     "with TSUCHI_PLUGIN from tsuchi/abi.hpp)");
+  const tsuchi_plugin_descriptor* d = entry_point();
+  if (!d) throw InputError("plugin file " + file + " returned no descriptor");
+  if (d->abi_version != TSUCHI_ABI_VERSION) {
+    std::ostringstream msg;
+    msg << "plugin file " << file << " was built against Tsuchi plugin ABI " << d->abi_version
+        << ", but this Tsuchi uses ABI " << TSUCHI_ABI_VERSION
+        << ": rebuild the plugin against this Tsuchi (find_package(Tsuchi)) or remove it "
+           "from the plugin search path";
+    throw InputError(msg.str());
+  }
+  const std::string mode = d->build_mode ? d->build_mode : "?";
+  if (mode != TSUCHI_BUILD_MODE)
+    throw InputError("plugin file " + file + " is a " + mode + " build, but this Tsuchi is a " +
+                     TSUCHI_BUILD_MODE + " build: rebuild the plugin with the same " +
+                     "CMAKE_BUILD_TYPE as Tsuchi");
+  libraries_.push_back({file, d->name ? d->name : "?", d->abi_version, mode});
+  loading_ = file;
+  try {
+    d->register_plugin(this);
+  } catch (...) {
+    loading_.clear();
+    throw;
+  }
+  loading_.clear();
+  // The handle is never closed: objects and factories from the plugin live until exit.
+}
+
+void Registry::load_directories(const std::vector<std::string>& directories) {
+  std::set<std::string> seen_names;
+  for (const std::string& dir : directories) {
+    searched_.push_back(dir);
+    std::error_code ec;
+    if (!fs::is_directory(dir, ec)) continue;
+    std::vector<fs::path> files;
+    for (const auto& item : fs::directory_iterator(dir, ec)) {
+      const std::string name = item.path().filename().string();
+      if (name.rfind("libtsuchi_", 0) == 0 && item.path().extension() == ".so")
+        files.push_back(item.path());
+    }
+    std::sort(files.begin(), files.end());
+    for (const fs::path& f : files) {
+      if (!seen_names.insert(f.filename().string()).second) continue;  // shadowed
+      load_library(f.string());
+    }
+  }
+}
+
+std::vector<std::string> Registry::default_search_path() {
+  std::vector<std::string> dirs;
+  if (const char* env = std::getenv("TSUCHI_PLUGIN_PATH")) {
+    std::stringstream list(env);
+    std::string item;
+    while (std::getline(list, item, ':'))
+      if (!item.empty()) dirs.push_back(item);
+  }
+  // Plugins live in <libdir>/tsuchi/plugins beside libtsuchi.so, in the build tree and in an
+  // installed tree alike.
+  Dl_info info{};
+  if (dladdr(reinterpret_cast<void*>(&Registry::default_search_path), &info) && info.dli_fname) {
+    const fs::path lib = fs::absolute(fs::path(info.dli_fname)).parent_path();
+    dirs.push_back((lib / "tsuchi" / "plugins").lexically_normal().string());
+  }
+  return dirs;
+}
+
+std::vector<const PluginEntry*> Registry::entries(PluginKind kind) const {
+  std::vector<const PluginEntry*> list;
+  for (const PluginEntry& e : entries_)
+    if (e.kind == kind) list.push_back(&e);
+  std::sort(list.begin(), list.end(),
+            [](const PluginEntry* a, const PluginEntry* b) { return a->name < b->name; });
+  return list;
+}
+
+const PluginEntry& Registry::find(PluginKind kind, const std::string& name,
+                                  const SourceLocation& where) const {
+  std::vector<std::string> names;
+  for (const PluginEntry* e : entries(kind)) {
+    if (e->name == name) return *e;
+    names.push_back(e->name);
+  }
+  std::ostringstream msg;
+  msg << "unknown " << to_string(kind) << " '" << name << "'";
+  const std::string nearest = nearest_name(name, names);
+  if (!nearest.empty()) msg << "; did you mean '" << nearest << "'?";
+  msg << " Registered " << to_string(kind) << "s: ";
+  if (names.empty()) msg << "none";
+  for (std::size_t i = 0; i < names.size(); ++i) msg << (i ? ", " : "") << names[i];
+  msg << ". Plugin directories searched: ";
+  if (searched_.empty()) msg << "none";
+  for (std::size_t i = 0; i < searched_.size(); ++i) msg << (i ? ", " : "") << searched_[i];
+  msg << " (add a directory with the scenario's plugin_path or TSUCHI_PLUGIN_PATH).";
+  throw InputError(where, msg.str());
+}
+
+}  // namespace tsuchi

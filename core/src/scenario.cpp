@@ -1,0 +1,562 @@
+// Scenario reader: YAML -> validated model (grid, shape function, materials, bodies,
+// conditions, time, output). See docs/scenario-reference.md.
+#include "tsuchi/scenario.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "tsuchi/expression.hpp"
+#include "yaml_reader.hpp"
+
+namespace tsuchi {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+constexpr int kScenarioVersion = 1;
+
+// A region that bodies fill with particles.
+template <int Dim>
+struct Region {
+  enum Kind { box, ball, polygon } kind = box;
+  Vec<Dim> lo{}, hi{};  // bounding box
+  Vec<Dim> centre{};
+  double radius = 0.0;
+  std::vector<std::array<double, 2>> vertices;
+
+  bool contains(const Vec<Dim>& x) const {
+    switch (kind) {
+      case box:
+        for (int d = 0; d < Dim; ++d)
+          if (x[d] < lo[d] || x[d] > hi[d]) return false;
+        return true;
+      case ball: {
+        double r2 = 0.0;
+        for (int d = 0; d < Dim; ++d) r2 += (x[d] - centre[d]) * (x[d] - centre[d]);
+        return r2 <= radius * radius;
+      }
+      case polygon: {  // even-odd rule
+        bool inside = false;
+        const std::size_t n = vertices.size();
+        for (std::size_t i = 0, j = n - 1; i < n; j = i++) {
+          const auto& a = vertices[i];
+          const auto& b = vertices[j];
+          if ((a[1] > x[1]) != (b[1] > x[1]) &&
+              x[0] < (b[0] - a[0]) * (x[1] - a[1]) / (b[1] - a[1]) + a[0])
+            inside = !inside;
+        }
+        return inside;
+      }
+    }
+    return false;
+  }
+};
+
+struct MaterialSpec {
+  std::string name;
+  double density = 0.0;
+  std::unique_ptr<ConstitutiveLaw> law;
+};
+
+template <int Dim>
+struct BodySpec {
+  std::string name;
+  int material = 0;
+  Region<Dim> region;
+  int particles_per_cell = 2;
+  std::array<Expression, Dim> velocity;
+  SourceLocation where;
+};
+
+template <int Dim>
+Vec<Dim> to_vec(const std::vector<double>& v) {
+  Vec<Dim> out{};
+  for (int d = 0; d < Dim; ++d) out[d] = v[d];
+  return out;
+}
+
+const char* axis_name(int d) {
+  return d == 0 ? "x" : d == 1 ? "y" : "z";
+}
+
+class Builder {
+ public:
+  Builder(const YAML::Node& root, std::string file, Registry& registry)
+      : root_(root), file_(std::move(file)), registry_(registry) {}
+
+  std::unique_ptr<Simulation> build() {
+    MapReader top(root_, file_, "scenario");
+    const long version = top.integer("tsuchi");
+    if (version != kScenarioVersion)
+      top.fail("tsuchi", "this Tsuchi reads scenario version " + std::to_string(kScenarioVersion) +
+                             ", the file says " + std::to_string(version));
+    title_ = top.string("title", fs::path(file_).stem().string());
+    dimension_ = static_cast<int>(top.integer("dimension", 2));
+    if (dimension_ != 2 && dimension_ != 3) top.fail("dimension", "must be 2 (plane strain) or 3");
+    load_plugins(top);
+    if (dimension_ == 2) return build_dim<2>(top);
+    return build_dim<3>(top);
+  }
+
+ private:
+  void load_plugins(MapReader& top) {
+    std::vector<std::string> dirs;
+    const YAML::Node paths = top.optional_node("plugin_path");
+    YAML::Node resolved(YAML::NodeType::Sequence);
+    if (paths) {
+      if (!paths.IsSequence())
+        top.fail("plugin_path", "expected a list of directories, such as [../my_plugins]");
+      for (const auto& item : paths) {
+        if (!item.IsScalar())
+          throw InputError(location_of(item, file_),
+                           "scenario.plugin_path: expected a directory name");
+        fs::path dir(item.Scalar());
+        if (dir.is_relative()) dir = fs::absolute(fs::path(file_).parent_path() / dir);
+        dir = dir.lexically_normal();
+        std::error_code ec;
+        if (!fs::is_directory(dir, ec))
+          throw InputError(location_of(item, file_),
+                           "scenario.plugin_path: directory " + dir.string() +
+                               " does not exist (paths are relative to the scenario file)");
+        dirs.push_back(dir.string());
+        resolved.push_back(dir.string());
+      }
+    }
+    top.resolved()["plugin_path"] = resolved;
+    if (registry_.all().empty() && registry_.libraries().empty()) {
+      for (const auto& d : Registry::default_search_path()) dirs.push_back(d);
+      registry_.load_directories(dirs);
+    } else if (!dirs.empty()) {
+      registry_.load_directories(dirs);
+    }
+  }
+
+  template <int Dim>
+  std::unique_ptr<Simulation> build_dim(MapReader& top) {
+    auto sim = std::make_unique<SimulationOf<Dim>>();
+    Solver<Dim>& solver = sim->solver;
+    sim->file = file_;
+    sim->title = title_;
+    solver.scheme = read_scheme(top);
+    read_grid<Dim>(top, solver.grid.geometry);
+    read_shape<Dim>(top, solver);
+    std::vector<MaterialSpec> materials = read_materials(top);
+    std::vector<BodySpec<Dim>> bodies = read_bodies<Dim>(top, materials);
+    fill_particles<Dim>(solver, materials, bodies);
+    read_conditions<Dim>(top, solver);
+    read_time(top, sim->time);
+    solver.courant = sim->time.courant;
+    solver.fixed_dt = sim->time.dt;
+    read_output(top, sim->output, sim->time);
+    top.finish({"tsuchi", "title", "dimension", "plugin_path", "scheme", "grid", "shape_function",
+                "materials", "bodies", "conditions", "time", "output"});
+    YAML::Emitter out;
+    out << top.resolved();
+    sim->resolved_yaml = std::string(out.c_str()) + "\n";
+    return sim;
+  }
+
+  Scheme read_scheme(MapReader& top) {
+    const std::string s = top.choice("scheme", {"musl", "usl", "usf"}, "musl");
+    return s == "usf" ? Scheme::usf : s == "usl" ? Scheme::usl : Scheme::musl;
+  }
+
+  template <int Dim>
+  void read_grid(MapReader& top, GridGeometry<Dim>& g) {
+    MapReader grid(top.node("grid"), file_, "grid");
+    const auto origin = grid.reals("origin", Dim);
+    const auto extent = grid.reals("extent", Dim);
+    g.cell_size = grid.real("cell_size");
+    if (!(g.cell_size > 0.0)) grid.fail("cell_size", "must be positive [m]");
+    for (int d = 0; d < Dim; ++d) {
+      g.origin[d] = origin[d];
+      const double n = extent[d] / g.cell_size;
+      const double rounded = std::round(n);
+      if (!(extent[d] > 0.0) || std::fabs(n - rounded) > 1e-6 * std::max(1.0, n))
+        grid.fail("extent", std::string("the extent in ") + axis_name(d) + " (" +
+                                std::to_string(extent[d]) +
+                                " m) must be a positive whole number "
+                                "of cells of size " +
+                                std::to_string(g.cell_size) + " m");
+      g.cells[d] = static_cast<int>(rounded);
+      g.nodes[d] = g.cells[d] + 1;
+    }
+    double nodes = 1.0;
+    for (int d = 0; d < Dim; ++d) nodes *= g.nodes[d];
+    if (nodes > 2.0e9) grid.fail("cell_size", "the grid would have more than 2e9 nodes");
+    grid.finish({"origin", "extent", "cell_size"});
+    top.resolved()["grid"] = grid.resolved();
+  }
+
+  // A plugin block: a mapping with `type`, or just the plugin name.
+  const PluginEntry& plugin_block(const YAML::Node& node, PluginKind kind,
+                                  const std::string& context, std::unique_ptr<MapReader>& block) {
+    // yaml-cpp nodes are references: build the short form's mapping as a new node.
+    YAML::Node shorthand(YAML::NodeType::Map);
+    if (node.IsScalar()) shorthand["type"] = node.Scalar();
+    block = std::make_unique<MapReader>(node.IsScalar() ? shorthand : node, file_, context);
+    const std::string type = block->string("type");
+    return registry_.find(kind, type,
+                          node.IsScalar() ? location_of(node, file_) : block->where("type"));
+  }
+
+  template <int Dim>
+  void read_shape(MapReader& top, Solver<Dim>& solver) {
+    const YAML::Node given = top.optional_node("shape_function");
+    const YAML::Node node = given ? given : YAML::Node("linear");
+    std::unique_ptr<MapReader> block;
+    const PluginEntry& e = plugin_block(node, PluginKind::shape, "shape_function", block);
+    const ParameterSet params =
+        read_parameters(*block, e.schema, Dim, "shape function '" + e.name + "'");
+    solver.shape = e.template shape_factory<Dim>()(params);
+    top.resolved()["shape_function"] = block->resolved();
+  }
+
+  std::vector<MaterialSpec> read_materials(MapReader& top) {
+    const YAML::Node list = top.node("materials");
+    if (!list.IsSequence() || list.size() == 0)
+      top.fail("materials", "expected a list of materials, each with name, law and density");
+    std::vector<MaterialSpec> materials;
+    YAML::Node resolved(YAML::NodeType::Sequence);
+    for (std::size_t i = 0; i < list.size(); ++i) {
+      MapReader m(list[i], file_, "materials[" + std::to_string(i) + "]");
+      MaterialSpec spec;
+      spec.name = m.string("name");
+      for (const auto& other : materials)
+        if (other.name == spec.name)
+          m.fail("name", "material '" + spec.name + "' is defined twice");
+      const std::string law = m.string("law");
+      const PluginEntry& e = registry_.find(PluginKind::law, law, m.where("law"));
+      spec.density = m.real("density");
+      if (!(spec.density > 0.0)) m.fail("density", "must be positive [kg/m^3]");
+      const ParameterSet params =
+          read_parameters(m, e.schema, dimension_, "constitutive law '" + e.name + "'");
+      spec.law = e.make_law(params);
+      resolved.push_back(m.resolved());
+      materials.push_back(std::move(spec));
+    }
+    top.resolved()["materials"] = resolved;
+    return materials;
+  }
+
+  template <int Dim>
+  std::vector<BodySpec<Dim>> read_bodies(MapReader& top,
+                                         const std::vector<MaterialSpec>& materials) {
+    const YAML::Node list = top.node("bodies");
+    if (!list.IsSequence() || list.size() == 0)
+      top.fail("bodies",
+               "expected a list of bodies, each with a material and a box, circle or polygon");
+    std::vector<BodySpec<Dim>> bodies;
+    YAML::Node resolved(YAML::NodeType::Sequence);
+    for (std::size_t i = 0; i < list.size(); ++i) {
+      const std::string context = "bodies[" + std::to_string(i) + "]";
+      MapReader b(list[i], file_, context);
+      BodySpec<Dim> body;
+      body.where = b.where();
+      body.name = b.string("name", "body" + std::to_string(i));
+      const std::string material = b.string("material");
+      std::vector<std::string> names;
+      for (const auto& m : materials) names.push_back(m.name);
+      auto it = std::find(names.begin(), names.end(), material);
+      if (it == names.end()) {
+        const std::string nearest = nearest_name(material, names);
+        std::string all;
+        for (std::size_t k = 0; k < names.size(); ++k) all += (k ? ", " : "") + names[k];
+        b.fail("material", "no material named '" + material + "'" +
+                               (nearest.empty() ? "" : "; did you mean '" + nearest + "'?") +
+                               " Materials: " + all);
+      }
+      body.material = static_cast<int>(it - names.begin());
+      body.particles_per_cell = static_cast<int>(b.integer("particles_per_cell", 2));
+      if (body.particles_per_cell < 1 || body.particles_per_cell > 16)
+        b.fail("particles_per_cell", "must be 1 to 16 (particles per cell in each direction)");
+      read_region<Dim>(b, body.region);
+      read_velocity<Dim>(b, body);
+      b.finish({"name", "material", "particles_per_cell", "box", "circle", "sphere", "polygon",
+                "velocity"});
+      resolved.push_back(b.resolved());
+      bodies.push_back(std::move(body));
+    }
+    top.resolved()["bodies"] = resolved;
+    return bodies;
+  }
+
+  template <int Dim>
+  void read_region(MapReader& b, Region<Dim>& r) {
+    const char* ball = Dim == 2 ? "circle" : "sphere";
+    const int count = int(b.has("box")) + int(b.has(ball)) + int(Dim == 2 && b.has("polygon"));
+    if (count != 1)
+      throw InputError(b.where(), b.context() + ": give exactly one of box, " + ball +
+                                      (Dim == 2 ? ", polygon" : "") + " (the region to fill)");
+    if (b.has("box")) {
+      MapReader box(b.node("box"), file_, b.context() + ".box");
+      r.kind = Region<Dim>::box;
+      r.lo = to_vec<Dim>(box.reals("min", Dim));
+      r.hi = to_vec<Dim>(box.reals("max", Dim));
+      for (int d = 0; d < Dim; ++d)
+        if (!(r.hi[d] > r.lo[d])) box.fail("max", "every component must exceed min's");
+      box.finish({"min", "max"});
+      b.resolved()["box"] = box.resolved();
+    } else if (b.has(ball)) {
+      MapReader c(b.node(ball), file_, b.context() + "." + ball);
+      r.kind = Region<Dim>::ball;
+      r.centre = to_vec<Dim>(c.reals("centre", Dim));
+      r.radius = c.real("radius");
+      if (!(r.radius > 0.0)) c.fail("radius", "must be positive [m]");
+      for (int d = 0; d < Dim; ++d) {
+        r.lo[d] = r.centre[d] - r.radius;
+        r.hi[d] = r.centre[d] + r.radius;
+      }
+      c.finish({"centre", "radius"});
+      b.resolved()[ball] = c.resolved();
+    } else {
+      MapReader p(b.node("polygon"), file_, b.context() + ".polygon");
+      r.kind = Region<Dim>::polygon;
+      const YAML::Node vs = p.node("vertices");
+      if (!vs.IsSequence() || vs.size() < 3)
+        p.fail("vertices", "expected a list of at least three [x, y] points");
+      YAML::Node resolved(YAML::NodeType::Sequence);
+      for (int d = 0; d < Dim; ++d) {
+        r.lo[d] = INFINITY;
+        r.hi[d] = -INFINITY;
+      }
+      for (const auto& v : vs) {
+        if (!v.IsSequence() || v.size() != 2)
+          throw InputError(location_of(v, file_), p.context() + ".vertices: expected [x, y]");
+        const std::array<double, 2> xy{as_real(v[0], file_, p.context() + ".vertices"),
+                                       as_real(v[1], file_, p.context() + ".vertices")};
+        r.vertices.push_back(xy);
+        for (int d = 0; d < 2; ++d) {
+          r.lo[d] = std::min(r.lo[d], xy[d]);
+          r.hi[d] = std::max(r.hi[d], xy[d]);
+        }
+        YAML::Node point(YAML::NodeType::Sequence);
+        point.push_back(xy[0]);
+        point.push_back(xy[1]);
+        point.SetStyle(YAML::EmitterStyle::Flow);
+        resolved.push_back(point);
+      }
+      p.finish({"vertices"});
+      YAML::Node out(YAML::NodeType::Map);
+      out["vertices"] = resolved;
+      b.resolved()["polygon"] = out;
+    }
+  }
+
+  template <int Dim>
+  void read_velocity(MapReader& b, BodySpec<Dim>& body) {
+    for (int d = 0; d < Dim; ++d) body.velocity[d] = Expression::constant(0.0);
+    const YAML::Node v = b.optional_node("velocity");
+    YAML::Node resolved(YAML::NodeType::Sequence);
+    resolved.SetStyle(YAML::EmitterStyle::Flow);
+    if (v) {
+      if (!v.IsSequence() || v.size() != static_cast<std::size_t>(Dim))
+        b.fail("velocity", "expected " + std::to_string(Dim) +
+                               " components, numbers or expressions of x, y, z [m/s]");
+      for (int d = 0; d < Dim; ++d) {
+        const YAML::Node c = v[d];
+        if (!c.IsScalar())
+          throw InputError(location_of(c, file_),
+                           b.context() + ".velocity: expected a number or an expression");
+        try {
+          body.velocity[d] = Expression::parse(c.Scalar());
+        } catch (const std::invalid_argument& e) {
+          throw InputError(location_of(c, file_), b.context() + ".velocity: " + e.what());
+        }
+        resolved.push_back(c.Scalar());
+      }
+    } else {
+      for (int d = 0; d < Dim; ++d) resolved.push_back(0.0);
+    }
+    b.resolved()["velocity"] = resolved;
+  }
+
+  template <int Dim>
+  void fill_particles(Solver<Dim>& solver, std::vector<MaterialSpec>& materials,
+                      const std::vector<BodySpec<Dim>>& bodies) {
+    const GridGeometry<Dim>& g = solver.grid.geometry;
+    struct Seed {
+      Vec<Dim> x;
+      double volume, half;
+      int body;
+    };
+    std::vector<std::vector<Seed>> per_material(materials.size());
+    for (std::size_t bi = 0; bi < bodies.size(); ++bi) {
+      const BodySpec<Dim>& body = bodies[bi];
+      const int n = body.particles_per_cell;
+      const double sub = g.cell_size / n;
+      std::array<int, Dim> lo{}, hi{};
+      for (int d = 0; d < Dim; ++d) {
+        lo[d] = std::max(
+            0, static_cast<int>(std::floor((body.region.lo[d] - g.origin[d]) / g.cell_size)));
+        hi[d] =
+            std::min(g.cells[d],
+                     static_cast<int>(std::ceil((body.region.hi[d] - g.origin[d]) / g.cell_size)));
+      }
+      // Walk the sub-cells of the cells covering the region; keep the centres inside it.
+      std::array<int, Dim> idx{};
+      std::array<int, Dim> count{};
+      Index total = 1;
+      for (int d = 0; d < Dim; ++d) {
+        count[d] = std::max(0, hi[d] - lo[d]) * n;
+        total *= count[d];
+      }
+      std::size_t before = per_material[body.material].size();
+      for (Index k = 0; k < total; ++k) {
+        Index rest = k;
+        for (int d = 0; d < Dim; ++d) {
+          idx[d] = static_cast<int>(rest % count[d]);
+          rest /= count[d];
+        }
+        Seed s;
+        for (int d = 0; d < Dim; ++d)
+          s.x[d] = g.origin[d] + lo[d] * g.cell_size + (idx[d] + 0.5) * sub;
+        if (!body.region.contains(s.x)) continue;
+        s.volume = std::pow(sub, Dim);
+        s.half = 0.5 * sub;
+        s.body = static_cast<int>(bi);
+        per_material[body.material].push_back(s);
+      }
+      if (per_material[body.material].size() == before)
+        throw InputError(body.where, "body '" + body.name +
+                                         "' has no particles: its region lies outside the grid "
+                                         "or is smaller than a particle spacing");
+    }
+    Particles<Dim>& P = solver.particles;
+    Index total = 0;
+    for (const auto& list : per_material) total += static_cast<Index>(list.size());
+    P.resize(total);
+    Index p = 0, state_size = 0;
+    for (std::size_t m = 0; m < materials.size(); ++m) {
+      MaterialRange range;
+      range.begin = p;
+      range.state_offset = state_size;
+      const auto vars = materials[m].law->state_variables();
+      range.state_count = static_cast<int>(vars.size());
+      for (const Seed& s : per_material[m]) {
+        const BodySpec<Dim>& body = bodies[s.body];
+        const double z = Dim == 3 ? s.x[Dim - 1] : 0.0;
+        for (int d = 0; d < Dim; ++d) {
+          P.position[p * Dim + d] = s.x[d];
+          P.reference_position[p * Dim + d] = s.x[d];
+          P.velocity[p * Dim + d] = body.velocity[d](s.x[0], s.x[1], z);
+          P.initial_half_width[p * Dim + d] = s.half;
+          P.half_width[p * Dim + d] = s.half;
+        }
+        for (int d = 0; d < Dim; ++d)
+          if (!std::isfinite(P.velocity[p * Dim + d]))
+            throw InputError(body.where,
+                             "body '" + body.name + "': the initial velocity is not finite at (" +
+                                 std::to_string(s.x[0]) + ", " + std::to_string(s.x[1]) + ")");
+        P.density[p] = materials[m].density;
+        P.volume[p] = s.volume;
+        P.mass[p] = s.volume * materials[m].density;
+        P.material[p] = static_cast<std::int32_t>(m);
+        ++p;
+      }
+      range.end = p;
+      state_size += (range.end - range.begin) * range.state_count;
+      P.materials.push_back(range);
+    }
+    P.state.assign(state_size, 0.0);
+    for (std::size_t m = 0; m < materials.size(); ++m) {
+      const MaterialRange& r = P.materials[m];
+      const auto vars = materials[m].law->state_variables();
+      for (Index q = r.begin; q < r.end; ++q)
+        for (int k = 0; k < r.state_count; ++k)
+          P.state[r.state_offset + (q - r.begin) * r.state_count + k] = vars[k].initial_value;
+      solver.laws.push_back(std::move(materials[m].law));
+      solver.material_names.push_back(materials[m].name);
+    }
+  }
+
+  template <int Dim>
+  void read_conditions(MapReader& top, Solver<Dim>& solver) {
+    const YAML::Node list = top.optional_node("conditions");
+    YAML::Node resolved(YAML::NodeType::Sequence);
+    if (list) {
+      if (!list.IsSequence())
+        top.fail("conditions", "expected a list of conditions, each with a type");
+      for (std::size_t i = 0; i < list.size(); ++i) {
+        const std::string context = "conditions[" + std::to_string(i) + "]";
+        std::unique_ptr<MapReader> block;
+        const PluginEntry& e = plugin_block(list[i], PluginKind::condition, context, block);
+        const std::string name = block->string("name", e.name + std::to_string(i));
+        for (const auto& other : solver.condition_names)
+          if (other == name) block->fail("name", "condition name '" + name + "' is used twice");
+        const ParameterSet params =
+            read_parameters(*block, e.schema, Dim, "boundary condition '" + e.name + "'");
+        solver.conditions.push_back(e.template condition_factory<Dim>()(params));
+        solver.condition_names.push_back(name);
+        resolved.push_back(block->resolved());
+      }
+    }
+    top.resolved()["conditions"] = resolved;
+  }
+
+  void read_time(MapReader& top, TimeSettings& t) {
+    MapReader time(top.node("time"), file_, "time");
+    t.duration = time.real("duration");
+    if (!(t.duration > 0.0)) time.fail("duration", "must be positive [s]");
+    if (time.has("dt") && time.has("courant"))
+      time.fail("dt", "give either dt (a fixed time step) or courant (automatic), not both");
+    if (time.has("dt")) {
+      t.dt = time.real("dt");
+      if (!(t.dt > 0.0)) time.fail("dt", "must be positive [s]");
+    } else {
+      t.courant = time.real("courant", 0.5);
+      if (!(t.courant > 0.0 && t.courant <= 1.0)) time.fail("courant", "must be in (0, 1]");
+    }
+    time.finish({"duration", "dt", "courant"});
+    top.resolved()["time"] = time.resolved();
+  }
+
+  void read_output(MapReader& top, OutputSettings& o, const TimeSettings& t) {
+    const YAML::Node given = top.optional_node("output");
+    const YAML::Node node = given ? given : YAML::Node(YAML::NodeType::Map);
+    MapReader out(node, file_, "output");
+    o.directory = out.string("directory", (fs::path("results") / fs::path(file_).stem()).string());
+    o.field_interval = out.real("field_interval", t.duration / 10.0);
+    if (o.field_interval < 0.0) out.fail("field_interval", "must be zero or positive [s]");
+    o.series_interval = out.real("series_interval", t.duration / 1000.0);
+    if (o.series_interval < 0.0) out.fail("series_interval", "must be zero or positive [s]");
+    out.finish({"directory", "field_interval", "series_interval"});
+    top.resolved()["output"] = out.resolved();
+  }
+
+  YAML::Node root_;
+  std::string file_;
+  Registry& registry_;
+  std::string title_;
+  int dimension_ = 2;
+};
+
+}  // namespace
+
+std::unique_ptr<Simulation> load_scenario_text(const std::string& text, const std::string& file,
+                                               Registry& registry) {
+  YAML::Node root;
+  try {
+    root = YAML::Load(text);
+  } catch (const YAML::Exception& e) {
+    SourceLocation loc{file, e.mark.line + 1, e.mark.column + 1};
+    throw InputError(loc, "this is not valid YAML: " + e.msg);
+  }
+  if (!root || !root.IsMap())
+    throw InputError(file + ": the scenario must be a YAML mapping that starts with 'tsuchi: 1'");
+  return Builder(root, file, registry).build();
+}
+
+std::unique_ptr<Simulation> load_scenario(const std::string& file, Registry& registry) {
+  std::ifstream in(file);
+  if (!in) throw InputError("cannot open scenario file " + file);
+  std::stringstream text;
+  text << in.rdbuf();
+  return load_scenario_text(text.str(), file, registry);
+}
+
+}  // namespace tsuchi

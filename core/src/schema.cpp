@@ -1,0 +1,283 @@
+// Parameter schemas and validated parameter sets.
+#include "tsuchi/schema.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+namespace tsuchi {
+
+std::string SourceLocation::str() const {
+  if (line <= 0) return file.empty() ? std::string("<input>") : file;
+  return (file.empty() ? std::string("<input>") : file) + ":" + std::to_string(line) + ":" +
+         std::to_string(column);
+}
+
+const char* to_string(ParamType type) {
+  switch (type) {
+    case ParamType::real:
+      return "real";
+    case ParamType::integer:
+      return "integer";
+    case ParamType::boolean:
+      return "boolean";
+    case ParamType::string:
+      return "string";
+    case ParamType::real_list:
+      return "list of reals";
+  }
+  return "?";
+}
+
+namespace {
+std::string number(double v) {
+  if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
+  std::ostringstream s;
+  s.precision(15);
+  s << v;
+  return s.str();
+}
+}  // namespace
+
+std::string ParameterSpec::range_str() const {
+  if (!choices.empty()) {
+    std::string s = "one of: ";
+    for (std::size_t i = 0; i < choices.size(); ++i) s += (i ? ", " : "") + choices[i];
+    return s;
+  }
+  if (type == ParamType::boolean || type == ParamType::string) return "";
+  if (std::isinf(min) && std::isinf(max)) return "";
+  return std::string(min_inclusive && !std::isinf(min) ? "[" : "(") + number(min) + ", " +
+         number(max) + (max_inclusive && !std::isinf(max) ? "]" : ")");
+}
+
+Schema::Entry& Schema::Entry::at_least(double v) {
+  spec_.min = v;
+  spec_.min_inclusive = true;
+  return *this;
+}
+Schema::Entry& Schema::Entry::above(double v) {
+  spec_.min = v;
+  spec_.min_inclusive = false;
+  return *this;
+}
+Schema::Entry& Schema::Entry::at_most(double v) {
+  spec_.max = v;
+  spec_.max_inclusive = true;
+  return *this;
+}
+Schema::Entry& Schema::Entry::below(double v) {
+  spec_.max = v;
+  spec_.max_inclusive = false;
+  return *this;
+}
+Schema::Entry& Schema::Entry::fallback(ParamValue v) {
+  spec_.default_value = std::move(v);
+  return *this;
+}
+Schema::Entry& Schema::Entry::one_of(std::vector<std::string> c) {
+  spec_.choices = std::move(c);
+  return *this;
+}
+Schema::Entry& Schema::Entry::length(int n) {
+  spec_.list_length = n;
+  return *this;
+}
+Schema::Entry& Schema::Entry::optional() {
+  spec_.optional = true;
+  return *this;
+}
+
+Schema::Entry Schema::add(ParameterSpec spec) {
+  for (const auto& s : specs_)
+    if (s.name == spec.name) throw InputError("parameter '" + spec.name + "' is declared twice");
+  specs_.push_back(std::move(spec));
+  return Entry(specs_.back());
+}
+namespace {
+ParameterSpec spec_of(const std::string& name, ParamType type, const std::string& unit,
+                      const std::string& doc) {
+  ParameterSpec spec;
+  spec.name = name;
+  spec.type = type;
+  spec.unit = unit;
+  spec.doc = doc;
+  return spec;
+}
+}  // namespace
+
+Schema::Entry Schema::real(const std::string& name, const std::string& unit,
+                           const std::string& doc) {
+  return add(spec_of(name, ParamType::real, unit, doc));
+}
+Schema::Entry Schema::integer(const std::string& name, const std::string& doc) {
+  return add(spec_of(name, ParamType::integer, "1", doc));
+}
+Schema::Entry Schema::boolean(const std::string& name, const std::string& doc) {
+  return add(spec_of(name, ParamType::boolean, "", doc));
+}
+Schema::Entry Schema::string(const std::string& name, const std::string& doc) {
+  return add(spec_of(name, ParamType::string, "", doc));
+}
+Schema::Entry Schema::real_list(const std::string& name, const std::string& unit,
+                                const std::string& doc) {
+  return add(spec_of(name, ParamType::real_list, unit, doc));
+}
+const ParameterSpec* Schema::find(const std::string& name) const {
+  for (const auto& s : specs_)
+    if (s.name == name) return &s;
+  return nullptr;
+}
+
+void ParameterSet::set(const std::string& name, ParamValue value, SourceLocation where) {
+  values_[name] = std::move(value);
+  where_[name] = std::move(where);
+}
+
+const ParamValue& ParameterSet::get(const std::string& name) const {
+  auto it = values_.find(name);
+  if (it == values_.end())
+    throw InputError(block_location,
+                     "parameter '" + name +
+                         "' is not set (a plugin asked for a "
+                         "parameter its schema does not declare, or an optional one)");
+  return it->second;
+}
+double ParameterSet::real(const std::string& name) const {
+  const ParamValue& v = get(name);
+  if (auto* d = std::get_if<double>(&v)) return *d;
+  if (auto* i = std::get_if<long>(&v)) return static_cast<double>(*i);
+  fail(name, "is not a real number");
+}
+long ParameterSet::integer(const std::string& name) const {
+  const ParamValue& v = get(name);
+  if (auto* i = std::get_if<long>(&v)) return *i;
+  fail(name, "is not an integer");
+}
+bool ParameterSet::boolean(const std::string& name) const {
+  const ParamValue& v = get(name);
+  if (auto* b = std::get_if<bool>(&v)) return *b;
+  fail(name, "is not a boolean");
+}
+const std::string& ParameterSet::string(const std::string& name) const {
+  const ParamValue& v = get(name);
+  if (auto* s = std::get_if<std::string>(&v)) return *s;
+  fail(name, "is not a string");
+}
+const std::vector<double>& ParameterSet::real_list(const std::string& name) const {
+  const ParamValue& v = get(name);
+  if (auto* l = std::get_if<std::vector<double>>(&v)) return *l;
+  fail(name, "is not a list of reals");
+}
+const SourceLocation& ParameterSet::where(const std::string& name) const {
+  auto it = where_.find(name);
+  return it == where_.end() ? block_location : it->second;
+}
+void ParameterSet::fail(const std::string& name, const std::string& message) const {
+  throw InputError(where(name), "parameter '" + name + "' " + message);
+}
+
+std::string json_escape(const std::string& text) {
+  std::string out;
+  for (char c : text) {
+    switch (c) {
+      case '"':
+        out += "\\\"";
+        break;
+      case '\\':
+        out += "\\\\";
+        break;
+      case '\n':
+        out += "\\n";
+        break;
+      case '\t':
+        out += "\\t";
+        break;
+      default:
+        out += c;
+    }
+  }
+  return out;
+}
+
+std::string format_value(const ParamValue& value) {
+  struct Visitor {
+    std::string operator()(double v) const {
+      if (std::isinf(v)) return v > 0 ? "\"inf\"" : "\"-inf\"";
+      return number(v);
+    }
+    std::string operator()(long v) const { return std::to_string(v); }
+    std::string operator()(bool v) const { return v ? "true" : "false"; }
+    std::string operator()(const std::string& v) const { return "\"" + json_escape(v) + "\""; }
+    std::string operator()(const std::vector<double>& v) const {
+      std::string s = "[";
+      for (std::size_t i = 0; i < v.size(); ++i) s += (i ? ", " : "") + number(v[i]);
+      return s + "]";
+    }
+  };
+  return std::visit(Visitor{}, value);
+}
+
+std::string schema_to_json(const Schema& schema, int indent) {
+  const std::string pad(indent, ' ');
+  std::ostringstream out;
+  out << "[";
+  bool first = true;
+  for (const ParameterSpec& s : schema.specs()) {
+    out << (first ? "\n" : ",\n") << pad << "  {\"name\": \"" << json_escape(s.name)
+        << "\", \"type\": \"" << to_string(s.type) << "\", \"unit\": \"" << json_escape(s.unit)
+        << "\", \"default\": " << (s.default_value ? format_value(*s.default_value) : "null")
+        << ", \"required\": " << (s.default_value || s.optional ? "false" : "true");
+    if (!std::isinf(s.min))
+      out << ", \"min\": " << number(s.min)
+          << ", \"min_inclusive\": " << (s.min_inclusive ? "true" : "false");
+    if (!std::isinf(s.max))
+      out << ", \"max\": " << number(s.max)
+          << ", \"max_inclusive\": " << (s.max_inclusive ? "true" : "false");
+    if (!s.choices.empty()) {
+      out << ", \"choices\": [";
+      for (std::size_t i = 0; i < s.choices.size(); ++i)
+        out << (i ? ", " : "") << "\"" << json_escape(s.choices[i]) << "\"";
+      out << "]";
+    }
+    if (s.type == ParamType::real_list && s.list_length != 0)
+      out << ", \"length\": "
+          << (s.list_length < 0 ? "\"dimension\"" : std::to_string(s.list_length));
+    out << ", \"doc\": \"" << json_escape(s.doc) << "\"}";
+    first = false;
+  }
+  out << (first ? "]" : "\n" + pad + "]");
+  return out.str();
+}
+
+std::size_t edit_distance(const std::string& a, const std::string& b) {
+  std::vector<std::size_t> row(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    std::size_t diag = row[0];
+    row[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const std::size_t up = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diag + (a[i - 1] == b[j - 1] ? 0 : 1)});
+      diag = up;
+    }
+  }
+  return row[b.size()];
+}
+
+std::string nearest_name(const std::string& name, const std::vector<std::string>& names) {
+  std::string best;
+  std::size_t best_distance = std::string::npos;
+  for (const auto& n : names) {
+    const std::size_t d = edit_distance(name, n);
+    if (d < best_distance) {
+      best_distance = d;
+      best = n;
+    }
+  }
+  // Suggest only when at most about a third of the letters differ.
+  if (best.empty() || best_distance > std::max<std::size_t>(2, name.size() / 3)) return "";
+  return best;
+}
+
+}  // namespace tsuchi

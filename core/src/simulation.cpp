@@ -1,0 +1,101 @@
+// The run loop: step to the end of the scenario, record series and fields, report progress,
+// and on failure write what was computed before passing the error on.
+#include <spdlog/spdlog.h>
+
+#include <chrono>
+#include <cmath>
+#include <memory>
+
+#include "tsuchi/error.hpp"
+#include "tsuchi/output.hpp"
+#include "tsuchi/scenario.hpp"
+
+namespace tsuchi {
+
+template <int Dim>
+RunSummary SimulationOf<Dim>::run(const RunOptions& options) {
+  return run(options, nullptr);
+}
+
+template <int Dim>
+RunSummary SimulationOf<Dim>::run(const RunOptions& options,
+                                  const std::function<void(const Solver<Dim>&)>& observer) {
+  using Clock = std::chrono::steady_clock;
+  const auto start = Clock::now();
+  RunSummary summary;
+  summary.output_directory =
+      options.output_directory.empty() ? output.directory : options.output_directory;
+  solver.initialize();
+  std::unique_ptr<OutputWriter<Dim>> writer;
+  if (options.write_output)
+    writer = std::make_unique<OutputWriter<Dim>>(summary.output_directory, solver);
+
+  // Events are compared with a tolerance of a millionth of a step so that round-off in the
+  // accumulated time never skips or doubles one.
+  const double end = time.duration;
+  double next_field = output.field_interval;
+  double next_series = output.series_interval;
+  double last_dt = 0.0;
+  if (writer) {
+    writer->record_series(solver, 0.0);
+    writer->write_fields(solver);
+  }
+  auto last_report = start;
+  bool fields_current = true;
+  bool series_current = true;
+  try {
+    while (solver.time < end * (1.0 - 1e-12)) {
+      double dt = solver.time_step();
+      if (solver.time + dt > end) dt = end - solver.time;
+      solver.advance(dt);
+      last_dt = dt;
+      fields_current = false;
+      if (observer) observer(solver);
+      const double tol = 1e-6 * dt;
+      series_current = false;
+      if (writer && (output.series_interval <= 0.0 || solver.time + tol >= next_series)) {
+        writer->record_series(solver, dt);
+        series_current = true;
+        if (output.series_interval > 0.0)
+          while (next_series <= solver.time + tol) next_series += output.series_interval;
+      }
+      if (writer && output.field_interval > 0.0 && solver.time + tol >= next_field) {
+        writer->write_fields(solver);
+        fields_current = true;
+        while (next_field <= solver.time + tol) next_field += output.field_interval;
+      }
+      const auto now = Clock::now();
+      if (options.progress && std::chrono::duration<double>(now - last_report).count() > 2.0) {
+        last_report = now;
+        const double elapsed = std::chrono::duration<double>(now - start).count();
+        const double eta = elapsed * (end - solver.time) / std::max(solver.time, 1e-300);
+        spdlog::info("step {}  t = {:.6g} s of {:.6g} s ({:.1f} %)  dt = {:.3g} s  ETA {:.0f} s",
+                     solver.step, solver.time, end, 100.0 * solver.time / end, dt, eta);
+      }
+    }
+  } catch (const RunError&) {
+    if (writer) {  // keep what was computed
+      try {
+        if (!series_current) writer->record_series(solver, last_dt);
+        writer->write_fields(solver);
+      } catch (const std::exception& e) {
+        spdlog::error("writing the last output after the failure also failed: {}", e.what());
+      }
+    }
+    throw;
+  }
+  if (writer) {
+    if (!series_current) writer->record_series(solver, last_dt);
+    if (!fields_current) writer->write_fields(solver);
+    writer->flush_series();
+  }
+  summary.steps = solver.step;
+  summary.time = solver.time;
+  summary.wall_seconds = std::chrono::duration<double>(Clock::now() - start).count();
+  return summary;
+}
+
+template class SimulationOf<2>;
+template class SimulationOf<3>;
+
+}  // namespace tsuchi

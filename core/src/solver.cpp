@@ -1,0 +1,458 @@
+// The explicit MPM step, after the seed's equations 2.2.1-60 to 70 (Sulsky et al. 1995, MUSL),
+// with USF and USL as options of the same loop. See docs/theory.md.
+#include "tsuchi/solver.hpp"
+
+#include <omp.h>
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "tsuchi/error.hpp"
+
+namespace tsuchi {
+
+namespace {
+constexpr Index kShapeBlock = 2048;   // particles per shape-function call
+constexpr Index kLawChunk = 128;      // particles per constitutive-law call
+constexpr int kScratchPerPoint = 15;  // strain increment (6), rotation (3), stress before (6)
+
+}  // namespace
+
+const char* to_string(Scheme scheme) {
+  switch (scheme) {
+    case Scheme::usf:
+      return "usf";
+    case Scheme::usl:
+      return "usl";
+    case Scheme::musl:
+      return "musl";
+  }
+  return "?";
+}
+
+const char* hook_name(Hook hook) {
+  switch (hook) {
+    case kNodalMomentum:
+      return "nodal_momentum";
+    case kNodalForce:
+      return "nodal_force";
+    case kGridVelocity:
+      return "grid_velocity";
+    case kRemappedVelocity:
+      return "remapped_velocity";
+  }
+  return "?";
+}
+
+template <int Dim>
+void Solver<Dim>::initialize() {
+  if (!shape) throw InputError("no shape function was set");
+  if (laws.size() != particles.materials.size())
+    throw InputError("each material needs one constitutive law");
+  if (particles.count == 0) throw InputError("the model has no particles (bodies are empty)");
+  grid.allocate(grid.geometry);
+  stencils.allocate(particles.count, shape->support_width());
+
+  // Scatter strips run along the direction with the most cells, so that a tall, thin model
+  // still has many strips. A strip of W cells is wider than any stencil's overlap, so strips
+  // of one colour (every second strip) never touch the same node.
+  strip_axis_ = 0;
+  for (int d = 1; d < Dim; ++d)
+    if (grid.geometry.cells[d] > grid.geometry.cells[strip_axis_]) strip_axis_ = d;
+  strip_width_ = std::max(1, stencils.width);
+  const int strips = grid.geometry.nodes[strip_axis_] / strip_width_ + 1;
+  strip_begin_.assign(strips + 1, 0);
+  sorted_.assign(particles.count, 0);
+
+  material_modulus_.resize(laws.size());
+  for (std::size_t m = 0; m < laws.size(); ++m)
+    material_modulus_[m] = laws[m]->initial_wave_modulus();
+  chunks_.clear();
+  for (int m = 0; m < static_cast<int>(particles.materials.size()); ++m) {
+    const MaterialRange& range = particles.materials[m];
+    for (Index b = range.begin; b < range.end; b += kLawChunk)
+      chunks_.push_back({m, b, std::min(b + kLawChunk, range.end)});
+  }
+  const auto& chunks = chunks_;
+  chunk_modulus_.assign(chunks.size(), 0.0);
+  chunk_failure_.assign(chunks.size(), -1);
+  chunk_message_.assign(chunks.size(), std::string());
+  scratch_threads_ = omp_get_max_threads();
+  scratch_.assign(static_cast<std::size_t>(scratch_threads_) * kLawChunk * kScratchPerPoint, 0.0);
+
+  for (auto& condition : conditions) condition->initialize(grid.geometry, particles);
+  initialized_ = true;
+}
+
+template <int Dim>
+double Solver<Dim>::time_step() const {
+  if (fixed_dt > 0.0) return fixed_dt;
+  // dt = C h / max_p (c_p + |v_p|), c_p = sqrt((K + 4G/3) / rho_p).
+  double max_speed = 0.0;
+  for (std::size_t m = 0; m < particles.materials.size(); ++m) {
+    const MaterialRange& range = particles.materials[m];
+    const double modulus = material_modulus_[m];
+#pragma omp parallel for reduction(max : max_speed) schedule(static)
+    for (Index p = range.begin; p < range.end; ++p) {
+      double v2 = 0.0;
+      for (int d = 0; d < Dim; ++d)
+        v2 += particles.velocity[p * Dim + d] * particles.velocity[p * Dim + d];
+      max_speed = std::max(max_speed, std::sqrt(modulus / particles.density[p]) + std::sqrt(v2));
+    }
+  }
+  if (!(max_speed > 0.0) || !std::isfinite(max_speed))
+    throw RunError("cannot choose a time step: the wave speed is " + std::to_string(max_speed) +
+                   " m/s (set time.dt, or check the materials' stiffness and density)");
+  return courant * grid.geometry.cell_size / max_speed;
+}
+
+// ---------------------------------------------------------------------------------------------
+// One step, k -> k+1.
+template <int Dim>
+void Solver<Dim>::advance(double dt) {
+  if (!initialized_) initialize();
+  evaluate_shape_functions();  // N_i(X_p^k), G_ip, once per step, reused by every pass
+  bin_particles();
+  clear_grid();
+  if (scheme == Scheme::usf) {
+    map_to_grid(true, true, false);  // eq. 60
+    compute_nodal_velocity();
+    apply_conditions(kNodalMomentum, dt);
+    update_stress(dt);                // eqs. 67-70 with v^k (update stress first)
+    map_to_grid(false, false, true);  // eq. 61a
+  } else {
+    map_to_grid(true, true, true);  // eqs. 60, 61a
+    compute_nodal_velocity();
+    apply_conditions(kNodalMomentum, dt);
+  }
+  apply_conditions(kNodalForce, dt);  // eq. 61b: body forces, tractions
+  update_grid(dt);                    // eqs. 62-63
+  apply_conditions(kGridVelocity, dt);
+  update_particles(dt);  // eqs. 64-65
+  if (scheme == Scheme::musl) {
+    remap_velocity();  // eq. 66
+    apply_conditions(kRemappedVelocity, dt);
+  }
+  if (scheme != Scheme::usf) update_stress(dt);  // eqs. 67-70 (v^{k+1} in MUSL, v^L in USL)
+  time += dt;
+  ++step;
+}
+// ---------------------------------------------------------------------------------------------
+
+template <int Dim>
+void Solver<Dim>::evaluate_shape_functions() {
+  const Index blocks = (particles.count + kShapeBlock - 1) / kShapeBlock;
+  Index first_outside = particles.count;
+#pragma omp parallel for reduction(min : first_outside) schedule(static)
+  for (Index b = 0; b < blocks; ++b) {
+    ShapeBatch<Dim> batch;
+    batch.begin = b * kShapeBlock;
+    batch.end = std::min(particles.count, batch.begin + kShapeBlock);
+    batch.position = particles.position.data();
+    batch.deformation_gradient = particles.deformation_gradient.data();
+    batch.initial_half_width = particles.initial_half_width.data();
+    batch.half_width = particles.half_width.data();
+    batch.table = &stencils;
+    const Index outside = shape->evaluate(grid.geometry, batch);
+    if (outside >= 0) first_outside = std::min(first_outside, outside);
+  }
+  if (first_outside < particles.count) {
+    const Index p = first_outside;
+    std::ostringstream msg;
+    msg << "particle " << p << " (material '" << material_names[particles.material[p]]
+        << "') left the grid at step " << step << ", t = " << time << " s: position (";
+    for (int d = 0; d < Dim; ++d) msg << (d ? ", " : "") << particles.position[p * Dim + d];
+    msg << ") m; the grid spans (";
+    for (int d = 0; d < Dim; ++d) msg << (d ? ", " : "") << grid.geometry.origin[d];
+    msg << ") to (";
+    for (int d = 0; d < Dim; ++d) msg << (d ? ", " : "") << grid.geometry.upper()[d];
+    msg << ") m. Enlarge the grid or constrain the body.";
+    throw RunError(msg.str());
+  }
+}
+
+template <int Dim>
+void Solver<Dim>::bin_particles() {
+  // Stable counting sort of the particles by strip: deterministic whatever the thread count.
+  Index stride = 1;
+  for (int d = 0; d < strip_axis_; ++d) stride *= grid.geometry.nodes[d];
+  const int nodes_along = grid.geometry.nodes[strip_axis_];
+  const int S = stencils.nodes_per_particle;
+  const Index strips = static_cast<Index>(strip_begin_.size()) - 1;
+  std::fill(strip_begin_.begin(), strip_begin_.end(), 0);
+  for (Index p = 0; p < particles.count; ++p) {
+    const Index base = (stencils.node[p * S] / stride) % nodes_along;
+    ++strip_begin_[base / strip_width_ + 1];
+  }
+  for (Index s = 0; s < strips; ++s) strip_begin_[s + 1] += strip_begin_[s];
+  // strip_begin_[s] is now the start of strip s and serves as its cursor.
+  for (Index p = 0; p < particles.count; ++p) {
+    const Index base = (stencils.node[p * S] / stride) % nodes_along;
+    sorted_[strip_begin_[base / strip_width_]++] = p;
+  }
+  // Shift back: after the loop strip_begin_[s] holds the end of strip s.
+  for (Index s = strips; s > 0; --s) strip_begin_[s] = strip_begin_[s - 1];
+  strip_begin_[0] = 0;
+}
+
+template <int Dim>
+void Solver<Dim>::clear_grid() {
+  const Index n = grid.node_count();
+#pragma omp parallel for schedule(static)
+  for (Index i = 0; i < n; ++i) {
+    grid.mass[i] = 0.0;
+    for (int d = 0; d < Dim; ++d) {
+      grid.velocity[i * Dim + d] = 0.0;
+      grid.force[i * Dim + d] = 0.0;
+      grid.acceleration[i * Dim + d] = 0.0;
+    }
+  }
+}
+
+// Particle-to-grid scatter. Strips of one colour are processed in parallel (they share no
+// node); within a strip particles go in index order, so every nodal sum is taken in the same
+// order whatever the number of threads.
+template <int Dim>
+void Solver<Dim>::map_to_grid(bool mass, bool momentum, bool force) {
+  const int S = stencils.nodes_per_particle;
+  const Index strips = static_cast<Index>(strip_begin_.size()) - 1;
+  const Particles<Dim>& P = particles;
+  for (int colour = 0; colour < 2; ++colour) {
+    const Index count = (strips - colour + 1) / 2;
+#pragma omp parallel
+    {
+#pragma omp single
+      threads_used_ = omp_get_num_threads();
+#pragma omp for schedule(dynamic, 1)
+      for (Index k = 0; k < count; ++k) {
+        const Index s = colour + 2 * k;
+        for (Index q = strip_begin_[s]; q < strip_begin_[s + 1]; ++q) {
+          const Index p = sorted_[q];
+          const double m = P.mass[p];
+          const double V = P.volume[p];
+          const double* v = &P.velocity[p * Dim];
+          const double* sv = &P.stress[p * kVoigt];
+          // sigma as a full 3x3 (only the in-plane block is used in 2-D)
+          const double sigma[3][3] = {
+              {sv[XX], sv[XY], sv[XZ]}, {sv[XY], sv[YY], sv[YZ]}, {sv[XZ], sv[YZ], sv[ZZ]}};
+          for (int j = 0; j < S; ++j) {
+            const Index e = p * S + j;
+            const NodeId n = stencils.node[e];
+            const double w = stencils.weight[e];
+            const double* g = &stencils.gradient[e * Dim];
+            if (mass) grid.mass[n] += w * m;  // eq. 60
+            if (momentum)
+              for (int d = 0; d < Dim; ++d) grid.velocity[n * Dim + d] += w * m * v[d];
+            if (force) {
+              for (int d = 0; d < Dim; ++d) {  // eq. 61a: f_i = - V_p sigma_p G_ip
+                double f = 0.0;
+                for (int c = 0; c < Dim; ++c) f += sigma[d][c] * g[c];
+                grid.force[n * Dim + d] -= V * f;
+              }
+            }
+          }
+        }
+      }
+    }
+  }
+}
+
+template <int Dim>
+void Solver<Dim>::compute_nodal_velocity() {
+  const Index n = grid.node_count();
+#pragma omp parallel for schedule(static)
+  for (Index i = 0; i < n; ++i) {
+    const double m = grid.mass[i];
+    for (int d = 0; d < Dim; ++d)
+      grid.velocity[i * Dim + d] = m > 0.0 ? grid.velocity[i * Dim + d] / m : 0.0;
+  }
+}
+
+template <int Dim>
+void Solver<Dim>::apply_conditions(Hook hook, double dt) {
+  StepView<Dim> view{grid, particles, stencils, StepContext{step, time, dt}};
+  for (auto& condition : conditions)
+    if (condition->hooks() & hook) condition->apply(hook, view);
+}
+
+template <int Dim>
+void Solver<Dim>::update_grid(double dt) {
+  const Index n = grid.node_count();
+#pragma omp parallel for schedule(static)
+  for (Index i = 0; i < n; ++i) {
+    const double m = grid.mass[i];
+    for (int d = 0; d < Dim; ++d) {
+      const double a = m > 0.0 ? grid.force[i * Dim + d] / m : 0.0;  // eq. 62
+      grid.acceleration[i * Dim + d] = a;
+      grid.velocity[i * Dim + d] += a * dt;  // eq. 63
+    }
+  }
+}
+
+template <int Dim>
+void Solver<Dim>::update_particles(double dt) {
+  const int S = stencils.nodes_per_particle;
+#pragma omp parallel for schedule(static)
+  for (Index p = 0; p < particles.count; ++p) {
+    double dx[Dim] = {}, dv[Dim] = {};
+    for (int j = 0; j < S; ++j) {
+      const Index e = p * S + j;
+      const NodeId n = stencils.node[e];
+      const double w = stencils.weight[e];
+      for (int d = 0; d < Dim; ++d) {
+        dx[d] += w * grid.velocity[n * Dim + d];
+        dv[d] += w * grid.acceleration[n * Dim + d];
+      }
+    }
+    for (int d = 0; d < Dim; ++d) {
+      particles.position[p * Dim + d] += dt * dx[d];  // eq. 64
+      particles.velocity[p * Dim + d] += dt * dv[d];  // eq. 65
+    }
+  }
+}
+
+template <int Dim>
+void Solver<Dim>::remap_velocity() {
+  // eq. 66: v_i^{k+1} = sum_p M_p v_p^{k+1} N_i(X_p^k) / m_i, with the step's stencils and mass.
+  const Index n = grid.node_count() * Dim;
+#pragma omp parallel for schedule(static)
+  for (Index i = 0; i < n; ++i) grid.velocity[i] = 0.0;
+  map_to_grid(false, true, false);
+  compute_nodal_velocity();
+}
+
+template <int Dim>
+void Solver<Dim>::update_stress(double dt) {
+  const int S = stencils.nodes_per_particle;
+  const auto& chunks = chunks_;
+  if (omp_get_max_threads() > scratch_threads_) {
+    scratch_threads_ = omp_get_max_threads();
+    scratch_.assign(static_cast<std::size_t>(scratch_threads_) * kLawChunk * kScratchPerPoint, 0.0);
+  }
+  const Index nchunks = static_cast<Index>(chunks.size());
+#pragma omp parallel for schedule(static)
+  for (Index c = 0; c < nchunks; ++c) {
+    const Chunk& chunk = chunks[c];
+    const MaterialRange& range = particles.materials[chunk.material];
+    double* strain_increment = &scratch_[omp_get_thread_num() * kLawChunk * kScratchPerPoint];
+    double* rotation = strain_increment + kVoigt * kLawChunk;
+    double* stress_before = rotation + kSpin * kLawChunk;
+    for (Index p = chunk.begin; p < chunk.end; ++p) {
+      const Index i = p - chunk.begin;
+      // L_ab = sum_i v_ia G_ib (velocity gradient from eq. 67's gradients)
+      double L[3][3] = {};
+      for (int j = 0; j < S; ++j) {
+        const Index e = p * S + j;
+        const double* v = &grid.velocity[stencils.node[e] * Dim];
+        const double* g = &stencils.gradient[e * Dim];
+        for (int a = 0; a < Dim; ++a)
+          for (int b = 0; b < Dim; ++b) L[a][b] += v[a] * g[b];
+      }
+      double* de = &strain_increment[i * kVoigt];  // eq. 67
+      de[XX] = L[0][0] * dt;
+      de[YY] = L[1][1] * dt;
+      de[ZZ] = L[2][2] * dt;
+      de[YZ] = 0.5 * (L[1][2] + L[2][1]) * dt;
+      de[XZ] = 0.5 * (L[0][2] + L[2][0]) * dt;
+      de[XY] = 0.5 * (L[0][1] + L[1][0]) * dt;
+      double* w = &rotation[i * kSpin];  // W dt, W = (L - L^T) / 2
+      w[0] = 0.5 * (L[1][2] - L[2][1]) * dt;
+      w[1] = 0.5 * (L[0][2] - L[2][0]) * dt;
+      w[2] = 0.5 * (L[0][1] - L[1][0]) * dt;
+      // Jaumann rate: sigma += (W sigma - sigma W) dt, applied here before the law.
+      double* sv = &particles.stress[p * kVoigt];
+      const double s[3][3] = {
+          {sv[XX], sv[XY], sv[XZ]}, {sv[XY], sv[YY], sv[YZ]}, {sv[XZ], sv[YZ], sv[ZZ]}};
+      const double W[3][3] = {{0.0, w[2], w[1]}, {-w[2], 0.0, w[0]}, {-w[1], -w[0], 0.0}};
+      double r[3][3];
+      for (int a = 0; a < 3; ++a)
+        for (int b = 0; b < 3; ++b) {
+          double sum = 0.0;
+          for (int k = 0; k < 3; ++k) sum += W[a][k] * s[k][b] - s[a][k] * W[k][b];
+          r[a][b] = sum;
+        }
+      sv[XX] += r[0][0];
+      sv[YY] += r[1][1];
+      sv[ZZ] += r[2][2];
+      sv[YZ] += r[1][2];
+      sv[XZ] += r[0][2];
+      sv[XY] += r[0][1];
+      for (int k = 0; k < kVoigt; ++k) stress_before[i * kVoigt + k] = sv[k];
+      // F^{k+1} = (I + L dt) F^k
+      double* F = &particles.deformation_gradient[p * Dim * Dim];
+      double Fn[Dim * Dim];
+      for (int a = 0; a < Dim; ++a)
+        for (int b = 0; b < Dim; ++b) {
+          double sum = F[a * Dim + b];
+          for (int k = 0; k < Dim; ++k) sum += L[a][k] * dt * F[k * Dim + b];
+          Fn[a * Dim + b] = sum;
+        }
+      for (int k = 0; k < Dim * Dim; ++k) F[k] = Fn[k];
+    }
+
+    MaterialPointBatch batch;  // eqs. 68-69, through the law plugin
+    batch.count = chunk.end - chunk.begin;
+    batch.stress = &particles.stress[chunk.begin * kVoigt];
+    batch.strain_increment = strain_increment;
+    batch.rotation_increment = rotation;
+    batch.state = particles.state.data() + range.state_offset +
+                  (chunk.begin - range.begin) * range.state_count;
+    batch.density = &particles.density[chunk.begin];
+    batch.dt = dt;
+    laws[chunk.material]->update(batch);
+    chunk_modulus_[c] = batch.max_wave_modulus;
+    chunk_failure_[c] = batch.failed >= 0 ? chunk.begin + batch.failed : -1;
+    if (batch.failed >= 0) chunk_message_[c] = batch.failure;
+
+    for (Index p = chunk.begin; p < chunk.end; ++p) {
+      const Index i = p - chunk.begin;
+      const double* de = &strain_increment[i * kVoigt];
+      const double* s0 = &stress_before[i * kVoigt];
+      double* sv = &particles.stress[p * kVoigt];
+      double work = 0.0;  // (sigma_k + sigma_k+1)/2 : d_eps, shear components counted twice
+      bool finite = true;
+      for (int k = 0; k < kVoigt; ++k) {
+        work += (k < 3 ? 0.5 : 1.0) * (s0[k] + sv[k]) * de[k];
+        particles.strain[p * kVoigt + k] += de[k];
+        finite = finite && std::isfinite(sv[k]);
+      }
+      particles.internal_energy[p] += work * particles.volume[p];
+      particles.density[p] /= 1.0 + de[XX] + de[YY] + de[ZZ];  // eq. 70
+      particles.volume[p] = particles.mass[p] / particles.density[p];
+      if (!finite && chunk_failure_[c] < 0) {
+        chunk_failure_[c] = p;
+        chunk_message_[c] = "the stress is not finite";
+      }
+    }
+  }
+  for (std::size_t m = 0; m < material_modulus_.size(); ++m) material_modulus_[m] = 0.0;
+  for (Index c = 0; c < nchunks; ++c) {
+    double& modulus = material_modulus_[chunks[c].material];
+    modulus = std::max(modulus, chunk_modulus_[c]);
+    if (chunk_failure_[c] >= 0) {
+      const Index p = chunk_failure_[c];
+      std::ostringstream msg;
+      msg << "the constitutive law of material '" << material_names[chunks[c].material]
+          << "' failed at particle " << p << " (position (";
+      for (int d = 0; d < Dim; ++d) msg << (d ? ", " : "") << particles.position[p * Dim + d];
+      msg << ") m) at step " << step << ", t = " << time << " s: " << chunk_message_[c];
+      throw RunError(msg.str());
+    }
+  }
+  for (std::size_t m = 0; m < material_modulus_.size(); ++m)
+    if (material_modulus_[m] <= 0.0) material_modulus_[m] = laws[m]->initial_wave_modulus();
+}
+
+template <int Dim>
+double Solver<Dim>::bytes_per_particle() const {
+  if (particles.count == 0) return 0.0;
+  const double stencil_bytes = 4.0 * stencils.node.capacity() + 8.0 * stencils.weight.capacity() +
+                               8.0 * stencils.gradient.capacity() + 8.0 * sorted_.capacity();
+  return particles.bytes_per_particle() + stencil_bytes / static_cast<double>(particles.count);
+}
+
+template class Solver<2>;
+template class Solver<3>;
+
+}  // namespace tsuchi

@@ -1,0 +1,334 @@
+#include "yaml_reader.hpp"
+
+#include <cmath>
+#include <sstream>
+
+namespace tsuchi {
+
+SourceLocation location_of(const YAML::Node& node, const std::string& file) {
+  const YAML::Mark mark = node.Mark();
+  SourceLocation loc;
+  loc.file = file;
+  if (mark.line >= 0) {
+    loc.line = mark.line + 1;
+    loc.column = mark.column + 1;
+  }
+  return loc;
+}
+
+namespace {
+std::string describe(const YAML::Node& node) {
+  switch (node.Type()) {
+    case YAML::NodeType::Null:
+      return "nothing";
+    case YAML::NodeType::Scalar:
+      return "'" + node.Scalar() + "'";
+    case YAML::NodeType::Sequence:
+      return "a list";
+    case YAML::NodeType::Map:
+      return "a mapping";
+    default:
+      return "an undefined value";
+  }
+}
+
+bool parse_real(const YAML::Node& node, double& out) {
+  if (!node.IsScalar()) return false;
+  const std::string& text = node.Scalar();
+  if (text == "inf" || text == ".inf") {
+    out = INFINITY;
+    return true;
+  }
+  try {
+    std::size_t used = 0;
+    out = std::stod(text, &used);
+    return used == text.size();
+  } catch (...) {
+    return false;
+  }
+}
+
+bool parse_integer(const YAML::Node& node, long& out) {
+  if (!node.IsScalar()) return false;
+  try {
+    std::size_t used = 0;
+    out = std::stol(node.Scalar(), &used);
+    return used == node.Scalar().size();
+  } catch (...) {
+    return false;
+  }
+}
+
+bool parse_bool(const YAML::Node& node, bool& out) {
+  if (!node.IsScalar()) return false;
+  const std::string& t = node.Scalar();
+  if (t == "true" || t == "True" || t == "yes" || t == "on") {
+    out = true;
+    return true;
+  }
+  if (t == "false" || t == "False" || t == "no" || t == "off") {
+    out = false;
+    return true;
+  }
+  return false;
+}
+}  // namespace
+
+double as_real(const YAML::Node& node, const std::string& file, const std::string& what) {
+  double v = 0.0;
+  if (!parse_real(node, v))
+    throw InputError(location_of(node, file),
+                     what + ": expected a real number, got " + describe(node));
+  return v;
+}
+
+MapReader::MapReader(const YAML::Node& node, std::string file, std::string context)
+    : node_(node), file_(std::move(file)), context_(std::move(context)) {
+  if (!node_.IsMap())
+    throw InputError(location_of(node_, file_),
+                     context_ + ": expected a mapping (key: value lines), got " + describe(node_));
+  resolved_ = YAML::Node(YAML::NodeType::Map);
+}
+
+bool MapReader::has(const std::string& key) const {
+  const YAML::Node& map = node_;
+  return static_cast<bool>(map[key]);
+}
+
+SourceLocation MapReader::where(const std::string& key) const {
+  const YAML::Node& map = node_;
+  const YAML::Node v = map[key];
+  return v ? location_of(v, file_) : where();
+}
+
+void MapReader::fail(const std::string& key, const std::string& message) const {
+  throw InputError(where(key), context_ + "." + key + ": " + message);
+}
+
+YAML::Node MapReader::value(const std::string& key) {
+  used_.insert(key);
+  const YAML::Node& map = node_;  // const look-up: never inserts the key
+  return map[key];
+}
+
+YAML::Node MapReader::node(const std::string& key) {
+  YAML::Node v = value(key);
+  if (!v) throw InputError(where(), context_ + ": missing required key '" + key + "'");
+  return v;
+}
+
+YAML::Node MapReader::optional_node(const std::string& key) {
+  return value(key);
+}
+
+double MapReader::real(const std::string& key) {
+  const YAML::Node v = node(key);
+  double out = 0.0;
+  if (!parse_real(v, out)) fail(key, "expected a real number, got " + describe(v));
+  resolved_[key] = out;
+  return out;
+}
+
+double MapReader::real(const std::string& key, double fallback) {
+  return has(key) ? real(key) : (used_.insert(key), resolved_[key] = fallback, fallback);
+}
+
+long MapReader::integer(const std::string& key) {
+  const YAML::Node v = node(key);
+  long out = 0;
+  if (!parse_integer(v, out)) fail(key, "expected an integer, got " + describe(v));
+  resolved_[key] = out;
+  return out;
+}
+
+long MapReader::integer(const std::string& key, long fallback) {
+  return has(key) ? integer(key) : (used_.insert(key), resolved_[key] = fallback, fallback);
+}
+
+std::string MapReader::string(const std::string& key) {
+  const YAML::Node v = node(key);
+  if (!v.IsScalar()) fail(key, "expected a string, got " + describe(v));
+  resolved_[key] = v.Scalar();
+  return v.Scalar();
+}
+
+std::string MapReader::string(const std::string& key, const std::string& fallback) {
+  return has(key) ? string(key) : (used_.insert(key), resolved_[key] = fallback, fallback);
+}
+
+std::string MapReader::choice(const std::string& key, const std::vector<std::string>& allowed,
+                              const std::string& fallback) {
+  const std::string v = string(key, fallback);
+  for (const auto& a : allowed)
+    if (a == v) return v;
+  std::string list;
+  for (std::size_t i = 0; i < allowed.size(); ++i) list += (i ? ", " : "") + allowed[i];
+  const std::string nearest = nearest_name(v, allowed);
+  fail(key, "'" + v + "' is not allowed; expected one of: " + list +
+                (nearest.empty() ? "" : " (did you mean '" + nearest + "'?)"));
+}
+
+std::vector<double> MapReader::reals(const std::string& key, std::size_t length) {
+  const YAML::Node v = node(key);
+  if (!v.IsSequence()) fail(key, "expected a list of numbers such as [0, 1], got " + describe(v));
+  std::vector<double> out;
+  for (const auto& item : v) {
+    double x = 0.0;
+    if (!parse_real(item, x))
+      throw InputError(location_of(item, file_),
+                       context_ + "." + key + ": expected a real number, got " + describe(item));
+    out.push_back(x);
+  }
+  if (length && out.size() != length)
+    fail(key, "expected " + std::to_string(length) + " numbers, got " + std::to_string(out.size()));
+  YAML::Node r(YAML::NodeType::Sequence);
+  for (double x : out) r.push_back(x);
+  r.SetStyle(YAML::EmitterStyle::Flow);
+  resolved_[key] = r;
+  return out;
+}
+
+std::vector<std::string> MapReader::strings(const std::string& key) {
+  const YAML::Node v = optional_node(key);
+  std::vector<std::string> out;
+  if (!v) {
+    resolved_[key] = YAML::Node(YAML::NodeType::Sequence);
+    return out;
+  }
+  if (v.IsScalar()) {
+    out.push_back(v.Scalar());
+  } else if (v.IsSequence()) {
+    for (const auto& item : v) {
+      if (!item.IsScalar())
+        throw InputError(location_of(item, file_), context_ + "." + key + ": expected a string");
+      out.push_back(item.Scalar());
+    }
+  } else {
+    fail(key, "expected a list of strings, got " + describe(v));
+  }
+  YAML::Node r(YAML::NodeType::Sequence);
+  for (const auto& s : out) r.push_back(s);
+  r.SetStyle(YAML::EmitterStyle::Flow);
+  resolved_[key] = r;
+  return out;
+}
+
+std::vector<std::string> MapReader::unused_keys() const {
+  std::vector<std::string> keys;
+  for (const auto& kv : node_) {
+    const std::string key = kv.first.Scalar();
+    if (!used_.count(key)) keys.push_back(key);
+  }
+  return keys;
+}
+
+void MapReader::finish(const std::vector<std::string>& allowed_in) const {
+  std::vector<std::string> allowed = allowed_in;
+  if (allowed.empty()) allowed.assign(used_.begin(), used_.end());
+  for (const auto& kv : node_) {
+    const std::string key = kv.first.Scalar();
+    if (used_.count(key)) continue;
+    std::string list;
+    for (std::size_t i = 0; i < allowed.size(); ++i) list += (i ? ", " : "") + allowed[i];
+    const std::string nearest = nearest_name(key, allowed);
+    throw InputError(location_of(kv.first, file_),
+                     context_ + ": unknown key '" + key + "'" +
+                         (nearest.empty() ? "" : "; did you mean '" + nearest + "'?") +
+                         " Allowed keys: " + list);
+  }
+}
+
+ParameterSet read_parameters(MapReader& block, const Schema& schema, int dimension,
+                             const std::string& plugin) {
+  ParameterSet set;
+  set.block_location = block.where();
+  std::vector<std::string> names;
+  for (const auto& s : schema.specs()) names.push_back(s.name);
+  // Unknown keys first: a misspelt parameter must not be reported as a missing one.
+  for (const std::string& key : block.unused_keys()) {
+    if (schema.find(key)) continue;
+    const std::string nearest = nearest_name(key, names);
+    std::string list;
+    for (std::size_t i = 0; i < names.size(); ++i) list += (i ? ", " : "") + names[i];
+    throw InputError(block.where(key),
+                     block.context() + ": " + plugin + " has no parameter '" + key + "'" +
+                         (nearest.empty() ? "" : "; did you mean '" + nearest + "'?") +
+                         " Its parameters: " + (list.empty() ? "none" : list) +
+                         " (see `tsuchi plugins`)");
+  }
+  for (const ParameterSpec& spec : schema.specs()) {
+    const std::string unit = spec.unit.empty() || spec.unit == "1" ? "" : " [" + spec.unit + "]";
+    if (!block.has(spec.name)) {
+      if (spec.optional) continue;
+      if (!spec.default_value)
+        throw InputError(block.where(), block.context() + ": " + plugin + " needs parameter '" +
+                                            spec.name + "'" + unit + ": " + spec.doc);
+      ParamValue v = *spec.default_value;
+      if (auto* list = std::get_if<std::vector<double>>(&v);
+          list && spec.list_length < 0 && list->size() == 1)
+        list->assign(dimension, list->front());
+      set.set(spec.name, v, block.where());
+      block.mark_used(spec.name);
+      block.resolved()[spec.name] = YAML::Load(format_value(v));
+      continue;
+    }
+    const std::string range = spec.range_str();
+    auto check_range = [&](double x) {
+      const bool low = spec.min_inclusive ? x >= spec.min : x > spec.min;
+      const bool high = spec.max_inclusive ? x <= spec.max : x < spec.max;
+      if (!low || !high || std::isnan(x)) {
+        std::ostringstream m;
+        m.precision(15);
+        m << "value " << x << " is out of range; " << spec.name << unit << " must be in " << range
+          << " (" << spec.doc << ")";
+        block.fail(spec.name, m.str());
+      }
+    };
+    switch (spec.type) {
+      case ParamType::real: {
+        const double x = block.real(spec.name);
+        check_range(x);
+        set.set(spec.name, x, block.where(spec.name));
+        break;
+      }
+      case ParamType::integer: {
+        const long x = block.integer(spec.name);
+        check_range(static_cast<double>(x));
+        set.set(spec.name, x, block.where(spec.name));
+        break;
+      }
+      case ParamType::boolean: {
+        const YAML::Node v = block.node(spec.name);
+        bool b = false;
+        if (!parse_bool(v, b)) block.fail(spec.name, "expected true or false, got " + describe(v));
+        block.resolved()[spec.name] = b;
+        set.set(spec.name, b, block.where(spec.name));
+        break;
+      }
+      case ParamType::string: {
+        std::string s;
+        if (spec.choices.empty()) {
+          s = block.string(spec.name);
+        } else {
+          s = block.choice(
+              spec.name, spec.choices,
+              std::get<std::string>(spec.default_value.value_or(ParamValue(spec.choices.front()))));
+        }
+        set.set(spec.name, s, block.where(spec.name));
+        break;
+      }
+      case ParamType::real_list: {
+        const std::size_t length = spec.list_length < 0
+                                       ? static_cast<std::size_t>(dimension)
+                                       : static_cast<std::size_t>(spec.list_length);
+        const std::vector<double> list = block.reals(spec.name, length);
+        for (double x : list) check_range(x);
+        set.set(spec.name, list, block.where(spec.name));
+        break;
+      }
+    }
+  }
+  return set;
+}
+
+}  // namespace tsuchi

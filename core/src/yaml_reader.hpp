@@ -1,0 +1,69 @@
+#pragma once
+// Strict reading of YAML mappings: every key read is recorded; finish() turns any key left
+// over into an error naming file:line:column, the allowed keys and the nearest one. Every
+// value read (or defaulted) is copied into resolved(), which `tsuchi check` prints.
+#include <yaml-cpp/yaml.h>
+
+#include <optional>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "tsuchi/error.hpp"
+#include "tsuchi/schema.hpp"
+
+namespace tsuchi {
+
+SourceLocation location_of(const YAML::Node& node, const std::string& file);
+
+class MapReader {
+ public:
+  // `context` names the block in messages ("grid", "materials[0]").
+  MapReader(const YAML::Node& node, std::string file, std::string context);
+
+  bool has(const std::string& key) const;
+  SourceLocation where() const { return location_of(node_, file_); }
+  SourceLocation where(const std::string& key) const;
+  const std::string& context() const { return context_; }
+  const std::string& file() const { return file_; }
+
+  double real(const std::string& key);
+  double real(const std::string& key, double fallback);
+  long integer(const std::string& key);
+  long integer(const std::string& key, long fallback);
+  std::string string(const std::string& key);
+  std::string string(const std::string& key, const std::string& fallback);
+  std::string choice(const std::string& key, const std::vector<std::string>& allowed,
+                     const std::string& fallback);
+  std::vector<double> reals(const std::string& key, std::size_t length);  // 0 = any
+  std::vector<std::string> strings(const std::string& key);               // optional, [] default
+  YAML::Node node(const std::string& key);                                // required
+  YAML::Node optional_node(const std::string& key);  // undefined (false) when absent
+
+  // Keys read so far and those to allow without reading (for plugin blocks).
+  void mark_used(const std::string& key) { used_.insert(key); }
+  std::vector<std::string> unused_keys() const;
+  // Error on any key not read: lists `allowed` (or the keys read) and the nearest.
+  void finish(const std::vector<std::string>& allowed = {}) const;
+
+  YAML::Node& resolved() { return resolved_; }
+  [[noreturn]] void fail(const std::string& key, const std::string& message) const;
+
+ private:
+  YAML::Node value(const std::string& key);
+  YAML::Node node_;
+  std::string file_, context_;
+  std::set<std::string> used_;
+  std::vector<std::string> read_order_;
+  YAML::Node resolved_;
+};
+
+// Validate the unread keys of `block` against a plugin's schema; fill in defaults. Records
+// the resolved values in block.resolved(). `dimension` resolves lists of length "dimension".
+ParameterSet read_parameters(MapReader& block, const Schema& schema, int dimension,
+                             const std::string& plugin_description);
+
+// Scalar conversion with a clear message.
+double as_real(const YAML::Node& node, const std::string& file, const std::string& what);
+
+}  // namespace tsuchi

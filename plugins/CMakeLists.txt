@@ -1,0 +1,4 @@
+add_subdirectory(shapes/linear)
+add_subdirectory(laws/linear_elastic)
+add_subdirectory(conditions/velocity)
+add_subdirectory(conditions/gravity)

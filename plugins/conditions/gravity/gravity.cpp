@@ -1,0 +1,71 @@
+// `gravity`: a uniform body force b (eq. 61b: f_i^ext = sum_p M_p b N_i = m_i b), optionally
+// ramped from zero with a half-cosine over ramp_time so that a body settles without a shock.
+// Reaction: the total body force applied [N].
+#include <array>
+#include <cmath>
+
+#include "tsuchi/abi.hpp"
+#include "tsuchi/registry.hpp"
+
+namespace {
+
+using namespace tsuchi;
+
+template <int Dim>
+class Gravity final : public BoundaryCondition<Dim> {
+ public:
+  explicit Gravity(const ParameterSet& p) : ramp_time_(p.real("ramp_time")) {
+    const auto& g = p.real_list("acceleration");
+    for (int d = 0; d < Dim; ++d) acceleration_[d] = g[d];
+  }
+  unsigned hooks() const override { return kNodalForce; }
+
+  // The fraction of the full body force at time t.
+  double factor(double t) const {
+    if (ramp_time_ <= 0.0 || t >= ramp_time_) return 1.0;
+    return 0.5 * (1.0 - std::cos(M_PI * t / ramp_time_));
+  }
+
+  void apply(Hook, StepView<Dim>& view) override {
+    Grid<Dim>& grid = view.grid;
+    const double f = factor(view.context.time + 0.5 * view.context.dt);
+    const Index n = grid.node_count();
+    double total_mass = 0.0;
+#pragma omp parallel for schedule(static)
+    for (Index i = 0; i < n; ++i)
+      for (int d = 0; d < Dim; ++d) grid.force[i * Dim + d] += grid.mass[i] * f * acceleration_[d];
+    for (Index i = 0; i < n; ++i) total_mass += grid.mass[i];
+    for (int d = 0; d < Dim; ++d) reaction_[d] = total_mass * f * acceleration_[d];
+  }
+
+  std::vector<std::string> reaction_names() const override {
+    std::vector<std::string> names;
+    for (int d = 0; d < Dim; ++d) names.push_back(std::string("force_") + "xyz"[d]);
+    return names;
+  }
+  const double* reactions() const override {
+    return reaction_.data();
+  }
+
+ private:
+  double ramp_time_;
+  std::array<double, Dim> acceleration_{};
+  std::array<double, Dim> reaction_{};
+};
+
+Schema schema() {
+  Schema s;
+  s.real_list("acceleration", "m/s^2", "gravitational acceleration vector, e.g. [0, -9.81]")
+      .length(-1);
+  s.real("ramp_time", "s", "time over which gravity rises from zero (half-cosine); 0 = at once")
+      .at_least(0.0)
+      .fallback(0.0);
+  return s;
+}
+
+}  // namespace
+
+TSUCHI_PLUGIN("gravity", registry) {
+  registry.add_condition<Gravity>("gravity", "Uniform body force (gravity), optionally ramped",
+                                  schema());
+}

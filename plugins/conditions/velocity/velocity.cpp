@@ -1,0 +1,83 @@
+// `velocity`: prescribe velocity components on a node set (a grid face or a box): fixed
+// supports (value 0), rollers (one component) or a driven boundary. Imposed after the grid
+// update (with the acceleration made consistent, eq. 65), after the MUSL re-map (eq. 66) and,
+// for USF, on the nodal velocities used for the stress update. Reaction: the force the
+// constraint applied in the grid update, summed over its nodes.
+#include <array>
+#include <optional>
+
+#include "tsuchi/abi.hpp"
+#include "tsuchi/node_set.hpp"
+#include "tsuchi/registry.hpp"
+
+namespace {
+
+using namespace tsuchi;
+
+template <int Dim>
+class VelocityCondition final : public BoundaryCondition<Dim> {
+ public:
+  explicit VelocityCondition(const ParameterSet& p) : selection_(read_node_selection(p, Dim)) {
+    const char* names[3] = {"velocity_x", "velocity_y", "velocity_z"};
+    for (int d = 0; d < 3; ++d) {
+      if (!p.has(names[d])) continue;
+      if (d >= Dim) p.fail(names[d], "does not exist in 2-D");
+      value_[d] = p.real(names[d]);
+      components_.push_back(d);
+    }
+    if (components_.empty())
+      throw InputError(p.block_location,
+                       "velocity condition: give at least one of velocity_x, velocity_y" +
+                           std::string(Dim == 3 ? ", velocity_z" : "") + " [m/s]");
+  }
+  unsigned hooks() const override { return kNodalMomentum | kGridVelocity | kRemappedVelocity; }
+
+  void initialize(const GridGeometry<Dim>& grid, const Particles<Dim>&) override {
+    nodes_ = select_nodes(grid, selection_);
+    if (nodes_.empty())
+      throw InputError("velocity condition on " + selection_.description + " selects no grid node");
+  }
+
+  void apply(Hook hook, StepView<Dim>& view) override {
+    Grid<Dim>& grid = view.grid;
+    if (hook == kGridVelocity) {
+      reaction_.fill(0.0);
+      for (const NodeId n : nodes_)
+        for (const int d : components_)
+          reaction_[d] += grid.prescribe_velocity(n, d, value_[d], view.context.dt);
+      return;
+    }
+    for (const NodeId n : nodes_)
+      for (const int d : components_) grid.velocity[static_cast<Index>(n) * Dim + d] = value_[d];
+  }
+
+  std::vector<std::string> reaction_names() const override {
+    std::vector<std::string> names;
+    for (int d = 0; d < Dim; ++d) names.push_back(std::string("force_") + "xyz"[d]);
+    return names;
+  }
+  const double* reactions() const override { return reaction_.data(); }
+
+ private:
+  NodeSelection selection_;
+  std::vector<int> components_;
+  std::array<double, 3> value_{};
+  std::vector<NodeId> nodes_;
+  std::array<double, 3> reaction_{};
+};
+
+Schema schema() {
+  Schema s;
+  add_node_set_parameters(s);
+  s.real("velocity_x", "m/s", "prescribed x velocity of the selected nodes").optional();
+  s.real("velocity_y", "m/s", "prescribed y velocity of the selected nodes").optional();
+  s.real("velocity_z", "m/s", "prescribed z velocity of the selected nodes (3-D)").optional();
+  return s;
+}
+
+}  // namespace
+
+TSUCHI_PLUGIN("velocity", registry) {
+  registry.add_condition<VelocityCondition>(
+      "velocity", "Prescribed velocity components on a grid face or box of nodes", schema());
+}

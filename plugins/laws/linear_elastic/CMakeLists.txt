@@ -1,0 +1,2 @@
+tsuchi_add_plugin(linear_elastic SOURCES linear_elastic.cpp)
+tsuchi_add_plugin_test(linear_elastic SOURCES test_linear_elastic.cpp)

@@ -1,0 +1,49 @@
+// `linear_elastic`: isotropic linear elasticity in rate form, d_sigma = lambda tr(d_eps) I +
+// 2 G d_eps, on the Jaumann-rotated stress the core hands over (hypoelastic).
+#include "tsuchi/abi.hpp"
+#include "tsuchi/registry.hpp"
+
+namespace {
+
+using namespace tsuchi;
+
+class LinearElastic final : public ConstitutiveLaw {
+ public:
+  explicit LinearElastic(const ParameterSet& p) {
+    const double E = p.real("youngs_modulus");
+    const double nu = p.real("poisson_ratio");
+    shear_modulus_ = E / (2.0 * (1.0 + nu));
+    lame_lambda_ = E * nu / ((1.0 + nu) * (1.0 - 2.0 * nu));
+  }
+  double initial_wave_modulus() const override { return lame_lambda_ + 2.0 * shear_modulus_; }
+
+  void update(MaterialPointBatch& b) const override {
+    const double two_g = 2.0 * shear_modulus_;
+    for (Index i = 0; i < b.count; ++i) {
+      const double* de = &b.strain_increment[i * kVoigt];
+      double* s = &b.stress[i * kVoigt];
+      const double volumetric = lame_lambda_ * (de[XX] + de[YY] + de[ZZ]);
+      for (int k = 0; k < 3; ++k) s[k] += volumetric + two_g * de[k];
+      for (int k = 3; k < kVoigt; ++k) s[k] += two_g * de[k];
+    }
+    b.max_wave_modulus = initial_wave_modulus();
+  }
+
+ private:
+  double shear_modulus_ = 0.0;
+  double lame_lambda_ = 0.0;
+};
+
+Schema schema() {
+  Schema s;
+  s.real("youngs_modulus", "Pa", "Young's modulus E").above(0.0);
+  s.real("poisson_ratio", "1", "Poisson's ratio nu").at_least(-0.999).below(0.5);
+  return s;
+}
+
+}  // namespace
+
+TSUCHI_PLUGIN("linear_elastic", registry) {
+  registry.add_law<LinearElastic>("linear_elastic", "Isotropic linear elasticity (rate form)",
+                                  schema());
+}

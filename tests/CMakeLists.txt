@@ -1,0 +1,22 @@
+# The ABI-mismatch plugin: built against a wrong ABI version, kept out of the plugin directory.
+tsuchi_add_plugin(test_bad_abi SOURCES plugins/bad_abi.cpp NO_INSTALL
+                  OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/plugins/bad_abi)
+target_compile_definitions(tsuchi_test_bad_abi PRIVATE TSUCHI_PLUGIN_ABI_VERSION=999u)
+
+set(TSUCHI_TESTS
+  test_schema
+  test_scenario
+  test_plugin_loading
+  test_vibrating_bar
+  test_elastic_column
+  test_colliding_disks
+  test_threads
+  test_three_dimensional)
+foreach(t ${TSUCHI_TESTS})
+  add_executable(${t} ${t}.cpp)
+  target_link_libraries(${t} PRIVATE tsuchi::core tsuchi_test_support tsuchi_warnings
+                        GTest::gtest_main)
+  add_dependencies(${t} tsuchi_app tsuchi_linear tsuchi_linear_elastic tsuchi_velocity
+                   tsuchi_gravity tsuchi_test_bad_abi)
+  gtest_discover_tests(${t} DISCOVERY_TIMEOUT 60)
+endforeach()

@@ -1,0 +1,76 @@
+// Two elastic disks colliding (Sulsky et al. 1995), share/scenarios/verification/
+// colliding_disks.yaml: with MUSL the total energy (kinetic + strain) at the end is within 5 %
+// of the start; USF and USL are run and recorded beside it (USL gains energy after the contact
+// through nodes of tiny mass and its particles eventually leave the grid: docs/validation.md).
+// Momentum is conserved by every scheme (no boundary is touched), checked to round-off.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "support.hpp"
+#include "tsuchi/output.hpp"
+
+namespace {
+
+using namespace tsuchi;
+
+struct DiskResult {
+  double energy_start, energy_end, min_kinetic, max_momentum_drift;
+  double end_time;
+  std::string failure;  // empty when the run reached its end
+};
+
+DiskResult run_disks(const std::string& scheme) {
+  YAML::Node s = test::read_yaml("share/scenarios/verification/colliding_disks.yaml");
+  s["scheme"] = scheme;
+  Registry registry;
+  auto sim = test::load(s, "verification/colliding_disks.yaml", registry);
+  auto& solver = test::as<2>(*sim).solver;
+  const auto start = global_quantities(solver.particles);
+  DiskResult r{
+      start.kinetic_energy + start.internal_energy, 0.0, start.kinetic_energy, 0.0, 0.0, ""};
+  RunOptions options;
+  options.progress = false;
+  options.write_output = false;
+  try {
+    test::as<2>(*sim).run(options, [&](const Solver<2>& sv) {
+      const auto q = global_quantities(sv.particles);
+      r.min_kinetic = std::min(r.min_kinetic, q.kinetic_energy);
+      for (int d = 0; d < 2; ++d)
+        r.max_momentum_drift =
+            std::max(r.max_momentum_drift, std::fabs(q.momentum[d] - start.momentum[d]));
+    });
+  } catch (const RunError& e) {
+    r.failure = e.what();
+  }
+  const auto end = global_quantities(solver.particles);
+  r.energy_end = end.kinetic_energy + end.internal_energy;
+  r.end_time = solver.time;
+  std::printf(
+      "disks %s: total energy %.6e -> %.6e (%+.2f %%) at t = %.3f s, min kinetic %.3e, "
+      "momentum drift %.2e%s%s\n",
+      scheme.c_str(), r.energy_start, r.energy_end,
+      100.0 * (r.energy_end - r.energy_start) / r.energy_start, r.end_time, r.min_kinetic,
+      r.max_momentum_drift, r.failure.empty() ? "" : "; stopped: ", r.failure.c_str());
+  return r;
+}
+
+TEST(CollidingDisks, MuslConservesEnergyWithinFivePercent) {
+  const DiskResult r = run_disks("musl");
+  ASSERT_EQ(r.failure, "");
+  EXPECT_NEAR(r.energy_end, r.energy_start, 0.05 * r.energy_start);
+  // They did collide: kinetic energy dropped well below its start during contact.
+  EXPECT_LT(r.min_kinetic, 0.5 * r.energy_start);
+  EXPECT_LT(r.max_momentum_drift, 1e-12);  // total momentum is zero and stays so
+}
+
+TEST(CollidingDisks, UslAndUsfRecorded) {
+  for (const char* scheme : {"usl", "usf"}) {
+    const DiskResult r = run_disks(scheme);
+    EXPECT_GT(r.end_time, 1.5) << scheme << " must at least get through the contact";
+    EXPECT_LT(r.min_kinetic, 0.5 * r.energy_start) << scheme;
+    EXPECT_LT(r.max_momentum_drift, 1e-12) << scheme;
+  }
+}
+
+}  // namespace

@@ -1,0 +1,134 @@
+// Plugin failures through the real app: a plugin moved out of the search path, a plugin_path
+// that does not exist, a plugin built against another ABI version, an unknown name and an
+// out-of-range parameter each give a clear message and exit code 2. Also `plugins --json`.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "support.hpp"
+
+namespace {
+
+using namespace tsuchi;
+namespace fs = std::filesystem;
+
+std::string write_scenario(const std::string& dir, const std::string& extra_top,
+                           const std::string& law_line) {
+  const std::string path = dir + "/case.yaml";
+  std::ofstream(path) << "tsuchi: 1\n"
+                      << extra_top << "grid: {origin: [0, 0], extent: [1, 1], cell_size: 0.25}\n"
+                      << "materials:\n  - " << law_line << "\n"
+                      << "bodies: [{material: m, box: {min: [0.25, 0.25], max: [0.75, 0.75]}}]\n"
+                      << "time: {duration: 0.001}\noutput: {directory: " << dir << "/out}\n";
+  return path;
+}
+
+const std::string kLaw =
+    "{name: m, law: linear_elastic, density: 1000, youngs_modulus: 1e6, poisson_ratio: 0.2}";
+
+TEST(PluginLoading, RunWorksWithThePluginsInPlace) {
+  const std::string dir = test::temporary_directory("plugins_ok");
+  const auto r = test::run_app("run --quiet " + write_scenario(dir, "", kLaw));
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_TRUE(fs::exists(dir + "/out/fields.xdmf"));
+  EXPECT_TRUE(fs::exists(dir + "/out/fields_000000.h5"));
+  EXPECT_TRUE(fs::exists(dir + "/out/series.csv"));
+}
+
+TEST(PluginLoading, PluginMovedOutOfTheSearchPath) {
+  // A copy of the installed layout (bin/, lib/, lib/tsuchi/plugins/) without linear_elastic.
+  const std::string root = test::temporary_directory("plugins_moved");
+  fs::create_directories(root + "/bin");
+  fs::create_directories(root + "/lib/tsuchi/plugins");
+  fs::copy_file(test::binary_path("bin/tsuchi"), root + "/bin/tsuchi");
+  for (const auto& f : fs::directory_iterator(test::binary_path("lib")))
+    if (f.is_regular_file() || f.is_symlink())
+      fs::copy(f.path(), root + "/lib/" + f.path().filename().string(),
+               fs::copy_options::copy_symlinks);
+  for (const auto& f : fs::directory_iterator(test::binary_path("lib/tsuchi/plugins")))
+    if (f.path().filename() != "libtsuchi_linear_elastic.so")
+      fs::copy_file(f.path(), root + "/lib/tsuchi/plugins/" + f.path().filename().string());
+  const auto r = test::run_app("run " + write_scenario(root, "", kLaw),
+                               "env -u TSUCHI_PLUGIN_PATH " + root + "/bin/tsuchi");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("unknown constitutive law 'linear_elastic'"), std::string::npos)
+      << r.output;
+  EXPECT_NE(r.output.find("Plugin directories searched: " + root + "/lib/tsuchi/plugins"),
+            std::string::npos)
+      << r.output;
+  EXPECT_NE(r.output.find("case.yaml:4:20"), std::string::npos) << r.output;
+}
+
+TEST(PluginLoading, MissingPluginDirectory) {
+  const std::string dir = test::temporary_directory("plugins_missing_dir");
+  const auto r =
+      test::run_app("run " + write_scenario(dir, "plugin_path: [no_such_plugins]\n", kLaw));
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("case.yaml:2:15"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("no_such_plugins does not exist"), std::string::npos) << r.output;
+}
+
+TEST(PluginLoading, AbiMismatchIsRefusedBeforeRegistration) {
+  const std::string dir = test::temporary_directory("plugins_abi");
+  const std::string plugins = test::binary_path("tests/plugins/bad_abi");
+  const auto r =
+      test::run_app("run " + write_scenario(dir, "plugin_path: [" + plugins + "]\n", kLaw));
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("libtsuchi_test_bad_abi.so was built against Tsuchi plugin ABI 999"),
+            std::string::npos)
+      << r.output;
+  EXPECT_NE(r.output.find("this Tsuchi uses ABI " + std::to_string(TSUCHI_ABI_VERSION)),
+            std::string::npos)
+      << r.output;
+  EXPECT_NE(r.output.find("rebuild the plugin"), std::string::npos) << r.output;
+}
+
+TEST(PluginLoading, UnknownNameAndOutOfRangeParameter) {
+  const std::string dir = test::temporary_directory("plugins_names");
+  auto r = test::run_app("run " +
+                         write_scenario(dir, "", "{name: m, law: druker_prager, density: 1000}"));
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("unknown constitutive law 'druker_prager'"), std::string::npos)
+      << r.output;
+  EXPECT_NE(r.output.find("Registered constitutive laws: linear_elastic"), std::string::npos)
+      << r.output;
+  r = test::run_app(
+      "run " +
+      write_scenario(
+          dir, "",
+          "{name: m, law: linear_elastic, density: 1000, youngs_modulus: -5, poisson_ratio: 0.2}"));
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("youngs_modulus [Pa] must be in (0, inf)"), std::string::npos)
+      << r.output;
+  EXPECT_NE(r.output.find("case.yaml:4:"), std::string::npos) << r.output;
+}
+
+TEST(PluginLoading, PluginsJsonListsSchemas) {
+  const auto r = test::run_app("plugins --json");
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  for (const char* name :
+       {"\"name\": \"linear_elastic\"", "\"name\": \"linear\"", "\"name\": \"velocity\"",
+        "\"name\": \"gravity\"", "\"name\": \"youngs_modulus\"", "\"unit\": \"Pa\"",
+        "libtsuchi_linear_elastic.so"})
+    EXPECT_NE(r.output.find(name), std::string::npos) << name;
+}
+
+TEST(PluginLoading, RunFailureExitsThreeAndKeepsOutput) {
+  // A body thrown out of the grid: exit 3, the message names the particle, output is written.
+  const std::string dir = test::temporary_directory("plugins_run_failure");
+  const std::string path = dir + "/case.yaml";
+  std::ofstream(path)
+      << "tsuchi: 1\ngrid: {origin: [0, 0], extent: [1, 1], cell_size: 0.25}\n"
+      << "materials: [" << kLaw << "]\n"
+      << "bodies: [{material: m, velocity: [50, 0], box: {min: [0.25, 0.25], max: [0.75, 0.75]}}]\n"
+      << "time: {duration: 1, dt: 0.001}\noutput: {directory: " << dir << "/out}\n";
+  const auto r = test::run_app("run " + path);
+  EXPECT_EQ(r.exit_code, 3) << r.output;
+  EXPECT_NE(r.output.find("left the grid"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("material 'm'"), std::string::npos) << r.output;
+  EXPECT_TRUE(fs::exists(dir + "/out/fields_000001.h5"));
+  EXPECT_TRUE(fs::exists(dir + "/out/series.csv"));
+}
+
+}  // namespace

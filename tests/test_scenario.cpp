@@ -1,0 +1,116 @@
+// Strict scenario reading: every error names file:line:column and what was expected; `check`
+// prints the resolved scenario with defaults.
+#include <gtest/gtest.h>
+
+#include "support.hpp"
+
+namespace {
+
+using namespace tsuchi;
+
+const char* kGood = R"(tsuchi: 1
+grid: {origin: [0, 0], extent: [1, 1], cell_size: 0.1}
+materials:
+  - {name: soil, law: linear_elastic, density: 1800, youngs_modulus: 1.0e7, poisson_ratio: 0.3}
+bodies:
+  - {material: soil, box: {min: [0.2, 0.2], max: [0.8, 0.6]}}
+conditions:
+  - {type: velocity, face: y_min, velocity_y: 0}
+time: {duration: 0.01}
+)";
+
+std::string error_of(const std::string& text) {
+  Registry registry;
+  try {
+    load_scenario_text(text, "case.yaml", registry);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "(no error)";
+}
+
+std::string replace(std::string text, const std::string& from, const std::string& to) {
+  const auto at = text.find(from);
+  EXPECT_NE(at, std::string::npos) << from;
+  return text.replace(at, from.size(), to);
+}
+
+TEST(Scenario, GoodScenarioResolvesDefaults) {
+  Registry registry;
+  auto sim = load_scenario_text(kGood, "case.yaml", registry);
+  EXPECT_EQ(sim->dimension(), 2);
+  EXPECT_NE(sim->resolved_yaml.find("scheme: musl"), std::string::npos);
+  EXPECT_NE(sim->resolved_yaml.find("courant: 0.5"), std::string::npos);
+  EXPECT_NE(sim->resolved_yaml.find("particles_per_cell: 2"), std::string::npos);
+  EXPECT_NE(sim->resolved_yaml.find("type: linear"), std::string::npos);
+  // 0.6 x 0.4 m at 2 x 2 particles per 0.1 m cell
+  EXPECT_EQ(test::as<2>(*sim).solver.particles.count, 6 * 4 * 4);
+  // The resolved text is itself a valid scenario.
+  Registry again;
+  EXPECT_NO_THROW(load_scenario_text(sim->resolved_yaml, "resolved.yaml", again));
+}
+
+TEST(Scenario, UnknownKeyNamesLineColumnAndNearest) {
+  const std::string e =
+      error_of(replace(kGood, "time: {duration: 0.01}", "time: {duration: 0.01, corant: 0.3}"));
+  EXPECT_NE(e.find("case.yaml:9:24"), std::string::npos) << e;
+  EXPECT_NE(e.find("unknown key 'corant'"), std::string::npos) << e;
+  EXPECT_NE(e.find("did you mean 'courant'"), std::string::npos) << e;
+}
+
+TEST(Scenario, WrongTypeIsAnError) {
+  const std::string e = error_of(replace(kGood, "cell_size: 0.1", "cell_size: fine"));
+  EXPECT_NE(e.find("case.yaml:2:51"), std::string::npos) << e;
+  EXPECT_NE(e.find("expected a real number, got 'fine'"), std::string::npos) << e;
+}
+
+TEST(Scenario, OutOfRangeParameterNamesTheRange) {
+  const std::string e = error_of(replace(kGood, "poisson_ratio: 0.3", "poisson_ratio: 0.7"));
+  EXPECT_NE(e.find("case.yaml:4:92"), std::string::npos) << e;
+  EXPECT_NE(e.find("out of range"), std::string::npos) << e;
+  EXPECT_NE(e.find("[-0.999, 0.5)"), std::string::npos) << e;
+}
+
+TEST(Scenario, MisspeltParameterAndMissingParameter) {
+  std::string e = error_of(replace(kGood, "youngs_modulus", "young_modulus"));
+  EXPECT_NE(e.find("has no parameter 'young_modulus'; did you mean 'youngs_modulus'?"),
+            std::string::npos)
+      << e;
+  e = error_of(replace(kGood, ", poisson_ratio: 0.3", ""));
+  EXPECT_NE(e.find("needs parameter 'poisson_ratio'"), std::string::npos) << e;
+}
+
+TEST(Scenario, UnknownPluginNameListsRegisteredAndNearest) {
+  const std::string e = error_of(replace(kGood, "law: linear_elastic", "law: linear_elastc"));
+  EXPECT_NE(e.find("case.yaml:4:23"), std::string::npos) << e;
+  EXPECT_NE(e.find("unknown constitutive law 'linear_elastc'; did you mean 'linear_elastic'?"),
+            std::string::npos)
+      << e;
+  EXPECT_NE(e.find("Registered constitutive laws: linear_elastic"), std::string::npos) << e;
+  EXPECT_NE(e.find("Plugin directories searched:"), std::string::npos) << e;
+}
+
+TEST(Scenario, OtherMistakes) {
+  EXPECT_NE(error_of(replace(kGood, "tsuchi: 1", "tsuchi: 2")).find("scenario version 1"),
+            std::string::npos);
+  EXPECT_NE(
+      error_of(replace(kGood, "extent: [1, 1]", "extent: [1.05, 1]")).find("whole number of cells"),
+      std::string::npos);
+  EXPECT_NE(
+      error_of(replace(kGood, "material: soil", "material: sand")).find("no material named 'sand'"),
+      std::string::npos);
+  EXPECT_NE(error_of(replace(kGood, "face: y_min", "face: y_mid")).find("one of: x_min"),
+            std::string::npos);
+  EXPECT_NE(error_of(replace(kGood, "face: y_min, ", "")).find("either face"), std::string::npos);
+  EXPECT_NE(error_of(replace(kGood, "box: {min: [0.2, 0.2], max: [0.8, 0.6]}",
+                             "box: {min: [2, 2], max: [3, 3]}"))
+                .find("has no particles"),
+            std::string::npos);
+  EXPECT_NE(error_of("tsuchi: 1\ngrid: [1, 2\n").find("case.yaml:"), std::string::npos);
+  EXPECT_NE(error_of(replace(kGood, "time: {duration: 0.01}",
+                             "time: {duration: 0.01, dt: 1e-4, courant: 0.2}"))
+                .find("not both"),
+            std::string::npos);
+}
+
+}  // namespace

@@ -1,0 +1,48 @@
+// Schemas, nearest-name suggestions and initial-field expressions.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "tsuchi/expression.hpp"
+#include "tsuchi/schema.hpp"
+
+namespace {
+
+using namespace tsuchi;
+
+TEST(Schema, NearestName) {
+  EXPECT_EQ(edit_distance("linear_elastc", "linear_elastic"), 1u);
+  EXPECT_EQ(nearest_name("linear_elastc", {"drucker_prager", "linear_elastic"}), "linear_elastic");
+  EXPECT_EQ(nearest_name("zzz", {"drucker_prager", "linear_elastic"}), "");
+}
+
+TEST(Schema, JsonListsEveryField) {
+  Schema s;
+  s.real("youngs_modulus", "Pa", "Young's modulus").above(0.0);
+  s.string("variant", "which").one_of({"a", "b"}).fallback(std::string("a"));
+  const std::string json = schema_to_json(s, 0);
+  EXPECT_NE(json.find("\"name\": \"youngs_modulus\""), std::string::npos);
+  EXPECT_NE(json.find("\"unit\": \"Pa\""), std::string::npos);
+  EXPECT_NE(json.find("\"min\": 0"), std::string::npos);
+  EXPECT_NE(json.find("\"min_inclusive\": false"), std::string::npos);
+  EXPECT_NE(json.find("\"choices\": [\"a\", \"b\"]"), std::string::npos);
+  EXPECT_NE(json.find("\"default\": \"a\""), std::string::npos);
+  EXPECT_NE(json.find("\"required\": true"), std::string::npos);
+}
+
+TEST(Expression, EvaluatesAndReportsErrors) {
+  const Expression e = Expression::parse("0.1 * sin(pi * x / 50) + 2^3 - -y + z/4");
+  EXPECT_NEAR(e(25.0, 1.0, 2.0), 0.1 + 8.0 + 1.0 + 0.5, 1e-14);
+  EXPECT_NEAR(Expression::parse("sqrt(abs(-16)) * exp(0) + cos(0) - log(1)")(0, 0, 0), 5.0, 1e-14);
+  try {
+    Expression::parse("0.1 * sinn(x)");
+    FAIL() << "an unknown function must be an error";
+  } catch (const std::invalid_argument& err) {
+    EXPECT_NE(std::string(err.what()).find("unknown name 'sinn'"), std::string::npos);
+    EXPECT_NE(std::string(err.what()).find("column 6"), std::string::npos);
+  }
+  EXPECT_THROW(Expression::parse("(1 + 2"), std::invalid_argument);
+  EXPECT_THROW(Expression::parse("1 +"), std::invalid_argument);
+}
+
+}  // namespace

@@ -1,0 +1,50 @@
+// Results do not depend on the number of threads: the colliding disks with 1 and 2 threads
+// give bit-identical particle fields, and the second run really used 2 threads.
+#include <gtest/gtest.h>
+#include <omp.h>
+
+#include <cstring>
+
+#include "support.hpp"
+
+namespace {
+
+using namespace tsuchi;
+
+Particles<2> run_with_threads(int threads, int& used) {
+  omp_set_num_threads(threads);
+  YAML::Node s = test::read_yaml("share/scenarios/verification/colliding_disks.yaml");
+  s["time"]["duration"] = 2.0;  // through the collision
+  Registry registry;
+  auto sim = test::load(s, "verification/colliding_disks.yaml", registry);
+  RunOptions options;
+  options.progress = false;
+  options.write_output = false;
+  test::as<2>(*sim).run(options);
+  used = test::as<2>(*sim).solver.threads_used();
+  return test::as<2>(*sim).solver.particles;
+}
+
+template <class T>
+bool same_bits(const std::vector<T>& a, const std::vector<T>& b) {
+  return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(T)) == 0;
+}
+
+TEST(Threads, OneAndTwoThreadsGiveBitIdenticalResults) {
+  int used1 = 0, used2 = 0;
+  const Particles<2> one = run_with_threads(1, used1);
+  const Particles<2> two = run_with_threads(2, used2);
+  EXPECT_EQ(used1, 1);
+  ASSERT_EQ(used2, 2) << "the second run must really use two threads";
+  EXPECT_TRUE(same_bits(one.position, two.position));
+  EXPECT_TRUE(same_bits(one.velocity, two.velocity));
+  EXPECT_TRUE(same_bits(one.stress, two.stress));
+  EXPECT_TRUE(same_bits(one.strain, two.strain));
+  EXPECT_TRUE(same_bits(one.density, two.density));
+  EXPECT_TRUE(same_bits(one.deformation_gradient, two.deformation_gradient));
+  EXPECT_TRUE(same_bits(one.internal_energy, two.internal_energy));
+  // and the run did something: particles moved
+  EXPECT_FALSE(same_bits(one.position, one.reference_position));
+}
+
+}  // namespace

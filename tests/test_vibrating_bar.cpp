@@ -1,0 +1,69 @@
+// Vibrating bar (Bardenhagen 2002), through share/scenarios/verification/vibrating_bar.yaml
+// and the real plugins: the centre-of-mass velocity against (2 v0 / pi) cos(w t) over the
+// first period, within 0.02 v0 with 16 cells, and the error smaller on a grid twice as fine
+// (32 cells). At 32 cells no particle crosses a cell face (the free-end particle stays below
+// x = L); at 50 cells it does and linear shape functions give 0.057 v0: docs/validation.md.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "support.hpp"
+
+namespace {
+
+using namespace tsuchi;
+
+constexpr double kLength = 25.0, kModulus = 100.0, kDensity = 1.0, kV0 = 0.1;
+
+// Max over the first period of |v_cm - (2 v0 / pi) cos(w t)|, for `cells` along the bar.
+double max_velocity_error(int cells, const std::string& scheme) {
+  YAML::Node s = test::read_yaml("share/scenarios/verification/vibrating_bar.yaml");
+  const double h = kLength / cells;
+  s["scheme"] = scheme;
+  s["grid"]["cell_size"] = h;
+  s["grid"]["extent"][0] = kLength + 5 * h;
+  s["grid"]["extent"][1] = h;
+  s["bodies"][0]["box"]["max"][1] = h;
+  s["output"]["directory"] = test::temporary_directory("bar_" + scheme + std::to_string(cells));
+  Registry registry;
+  auto sim = test::load(s, "verification/vibrating_bar.yaml", registry);
+  const double omega = M_PI / (2.0 * kLength) * std::sqrt(kModulus / kDensity);
+  double worst = 0.0;
+  auto observe = [&](const Solver<2>& solver) {
+    const auto& P = solver.particles;
+    double momentum = 0.0, mass = 0.0;
+    for (Index p = 0; p < P.count; ++p) {
+      momentum += P.mass[p] * P.velocity[p * 2];
+      mass += P.mass[p];
+    }
+    const double exact = 2.0 * kV0 / M_PI * std::cos(omega * solver.time);
+    worst = std::max(worst, std::fabs(momentum / mass - exact));
+  };
+  RunOptions options;
+  options.progress = false;
+  test::as<2>(*sim).run(options, observe);
+  EXPECT_NEAR(sim->time.duration, 2.0 * M_PI / omega, 1e-9) << "the scenario must run one period";
+  return worst;
+}
+
+TEST(VibratingBar, MuslCentreOfMassVelocityWithinTwoPercentOfV0) {
+  const double coarse = max_velocity_error(16, "musl");
+  const double fine = max_velocity_error(32, "musl");
+  std::printf("vibrating bar, MUSL: max |v_cm error| / v0 = %.3e (16 cells), %.3e (32 cells)\n",
+              coarse / kV0, fine / kV0);
+  EXPECT_LT(coarse, 0.02 * kV0);
+  EXPECT_LT(fine, coarse);
+}
+
+TEST(VibratingBar, UslAndUsfAlsoFollowTheMode) {
+  for (const char* scheme : {"usl", "usf"}) {
+    const double coarse = max_velocity_error(16, scheme);
+    const double fine = max_velocity_error(32, scheme);
+    std::printf("vibrating bar, %s: max |v_cm error| / v0 = %.3e (16 cells), %.3e (32 cells)\n",
+                scheme, coarse / kV0, fine / kV0);
+    EXPECT_LT(coarse, 0.02 * kV0) << scheme;
+    EXPECT_LT(fine, coarse) << scheme;
+  }
+}
+
+}  // namespace
