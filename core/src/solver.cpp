@@ -5,6 +5,7 @@
 #include <omp.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <sstream>
 
@@ -30,6 +31,28 @@ const char* to_string(Scheme scheme) {
   }
   return "?";
 }
+
+const char* phase_name(int phase) {
+  static const char* const names[kPhaseCount] = {"shape functions", "binning", "P2G",
+                                                 "grid update",     "conditions", "G2P",
+                                                 "stress update"};
+  return phase >= 0 && phase < kPhaseCount ? names[phase] : "?";
+}
+
+namespace {
+// Adds the wall time of its scope to one phase's total.
+class PhaseTimer {
+ public:
+  explicit PhaseTimer(double& total) : total_(total), start_(std::chrono::steady_clock::now()) {}
+  ~PhaseTimer() {
+    total_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+  }
+
+ private:
+  double& total_;
+  std::chrono::steady_clock::time_point start_;
+};
+}  // namespace
 
 const char* hook_name(Hook hook) {
   switch (hook) {
@@ -57,13 +80,20 @@ void Solver<Dim>::initialize() {
   // Scatter strips run along the direction with the most cells, so that a tall, thin model
   // still has many strips. A strip of W cells is wider than any stencil's overlap, so strips
   // of one colour (every second strip) never touch the same node.
-  strip_axis_ = 0;
-  for (int d = 1; d < Dim; ++d)
-    if (grid.geometry.cells[d] > grid.geometry.cells[strip_axis_]) strip_axis_ = d;
-  strip_width_ = std::max(1, stencils.width);
+  // Scatter strips: slabs of cells across one axis. A particle belongs to the strip of its
+  // stencil's lowest node; with strips of W - 1 cells (at least one), strips of one colour
+  // (every second strip) never touch the same node. The strips run across the last axis, the
+  // slowest-varying one of the node numbering, unless it gives too few strips to share among
+  // the threads; then across the axis with the most cells.
+  strip_width_ = std::max(1, stencils.width - 1);
+  strip_axis_ = Dim - 1;
+  if (grid.geometry.cells[strip_axis_] / strip_width_ < 32)
+    for (int d = 0; d < Dim; ++d)
+      if (grid.geometry.cells[d] > grid.geometry.cells[strip_axis_]) strip_axis_ = d;
   const int strips = grid.geometry.nodes[strip_axis_] / strip_width_ + 1;
   strip_begin_.assign(strips + 1, 0);
   sorted_.assign(particles.count, 0);
+  sort_particles_by_cell();
 
   material_modulus_.resize(laws.size());
   for (std::size_t m = 0; m < laws.size(); ++m)
@@ -83,6 +113,29 @@ void Solver<Dim>::initialize() {
 
   for (auto& condition : conditions) condition->initialize(grid.geometry, particles);
   initialized_ = true;
+}
+
+// Order the particles of each material by cell, the strip axis most significant, so that the
+// particles of one strip (and of one cell) lie together in memory.
+template <int Dim>
+void Solver<Dim>::sort_particles_by_cell() {
+  const GridGeometry<Dim>& g = grid.geometry;
+  std::vector<Index> key(particles.count), order(particles.count);
+  for (Index p = 0; p < particles.count; ++p) {
+    Index k = 0;
+    for (int d = Dim - 1; d >= 0; --d) {
+      const int axis = d == Dim - 1 ? strip_axis_ : (d == strip_axis_ ? Dim - 1 : d);
+      const double xi = (particles.position[p * Dim + axis] - g.origin[axis]) / g.cell_size;
+      const Index c = std::clamp<Index>(static_cast<Index>(std::floor(xi)), 0, g.cells[axis]);
+      k = k * (g.cells[axis] + 1) + c;
+    }
+    key[p] = k;
+    order[p] = p;
+  }
+  for (const MaterialRange& r : particles.materials)
+    std::stable_sort(order.begin() + r.begin, order.begin() + r.end,
+                     [&](Index a, Index b) { return key[a] < key[b]; });
+  particles.reorder(order);
 }
 
 template <int Dim>
@@ -142,6 +195,7 @@ void Solver<Dim>::advance(double dt) {
 
 template <int Dim>
 void Solver<Dim>::evaluate_shape_functions() {
+  PhaseTimer timer(phase_seconds_[kShapePhase]);
   const Index blocks = (particles.count + kShapeBlock - 1) / kShapeBlock;
   Index first_outside = particles.count;
 #pragma omp parallel for reduction(min : first_outside) schedule(static)
@@ -174,6 +228,7 @@ void Solver<Dim>::evaluate_shape_functions() {
 
 template <int Dim>
 void Solver<Dim>::bin_particles() {
+  PhaseTimer timer(phase_seconds_[kBinPhase]);
   // Stable counting sort of the particles by strip: deterministic whatever the thread count.
   Index stride = 1;
   for (int d = 0; d < strip_axis_; ++d) stride *= grid.geometry.nodes[d];
@@ -198,6 +253,7 @@ void Solver<Dim>::bin_particles() {
 
 template <int Dim>
 void Solver<Dim>::clear_grid() {
+  PhaseTimer timer(phase_seconds_[kGridPhase]);
   const Index n = grid.node_count();
 #pragma omp parallel for schedule(static)
   for (Index i = 0; i < n; ++i) {
@@ -215,6 +271,7 @@ void Solver<Dim>::clear_grid() {
 // order whatever the number of threads.
 template <int Dim>
 void Solver<Dim>::map_to_grid(bool mass, bool momentum, bool force) {
+  PhaseTimer timer(phase_seconds_[kP2GPhase]);
   const int S = stencils.nodes_per_particle;
   const Index strips = static_cast<Index>(strip_begin_.size()) - 1;
   const Particles<Dim>& P = particles;
@@ -260,6 +317,7 @@ void Solver<Dim>::map_to_grid(bool mass, bool momentum, bool force) {
 
 template <int Dim>
 void Solver<Dim>::compute_nodal_velocity() {
+  PhaseTimer timer(phase_seconds_[kGridPhase]);
   const Index n = grid.node_count();
 #pragma omp parallel for schedule(static)
   for (Index i = 0; i < n; ++i) {
@@ -271,6 +329,7 @@ void Solver<Dim>::compute_nodal_velocity() {
 
 template <int Dim>
 void Solver<Dim>::apply_conditions(Hook hook, double dt) {
+  PhaseTimer timer(phase_seconds_[kConditionPhase]);
   StepView<Dim> view{grid, particles, stencils, StepContext{step, time, dt}};
   for (auto& condition : conditions)
     if (condition->hooks() & hook) condition->apply(hook, view);
@@ -278,6 +337,7 @@ void Solver<Dim>::apply_conditions(Hook hook, double dt) {
 
 template <int Dim>
 void Solver<Dim>::update_grid(double dt) {
+  PhaseTimer timer(phase_seconds_[kGridPhase]);
   const Index n = grid.node_count();
 #pragma omp parallel for schedule(static)
   for (Index i = 0; i < n; ++i) {
@@ -292,6 +352,7 @@ void Solver<Dim>::update_grid(double dt) {
 
 template <int Dim>
 void Solver<Dim>::update_particles(double dt) {
+  PhaseTimer timer(phase_seconds_[kG2PPhase]);
   const int S = stencils.nodes_per_particle;
 #pragma omp parallel for schedule(static)
   for (Index p = 0; p < particles.count; ++p) {
@@ -324,6 +385,7 @@ void Solver<Dim>::remap_velocity() {
 
 template <int Dim>
 void Solver<Dim>::update_stress(double dt) {
+  PhaseTimer timer(phase_seconds_[kStressPhase]);
   const int S = stencils.nodes_per_particle;
   const auto& chunks = chunks_;
   if (omp_get_max_threads() > scratch_threads_) {

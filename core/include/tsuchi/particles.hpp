@@ -54,6 +54,35 @@ struct Particles {
     material.assign(n, 0);
   }
 
+  // Put the particles in a new order: particle q becomes old particle order[q]. The order must
+  // keep every particle inside its material's range.
+  void reorder(const std::vector<Index>& order) {
+    auto apply = [&](auto& field, int components) {
+      auto old = field;
+      for (Index q = 0; q < count; ++q)
+        for (int c = 0; c < components; ++c) field[q * components + c] = old[order[q] * components + c];
+    };
+    apply(position, Dim);
+    apply(reference_position, Dim);
+    apply(velocity, Dim);
+    apply(mass, 1);
+    apply(volume, 1);
+    apply(density, 1);
+    apply(stress, kVoigt);
+    apply(strain, kVoigt);
+    apply(deformation_gradient, Dim * Dim);
+    apply(initial_half_width, Dim);
+    apply(half_width, Dim);
+    apply(internal_energy, 1);
+    apply(material, 1);
+    const std::vector<double> old_state = state;
+    for (const MaterialRange& r : materials)
+      for (Index q = r.begin; q < r.end; ++q)
+        for (int k = 0; k < r.state_count; ++k)
+          state[r.state_offset + (q - r.begin) * r.state_count + k] =
+              old_state[r.state_offset + (order[q] - r.begin) * r.state_count + k];
+  }
+
   // Bytes held per particle by the particle arrays (capacity, not size).
   double bytes_per_particle() const {
     if (count == 0) return 0.0;

@@ -1,6 +1,7 @@
 #pragma once
 // The explicit MPM solver. One step (advance) reads top to bottom like the seed's equations
 // 2.2.1-60 to 70; USF, USL and MUSL (the default) are options of the same loop.
+#include <array>
 #include <memory>
 #include <string>
 #include <vector>
@@ -15,6 +16,11 @@ namespace tsuchi {
 
 enum class Scheme { usf, usl, musl };
 const char* to_string(Scheme scheme);
+
+// Wall time spent in each phase of the step since the start [s] (for `tsuchi bench`).
+enum Phase : int { kShapePhase, kBinPhase, kP2GPhase, kGridPhase, kConditionPhase, kG2PPhase,
+                   kStressPhase, kPhaseCount };
+const char* phase_name(int phase);
 
 template <int Dim>
 class Solver {
@@ -48,8 +54,10 @@ class Solver {
   int threads_used() const { return threads_used_; }
   // Heap bytes per particle held by particles, stencils and the scatter bins.
   double bytes_per_particle() const;
+  const std::array<double, kPhaseCount>& phase_seconds() const { return phase_seconds_; }
 
  private:
+  void sort_particles_by_cell();    // memory order = space order
   void evaluate_shape_functions();  // N_i(X_p), G_ip
   void bin_particles();             // strips for the scatter
   void clear_grid();
@@ -75,6 +83,7 @@ class Solver {
   std::vector<double> chunk_modulus_;     // per chunk, reduced in a fixed order
   std::vector<Index> chunk_failure_;
   std::vector<std::string> chunk_message_;
+  std::array<double, kPhaseCount> phase_seconds_{};
   int scratch_threads_ = 0;
   int threads_used_ = 1;
   bool initialized_ = false;

@@ -24,7 +24,7 @@ bodies:
     circle: {centre: [0.75, 0.75], radius: 0.2}
     velocity: [-0.1, -0.1]
 time:
-  duration: 3.5
+  duration: 3.0
   courant: 0.5
 output:
   field_interval: 0.25

@@ -1,0 +1,58 @@
+#!/usr/bin/env python3
+"""Plots of one Tsuchi run directory: energies and momentum against time (series.csv) and the
+particles coloured by mean stress at the first, middle and last field output (HDF5).
+Usage: plot_run.py RUN_DIRECTORY   (writes energy.png and particles.png into it)"""
+import csv
+import glob
+import os
+import sys
+
+import h5py
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+
+
+def read_series(path):
+    with open(path, newline="") as f:
+        rows = list(csv.DictReader(f))
+    return {k: [float(r[k]) for r in rows] for k in rows[0]}
+
+
+def main(run):
+    s = read_series(os.path.join(run, "series.csv"))
+    fig, ax = plt.subplots(figsize=(7, 4))
+    ax.plot(s["time"], s["kinetic_energy"], label="kinetic")
+    ax.plot(s["time"], s["internal_energy"], label="strain (stress work)")
+    ax.plot(s["time"], s["total_energy"], "k", label="total")
+    ax.set_xlabel("time [s]")
+    ax.set_ylabel("energy [J per m thickness]")
+    ax.legend()
+    ax.grid(alpha=0.3)
+    fig.tight_layout()
+    fig.savefig(os.path.join(run, "energy.png"), dpi=120)
+
+    files = sorted(glob.glob(os.path.join(run, "fields_*.h5")))
+    picks = [files[0], files[len(files) // 2], files[-1]] if len(files) >= 3 else files
+    fig, axes = plt.subplots(1, len(picks), figsize=(4.2 * len(picks), 4), squeeze=False)
+    for ax, name in zip(axes[0], picks):
+        with h5py.File(name, "r") as h5:
+            x = h5["position"][:]
+            p = h5["pressure"][:]
+            t = h5.attrs["time"]
+        sc = ax.scatter(x[:, 0], x[:, 1], c=p, s=4, cmap="coolwarm")
+        ax.set_aspect("equal")
+        ax.set_title(f"t = {t:.3g} s")
+        ax.set_xlabel("x [m]")
+        fig.colorbar(sc, ax=ax, label="pressure -tr(σ)/3 [Pa]", shrink=0.8)
+    axes[0][0].set_ylabel("y [m]")
+    fig.tight_layout()
+    fig.savefig(os.path.join(run, "particles.png"), dpi=120)
+    print(f"plot_run: wrote {run}/energy.png and {run}/particles.png")
+
+
+if __name__ == "__main__":
+    if len(sys.argv) != 2:
+        sys.exit(__doc__)
+    main(sys.argv[1])

@@ -1,0 +1,181 @@
+#!/usr/bin/env python3
+"""Runs the three verification cases with the `tsuchi` app and draws the figures of
+docs/validation.md: the vibrating bar, the elastic column and the colliding disks.
+Usage: validation.py [TSUCHI_BINARY] [FIGURE_DIRECTORY]
+(defaults: build/bin/tsuchi and docs/figures; work files go to build/validation)."""
+import csv
+import glob
+import math
+import os
+import subprocess
+import sys
+
+import h5py
+import matplotlib
+import numpy as np
+import yaml
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+
+ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+SCENARIOS = os.path.join(ROOT, "share", "scenarios", "verification")
+
+
+def run_variant(tsuchi, work, name, base, edit):
+    with open(os.path.join(SCENARIOS, base)) as f:
+        s = yaml.safe_load(f)
+    edit(s)
+    os.makedirs(work, exist_ok=True)
+    path = os.path.join(work, name + ".yaml")
+    with open(path, "w") as f:
+        yaml.safe_dump(s, f, sort_keys=False)
+    out = os.path.join(work, name)
+    r = subprocess.run([tsuchi, "run", path, "--out", out, "--quiet"], capture_output=True, text=True)
+    return out, r.returncode, r.stderr.strip()
+
+
+def series(out):
+    with open(os.path.join(out, "series.csv"), newline="") as f:
+        rows = list(csv.DictReader(f))
+    return {k: np.array([float(r[k]) for r in rows]) for k in rows[0]}
+
+
+def last_fields(out):
+    name = sorted(glob.glob(os.path.join(out, "fields_*.h5")))[-1]
+    with h5py.File(name, "r") as h5:
+        return {k: h5[k][:] for k in h5.keys()}
+
+
+def bar(tsuchi, work, figures):
+    L, E, rho, v0 = 25.0, 100.0, 1.0, 0.1
+    w = math.pi / (2 * L) * math.sqrt(E / rho)
+    fig, (a1, a2) = plt.subplots(1, 2, figsize=(11, 4))
+    t = np.linspace(0, 10, 400)
+    a1.plot(t, 2 * v0 / math.pi * np.cos(w * t), "k", lw=2, label="exact (2 v0/π) cos ωt")
+    lines = []
+    for cells in (16, 32, 50):
+        h = L / cells
+
+        def edit(s, h=h):
+            s["grid"]["cell_size"] = h
+            s["grid"]["extent"] = [L + 5 * h, h]
+            s["bodies"][0]["box"]["max"] = [L, h]
+
+        out, rc, err = run_variant(tsuchi, work, f"bar_{cells}", "vibrating_bar.yaml", edit)
+        s = series(out)
+        v = s["momentum_x"] / s["mass"]
+        e = np.abs(v - 2 * v0 / math.pi * np.cos(w * s["time"])) / v0
+        a1.plot(s["time"], v, "--", label=f"MUSL, {cells} cells")
+        a2.plot(s["time"], e, label=f"{cells} cells: max {e.max():.4f}")
+        lines.append(f"| {cells} | {h:.4g} | {e.max():.4f} |")
+    a1.set_xlabel("time [s]")
+    a1.set_ylabel("centre-of-mass velocity [m/s]")
+    a1.legend(fontsize=8)
+    a2.axhline(0.02, color="r", lw=1, label="tolerance 0.02 v0")
+    a2.set_xlabel("time [s]")
+    a2.set_ylabel("|v_cm error| / v0")
+    a2.legend(fontsize=8)
+    for a in (a1, a2):
+        a.grid(alpha=0.3)
+    fig.tight_layout()
+    fig.savefig(os.path.join(figures, "vibrating_bar.png"), dpi=110)
+    return lines
+
+
+def column(tsuchi, work, figures):
+    H, rho, g = 1.0, 1000.0, 9.81
+    results = {}
+    for ratio in (0.001, 0.01, 0.2):
+        for cells in ((16, 32, 64) if ratio == 0.001 else (32,)):
+            h = H / cells
+            E = rho * g * H / ratio
+            period = 4 * H / math.sqrt(E / rho)
+
+            def edit(s, h=h, E=E, period=period):
+                s["grid"]["cell_size"] = h
+                s["grid"]["extent"] = [h, H + 4 * h]
+                s["bodies"][0]["box"]["max"] = [h, H]
+                s["materials"][0]["youngs_modulus"] = E
+                s["conditions"][3]["ramp_time"] = 10 * period
+                s["time"]["duration"] = 11 * period
+                s["output"]["field_interval"] = 0
+
+            out, rc, err = run_variant(tsuchi, work, f"column_{ratio}_{cells}", "elastic_column.yaml", edit)
+            f = last_fields(out)
+            Y = f["reference_position"][:, 1]
+            exact = -rho * g * (H - Y)
+            V0 = f["mass"] / rho
+            l2 = math.sqrt(np.sum(V0 * (f["stress_yy"] - exact) ** 2) / np.sum(V0)) / (rho * g * H)
+            results[(ratio, cells)] = (Y, f["stress_yy"], f["position"][:, 1], l2)
+    fig, axes = plt.subplots(1, 3, figsize=(14, 4.2))
+    yy = np.linspace(0, H, 50)
+    for ax, ratio in zip(axes[:2], (0.001, 0.2)):
+        Y, syy, y, l2 = results[(ratio, 32)]
+        ax.plot(-rho * g * (H - yy) / (rho * g * H), yy, "k", label="exact −ρ0 g (H0 − Y)")
+        ax.plot(syy / (rho * g * H), Y, ".", ms=4, label=f"linear, 32 cells (L2 {l2:.3g})")
+        ax.set_xlabel("σ_yy / ρ0 g H0")
+        ax.set_ylabel("reference height Y [m]")
+        ax.set_title(f"ρ0 g H0 / E = {ratio}")
+        ax.legend(fontsize=8)
+        ax.grid(alpha=0.3)
+    hs = np.array([1 / 16, 1 / 32, 1 / 64])
+    es = np.array([results[(0.001, c)][3] for c in (16, 32, 64)])
+    order = np.polyfit(np.log(hs), np.log(es), 1)[0]
+    axes[2].loglog(hs, es, "o-", label=f"ρ0gH0/E = 0.001, order {order:.2f}")
+    axes[2].loglog(hs, es[0] * hs / hs[0], "k:", label="slope 1")
+    axes[2].axhline(0.03, color="r", lw=1, label="3 % (32 cells)")
+    axes[2].set_xlabel("cell size h / H0")
+    axes[2].set_ylabel("L2 error of σ_yy / ρ0 g H0")
+    axes[2].legend(fontsize=8)
+    axes[2].grid(alpha=0.3, which="both")
+    fig.tight_layout()
+    fig.savefig(os.path.join(figures, "elastic_column.png"), dpi=110)
+    lines = [f"| {r} | {c} | {results[(r, c)][3]:.4g} |" for (r, c) in results]
+    return lines, order
+
+
+def disks(tsuchi, work, figures):
+    fig, ax = plt.subplots(figsize=(7, 4))
+    lines = []
+    for scheme, style in (("musl", "k-"), ("usf", "b--"), ("usl", "r:")):
+        def edit(s, scheme=scheme):
+            s["scheme"] = scheme
+
+        out, rc, err = run_variant(tsuchi, work, f"disks_{scheme}", "colliding_disks.yaml", edit)
+        s = series(out)
+        e0 = s["total_energy"][0]
+        ax.plot(s["time"], s["total_energy"] / e0, style, label=f"{scheme.upper()} total")
+        if scheme == "musl":
+            ax.plot(s["time"], s["kinetic_energy"] / e0, "g-", lw=0.8, label="MUSL kinetic")
+            ax.plot(s["time"], s["internal_energy"] / e0, "m-", lw=0.8, label="MUSL strain")
+        end = s["total_energy"][-1] / e0 - 1
+        note = "completed" if rc == 0 else f"stopped at t = {s['time'][-1]:.3g} s (exit {rc})"
+        lines.append(f"| {scheme.upper()} | {100 * end:+.2f} % at t = {s['time'][-1]:.3g} s | {note} |")
+    ax.set_ylim(0, 2)
+    ax.set_xlabel("time [s]")
+    ax.set_ylabel("energy / initial total energy")
+    ax.legend(fontsize=8)
+    ax.grid(alpha=0.3)
+    fig.tight_layout()
+    fig.savefig(os.path.join(figures, "colliding_disks.png"), dpi=110)
+    return lines
+
+
+def main():
+    tsuchi = os.path.abspath(sys.argv[1] if len(sys.argv) > 1 else os.path.join(ROOT, "build", "bin", "tsuchi"))
+    figures = os.path.abspath(sys.argv[2] if len(sys.argv) > 2 else os.path.join(ROOT, "docs", "figures"))
+    work = os.path.join(ROOT, "build", "validation")
+    os.makedirs(figures, exist_ok=True)
+    print("vibrating bar: | cells | h | max error / v0 |")
+    print("\n".join(bar(tsuchi, work, figures)))
+    lines, order = column(tsuchi, work, figures)
+    print(f"elastic column: | rho0gH0/E | cells | L2 error / rho0gH0 |  (order {order:.3f})")
+    print("\n".join(lines))
+    print("colliding disks: | scheme | total energy change | run |")
+    print("\n".join(disks(tsuchi, work, figures)))
+    print(f"figures in {figures}")
+
+
+if __name__ == "__main__":
+    main()
