@@ -11,7 +11,9 @@ set(TSUCHI_TESTS
   test_elastic_column
   test_colliding_disks
   test_threads
-  test_three_dimensional)
+  test_three_dimensional
+  test_kinematics
+  test_output)
 foreach(t ${TSUCHI_TESTS})
   add_executable(${t} ${t}.cpp)
   target_link_libraries(${t} PRIVATE tsuchi::core tsuchi_test_support tsuchi_warnings
@@ -20,3 +22,11 @@ foreach(t ${TSUCHI_TESTS})
                    tsuchi_gravity tsuchi_test_bad_abi)
   gtest_discover_tests(${t} DISCOVERY_TIMEOUT 60)
 endforeach()
+target_include_directories(test_output PRIVATE ${HDF5_C_INCLUDE_DIRS})
+target_link_libraries(test_output PRIVATE ${HDF5_C_LIBRARIES})
+
+# A plugin built in the other build mode (debug in a release build and vice versa).
+tsuchi_add_plugin(test_other_mode SOURCES plugins/other_mode.cpp NO_INSTALL
+                  OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/plugins/other_mode)
+target_compile_options(tsuchi_test_other_mode PRIVATE $<IF:$<CONFIG:Debug>,-DNDEBUG,-UNDEBUG>)
+add_dependencies(test_plugin_loading tsuchi_test_other_mode)

@@ -132,3 +132,52 @@ TEST(PluginLoading, RunFailureExitsThreeAndKeepsOutput) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(PluginLoading, BuildModeMismatchIsRefused) {
+  Registry registry;
+  const std::string dir = test::binary_path("tests/plugins/other_mode");
+  try {
+    registry.load_directories({dir});
+    FAIL() << "a plugin of the other build mode must be refused";
+  } catch (const InputError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("libtsuchi_test_other_mode.so is a "), std::string::npos) << m;
+    EXPECT_NE(m.find("but this Tsuchi is a " TSUCHI_BUILD_MODE " build"), std::string::npos) << m;
+    EXPECT_NE(m.find("CMAKE_BUILD_TYPE"), std::string::npos) << m;
+  }
+  EXPECT_TRUE(registry.all().empty());
+}
+
+TEST(PluginLoading, DuplicateNamesNameBothFiles) {
+  // The same plugin under a second file name registers "linear_elastic" twice.
+  const std::string dir = test::temporary_directory("plugins_duplicate");
+  const std::string copy = dir + "/libtsuchi_linear_elastic_copy.so";
+  fs::copy_file(test::binary_path("lib/tsuchi/plugins/libtsuchi_linear_elastic.so"), copy);
+  Registry registry;
+  try {
+    registry.load_directories({dir, test::binary_path("lib/tsuchi/plugins")});
+    FAIL() << "a name registered twice must be an error";
+  } catch (const InputError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("constitutive law 'linear_elastic' is registered twice"), std::string::npos) << m;
+    EXPECT_NE(m.find(copy), std::string::npos) << m;
+    EXPECT_NE(m.find("plugins/libtsuchi_linear_elastic.so"), std::string::npos) << m;
+  }
+}
+
+TEST(PluginLoading, CheckPrintsTheResolvedScenario) {
+  auto r = test::run_app("check " + test::source_path("share/scenarios/verification/colliding_disks.yaml"));
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("valid"), std::string::npos);
+  EXPECT_NE(r.output.find("courant: 0.5"), std::string::npos) << r.output;  // a default
+  EXPECT_NE(r.output.find("particles_per_cell: 2"), std::string::npos) << r.output;
+  r = test::run_app("check " + test::source_path("share/scenarios/no_such_file.yaml"));
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("cannot open scenario file"), std::string::npos) << r.output;
+  r = test::run_app("frobnicate");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+}
+
+}  // namespace

@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "tsuchi/error.hpp"
+#include "tsuchi/kinematics.hpp"
 
 namespace tsuchi {
 
@@ -412,34 +413,10 @@ void Solver<Dim>::update_stress(double dt) {
           for (int b = 0; b < Dim; ++b) L[a][b] += v[a] * g[b];
       }
       double* de = &strain_increment[i * kVoigt];  // eq. 67
-      de[XX] = L[0][0] * dt;
-      de[YY] = L[1][1] * dt;
-      de[ZZ] = L[2][2] * dt;
-      de[YZ] = 0.5 * (L[1][2] + L[2][1]) * dt;
-      de[XZ] = 0.5 * (L[0][2] + L[2][0]) * dt;
-      de[XY] = 0.5 * (L[0][1] + L[1][0]) * dt;
-      double* w = &rotation[i * kSpin];  // W dt, W = (L - L^T) / 2
-      w[0] = 0.5 * (L[1][2] - L[2][1]) * dt;
-      w[1] = 0.5 * (L[0][2] - L[2][0]) * dt;
-      w[2] = 0.5 * (L[0][1] - L[1][0]) * dt;
-      // Jaumann rate: sigma += (W sigma - sigma W) dt, applied here before the law.
+      double* w = &rotation[i * kSpin];
+      strain_and_rotation_increments(L, dt, de, w);
       double* sv = &particles.stress[p * kVoigt];
-      const double s[3][3] = {
-          {sv[XX], sv[XY], sv[XZ]}, {sv[XY], sv[YY], sv[YZ]}, {sv[XZ], sv[YZ], sv[ZZ]}};
-      const double W[3][3] = {{0.0, w[2], w[1]}, {-w[2], 0.0, w[0]}, {-w[1], -w[0], 0.0}};
-      double r[3][3];
-      for (int a = 0; a < 3; ++a)
-        for (int b = 0; b < 3; ++b) {
-          double sum = 0.0;
-          for (int k = 0; k < 3; ++k) sum += W[a][k] * s[k][b] - s[a][k] * W[k][b];
-          r[a][b] = sum;
-        }
-      sv[XX] += r[0][0];
-      sv[YY] += r[1][1];
-      sv[ZZ] += r[2][2];
-      sv[YZ] += r[1][2];
-      sv[XZ] += r[0][2];
-      sv[XY] += r[0][1];
+      rotate_stress_jaumann(sv, w);  // objective rate, applied before the law
       for (int k = 0; k < kVoigt; ++k) stress_before[i * kVoigt + k] = sv[k];
       // F^{k+1} = (I + L dt) F^k
       double* F = &particles.deformation_gradient[p * Dim * Dim];

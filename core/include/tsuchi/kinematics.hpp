@@ -1,0 +1,44 @@
+#pragma once
+// Small-tensor kinematics of the stress update (eq. 67 and the Jaumann rate), inline so that
+// the solver's per-particle loop stays free of calls. Voigt order xx, yy, zz, yz, xz, xy.
+#include "tsuchi/types.hpp"
+
+namespace tsuchi {
+
+// From the velocity gradient L (L[a][b] = dv_a/dx_b) and dt: the strain increment
+// d_eps = dt (L + L^T)/2 (tensor shear components) and the rotation increment
+// w = dt (L - L^T)/2 as (W_yz, W_xz, W_xy).
+inline void strain_and_rotation_increments(const double L[3][3], double dt, double* d_eps,
+                                           double* w) {
+  d_eps[XX] = L[0][0] * dt;
+  d_eps[YY] = L[1][1] * dt;
+  d_eps[ZZ] = L[2][2] * dt;
+  d_eps[YZ] = 0.5 * (L[1][2] + L[2][1]) * dt;
+  d_eps[XZ] = 0.5 * (L[0][2] + L[2][0]) * dt;
+  d_eps[XY] = 0.5 * (L[0][1] + L[1][0]) * dt;
+  w[0] = 0.5 * (L[1][2] - L[2][1]) * dt;
+  w[1] = 0.5 * (L[0][2] - L[2][0]) * dt;
+  w[2] = 0.5 * (L[0][1] - L[1][0]) * dt;
+}
+
+// Jaumann rotation of a stress by the rotation increment: sigma += W sigma - sigma W.
+// Keeps sigma symmetric and its trace unchanged.
+inline void rotate_stress_jaumann(double* s, const double* w) {
+  const double S[3][3] = {{s[XX], s[XY], s[XZ]}, {s[XY], s[YY], s[YZ]}, {s[XZ], s[YZ], s[ZZ]}};
+  const double W[3][3] = {{0.0, w[2], w[1]}, {-w[2], 0.0, w[0]}, {-w[1], -w[0], 0.0}};
+  double R[3][3];
+  for (int a = 0; a < 3; ++a)
+    for (int b = 0; b < 3; ++b) {
+      double sum = 0.0;
+      for (int k = 0; k < 3; ++k) sum += W[a][k] * S[k][b] - S[a][k] * W[k][b];
+      R[a][b] = sum;
+    }
+  s[XX] += R[0][0];
+  s[YY] += R[1][1];
+  s[ZZ] += R[2][2];
+  s[YZ] += R[1][2];
+  s[XZ] += R[0][2];
+  s[XY] += R[0][1];
+}
+
+}  // namespace tsuchi

@@ -1,0 +1,91 @@
+// Output: the HDF5 fields hold exactly the particle state, fields.xdmf indexes every field
+// file, series.csv has one row per series time with the energies, and no temporary file is
+// left behind.
+#include <gtest/gtest.h>
+#include <hdf5.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "support.hpp"
+
+namespace {
+
+using namespace tsuchi;
+namespace fs = std::filesystem;
+
+std::vector<double> read_dataset(const std::string& file, const std::string& name) {
+  hid_t f = H5Fopen(file.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+  EXPECT_GE(f, 0) << file;
+  hid_t d = H5Dopen2(f, name.c_str(), H5P_DEFAULT);
+  EXPECT_GE(d, 0) << name;
+  hid_t space = H5Dget_space(d);
+  hsize_t dims[2] = {0, 1};
+  const int rank = H5Sget_simple_extent_dims(space, dims, nullptr);
+  std::vector<double> data(dims[0] * (rank == 2 ? dims[1] : 1));
+  H5Dread(d, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, data.data());
+  H5Sclose(space);
+  H5Dclose(d);
+  H5Fclose(f);
+  return data;
+}
+
+TEST(Output, FieldsSeriesAndXdmf) {
+  const std::string dir = test::temporary_directory("output");
+  YAML::Node s = test::read_yaml("share/scenarios/verification/vibrating_bar.yaml");
+  s["time"]["duration"] = 2.0;
+  s["output"]["field_interval"] = 0.5;
+  s["output"]["series_interval"] = 0.1;
+  Registry registry;
+  auto sim = test::load(s, "verification/vibrating_bar.yaml", registry);
+  RunOptions options;
+  options.progress = false;
+  options.output_directory = dir;
+  test::as<2>(*sim).run(options);
+  const auto& P = test::as<2>(*sim).solver.particles;
+
+  // start, 0.5, 1.0, 1.5, 2.0
+  for (int k = 0; k < 5; ++k) {
+    char name[64];
+    std::snprintf(name, sizeof name, "/fields_%06d.h5", k);
+    EXPECT_TRUE(fs::exists(dir + name)) << name;
+  }
+  EXPECT_FALSE(fs::exists(dir + "/fields_000005.h5"));
+  const std::string last = dir + "/fields_000004.h5";
+  const auto sxx = read_dataset(last, "stress_xx");
+  const auto x = read_dataset(last, "position");
+  ASSERT_EQ(static_cast<Index>(sxx.size()), P.count);
+  ASSERT_EQ(static_cast<Index>(x.size()), 3 * P.count);
+  for (Index p = 0; p < P.count; ++p) {
+    EXPECT_EQ(sxx[p], P.stress[p * kVoigt + XX]);
+    EXPECT_EQ(x[3 * p], P.position[2 * p]);
+    EXPECT_EQ(x[3 * p + 2], 0.0);
+  }
+
+  std::ifstream xdmf(dir + "/fields.xdmf");
+  std::stringstream text;
+  text << xdmf.rdbuf();
+  for (int k = 0; k < 5; ++k)
+    EXPECT_NE(text.str().find("fields_00000" + std::to_string(k) + ".h5:/position"), std::string::npos);
+  EXPECT_NE(text.str().find("<Time Value=\"2\"/>"), std::string::npos);
+
+  std::ifstream csv(dir + "/series.csv");
+  std::string header, line;
+  std::getline(csv, header);
+  EXPECT_EQ(header, "time,step,dt,kinetic_energy,internal_energy,total_energy,mass,momentum_x,momentum_y");
+  int rows = 0;
+  double last_time = -1;
+  while (std::getline(csv, line)) {
+    ++rows;
+    last_time = std::stod(line.substr(0, line.find(',')));
+  }
+  EXPECT_EQ(rows, 21);  // t = 0, 0.1, ..., 2.0
+  EXPECT_DOUBLE_EQ(last_time, 2.0);
+  EXPECT_TRUE(fs::exists(dir + "/reactions.csv"));
+
+  for (const auto& f : fs::directory_iterator(dir))
+    EXPECT_NE(f.path().extension(), ".tmp") << f.path();
+}
+
+}  // namespace
