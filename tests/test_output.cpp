@@ -67,13 +67,15 @@ TEST(Output, FieldsSeriesAndXdmf) {
   std::stringstream text;
   text << xdmf.rdbuf();
   for (int k = 0; k < 5; ++k)
-    EXPECT_NE(text.str().find("fields_00000" + std::to_string(k) + ".h5:/position"), std::string::npos);
+    EXPECT_NE(text.str().find("fields_00000" + std::to_string(k) + ".h5:/position"),
+              std::string::npos);
   EXPECT_NE(text.str().find("<Time Value=\"2\"/>"), std::string::npos);
 
   std::ifstream csv(dir + "/series.csv");
   std::string header, line;
   std::getline(csv, header);
-  EXPECT_EQ(header, "time,step,dt,kinetic_energy,internal_energy,total_energy,mass,momentum_x,momentum_y");
+  EXPECT_EQ(header,
+            "time,step,dt,kinetic_energy,internal_energy,total_energy,mass,momentum_x,momentum_y");
   int rows = 0;
   double last_time = -1;
   while (std::getline(csv, line)) {

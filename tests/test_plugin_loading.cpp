@@ -161,14 +161,16 @@ TEST(PluginLoading, DuplicateNamesNameBothFiles) {
     FAIL() << "a name registered twice must be an error";
   } catch (const InputError& e) {
     const std::string m = e.what();
-    EXPECT_NE(m.find("constitutive law 'linear_elastic' is registered twice"), std::string::npos) << m;
+    EXPECT_NE(m.find("constitutive law 'linear_elastic' is registered twice"), std::string::npos)
+        << m;
     EXPECT_NE(m.find(copy), std::string::npos) << m;
     EXPECT_NE(m.find("plugins/libtsuchi_linear_elastic.so"), std::string::npos) << m;
   }
 }
 
 TEST(PluginLoading, CheckPrintsTheResolvedScenario) {
-  auto r = test::run_app("check " + test::source_path("share/scenarios/verification/colliding_disks.yaml"));
+  auto r = test::run_app("check " +
+                         test::source_path("share/scenarios/verification/colliding_disks.yaml"));
   EXPECT_EQ(r.exit_code, 0) << r.output;
   EXPECT_NE(r.output.find("valid"), std::string::npos);
   EXPECT_NE(r.output.find("courant: 0.5"), std::string::npos) << r.output;  // a default

@@ -34,9 +34,8 @@ const char* to_string(Scheme scheme) {
 }
 
 const char* phase_name(int phase) {
-  static const char* const names[kPhaseCount] = {"shape functions", "binning", "P2G",
-                                                 "grid update",     "conditions", "G2P",
-                                                 "stress update"};
+  static const char* const names[kPhaseCount] = {
+      "shape functions", "binning", "P2G", "grid update", "conditions", "G2P", "stress update"};
   return phase >= 0 && phase < kPhaseCount ? names[phase] : "?";
 }
 
@@ -93,6 +92,7 @@ void Solver<Dim>::initialize() {
       if (grid.geometry.cells[d] > grid.geometry.cells[strip_axis_]) strip_axis_ = d;
   const int strips = grid.geometry.nodes[strip_axis_] / strip_width_ + 1;
   strip_begin_.assign(strips + 1, 0);
+  bin_counts_.assign(static_cast<std::size_t>(kBinBlocks) * strips, 0);
   sorted_.assign(particles.count, 0);
   sort_particles_by_cell();
 
@@ -230,26 +230,40 @@ void Solver<Dim>::evaluate_shape_functions() {
 template <int Dim>
 void Solver<Dim>::bin_particles() {
   PhaseTimer timer(phase_seconds_[kBinPhase]);
-  // Stable counting sort of the particles by strip: deterministic whatever the thread count.
+  // Stable counting sort of the particles by strip, in parallel over a fixed number of
+  // particle blocks: the result is the unique stable order, whatever the thread count.
   Index stride = 1;
   for (int d = 0; d < strip_axis_; ++d) stride *= grid.geometry.nodes[d];
-  const int nodes_along = grid.geometry.nodes[strip_axis_];
-  const int S = stencils.nodes_per_particle;
+  const Index nodes_along = grid.geometry.nodes[strip_axis_];
+  const Index S = stencils.nodes_per_particle;
   const Index strips = static_cast<Index>(strip_begin_.size()) - 1;
-  std::fill(strip_begin_.begin(), strip_begin_.end(), 0);
-  for (Index p = 0; p < particles.count; ++p) {
-    const Index base = (stencils.node[p * S] / stride) % nodes_along;
-    ++strip_begin_[base / strip_width_ + 1];
+  const Index width = strip_width_;
+  const Index n = particles.count;
+  const NodeId* node = stencils.node.data();
+  auto strip_of = [&](Index p) { return (node[p * S] / stride) % nodes_along / width; };
+  Index* counts = bin_counts_.data();  // kBinBlocks x strips
+#pragma omp parallel for schedule(static)
+  for (Index b = 0; b < kBinBlocks; ++b) {
+    Index* row = counts + b * strips;
+    for (Index s = 0; s < strips; ++s) row[s] = 0;
+    for (Index p = n * b / kBinBlocks; p < n * (b + 1) / kBinBlocks; ++p) ++row[strip_of(p)];
   }
-  for (Index s = 0; s < strips; ++s) strip_begin_[s + 1] += strip_begin_[s];
-  // strip_begin_[s] is now the start of strip s and serves as its cursor.
-  for (Index p = 0; p < particles.count; ++p) {
-    const Index base = (stencils.node[p * S] / stride) % nodes_along;
-    sorted_[strip_begin_[base / strip_width_]++] = p;
+  Index offset = 0;  // strip-major, block-minor: stable
+  for (Index s = 0; s < strips; ++s) {
+    strip_begin_[s] = offset;
+    for (Index b = 0; b < kBinBlocks; ++b) {
+      const Index c = counts[b * strips + s];
+      counts[b * strips + s] = offset;
+      offset += c;
+    }
   }
-  // Shift back: after the loop strip_begin_[s] holds the end of strip s.
-  for (Index s = strips; s > 0; --s) strip_begin_[s] = strip_begin_[s - 1];
-  strip_begin_[0] = 0;
+  strip_begin_[strips] = offset;
+#pragma omp parallel for schedule(static)
+  for (Index b = 0; b < kBinBlocks; ++b) {
+    Index* cursor = counts + b * strips;
+    for (Index p = n * b / kBinBlocks; p < n * (b + 1) / kBinBlocks; ++p)
+      sorted_[cursor[strip_of(p)]++] = p;
+  }
 }
 
 template <int Dim>

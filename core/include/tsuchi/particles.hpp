@@ -60,7 +60,8 @@ struct Particles {
     auto apply = [&](auto& field, int components) {
       auto old = field;
       for (Index q = 0; q < count; ++q)
-        for (int c = 0; c < components; ++c) field[q * components + c] = old[order[q] * components + c];
+        for (int c = 0; c < components; ++c)
+          field[q * components + c] = old[order[q] * components + c];
     };
     apply(position, Dim);
     apply(reference_position, Dim);

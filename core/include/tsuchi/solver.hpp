@@ -18,8 +18,16 @@ enum class Scheme { usf, usl, musl };
 const char* to_string(Scheme scheme);
 
 // Wall time spent in each phase of the step since the start [s] (for `tsuchi bench`).
-enum Phase : int { kShapePhase, kBinPhase, kP2GPhase, kGridPhase, kConditionPhase, kG2PPhase,
-                   kStressPhase, kPhaseCount };
+enum Phase : int {
+  kShapePhase,
+  kBinPhase,
+  kP2GPhase,
+  kGridPhase,
+  kConditionPhase,
+  kG2PPhase,
+  kStressPhase,
+  kPhaseCount
+};
 const char* phase_name(int phase);
 
 template <int Dim>
@@ -75,12 +83,14 @@ class Solver {
   };
   std::vector<Chunk> chunks_;
   int strip_axis_ = 0;
-  int strip_width_ = 1;                   // cells per strip
-  std::vector<Index> strip_begin_;        // particles of strip s: sorted_[strip_begin_[s] ..)
-  std::vector<Index> sorted_;             // particle indices sorted by strip (stable)
-  std::vector<double> scratch_;           // per-thread work arrays for the stress update
-  std::vector<double> material_modulus_;  // current max wave modulus per material [Pa]
-  std::vector<double> chunk_modulus_;     // per chunk, reduced in a fixed order
+  int strip_width_ = 1;                    // cells per strip
+  std::vector<Index> strip_begin_;         // particles of strip s: sorted_[strip_begin_[s] ..)
+  std::vector<Index> sorted_;              // particle indices sorted by strip (stable)
+  static constexpr Index kBinBlocks = 64;  // particle blocks of the parallel counting sort
+  std::vector<Index> bin_counts_;          // kBinBlocks x strips
+  std::vector<double> scratch_;            // per-thread work arrays for the stress update
+  std::vector<double> material_modulus_;   // current max wave modulus per material [Pa]
+  std::vector<double> chunk_modulus_;      // per chunk, reduced in a fixed order
   std::vector<Index> chunk_failure_;
   std::vector<std::string> chunk_message_;
   std::array<double, kPhaseCount> phase_seconds_{};
