@@ -61,7 +61,7 @@ TEST(Scenario, UnknownKeyNamesLineColumnAndNearest) {
 TEST(Scenario, WrongTypeIsAnError) {
   const std::string e = error_of(replace(kGood, "cell_size: 0.1", "cell_size: fine"));
   EXPECT_NE(e.find("case.yaml:2:51"), std::string::npos) << e;
-  EXPECT_NE(e.find("expected a real number, got 'fine'"), std::string::npos) << e;
+  EXPECT_NE(e.find("expected a finite real number, got 'fine'"), std::string::npos) << e;
 }
 
 TEST(Scenario, OutOfRangeParameterNamesTheRange) {

@@ -55,7 +55,9 @@ NodePtr make(Expression::Node::Kind kind, NodePtr a = nullptr, NodePtr b = nullp
 
 class Parser {
  public:
-  explicit Parser(const std::string& text) : s_(text) {}
+  explicit Parser(const std::string& text) : s_(text) {
+    if (text.size() > 2000) fail("longer than 2000 characters");
+  }
   NodePtr parse() {
     NodePtr n = sum();
     skip();
@@ -112,6 +114,7 @@ class Parser {
     return n;
   }
   NodePtr primary() {
+    if (++depth_ > 100) fail("nested too deeply");
     skip();
     if (i_ >= s_.size()) fail("expression ends too early");
     if (accept('(')) {
@@ -122,7 +125,12 @@ class Parser {
     const char c = s_[i_];
     if (std::isdigit(static_cast<unsigned char>(c)) || c == '.') {
       std::size_t used = 0;
-      const double v = std::stod(s_.substr(i_), &used);
+      double v = 0.0;
+      try {
+        v = std::stod(s_.substr(i_), &used);
+      } catch (const std::exception&) {
+        fail("the number is out of range");
+      }
       i_ += used;
       auto n = std::make_shared<Expression::Node>();
       n->value = v;
@@ -169,6 +177,7 @@ class Parser {
 
   const std::string& s_;
   std::size_t i_ = 0;
+  int depth_ = 0;  // primaries entered (bounds the recursion)
 };
 }  // namespace
 

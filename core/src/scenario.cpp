@@ -95,8 +95,9 @@ class Builder {
       top.fail("tsuchi", "this Tsuchi reads scenario version " + std::to_string(kScenarioVersion) +
                              ", the file says " + std::to_string(version));
     title_ = top.string("title", fs::path(file_).stem().string());
-    dimension_ = static_cast<int>(top.integer("dimension", 2));
-    if (dimension_ != 2 && dimension_ != 3) top.fail("dimension", "must be 2 (plane strain) or 3");
+    const long dimension = top.integer("dimension", 2);
+    if (dimension != 2 && dimension != 3) top.fail("dimension", "must be 2 (plane strain) or 3");
+    dimension_ = static_cast<int>(dimension);
     load_plugins(top);
     if (dimension_ == 2) return build_dim<2>(top);
     return build_dim<3>(top);
@@ -176,18 +177,21 @@ class Builder {
       g.origin[d] = origin[d];
       const double n = extent[d] / g.cell_size;
       const double rounded = std::round(n);
-      if (!(extent[d] > 0.0) || std::fabs(n - rounded) > 1e-6 * std::max(1.0, n))
+      if (!(extent[d] > 0.0) || std::fabs(n - rounded) > 1e-6 * std::max(1.0, n) || rounded < 1.0)
         grid.fail("extent", std::string("the extent in ") + axis_name(d) + " (" +
                                 std::to_string(extent[d]) +
                                 " m) must be a positive whole number "
                                 "of cells of size " +
                                 std::to_string(g.cell_size) + " m");
+      if (rounded > 2.0e9)
+        grid.fail("cell_size", "the grid would have more than 2e9 cells in a row");
       g.cells[d] = static_cast<int>(rounded);
       g.nodes[d] = g.cells[d] + 1;
     }
     double nodes = 1.0;
     for (int d = 0; d < Dim; ++d) nodes *= g.nodes[d];
     if (nodes > 2.0e9) grid.fail("cell_size", "the grid would have more than 2e9 nodes");
+    // Node ids are 32-bit (NodeId); 2e9 < 2^31 - 1.
     grid.finish({"origin", "extent", "cell_size"});
     top.resolved()["grid"] = grid.resolved();
   }
@@ -271,9 +275,10 @@ class Builder {
                                " Materials: " + all);
       }
       body.material = static_cast<int>(it - names.begin());
-      body.particles_per_cell = static_cast<int>(b.integer("particles_per_cell", 2));
-      if (body.particles_per_cell < 1 || body.particles_per_cell > 16)
+      const long per_cell = b.integer("particles_per_cell", 2);
+      if (per_cell < 1 || per_cell > 16)
         b.fail("particles_per_cell", "must be 1 to 16 (particles per cell in each direction)");
+      body.particles_per_cell = static_cast<int>(per_cell);
       read_region<Dim>(b, body.region);
       read_velocity<Dim>(b, body);
       b.finish({"name", "material", "particles_per_cell", "box", "circle", "sphere", "polygon",
@@ -364,7 +369,7 @@ class Builder {
                            b.context() + ".velocity: expected a number or an expression");
         try {
           body.velocity[d] = Expression::parse(c.Scalar());
-        } catch (const std::invalid_argument& e) {
+        } catch (const std::exception& e) {
           throw InputError(location_of(c, file_), b.context() + ".velocity: " + e.what());
         }
         resolved.push_back(c.Scalar());
@@ -391,20 +396,25 @@ class Builder {
       const double sub = g.cell_size / n;
       std::array<int, Dim> lo{}, hi{};
       for (int d = 0; d < Dim; ++d) {
-        lo[d] = std::max(
-            0, static_cast<int>(std::floor((body.region.lo[d] - g.origin[d]) / g.cell_size)));
-        hi[d] =
-            std::min(g.cells[d],
-                     static_cast<int>(std::ceil((body.region.hi[d] - g.origin[d]) / g.cell_size)));
+        // clamped to the grid in floating point, before any conversion to int
+        const double first = std::floor((body.region.lo[d] - g.origin[d]) / g.cell_size);
+        const double last = std::ceil((body.region.hi[d] - g.origin[d]) / g.cell_size);
+        lo[d] = static_cast<int>(std::clamp(first, 0.0, static_cast<double>(g.cells[d])));
+        hi[d] = static_cast<int>(std::clamp(last, 0.0, static_cast<double>(g.cells[d])));
       }
       // Walk the sub-cells of the cells covering the region; keep the centres inside it.
       std::array<int, Dim> idx{};
-      std::array<int, Dim> count{};
+      std::array<Index, Dim> count{};
       Index total = 1;
       for (int d = 0; d < Dim; ++d) {
-        count[d] = std::max(0, hi[d] - lo[d]) * n;
+        count[d] = static_cast<Index>(std::max(0, hi[d] - lo[d])) * n;
         total *= count[d];
       }
+      if (total > 2000000000)
+        throw InputError(body.where, "body '" + body.name + "' would need " +
+                                         std::to_string(total) +
+                                         " candidate particles; use a coarser grid or fewer "
+                                         "particles per cell");
       std::size_t before = per_material[body.material].size();
       for (Index k = 0; k < total; ++k) {
         Index rest = k;
@@ -490,7 +500,13 @@ class Builder {
           if (other == name) block->fail("name", "condition name '" + name + "' is used twice");
         const ParameterSet params =
             read_parameters(*block, e.schema, Dim, "boundary condition '" + e.name + "'");
-        solver.conditions.push_back(e.template condition_factory<Dim>()(params));
+        auto condition = e.template condition_factory<Dim>()(params);
+        try {  // select node sets now, so that `tsuchi check` reports empty ones with a location
+          condition->initialize(solver.grid.geometry, solver.particles);
+        } catch (const InputError& error) {
+          throw InputError(block->where(), context + ": " + error.what());
+        }
+        solver.conditions.push_back(std::move(condition));
         solver.condition_names.push_back(name);
         resolved.push_back(block->resolved());
       }

@@ -33,6 +33,10 @@ RunSummary SimulationOf<Dim>::run(const RunOptions& options,
   // Events are compared with a tolerance of a millionth of a step so that round-off in the
   // accumulated time never skips or doubles one.
   const double end = time.duration;
+  // The first event time strictly after t (robust to intervals far below t's resolution).
+  auto next_event = [](double t, double interval) {
+    return interval * (std::floor(t / interval) + 1.0);
+  };
   double next_field = output.field_interval;
   double next_series = output.series_interval;
   double last_dt = 0.0;
@@ -47,6 +51,9 @@ RunSummary SimulationOf<Dim>::run(const RunOptions& options,
     while (solver.time < end * (1.0 - 1e-12)) {
       double dt = solver.time_step();
       if (solver.time + dt > end) dt = end - solver.time;
+      if (solver.time + dt == solver.time)
+        throw RunError("the time step " + std::to_string(dt) +
+                       " s is too small to advance t = " + std::to_string(solver.time) + " s");
       solver.advance(dt);
       last_dt = dt;
       fields_current = false;
@@ -57,12 +64,12 @@ RunSummary SimulationOf<Dim>::run(const RunOptions& options,
         writer->record_series(solver, dt);
         series_current = true;
         if (output.series_interval > 0.0)
-          while (next_series <= solver.time + tol) next_series += output.series_interval;
+          next_series = next_event(solver.time + tol, output.series_interval);
       }
       if (writer && output.field_interval > 0.0 && solver.time + tol >= next_field) {
         writer->write_fields(solver);
         fields_current = true;
-        while (next_field <= solver.time + tol) next_field += output.field_interval;
+        next_field = next_event(solver.time + tol, output.field_interval);
       }
       const auto now = Clock::now();
       if (options.progress && std::chrono::duration<double>(now - last_report).count() > 2.0) {

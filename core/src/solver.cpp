@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <exception>
 #include <sstream>
 
 #include "tsuchi/error.hpp"
@@ -54,6 +55,27 @@ class PhaseTimer {
 };
 }  // namespace
 
+namespace {
+// Exceptions never leave an OpenMP region: each block keeps its own, and the first one (in
+// block order) is raised after the region as a RunError saying which phase failed.
+void rethrow_first(std::vector<std::exception_ptr>& errors, const std::string& what) {
+  for (auto& e : errors) {
+    if (!e) continue;
+    std::exception_ptr first = e;
+    for (auto& other : errors) other = nullptr;
+    try {
+      std::rethrow_exception(first);
+    } catch (const RunError&) {
+      throw;
+    } catch (const std::exception& x) {
+      throw RunError(what + ": " + x.what());
+    } catch (...) {
+      throw RunError(what + ": unknown exception");
+    }
+  }
+}
+}  // namespace
+
 const char* hook_name(Hook hook) {
   switch (hook) {
     case kNodalMomentum:
@@ -71,15 +93,13 @@ const char* hook_name(Hook hook) {
 template <int Dim>
 void Solver<Dim>::initialize() {
   if (!shape) throw InputError("no shape function was set");
-  if (laws.size() != particles.materials.size())
-    throw InputError("each material needs one constitutive law");
+  if (laws.size() != particles.materials.size() || material_names.size() != laws.size())
+    throw InputError("each material needs one constitutive law and a name");
+  if (condition_names.size() != conditions.size()) throw InputError("each condition needs a name");
   if (particles.count == 0) throw InputError("the model has no particles (bodies are empty)");
   grid.allocate(grid.geometry);
   stencils.allocate(particles.count, shape->support_width());
-
-  // Scatter strips run along the direction with the most cells, so that a tall, thin model
-  // still has many strips. A strip of W cells is wider than any stencil's overlap, so strips
-  // of one colour (every second strip) never touch the same node.
+  shape_errors_.assign((particles.count + kShapeBlock - 1) / kShapeBlock, nullptr);
   // Scatter strips: slabs of cells across one axis. A particle belongs to the strip of its
   // stencil's lowest node; with strips of W - 1 cells (at least one), strips of one colour
   // (every second strip) never touch the same node. The strips run across the last axis, the
@@ -106,6 +126,7 @@ void Solver<Dim>::initialize() {
       chunks_.push_back({m, b, std::min(b + kLawChunk, range.end)});
   }
   const auto& chunks = chunks_;
+  chunk_errors_.assign(chunks.size(), nullptr);
   chunk_modulus_.assign(chunks.size(), 0.0);
   chunk_failure_.assign(chunks.size(), -1);
   chunk_message_.assign(chunks.size(), std::string());
@@ -141,6 +162,7 @@ void Solver<Dim>::sort_particles_by_cell() {
 
 template <int Dim>
 double Solver<Dim>::time_step() const {
+  if (!initialized_) throw RunError("Solver::time_step called before initialize()");
   if (fixed_dt > 0.0) return fixed_dt;
   // dt = C h / max_p (c_p + |v_p|), c_p = sqrt((K + 4G/3) / rho_p).
   double max_speed = 0.0;
@@ -152,7 +174,8 @@ double Solver<Dim>::time_step() const {
       double v2 = 0.0;
       for (int d = 0; d < Dim; ++d)
         v2 += particles.velocity[p * Dim + d] * particles.velocity[p * Dim + d];
-      max_speed = std::max(max_speed, std::sqrt(modulus / particles.density[p]) + std::sqrt(v2));
+      const double speed = std::sqrt(modulus / particles.density[p]) + std::sqrt(v2);
+      max_speed = std::max(max_speed, std::isnan(speed) ? INFINITY : speed);  // NaN stops the run
     }
   }
   if (!(max_speed > 0.0) || !std::isfinite(max_speed))
@@ -209,9 +232,21 @@ void Solver<Dim>::evaluate_shape_functions() {
     batch.initial_half_width = particles.initial_half_width.data();
     batch.half_width = particles.half_width.data();
     batch.table = &stencils;
-    const Index outside = shape->evaluate(grid.geometry, batch);
-    if (outside >= 0) first_outside = std::min(first_outside, outside);
+    try {
+      const Index outside = shape->evaluate(grid.geometry, batch);
+      if (outside >= 0) first_outside = std::min(first_outside, outside);
+    } catch (...) {
+      shape_errors_[b] = std::current_exception();
+    }
   }
+  rethrow_first(shape_errors_, "the shape function failed at step " + std::to_string(step));
+#ifndef NDEBUG  // a plugin's node ids must lie in the grid
+  const Index nodes = grid.node_count();
+  for (const NodeId n : stencils.node)
+    if (n < 0 || n >= nodes)
+      throw RunError("the shape function returned node id " + std::to_string(n) +
+                     " outside the grid");
+#endif
   if (first_outside < particles.count) {
     const Index p = first_outside;
     std::ostringstream msg;
@@ -310,7 +345,7 @@ void Solver<Dim>::map_to_grid(bool mass, bool momentum, bool force) {
               {sv[XX], sv[XY], sv[XZ]}, {sv[XY], sv[YY], sv[YZ]}, {sv[XZ], sv[YZ], sv[ZZ]}};
           for (int j = 0; j < S; ++j) {
             const Index e = p * S + j;
-            const NodeId n = stencils.node[e];
+            const Index n = stencils.node[e];
             const double w = stencils.weight[e];
             const double* g = &stencils.gradient[e * Dim];
             if (mass) grid.mass[n] += w * m;  // eq. 60
@@ -345,7 +380,7 @@ void Solver<Dim>::compute_nodal_velocity() {
 template <int Dim>
 void Solver<Dim>::apply_conditions(Hook hook, double dt) {
   PhaseTimer timer(phase_seconds_[kConditionPhase]);
-  StepView<Dim> view{grid, particles, stencils, StepContext{step, time, dt}};
+  StepView<Dim> view{grid, particles, stencils, StepContext{step, time, dt, scheme}};
   for (auto& condition : conditions)
     if (condition->hooks() & hook) condition->apply(hook, view);
 }
@@ -374,7 +409,7 @@ void Solver<Dim>::update_particles(double dt) {
     double dx[Dim] = {}, dv[Dim] = {};
     for (int j = 0; j < S; ++j) {
       const Index e = p * S + j;
-      const NodeId n = stencils.node[e];
+      const Index n = stencils.node[e];
       const double w = stencils.weight[e];
       for (int d = 0; d < Dim; ++d) {
         dx[d] += w * grid.velocity[n * Dim + d];
@@ -421,7 +456,7 @@ void Solver<Dim>::update_stress(double dt) {
       double L[3][3] = {};
       for (int j = 0; j < S; ++j) {
         const Index e = p * S + j;
-        const double* v = &grid.velocity[stencils.node[e] * Dim];
+        const double* v = &grid.velocity[static_cast<Index>(stencils.node[e]) * Dim];
         const double* g = &stencils.gradient[e * Dim];
         for (int a = 0; a < Dim; ++a)
           for (int b = 0; b < Dim; ++b) L[a][b] += v[a] * g[b];
@@ -453,7 +488,12 @@ void Solver<Dim>::update_stress(double dt) {
                   (chunk.begin - range.begin) * range.state_count;
     batch.density = &particles.density[chunk.begin];
     batch.dt = dt;
-    laws[chunk.material]->update(batch);
+    try {
+      laws[chunk.material]->update(batch);
+    } catch (...) {
+      chunk_errors_[c] = std::current_exception();
+      continue;
+    }
     chunk_modulus_[c] = batch.max_wave_modulus;
     chunk_failure_[c] = batch.failed >= 0 ? chunk.begin + batch.failed : -1;
     if (batch.failed >= 0) chunk_message_[c] = batch.failure;
@@ -470,15 +510,24 @@ void Solver<Dim>::update_stress(double dt) {
         particles.strain[p * kVoigt + k] += de[k];
         finite = finite && std::isfinite(sv[k]);
       }
-      particles.internal_energy[p] += work * particles.volume[p];
-      particles.density[p] /= 1.0 + de[XX] + de[YY] + de[ZZ];  // eq. 70
+      const double volume_ratio = 1.0 + de[XX] + de[YY] + de[ZZ];
+      const double volume_before = particles.volume[p];
+      particles.density[p] /= volume_ratio;  // eq. 70
       particles.volume[p] = particles.mass[p] / particles.density[p];
+      particles.internal_energy[p] += work * 0.5 * (volume_before + particles.volume[p]);
       if (!finite && chunk_failure_[c] < 0) {
         chunk_failure_[c] = p;
         chunk_message_[c] = "the stress is not finite";
       }
+      if (!(volume_ratio > 0.0) && chunk_failure_[c] < 0) {
+        chunk_failure_[c] = p;
+        chunk_message_[c] =
+            "the particle's volume collapsed (1 + tr d_eps = " + std::to_string(volume_ratio) +
+            "); reduce the time step";
+      }
     }
   }
+  rethrow_first(chunk_errors_, "a constitutive law failed at step " + std::to_string(step));
   for (std::size_t m = 0; m < material_modulus_.size(); ++m) material_modulus_[m] = 0.0;
   for (Index c = 0; c < nchunks; ++c) {
     double& modulus = material_modulus_[chunks[c].material];

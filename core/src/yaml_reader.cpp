@@ -32,17 +32,14 @@ std::string describe(const YAML::Node& node) {
   }
 }
 
+// A finite real number (inf and nan are refused: no scenario value needs them).
 bool parse_real(const YAML::Node& node, double& out) {
   if (!node.IsScalar()) return false;
   const std::string& text = node.Scalar();
-  if (text == "inf" || text == ".inf") {
-    out = INFINITY;
-    return true;
-  }
   try {
     std::size_t used = 0;
     out = std::stod(text, &used);
-    return used == text.size();
+    return used == text.size() && std::isfinite(out);
   } catch (...) {
     return false;
   }
@@ -78,7 +75,7 @@ double as_real(const YAML::Node& node, const std::string& file, const std::strin
   double v = 0.0;
   if (!parse_real(node, v))
     throw InputError(location_of(node, file),
-                     what + ": expected a real number, got " + describe(node));
+                     what + ": expected a finite real number, got " + describe(node));
   return v;
 }
 
@@ -87,6 +84,14 @@ MapReader::MapReader(const YAML::Node& node, std::string file, std::string conte
   if (!node_.IsMap())
     throw InputError(location_of(node_, file_),
                      context_ + ": expected a mapping (key: value lines), got " + describe(node_));
+  std::set<std::string> keys;  // yaml-cpp keeps duplicate keys and reads the first: refuse them
+  for (const auto& kv : node_) {
+    if (!kv.first.IsScalar())
+      throw InputError(location_of(kv.first, file_), context_ + ": keys must be plain names");
+    if (!keys.insert(kv.first.Scalar()).second)
+      throw InputError(location_of(kv.first, file_),
+                       context_ + ": key '" + kv.first.Scalar() + "' is given twice");
+  }
   resolved_ = YAML::Node(YAML::NodeType::Map);
 }
 
@@ -124,7 +129,7 @@ YAML::Node MapReader::optional_node(const std::string& key) {
 double MapReader::real(const std::string& key) {
   const YAML::Node v = node(key);
   double out = 0.0;
-  if (!parse_real(v, out)) fail(key, "expected a real number, got " + describe(v));
+  if (!parse_real(v, out)) fail(key, "expected a finite real number, got " + describe(v));
   resolved_[key] = out;
   return out;
 }
@@ -175,8 +180,9 @@ std::vector<double> MapReader::reals(const std::string& key, std::size_t length)
   for (const auto& item : v) {
     double x = 0.0;
     if (!parse_real(item, x))
-      throw InputError(location_of(item, file_),
-                       context_ + "." + key + ": expected a real number, got " + describe(item));
+      throw InputError(
+          location_of(item, file_),
+          context_ + "." + key + ": expected a finite real number, got " + describe(item));
     out.push_back(x);
   }
   if (length && out.size() != length)
@@ -264,9 +270,13 @@ ParameterSet read_parameters(MapReader& block, const Schema& schema, int dimensi
         throw InputError(block.where(), block.context() + ": " + plugin + " needs parameter '" +
                                             spec.name + "'" + unit + ": " + spec.doc);
       ParamValue v = *spec.default_value;
-      if (auto* list = std::get_if<std::vector<double>>(&v);
-          list && spec.list_length < 0 && list->size() == 1)
-        list->assign(dimension, list->front());
+      if (auto* list = std::get_if<std::vector<double>>(&v)) {
+        if (spec.list_length < 0 && list->size() == 1) list->assign(dimension, list->front());
+        const std::size_t want = spec.list_length < 0 ? dimension : spec.list_length;
+        if (spec.list_length != 0 && list->size() != want)
+          throw InputError(block.where(), plugin + ": the default of '" + spec.name +
+                                              "' has the wrong length (a bug in the plugin)");
+      }
       set.set(spec.name, v, block.where());
       block.mark_used(spec.name);
       block.resolved()[spec.name] = YAML::Load(format_value(v));

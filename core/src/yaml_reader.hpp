@@ -51,7 +51,7 @@ class MapReader {
 
  private:
   YAML::Node value(const std::string& key);
-  YAML::Node node_;
+  const YAML::Node node_;  // const: look-ups never insert keys into the user's document
   std::string file_, context_;
   std::set<std::string> used_;
   std::vector<std::string> read_order_;

@@ -11,7 +11,7 @@
 namespace tsuchi {
 
 enum Hook : unsigned {
-  kNodalMomentum = 1u << 0,     // after eq. 60: mass and velocity (momentum / mass) on the grid
+  kNodalMomentum = 1u << 0,     // after eq. 60: mass and v^k = (m v) / m (USF's stress uses v^k)
   kNodalForce = 1u << 1,        // after eq. 61a: add external nodal forces (eq. 61b)
   kGridVelocity = 1u << 2,      // after eqs. 62-63: constrain v^L and a
   kRemappedVelocity = 1u << 3,  // after eq. 66 (MUSL): constrain v^{k+1}
@@ -22,6 +22,7 @@ struct StepContext {
   Index step = 0;     // step number, from 0
   double time = 0.0;  // simulated time at the start of the step [s]
   double dt = 0.0;    // [s]
+  Scheme scheme = Scheme::musl;
 };
 
 template <int Dim>

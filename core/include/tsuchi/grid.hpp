@@ -69,12 +69,12 @@ struct Grid {
   Index node_count() const { return geometry.node_count(); }
 
   // Impose velocity component `d` of node `n` to `value` after the grid update (eq. 63),
-  // keeping the acceleration consistent (eq. 65 uses it). Returns the force the constraint
-  // applied to the node, m_i * (a_new - a_old) [N].
-  double prescribe_velocity(NodeId n, int d, double value, double dt) {
+  // keeping the acceleration consistent with the velocity the node had after P2G, v_start
+  // (eq. 65 uses it): a = (value - v_start) / dt. Returns the force the constraint applied to
+  // the node, m_i (a_new - a_old) [N].
+  double prescribe_velocity(NodeId n, int d, double value, double v_start, double dt) {
     double& v = velocity[static_cast<Index>(n) * Dim + d];
     double& a = acceleration[static_cast<Index>(n) * Dim + d];
-    const double v_start = v - a * dt;  // v^k
     const double a_new = (value - v_start) / dt;
     const double reaction = mass[n] * (a_new - a);
     a = a_new;

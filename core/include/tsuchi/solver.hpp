@@ -2,6 +2,7 @@
 // The explicit MPM solver. One step (advance) reads top to bottom like the seed's equations
 // 2.2.1-60 to 70; USF, USL and MUSL (the default) are options of the same loop.
 #include <array>
+#include <exception>
 #include <memory>
 #include <string>
 #include <vector>
@@ -13,9 +14,6 @@
 #include "tsuchi/shape.hpp"
 
 namespace tsuchi {
-
-enum class Scheme { usf, usl, musl };
-const char* to_string(Scheme scheme);
 
 // Wall time spent in each phase of the step since the start [s] (for `tsuchi bench`).
 enum Phase : int {
@@ -92,6 +90,8 @@ class Solver {
   std::vector<double> material_modulus_;   // current max wave modulus per material [Pa]
   std::vector<double> chunk_modulus_;      // per chunk, reduced in a fixed order
   std::vector<Index> chunk_failure_;
+  std::vector<std::exception_ptr> chunk_errors_;  // exceptions of law calls, per chunk
+  std::vector<std::exception_ptr> shape_errors_;  // exceptions of shape calls, per block
   std::vector<std::string> chunk_message_;
   std::array<double, kPhaseCount> phase_seconds_{};
   int scratch_threads_ = 0;

@@ -22,4 +22,8 @@ enum Voigt : int { XX = 0, YY = 1, ZZ = 2, YZ = 3, XZ = 4, XY = 5 };
 // w[0] = W_yz, w[1] = W_xz, w[2] = W_xy. In 2-D only W_xy is non-zero.
 inline constexpr int kSpin = 3;
 
+// The update scheme of the step (docs/theory.md): when the stress is updated.
+enum class Scheme { usf, usl, musl };
+const char* to_string(Scheme scheme);
+
 }  // namespace tsuchi

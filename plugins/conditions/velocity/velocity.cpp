@@ -1,10 +1,11 @@
 // `velocity`: prescribe velocity components on a node set (a grid face or a box): fixed
 // supports (value 0), rollers (one component) or a driven boundary. Imposed after the grid
-// update (with the acceleration made consistent, eq. 65), after the MUSL re-map (eq. 66) and,
-// for USF, on the nodal velocities used for the stress update. Reaction: the force the
-// constraint applied in the grid update, summed over its nodes.
+// update, with the acceleration made consistent with the velocity mapped from the particles,
+// a = (v_prescribed - v^k) / dt, so that the particles' velocity update (eq. 65) sees the whole
+// constraint; again after the MUSL re-map (eq. 66); and, for USF, on the nodal velocities used
+// for the stress update. Reaction: the force the constraint applied in the grid update,
+// m (a_new - a), summed over its nodes.
 #include <array>
-#include <optional>
 
 #include "tsuchi/abi.hpp"
 #include "tsuchi/node_set.hpp"
@@ -35,20 +36,37 @@ class VelocityCondition final : public BoundaryCondition<Dim> {
   void initialize(const GridGeometry<Dim>& grid, const Particles<Dim>&) override {
     nodes_ = select_nodes(grid, selection_);
     if (nodes_.empty())
-      throw InputError("velocity condition on " + selection_.description + " selects no grid node");
+      throw InputError("the velocity condition's " + selection_.description +
+                       " selects no grid node; check box_min and box_max against the grid");
+    mapped_velocity_.assign(nodes_.size() * components_.size(), 0.0);
   }
 
   void apply(Hook hook, StepView<Dim>& view) override {
     Grid<Dim>& grid = view.grid;
-    if (hook == kGridVelocity) {
-      reaction_.fill(0.0);
-      for (const NodeId n : nodes_)
-        for (const int d : components_)
-          reaction_[d] += grid.prescribe_velocity(n, d, value_[d], view.context.dt);
-      return;
+    const std::size_t nc = components_.size();
+    switch (hook) {
+      case kNodalMomentum:  // keep v^k; USF updates the stress with the constrained v^k
+        for (std::size_t k = 0; k < nodes_.size(); ++k)
+          for (std::size_t c = 0; c < nc; ++c) {
+            double& v = grid.velocity[static_cast<Index>(nodes_[k]) * Dim + components_[c]];
+            mapped_velocity_[k * nc + c] = v;
+            if (view.context.scheme == Scheme::usf) v = value_[components_[c]];
+          }
+        break;
+      case kGridVelocity:
+        reaction_.fill(0.0);
+        for (std::size_t k = 0; k < nodes_.size(); ++k)
+          for (std::size_t c = 0; c < nc; ++c) {
+            const int d = components_[c];
+            reaction_[d] += grid.prescribe_velocity(nodes_[k], d, value_[d],
+                                                    mapped_velocity_[k * nc + c], view.context.dt);
+          }
+        break;
+      default:  // kRemappedVelocity (MUSL)
+        for (const NodeId n : nodes_)
+          for (const int d : components_)
+            grid.velocity[static_cast<Index>(n) * Dim + d] = value_[d];
     }
-    for (const NodeId n : nodes_)
-      for (const int d : components_) grid.velocity[static_cast<Index>(n) * Dim + d] = value_[d];
   }
 
   std::vector<std::string> reaction_names() const override {
@@ -63,6 +81,7 @@ class VelocityCondition final : public BoundaryCondition<Dim> {
   std::vector<int> components_;
   std::array<double, 3> value_{};
   std::vector<NodeId> nodes_;
+  std::vector<double> mapped_velocity_;  // v^k of each constrained component, this step
   std::array<double, 3> reaction_{};
 };
 
