@@ -83,7 +83,8 @@ int bench(const std::vector<std::string>& args) {
               << ")  arrays " << solver.bytes_per_particle() << " B/particle  peak RSS "
               << usage.ru_maxrss / 1024.0 << " MiB\n    time per step by phase [ms]:";
     for (int phase = 0; phase < kPhaseCount; ++phase)
-      std::cout << "  " << phase_name(phase) << " " << 1e3 * solver.phase_seconds()[phase] / (steps + 1);
+      std::cout << "  " << phase_name(phase) << " "
+                << 1e3 * solver.phase_seconds()[phase] / (steps + 1);
     std::cout << "\n";
   }
   return 0;

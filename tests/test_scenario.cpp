@@ -113,4 +113,30 @@ TEST(Scenario, OtherMistakes) {
             std::string::npos);
 }
 
+TEST(Scenario, MalformedValuesAreRefusedWithALocation) {
+  std::string e =
+      error_of(replace(kGood, "time: {duration: 0.01}", "time: {duration: 0.01, duration: 5}"));
+  EXPECT_NE(e.find("case.yaml:9:24"), std::string::npos) << e;
+  EXPECT_NE(e.find("key 'duration' is given twice"), std::string::npos) << e;
+  e = error_of(replace(kGood, "time: {duration: 0.01}", "time: {duration: .inf}"));
+  EXPECT_NE(e.find("expected a finite real number, got '.inf'"), std::string::npos) << e;
+  e = error_of(replace(kGood, "cell_size: 0.1", "cell_size: nan"));
+  EXPECT_NE(e.find("expected a finite real number"), std::string::npos) << e;
+  e = error_of(replace(kGood, "box: {min: [0.2, 0.2], max: [0.8, 0.6]}",
+                       "box: {min: [0.2, 0.2], max: [0.8, 0.6]}, velocity: [\"1e999 * x\", 0]"));
+  EXPECT_NE(e.find("case.yaml:6:"), std::string::npos) << e;
+  EXPECT_NE(e.find("out of range"), std::string::npos) << e;
+  e = error_of(std::string(kGood) + "dimension: 4294967298\n");
+  EXPECT_NE(e.find("must be 2 (plane strain) or 3"), std::string::npos) << e;
+  e = error_of(replace(kGood, "cell_size: 0.1", "cell_size: 1e-12"));
+  EXPECT_NE(e.find("more than 2e9"), std::string::npos) << e;
+}
+
+TEST(Scenario, EmptyNodeSetIsFoundWhenChecking) {
+  const std::string e =
+      error_of(replace(kGood, "face: y_min, ", "box_min: [5, 5], box_max: [6, 6], "));
+  EXPECT_NE(e.find("case.yaml:8:5: conditions[0]:"), std::string::npos) << e;
+  EXPECT_NE(e.find("selects no grid node"), std::string::npos) << e;
+}
+
 }  // namespace

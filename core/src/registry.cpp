@@ -58,12 +58,24 @@ void Registry::add(PluginEntry e) {
 }
 
 void Registry::load_library(const std::string& file) {
-  // RTLD_LOCAL: a plugin's own symbols never satisfy another plugin's references.
+  std::error_code ec;
+  const std::string canonical = fs::weakly_canonical(fs::path(file), ec).string();
+  if (!loaded_files_.insert(ec ? file : canonical).second) return;  // already loaded
+  // RTLD_LOCAL: a plugin's own symbols never satisfy another plugin's references. Loading runs
+  // the library's static initialisers before the descriptor can be read: a limit of dlopen.
   void* handle = dlopen(file.c_str(), RTLD_NOW | RTLD_LOCAL);
   if (!handle) {
     const char* why = dlerror();
-    throw InputError("cannot load plugin file " + file + ": " + (why ? why : "unknown error"));
+    throw InputError("cannot load plugin file " + file + ": " + (why ? why : "unknown error") +
+                     " (a plugin built against another Tsuchi or missing a library?)");
   }
+  struct Closer {  // a refused library is closed again
+    void* handle;
+    bool keep = false;
+    ~Closer() {
+      if (!keep) dlclose(handle);
+    }
+  } closer{handle};
   using Entry = const tsuchi_plugin_descriptor* (*)();
   auto entry_point = reinterpret_cast<Entry>(dlsym(handle, "tsuchi_plugin_entry"));
   if (!entry_point)
@@ -85,6 +97,12 @@ void Registry::load_library(const std::string& file) {
     throw InputError("plugin file " + file + " is a " + mode + " build, but this Tsuchi is a " +
                      TSUCHI_BUILD_MODE + " build: rebuild the plugin with the same " +
                      "CMAKE_BUILD_TYPE as Tsuchi");
+  if (d->layout != layout_fingerprint())
+    throw InputError("plugin file " + file +
+                     " was built with a compiler or standard library whose interface layout "
+                     "differs from this Tsuchi's: rebuild it with the compiler Tsuchi was "
+                     "built with");
+  closer.keep = true;  // never closed: objects and factories from the plugin live until exit
   libraries_.push_back({file, d->name ? d->name : "?", d->abi_version, mode});
   loading_ = file;
   try {
@@ -94,13 +112,12 @@ void Registry::load_library(const std::string& file) {
     throw;
   }
   loading_.clear();
-  // The handle is never closed: objects and factories from the plugin live until exit.
 }
 
 void Registry::load_directories(const std::vector<std::string>& directories) {
-  std::set<std::string> seen_names;
   for (const std::string& dir : directories) {
-    searched_.push_back(dir);
+    if (std::find(searched_.begin(), searched_.end(), dir) == searched_.end())
+      searched_.push_back(dir);
     std::error_code ec;
     if (!fs::is_directory(dir, ec)) continue;
     std::vector<fs::path> files;
@@ -111,7 +128,7 @@ void Registry::load_directories(const std::vector<std::string>& directories) {
     }
     std::sort(files.begin(), files.end());
     for (const fs::path& f : files) {
-      if (!seen_names.insert(f.filename().string()).second) continue;  // shadowed
+      if (!seen_names_.insert(f.filename().string()).second) continue;  // shadowed
       load_library(f.string());
     }
   }

@@ -128,12 +128,8 @@ class Builder {
       }
     }
     top.resolved()["plugin_path"] = resolved;
-    if (registry_.all().empty() && registry_.libraries().empty()) {
-      for (const auto& d : Registry::default_search_path()) dirs.push_back(d);
-      registry_.load_directories(dirs);
-    } else if (!dirs.empty()) {
-      registry_.load_directories(dirs);
-    }
+    for (const auto& d : Registry::default_search_path()) dirs.push_back(d);
+    registry_.load_directories(dirs);
   }
 
   template <int Dim>

@@ -7,6 +7,9 @@
 
 namespace tsuchi {
 
+InputError::~InputError() = default;
+RunError::~RunError() = default;
+
 std::string SourceLocation::str() const {
   if (line <= 0) return file.empty() ? std::string("<input>") : file;
   return (file.empty() ? std::string("<input>") : file) + ":" + std::to_string(line) + ":" +
@@ -52,39 +55,39 @@ std::string ParameterSpec::range_str() const {
 }
 
 Schema::Entry& Schema::Entry::at_least(double v) {
-  spec_.min = v;
-  spec_.min_inclusive = true;
+  spec().min = v;
+  spec().min_inclusive = true;
   return *this;
 }
 Schema::Entry& Schema::Entry::above(double v) {
-  spec_.min = v;
-  spec_.min_inclusive = false;
+  spec().min = v;
+  spec().min_inclusive = false;
   return *this;
 }
 Schema::Entry& Schema::Entry::at_most(double v) {
-  spec_.max = v;
-  spec_.max_inclusive = true;
+  spec().max = v;
+  spec().max_inclusive = true;
   return *this;
 }
 Schema::Entry& Schema::Entry::below(double v) {
-  spec_.max = v;
-  spec_.max_inclusive = false;
+  spec().max = v;
+  spec().max_inclusive = false;
   return *this;
 }
 Schema::Entry& Schema::Entry::fallback(ParamValue v) {
-  spec_.default_value = std::move(v);
+  spec().default_value = std::move(v);
   return *this;
 }
 Schema::Entry& Schema::Entry::one_of(std::vector<std::string> c) {
-  spec_.choices = std::move(c);
+  spec().choices = std::move(c);
   return *this;
 }
 Schema::Entry& Schema::Entry::length(int n) {
-  spec_.list_length = n;
+  spec().list_length = n;
   return *this;
 }
 Schema::Entry& Schema::Entry::optional() {
-  spec_.optional = true;
+  spec().optional = true;
   return *this;
 }
 
@@ -92,7 +95,7 @@ Schema::Entry Schema::add(ParameterSpec spec) {
   for (const auto& s : specs_)
     if (s.name == spec.name) throw InputError("parameter '" + spec.name + "' is declared twice");
   specs_.push_back(std::move(spec));
-  return Entry(specs_.back());
+  return Entry(specs_, specs_.size() - 1);
 }
 namespace {
 ParameterSpec spec_of(const std::string& name, ParamType type, const std::string& unit,

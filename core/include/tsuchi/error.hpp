@@ -4,6 +4,10 @@
 #include <stdexcept>
 #include <string>
 
+// Types thrown across the plugin boundary have default visibility and a key function in
+// libtsuchi, so their type information is one and the same in the app and in every plugin.
+#define TSUCHI_API __attribute__((visibility("default")))
+
 namespace tsuchi {
 
 // Where in a scenario file something was written (1-based line and column; 0 = unknown).
@@ -15,16 +19,18 @@ struct SourceLocation {
 };
 
 // Bad input: a scenario key, a parameter value, a plugin file or name.
-class InputError : public std::runtime_error {
+class TSUCHI_API InputError : public std::runtime_error {
  public:
+  ~InputError() override;
   explicit InputError(const std::string& what) : std::runtime_error(what) {}
   InputError(const SourceLocation& where, const std::string& what)
       : std::runtime_error(where.str() + ": " + what) {}
 };
 
 // A run that started and then failed (NaN stress, particle left the grid, plugin error).
-class RunError : public std::runtime_error {
+class TSUCHI_API RunError : public std::runtime_error {
  public:
+  ~RunError() override;
   explicit RunError(const std::string& what) : std::runtime_error(what) {}
 };
 

@@ -3,6 +3,7 @@
 // conditions) and the loader that fills it from plugin shared libraries.
 #include <functional>
 #include <memory>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -90,7 +91,8 @@ class Registry {
   // RTLD_LOCAL. Throws InputError naming the file on any failure.
   void load_library(const std::string& file);
   // Load every plugin library (libtsuchi_*.so) in the directories, in order. A file name
-  // found in an earlier directory shadows the same name in later ones.
+  // found in an earlier directory shadows the same name in later ones, also across calls on
+  // one registry; a file already loaded is not loaded again.
   void load_directories(const std::vector<std::string>& directories);
   // The default search path: TSUCHI_PLUGIN_PATH entries, then the build tree or install
   // prefix's plugin directory.
@@ -113,7 +115,9 @@ class Registry {
   std::vector<PluginEntry> entries_;
   std::vector<LoadedLibrary> libraries_;
   std::vector<std::string> searched_;
-  std::string loading_;  // file being registered
+  std::set<std::string> loaded_files_;  // canonical paths: a file is loaded once
+  std::set<std::string> seen_names_;    // file names: the first directory's file wins
+  std::string loading_;                 // file being registered
 };
 
 }  // namespace tsuchi

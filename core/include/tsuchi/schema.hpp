@@ -40,7 +40,7 @@ class Schema {
  public:
   class Entry {
    public:
-    explicit Entry(ParameterSpec& spec) : spec_(spec) {}
+    Entry(std::vector<ParameterSpec>& specs, std::size_t index) : specs_(specs), index_(index) {}
     Entry& at_least(double v);
     Entry& above(double v);
     Entry& at_most(double v);
@@ -51,7 +51,9 @@ class Schema {
     Entry& optional();     // may be left out, with no default
 
    private:
-    ParameterSpec& spec_;
+    ParameterSpec& spec() { return specs_[index_]; }
+    std::vector<ParameterSpec>& specs_;  // by index: stays valid when more are added
+    std::size_t index_;
   };
 
   Entry real(const std::string& name, const std::string& unit, const std::string& doc);
