@@ -54,12 +54,12 @@ RunSummary SimulationOf<Dim>::run(const RunOptions& options,
       if (solver.time + dt == solver.time)
         throw RunError("the time step " + std::to_string(dt) +
                        " s is too small to advance t = " + std::to_string(solver.time) + " s");
+      fields_current = false;  // the state changes from here on, even if the step fails
+      series_current = false;
       solver.advance(dt);
       last_dt = dt;
-      fields_current = false;
       if (observer) observer(solver);
       const double tol = 1e-6 * dt;
-      series_current = false;
       if (writer && (output.series_interval <= 0.0 || solver.time + tol >= next_series)) {
         writer->record_series(solver, dt);
         series_current = true;
