@@ -275,7 +275,15 @@ void Solver<Dim>::bin_particles() {
   const Index width = strip_width_;
   const Index n = particles.count;
   const NodeId* node = stencils.node.data();
-  auto strip_of = [&](Index p) { return (node[p * S] / stride) % nodes_along / width; };
+  // 32-bit divisions (node ids are 32-bit); no modulo when the strip axis is the last one.
+  const std::uint32_t stride32 = static_cast<std::uint32_t>(stride);
+  const std::uint32_t along32 = static_cast<std::uint32_t>(nodes_along);
+  const std::uint32_t width32 = static_cast<std::uint32_t>(width);
+  const bool last_axis = strip_axis_ == Dim - 1;
+  auto strip_of = [=](Index p) -> Index {
+    const std::uint32_t layer = static_cast<std::uint32_t>(node[p * S]) / stride32;
+    return (last_axis ? layer : layer % along32) / width32;
+  };
   Index* counts = bin_counts_.data();  // kBinBlocks x strips
 #pragma omp parallel for schedule(static)
   for (Index b = 0; b < kBinBlocks; ++b) {
