@@ -29,9 +29,7 @@ DiskResult run_disks(const std::string& scheme) {
   const auto start = global_quantities(solver.particles);
   DiskResult r{
       start.kinetic_energy + start.internal_energy, 0.0, start.kinetic_energy, 0.0, 0.0, ""};
-  RunOptions options;
-  options.progress = false;
-  options.write_output = false;
+  const RunOptions options = test::quiet_run();
   try {
     test::as<2>(*sim).run(options, [&](const Solver<2>& sv) {
       const auto q = global_quantities(sv.particles);

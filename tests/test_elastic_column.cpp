@@ -36,9 +36,7 @@ ColumnResult run_column(int cells, double load_ratio) {
   s["output"]["field_interval"] = 0;
   Registry registry;
   auto sim = test::load(s, "verification/elastic_column.yaml", registry);
-  RunOptions options;
-  options.progress = false;
-  options.write_output = false;
+  const RunOptions options = test::quiet_run();
   auto& solver = test::as<2>(*sim).solver;
   test::as<2>(*sim).run(options);
   const auto& P = solver.particles;

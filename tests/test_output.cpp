@@ -39,9 +39,7 @@ TEST(Output, FieldsSeriesAndXdmf) {
   s["output"]["series_interval"] = 0.1;
   Registry registry;
   auto sim = test::load(s, "verification/vibrating_bar.yaml", registry);
-  RunOptions options;
-  options.progress = false;
-  options.output_directory = dir;
+  const RunOptions options = test::quiet_run(dir);
   test::as<2>(*sim).run(options);
   const auto& P = test::as<2>(*sim).solver.particles;
 

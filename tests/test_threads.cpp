@@ -17,9 +17,7 @@ Particles<2> run_with_threads(int threads, int& used) {
   s["time"]["duration"] = 2.0;  // through the collision
   Registry registry;
   auto sim = test::load(s, "verification/colliding_disks.yaml", registry);
-  RunOptions options;
-  options.progress = false;
-  options.write_output = false;
+  const RunOptions options = test::quiet_run();
   test::as<2>(*sim).run(options);
   used = test::as<2>(*sim).solver.threads_used();
   return test::as<2>(*sim).solver.particles;

@@ -34,9 +34,7 @@ TEST(ThreeDimensional, ElasticColumnUnderSelfWeight) {
   Registry registry;
   auto sim = load_scenario_text(text.str(), test::source_path("tests/column3d.yaml"), registry);
   ASSERT_EQ(sim->dimension(), 3);
-  RunOptions options;
-  options.progress = false;
-  options.write_output = false;
+  const RunOptions options = test::quiet_run();
   test::as<3>(*sim).run(options);
   const auto& P = test::as<3>(*sim).solver.particles;
   double sum = 0.0, weight = 0.0, asymmetry = 0.0;

@@ -39,9 +39,7 @@ double max_velocity_error(int cells, const std::string& scheme) {
     const double exact = 2.0 * kV0 / M_PI * std::cos(omega * solver.time);
     worst = std::max(worst, std::fabs(momentum / mass - exact));
   };
-  RunOptions options;
-  options.progress = false;
-  test::as<2>(*sim).run(options, observe);
+  test::as<2>(*sim).run(test::quiet_run(s["output"]["directory"].as<std::string>()), observe);
   EXPECT_NEAR(sim->time.duration, 2.0 * M_PI / omega, 1e-9) << "the scenario must run one period";
   return worst;
 }

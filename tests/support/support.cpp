@@ -25,6 +25,14 @@ std::string temporary_directory(const std::string& name) {
   return dir.string();
 }
 
+RunOptions quiet_run(const std::string& directory) {
+  RunOptions options;
+  options.progress = false;
+  options.write_output = !directory.empty();
+  options.output_directory = directory;
+  return options;
+}
+
 YAML::Node read_yaml(const std::string& relative) {
   return YAML::LoadFile(source_path(relative));
 }

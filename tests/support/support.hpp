@@ -19,6 +19,9 @@ YAML::Node read_yaml(const std::string& relative);
 std::unique_ptr<Simulation> load(const YAML::Node& scenario, const std::string& name,
                                  Registry& registry);
 
+// Run options for tests: no progress line; output into `directory`, or none when empty.
+RunOptions quiet_run(const std::string& directory = "");
+
 template <int Dim>
 SimulationOf<Dim>& as(Simulation& sim) {
   return dynamic_cast<SimulationOf<Dim>&>(sim);
