@@ -2,4 +2,6 @@
 #include "tsuchi/abi.hpp"
 #include "tsuchi/registry.hpp"
 
-TSUCHI_PLUGIN("test_other_mode", registry) { (void)registry; }
+TSUCHI_PLUGIN("test_other_mode", registry) {
+  (void)registry;
+}
