@@ -17,6 +17,7 @@ constexpr double kHeight = 1.0, kDensity = 1000.0, kGravity = 9.81;
 struct ColumnResult {
   double l2_error;  // relative to rho0 g H0
   double max_error;
+  double base_reaction;  // vertical force of the base's velocity condition / weight
 };
 
 ColumnResult run_column(int cells, double load_ratio) {
@@ -51,7 +52,10 @@ ColumnResult run_column(int cells, double load_ratio) {
     weight += V0;
     worst = std::max(worst, std::fabs(e));
   }
-  return {std::sqrt(sum / weight) / scale, worst / scale};
+  double total_weight = 0.0;
+  for (Index p = 0; p < P.count; ++p) total_weight += P.mass[p] * kGravity;
+  const double base = solver.conditions[0]->reactions()[1];  // conditions[0] is the base
+  return {std::sqrt(sum / weight) / scale, worst / scale, base / total_weight};
 }
 
 TEST(ElasticColumn, SmallStrainL2ErrorAndOrder) {
@@ -73,15 +77,24 @@ TEST(ElasticColumn, SmallStrainL2ErrorAndOrder) {
       r16.l2_error, r32.l2_error, r64.l2_error, order);
   EXPECT_LE(r32.l2_error, 0.03);
   EXPECT_GE(order, 0.8);
+  // At rest the base carries the column's weight: its reaction equals the weight within 1 %.
+  std::printf("base reaction / weight = %.6f (16), %.6f (32), %.6f (64)\n", r16.base_reaction,
+              r32.base_reaction, r64.base_reaction);
+  for (const ColumnResult& r : {r16, r32, r64}) EXPECT_NEAR(r.base_reaction, 1.0, 0.01);
 }
 
 TEST(ElasticColumn, LargerLoadsRecorded) {
   // Not a pass/fail case for linear shape functions: the shape-function study uses these.
   for (double ratio : {0.01, 0.2}) {
     const ColumnResult r = run_column(32, ratio);
-    std::printf("column rho0gH0/E = %.3g, 32 cells: L2 error / rho0gH0 = %.4e, max = %.4e\n", ratio,
-                r.l2_error, r.max_error);
-    EXPECT_TRUE(std::isfinite(r.l2_error));
+    std::printf("column rho0gH0/E = %.3g, 32 cells: L2 error / rho0gH0 = %.4e, max = %.4e, "
+                "base reaction / weight = %.6f\n",
+                ratio, r.l2_error, r.max_error, r.base_reaction);
+    // At 0.01 the column is at rest on its base: global equilibrium within 1 %. At 0.2 the
+    // cell-crossing noise keeps it moving and the instantaneous reaction is only recorded.
+    if (ratio < 0.1) {
+      EXPECT_NEAR(r.base_reaction, 1.0, 0.01) << "rho0 g H0 / E = " << ratio;
+    }
   }
 }
 
