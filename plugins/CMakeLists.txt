@@ -1,4 +1,6 @@
 add_subdirectory(shapes/linear)
+add_subdirectory(shapes/gimp)
+add_subdirectory(shapes/bspline)
 add_subdirectory(laws/linear_elastic)
 add_subdirectory(conditions/velocity)
 add_subdirectory(conditions/gravity)

@@ -97,6 +97,11 @@ void Solver<Dim>::initialize() {
     throw InputError("each material needs one constitutive law and a name");
   if (condition_names.size() != conditions.size()) throw InputError("each condition needs a name");
   if (particles.count == 0) throw InputError("the model has no particles (bodies are empty)");
+  for (int d = 0; d < Dim; ++d)
+    if (grid.geometry.cells[d] < shape->support_width() - 1)
+      throw InputError("the grid has " + std::to_string(grid.geometry.cells[d]) +
+                       " cell(s) in direction " + std::to_string(d) + "; this shape function needs at least " +
+                       std::to_string(shape->support_width() - 1));
   grid.allocate(grid.geometry);
   stencils.allocate(particles.count, shape->support_width());
   shape_errors_.assign((particles.count + kShapeBlock - 1) / kShapeBlock, nullptr);

@@ -1,0 +1,124 @@
+// `gimp`: generalized interpolation material point shape functions (Bardenhagen & Kober
+// 2004). Each particle is a box of half-widths l_p; its weight for node i is the average of the
+// linear hat N_i over that box, S_ip = (1/V_p) int_box N_i, tensor products in 2-D and 3-D.
+// In 1-D, with Phi the antiderivative of the hat N (support |s| < h):
+//   S = (Phi(xi + l) - Phi(xi - l)) / (2 l),  dS/dx_p = (N(xi + l) - N(xi - l)) / (2 l),
+// xi = x_p - x_i, which for l <= h/2 is the piecewise form of docs/theory.md.
+//   variant uGIMP:  l_p fixed at its initial value (half the particle spacing);
+//   variant cpGIMP: l_p,i = sum_j |F_ij| l0_j, the half-widths of the deformed domain's
+//                   bounding box, so that domains stay contiguous.
+// Half-widths are clamped to h/2, which keeps the stencil at 3 nodes per direction. A domain
+// reaching past the grid boundary is clipped to the grid (the part outside is ignored), so the
+// weights still sum to one there.
+#include <algorithm>
+#include <cmath>
+
+#include "tsuchi/abi.hpp"
+#include "tsuchi/registry.hpp"
+
+namespace {
+
+using namespace tsuchi;
+
+// Antiderivative of the unit hat max(0, 1 - |s|) (cell-size units), from -inf.
+inline double hat_integral(double s) {
+  if (s <= -1.0) return 0.0;
+  if (s <= 0.0) return 0.5 * (s + 1.0) * (s + 1.0);
+  if (s < 1.0) return 1.0 - 0.5 * (1.0 - s) * (1.0 - s);
+  return 1.0;
+}
+inline double hat(double s) {
+  return std::max(0.0, 1.0 - std::fabs(s));
+}
+
+template <int Dim>
+class GimpShape final : public ShapeFunction<Dim> {
+ public:
+  explicit GimpShape(const ParameterSet& p) : deform_(p.string("variant") == "cpGIMP") {}
+  int support_width() const override { return 3; }
+
+  Index evaluate(const GridGeometry<Dim>& grid, const ShapeBatch<Dim>& batch) const override {
+    constexpr int W = 3;
+    constexpr int S = Dim == 2 ? 9 : 27;
+    StencilTable<Dim>& table = *batch.table;
+    NodeId* node_out = table.node.data();
+    double* weight_out = table.weight.data();
+    double* gradient_out = table.gradient.data();
+    const double h = grid.cell_size;
+    const double inv_h = 1.0 / h;
+    for (Index p = batch.begin; p < batch.end; ++p) {
+      int base[Dim];
+      double n[Dim][W], dn[Dim][W];
+      for (int d = 0; d < Dim; ++d) {
+        double l = batch.initial_half_width[p * Dim + d];
+        if (deform_) {  // l_d = sum_j |F_dj| l0_j
+          l = 0.0;
+          for (int j = 0; j < Dim; ++j)
+            l += std::fabs(batch.deformation_gradient[p * Dim * Dim + d * Dim + j]) *
+                 batch.initial_half_width[p * Dim + j];
+        }
+        l = std::min(l, 0.5 * h);
+        batch.half_width[p * Dim + d] = l;
+        const double u = (batch.position[p * Dim + d] - grid.origin[d]) * inv_h;  // cell units
+        if (!(u >= 0.0 && u < grid.cells[d])) return p;                           // also NaN
+        // the domain [u - a, u + a], clipped to the grid [0, cells]
+        const double a = l * inv_h;
+        const double lo = std::max(u - a, 0.0), hi = std::min(u + a, double(grid.cells[d]));
+        const double centre = 0.5 * (lo + hi), half = 0.5 * (hi - lo);
+        int b = static_cast<int>(std::floor(centre + 0.5)) - 1;
+        b = std::clamp(b, 0, grid.cells[d] - 2);
+        base[d] = b;
+        for (int k = 0; k < W; ++k) {
+          const double xi = centre - (b + k);
+          if (half > 1e-12) {
+            n[d][k] = (hat_integral(xi + half) - hat_integral(xi - half)) / (2.0 * half);
+            dn[d][k] = (hat(xi + half) - hat(xi - half)) / (2.0 * half) * inv_h;
+          } else {  // a point: the linear hat
+            n[d][k] = hat(xi);
+            dn[d][k] = (std::fabs(xi) < 1.0 ? (xi > 0.0 ? -1.0 : 1.0) : 0.0) * inv_h;
+          }
+        }
+      }
+      for (int s = 0; s < S; ++s) {
+        std::array<int, Dim> ijk;
+        int o[Dim];
+        int rest = s;
+        for (int d = 0; d < Dim; ++d) {
+          o[d] = rest % W;
+          rest /= W;
+          ijk[d] = base[d] + o[d];
+        }
+        double w = 1.0;
+        for (int d = 0; d < Dim; ++d) w *= n[d][o[d]];
+        const Index e = p * S + s;
+        node_out[e] = grid.flat(ijk);
+        weight_out[e] = w;
+        for (int d = 0; d < Dim; ++d) {
+          double g = dn[d][o[d]];
+          for (int c = 0; c < Dim; ++c)
+            if (c != d) g *= n[c][o[c]];
+          gradient_out[e * Dim + d] = g;
+        }
+      }
+    }
+    return -1;
+  }
+
+ private:
+  bool deform_;
+};
+
+Schema schema() {
+  Schema s;
+  s.string("variant", "uGIMP: fixed particle half-widths; cpGIMP: half-widths from F")
+      .one_of({"uGIMP", "cpGIMP"})
+      .fallback(std::string("uGIMP"));
+  return s;
+}
+
+}  // namespace
+
+TSUCHI_PLUGIN("gimp", registry) {
+  registry.add_shape<GimpShape>(
+      "gimp", "GIMP shape functions (uGIMP or cpGIMP): 3 nodes per direction", schema());
+}

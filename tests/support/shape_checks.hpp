@@ -1,0 +1,149 @@
+#pragma once
+// Property checks shared by the shape-function plugins' tests: partition of unity, zero
+// gradient sum, linear completeness and gradients against central differences, in 2-D and
+// 3-D, at random positions and on and next to cell faces and the grid boundary.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <memory>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "tsuchi/registry.hpp"
+
+namespace tsuchi::test {
+
+template <int Dim>
+std::unique_ptr<ShapeFunction<Dim>> make_shape(Registry& registry, const std::string& name,
+                                               const ParameterSet& params) {
+  registry.load_directories(Registry::default_search_path());
+  return registry.find(PluginKind::shape, name, {}).template shape_factory<Dim>()(params);
+}
+
+template <int Dim>
+GridGeometry<Dim> test_grid() {  // 8 cells of 0.25 m per direction, origin off zero
+  GridGeometry<Dim> g;
+  g.cell_size = 0.25;
+  for (int d = 0; d < Dim; ++d) {
+    g.origin[d] = -1.0 + 0.3 * d;
+    g.cells[d] = 8;
+    g.nodes[d] = 9;
+  }
+  return g;
+}
+
+// Stencils of particles at `x` (Dim per particle) with half-widths `half` and deformation
+// gradient F (identity when empty).
+template <int Dim>
+struct Evaluated {
+  StencilTable<Dim> table;
+  std::vector<double> half_width;
+  Index outside = -1;
+};
+template <int Dim>
+Evaluated<Dim> evaluate(const ShapeFunction<Dim>& shape, const GridGeometry<Dim>& g,
+                        const std::vector<double>& x, double half, std::vector<double> F = {}) {
+  const Index n = static_cast<Index>(x.size() / Dim);
+  if (F.empty()) {
+    F.assign(n * Dim * Dim, 0.0);
+    for (Index p = 0; p < n; ++p)
+      for (int d = 0; d < Dim; ++d) F[p * Dim * Dim + d * Dim + d] = 1.0;
+  }
+  Evaluated<Dim> r;
+  std::vector<double> initial(n * Dim, half);
+  r.half_width.assign(n * Dim, half);
+  r.table.allocate(n, shape.support_width());
+  ShapeBatch<Dim> batch{0, n, x.data(), F.data(), initial.data(), r.half_width.data(), &r.table};
+  r.outside = shape.evaluate(g, batch);
+  return r;
+}
+
+// Random positions, positions on and next to every cell face, and positions within `half`
+// of the grid boundary (x = origin, origin + half, upper - half, just below upper).
+template <int Dim>
+std::vector<double> sample_positions(const GridGeometry<Dim>& g, double half, int random) {
+  std::mt19937 rng(42);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  std::vector<double> x;
+  const double h = g.cell_size, length = g.cells[0] * h;
+  for (int k = 0; k < random; ++k)
+    for (int d = 0; d < Dim; ++d) x.push_back(g.origin[d] + u(rng) * g.cells[d] * h * (1 - 1e-12));
+  std::vector<double> along;
+  for (int face = 0; face <= g.cells[0]; ++face)
+    for (double offset : {0.0, 1e-14, 1e-9, -1e-9, 0.5 * half, -0.5 * half})
+      along.push_back(face * h + offset);
+  for (double c : {half, 1e-3 * h, length - half, length - 1e-3 * h}) along.push_back(c);
+  for (double c : along) {
+    c = std::min(std::max(c, 0.0), length * (1 - 1e-12));
+    for (int d = 0; d < Dim; ++d) x.push_back(g.origin[d] + (d == 0 ? c : 0.37 * h * (d + 1)));
+  }
+  return x;
+}
+
+// Checks every property on `x`. Linear completeness and the finite-difference check of the
+// gradients apply where `complete(x)` is true: for GIMP, where the particle's domain lies in
+// the grid (a clipped domain's gradient is the mean of grad N over the clipped box, which is
+// not the derivative of its weight).
+template <int Dim, class Complete>
+void check_properties(const ShapeFunction<Dim>& shape, const GridGeometry<Dim>& g,
+                      const std::vector<double>& x, double half, Complete complete,
+                      int finite_difference_count) {
+  const Evaluated<Dim> r = evaluate(shape, g, x, half);
+  ASSERT_EQ(r.outside, -1);
+  const Index n = static_cast<Index>(x.size() / Dim);
+  const int S = r.table.nodes_per_particle;
+  const Index nodes = g.node_count();
+  for (Index p = 0; p < n; ++p) {
+    double sum = 0.0, grad[Dim] = {}, moment[Dim] = {};
+    for (int s = 0; s < S; ++s) {
+      const Index e = p * S + s;
+      ASSERT_GE(r.table.node[e], 0);
+      ASSERT_LT(r.table.node[e], nodes);
+      const auto xi = g.node_position(r.table.node[e]);
+      sum += r.table.weight[e];
+      EXPECT_GE(r.table.weight[e], -1e-15) << "particle " << p;
+      for (int d = 0; d < Dim; ++d) {
+        grad[d] += r.table.gradient[e * Dim + d];
+        moment[d] += r.table.weight[e] * xi[d];
+      }
+    }
+    EXPECT_NEAR(sum, 1.0, 1e-14) << "particle " << p;
+    for (int d = 0; d < Dim; ++d) {
+      EXPECT_NEAR(grad[d], 0.0, 1e-12) << "particle " << p;
+      if (complete(&x[p * Dim])) {
+        EXPECT_NEAR(moment[d], x[p * Dim + d], 1e-13) << "particle " << p;
+      }
+    }
+  }
+  // Gradients against central differences at the first positions (random ones). Where the
+  // stencil changes between x - eps and x + eps the weights of both are compared node by node.
+  const double eps = 1e-6;
+  for (Index p = 0; p < std::min<Index>(n, finite_difference_count); ++p) {
+    if (!complete(&x[p * Dim])) continue;
+    for (int d = 0; d < Dim; ++d) {
+      std::vector<double> xp(x.begin() + p * Dim, x.begin() + (p + 1) * Dim), xm = xp;
+      xp[d] += eps;
+      xm[d] -= eps;
+      const Evaluated<Dim> plus = evaluate(shape, g, xp, half),
+                           minus = evaluate(shape, g, xm, half);
+      ASSERT_EQ(plus.outside, -1);
+      ASSERT_EQ(minus.outside, -1);
+      for (int s = 0; s < S; ++s) {
+        const NodeId node = r.table.node[p * S + s];
+        double wp = 0.0, wm = 0.0;
+        for (int t = 0; t < S; ++t) {
+          if (plus.table.node[t] == node) wp = plus.table.weight[t];
+          if (minus.table.node[t] == node) wm = minus.table.weight[t];
+        }
+        EXPECT_NEAR(r.table.gradient[(p * S + s) * Dim + d], (wp - wm) / (2 * eps), 2e-6)
+            << "particle " << p << " node " << node << " direction " << d;
+      }
+    }
+  }
+  // A position outside the grid is reported, not evaluated.
+  std::vector<double> outside(Dim, g.origin[0] - 0.1);
+  EXPECT_EQ(evaluate(shape, g, outside, half).outside, 0);
+}
+
+}  // namespace tsuchi::test
