@@ -1,7 +1,9 @@
 // Elastic column under self-weight (share/scenarios/verification/elastic_column.yaml):
-// sigma_yy against -rho0 g (H0 - Y), Y the reference height. At rho0 g H0 / E = 0.001 the L2
-// error must be <= 3 % of rho0 g H0 at 32 cells with an observed order >= 0.8 over 16/32/64
-// cells. The larger loads 0.01 and 0.2 are run and their errors printed (cell crossing).
+// sigma_yy against -rho0 g (H0 - Y), Y the reference height. Linear shapes: at
+// rho0 g H0 / E = 0.001 the L2 error must be <= 3 % of rho0 g H0 at 32 cells with an observed
+// order >= 0.8 over 16/32/64 cells; the larger loads 0.01 and 0.2 are recorded (cell crossing).
+// GIMP and B-splines (floors fixed in advance): at 0.01 an observed order >= 0.9 over
+// 16/32/64 cells; at 0.2 within 5 % at 32 cells and below a fifth of linear's error there.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -20,26 +22,36 @@ struct ColumnResult {
   double base_reaction;  // vertical force of the base's velocity condition / weight
 };
 
-ColumnResult run_column(int cells, double load_ratio) {
+// shape: "linear", "uGIMP", "cpGIMP" or "bspline".
+ColumnResult run_column(int cells, double load_ratio, const std::string& shape = "linear") {
   YAML::Node s = test::read_yaml("share/scenarios/verification/elastic_column.yaml");
   const double h = kHeight / cells;
   const double youngs = kDensity * kGravity * kHeight / load_ratio;
   s["grid"]["cell_size"] = h;
-  s["grid"]["extent"][0] = h;
+  s["grid"]["extent"][0] = 2 * h;  // two cells wide
   s["grid"]["extent"][1] = kHeight + 4 * h;
-  s["bodies"][0]["box"]["max"][0] = h;
+  s["bodies"][0]["box"]["max"][0] = 2 * h;
+  if (shape == "uGIMP" || shape == "cpGIMP") {
+    s["shape_function"] = YAML::Node(YAML::NodeType::Map);
+    s["shape_function"]["type"] = "gimp";
+    s["shape_function"]["variant"] = shape;
+  } else {
+    s["shape_function"] = shape;
+  }
   s["materials"][0]["youngs_modulus"] = youngs;
-  // Ramp over ten first-mode periods, 4 H0 / c, then hold one more.
+  // Ramp over thirty first-mode periods, 4 H0 / c, then hold one more: the residual
+  // oscillation is then about 1.5e-4 rho0 g H0 (after ten periods it was 1.4e-3).
   const double period = 4.0 * kHeight / std::sqrt(youngs / kDensity);
-  s["conditions"][3]["ramp_time"] = 10.0 * period;
-  s["time"]["duration"] = 11.0 * period;
-  s["output"]["directory"] = test::temporary_directory("column_" + std::to_string(cells));
+  s["conditions"][3]["ramp_time"] = 30.0 * period;
+  s["time"]["duration"] = 31.0 * period;
+  s["output"]["directory"] = test::temporary_directory("column_" + shape + std::to_string(cells));
   s["output"]["field_interval"] = 0;
   Registry registry;
   auto sim = test::load(s, "verification/elastic_column.yaml", registry);
   const RunOptions options = test::quiet_run();
   auto& solver = test::as<2>(*sim).solver;
   test::as<2>(*sim).run(options);
+  EXPECT_EQ(solver.stencils.width, shape == "linear" ? 2 : 3);
   const auto& P = solver.particles;
   const double scale = kDensity * kGravity * kHeight;
   double sum = 0.0, weight = 0.0, worst = 0.0;
@@ -58,10 +70,8 @@ ColumnResult run_column(int cells, double load_ratio) {
   return {std::sqrt(sum / weight) / scale, worst / scale, base / total_weight};
 }
 
-TEST(ElasticColumn, SmallStrainL2ErrorAndOrder) {
-  const ColumnResult r16 = run_column(16, 0.001), r32 = run_column(32, 0.001),
-                     r64 = run_column(64, 0.001);
-  // least-squares slope of log(error) against log(h) over the three grids
+// Least-squares slope of log(error) against log(h) over 16, 32 and 64 cells.
+double observed_order(const ColumnResult& r16, const ColumnResult& r32, const ColumnResult& r64) {
   const double x[3] = {std::log(1.0 / 16), std::log(1.0 / 32), std::log(1.0 / 64)};
   const double y[3] = {std::log(r16.l2_error), std::log(r32.l2_error), std::log(r64.l2_error)};
   const double xm = (x[0] + x[1] + x[2]) / 3, ym = (y[0] + y[1] + y[2]) / 3;
@@ -70,7 +80,13 @@ TEST(ElasticColumn, SmallStrainL2ErrorAndOrder) {
     sxy += (x[i] - xm) * (y[i] - ym);
     sxx += (x[i] - xm) * (x[i] - xm);
   }
-  const double order = sxy / sxx;
+  return sxy / sxx;
+}
+
+TEST(ElasticColumn, SmallStrainL2ErrorAndOrder) {
+  const ColumnResult r16 = run_column(16, 0.001), r32 = run_column(32, 0.001),
+                     r64 = run_column(64, 0.001);
+  const double order = observed_order(r16, r32, r64);
   std::printf(
       "column rho0gH0/E = 0.001: L2 error / rho0gH0 = %.4e (16), %.4e (32), %.4e (64); order "
       "%.3f\n",
@@ -87,9 +103,10 @@ TEST(ElasticColumn, LargerLoadsRecorded) {
   // Not a pass/fail case for linear shape functions: the shape-function study uses these.
   for (double ratio : {0.01, 0.2}) {
     const ColumnResult r = run_column(32, ratio);
-    std::printf("column rho0gH0/E = %.3g, 32 cells: L2 error / rho0gH0 = %.4e, max = %.4e, "
-                "base reaction / weight = %.6f\n",
-                ratio, r.l2_error, r.max_error, r.base_reaction);
+    std::printf(
+        "column rho0gH0/E = %.3g, 32 cells: L2 error / rho0gH0 = %.4e, max = %.4e, "
+        "base reaction / weight = %.6f\n",
+        ratio, r.l2_error, r.max_error, r.base_reaction);
     // At 0.01 the column is at rest on its base: global equilibrium within 1 %. At 0.2 the
     // cell-crossing noise keeps it moving and the instantaneous reaction is only recorded.
     if (ratio < 0.1) {
@@ -97,5 +114,32 @@ TEST(ElasticColumn, LargerLoadsRecorded) {
     }
   }
 }
+
+class SmoothShapes : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(SmoothShapes, ConvergeAtModerateLoad) {
+  const std::string shape = GetParam();
+  const ColumnResult r16 = run_column(16, 0.01, shape), r32 = run_column(32, 0.01, shape),
+                     r64 = run_column(64, 0.01, shape);
+  const double order = observed_order(r16, r32, r64);
+  std::printf(
+      "column %s, rho0gH0/E = 0.01: L2 error / rho0gH0 = %.4e (16), %.4e (32), %.4e (64); "
+      "order %.3f\n",
+      shape.c_str(), r16.l2_error, r32.l2_error, r64.l2_error, order);
+  EXPECT_GE(order, 0.9);
+  for (const ColumnResult& r : {r16, r32, r64}) EXPECT_NEAR(r.base_reaction, 1.0, 0.01);
+}
+
+TEST_P(SmoothShapes, NoCellCrossingNoiseAtLargeLoad) {
+  const std::string shape = GetParam();
+  const ColumnResult smooth = run_column(32, 0.2, shape), linear = run_column(32, 0.2, "linear");
+  std::printf("column rho0gH0/E = 0.2, 32 cells: L2 error / rho0gH0 = %.4e (%s), %.4e (linear)\n",
+              smooth.l2_error, shape.c_str(), linear.l2_error);
+  EXPECT_LE(smooth.l2_error, 0.05);
+  EXPECT_LT(smooth.l2_error, linear.l2_error / 5.0);
+}
+
+INSTANTIATE_TEST_SUITE_P(ShapeFunctions, SmoothShapes,
+                         ::testing::Values("uGIMP", "cpGIMP", "bspline"));
 
 }  // namespace

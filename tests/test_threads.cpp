@@ -1,5 +1,6 @@
 // Results do not depend on the number of threads: the colliding disks with 1 and 2 threads
-// give bit-identical particle fields, and the second run really used 2 threads.
+// give bit-identical particle fields, and the second run really used 2 threads; with the
+// 2-node stencils of `linear` and the 3-node stencils of `gimp` and `bspline`.
 #include <gtest/gtest.h>
 #include <omp.h>
 
@@ -11,10 +12,17 @@ namespace {
 
 using namespace tsuchi;
 
-Particles<2> run_with_threads(int threads, int& used) {
+Particles<2> run_with_threads(int threads, int& used, const std::string& shape) {
   omp_set_num_threads(threads);
   YAML::Node s = test::read_yaml("share/scenarios/verification/colliding_disks.yaml");
   s["time"]["duration"] = 2.0;  // through the collision
+  if (shape == "cpGIMP") {
+    s["shape_function"] = YAML::Node(YAML::NodeType::Map);
+    s["shape_function"]["type"] = "gimp";
+    s["shape_function"]["variant"] = "cpGIMP";
+  } else {
+    s["shape_function"] = shape;
+  }
   Registry registry;
   auto sim = test::load(s, "verification/colliding_disks.yaml", registry);
   const RunOptions options = test::quiet_run();
@@ -28,10 +36,12 @@ bool same_bits(const std::vector<T>& a, const std::vector<T>& b) {
   return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(T)) == 0;
 }
 
-TEST(Threads, OneAndTwoThreadsGiveBitIdenticalResults) {
+class Threads : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(Threads, OneAndTwoThreadsGiveBitIdenticalResults) {
   int used1 = 0, used2 = 0;
-  const Particles<2> one = run_with_threads(1, used1);
-  const Particles<2> two = run_with_threads(2, used2);
+  const Particles<2> one = run_with_threads(1, used1, GetParam());
+  const Particles<2> two = run_with_threads(2, used2, GetParam());
   EXPECT_EQ(used1, 1);
   ASSERT_EQ(used2, 2) << "the second run must really use two threads";
   EXPECT_TRUE(same_bits(one.position, two.position));
@@ -41,8 +51,11 @@ TEST(Threads, OneAndTwoThreadsGiveBitIdenticalResults) {
   EXPECT_TRUE(same_bits(one.density, two.density));
   EXPECT_TRUE(same_bits(one.deformation_gradient, two.deformation_gradient));
   EXPECT_TRUE(same_bits(one.internal_energy, two.internal_energy));
+  EXPECT_TRUE(same_bits(one.half_width, two.half_width));
   // and the run did something: particles moved
   EXPECT_FALSE(same_bits(one.position, one.reference_position));
 }
+
+INSTANTIATE_TEST_SUITE_P(ShapeFunctions, Threads, ::testing::Values("linear", "cpGIMP", "bspline"));
 
 }  // namespace

@@ -83,37 +83,53 @@ def bar(tsuchi, work, figures):
     return lines
 
 
+SHAPES = ("linear", "uGIMP", "cpGIMP", "bspline")
+H, RHO, G = 1.0, 1000.0, 9.81
+
+
+def run_column(tsuchi, work, shape, cells, ratio):
+    """The elastic column (two cells wide) at one resolution and load; returns the reference
+    heights, sigma_yy, vertical displacement and the L2 error of sigma_yy / rho0 g H0."""
+    h = H / cells
+    E = RHO * G * H / ratio
+    period = 4 * H / math.sqrt(E / RHO)
+
+    def edit(s):
+        s["grid"]["cell_size"] = h
+        s["grid"]["extent"] = [2 * h, H + 4 * h]
+        s["bodies"][0]["box"]["max"] = [2 * h, H]
+        s["materials"][0]["youngs_modulus"] = E
+        s["conditions"][3]["ramp_time"] = 30 * period
+        s["time"]["duration"] = 31 * period
+        s["output"]["field_interval"] = 0
+        s["shape_function"] = {"type": "gimp", "variant": shape} if "GIMP" in shape else shape
+
+    out, rc, err = run_variant(tsuchi, work, f"column_{shape}_{ratio}_{cells}", "elastic_column.yaml", edit)
+    if rc != 0:
+        raise RuntimeError(f"column {shape} {cells} {ratio}: {err}")
+    f = last_fields(out)
+    Y = f["reference_position"][:, 1]
+    exact = -RHO * G * (H - Y)
+    V0 = f["mass"] / RHO
+    l2 = math.sqrt(np.sum(V0 * (f["stress_yy"] - exact) ** 2) / np.sum(V0)) / (RHO * G * H)
+    return Y, f["stress_yy"], f["position"][:, 1] - Y, l2
+
+
+def fitted_order(hs, es):
+    return np.polyfit(np.log(hs), np.log(es), 1)[0]
+
+
 def column(tsuchi, work, figures):
-    H, rho, g = 1.0, 1000.0, 9.81
     results = {}
     for ratio in (0.001, 0.01, 0.2):
         for cells in ((16, 32, 64) if ratio == 0.001 else (32,)):
-            h = H / cells
-            E = rho * g * H / ratio
-            period = 4 * H / math.sqrt(E / rho)
-
-            def edit(s, h=h, E=E, period=period):
-                s["grid"]["cell_size"] = h
-                s["grid"]["extent"] = [h, H + 4 * h]
-                s["bodies"][0]["box"]["max"] = [h, H]
-                s["materials"][0]["youngs_modulus"] = E
-                s["conditions"][3]["ramp_time"] = 10 * period
-                s["time"]["duration"] = 11 * period
-                s["output"]["field_interval"] = 0
-
-            out, rc, err = run_variant(tsuchi, work, f"column_{ratio}_{cells}", "elastic_column.yaml", edit)
-            f = last_fields(out)
-            Y = f["reference_position"][:, 1]
-            exact = -rho * g * (H - Y)
-            V0 = f["mass"] / rho
-            l2 = math.sqrt(np.sum(V0 * (f["stress_yy"] - exact) ** 2) / np.sum(V0)) / (rho * g * H)
-            results[(ratio, cells)] = (Y, f["stress_yy"], f["position"][:, 1], l2)
+            results[(ratio, cells)] = run_column(tsuchi, work, "linear", cells, ratio)
     fig, axes = plt.subplots(1, 3, figsize=(14, 4.2))
     yy = np.linspace(0, H, 50)
     for ax, ratio in zip(axes[:2], (0.001, 0.2)):
-        Y, syy, y, l2 = results[(ratio, 32)]
-        ax.plot(-rho * g * (H - yy) / (rho * g * H), yy, "k", label="exact −ρ0 g (H0 − Y)")
-        ax.plot(syy / (rho * g * H), Y, ".", ms=4, label=f"linear, 32 cells (L2 {l2:.3g})")
+        Y, syy, _, l2 = results[(ratio, 32)]
+        ax.plot(-(H - yy) / H, yy, "k", label="exact −ρ0 g (H0 − Y)")
+        ax.plot(syy / (RHO * G * H), Y, ".", ms=4, label=f"linear, 32 cells (L2 {l2:.3g})")
         ax.set_xlabel("σ_yy / ρ0 g H0")
         ax.set_ylabel("reference height Y [m]")
         ax.set_title(f"ρ0 g H0 / E = {ratio}")
@@ -121,7 +137,7 @@ def column(tsuchi, work, figures):
         ax.grid(alpha=0.3)
     hs = np.array([1 / 16, 1 / 32, 1 / 64])
     es = np.array([results[(0.001, c)][3] for c in (16, 32, 64)])
-    order = np.polyfit(np.log(hs), np.log(es), 1)[0]
+    order = fitted_order(hs, es)
     axes[2].loglog(hs, es, "o-", label=f"ρ0gH0/E = 0.001, order {order:.2f}")
     axes[2].loglog(hs, es[0] * hs / hs[0], "k:", label="slope 1")
     axes[2].axhline(0.03, color="r", lw=1, label="3 % (32 cells)")
@@ -135,6 +151,57 @@ def column(tsuchi, work, figures):
     return lines, order
 
 
+def shape_study(tsuchi, work, figures):
+    """Convergence of sigma_yy with each shape function at two loads (the GIMP issue)."""
+    cells_list = (8, 16, 32, 64, 128)
+    hs = np.array([1.0 / c for c in cells_list])
+    errors = {}
+    for ratio in (0.01, 0.2):
+        for shape in SHAPES:
+            errors[(shape, ratio)] = np.array([run_column(tsuchi, work, shape, c, ratio)[3] for c in cells_list])
+    fig, axes = plt.subplots(1, 2, figsize=(11, 4.2))
+    table = ["| shape | ρ0gH0/E | " + " | ".join(f"{c} cells" for c in cells_list) +
+             " | order 16–64 | order 8–128 |", "|" + " --- |" * (len(cells_list) + 4)]
+    for ax, ratio in zip(axes, (0.01, 0.2)):
+        for shape, style in zip(SHAPES, ("o-", "s-", "^-", "d-")):
+            e = errors[(shape, ratio)]
+            o_mid = fitted_order(hs[1:4], e[1:4])
+            o_all = fitted_order(hs, e)
+            ax.loglog(hs, e, style, label=f"{shape} (order {o_mid:.2f} over 16–64)")
+            table.append(f"| {shape} | {ratio} | " + " | ".join(f"{x:.3g}" for x in e) +
+                         f" | {o_mid:.2f} | {o_all:.2f} |")
+        ax.loglog(hs, 0.5 * errors[("uGIMP", ratio)][0] * hs / hs[0], "k:", label="slope 1")
+        ax.set_title(f"ρ0 g H0 / E = {ratio}")
+        ax.set_xlabel("cell size h / H0")
+        ax.set_ylabel("L2 error of σ_yy / ρ0 g H0")
+        ax.grid(alpha=0.3, which="both")
+        ax.legend(fontsize=7)
+    fig.tight_layout()
+    fig.savefig(os.path.join(figures, "shape_convergence.png"), dpi=110)
+
+    fig, axes = plt.subplots(1, 4, figsize=(15, 4.2), sharey=True)
+    yy = np.linspace(0, H, 50)
+    for ax, shape in zip(axes, SHAPES):
+        Y, syy, _, l2 = run_column(tsuchi, work, shape, 32, 0.2)
+        ax.plot(-(H - yy) / H, yy, "k", label="exact")
+        ax.plot(syy / (RHO * G * H), Y, ".", ms=4, label=f"{shape}, L2 {l2:.3g}")
+        ax.set_title(f"{shape}, 32 cells, ρ0gH0/E = 0.2")
+        ax.set_xlabel("σ_yy / ρ0 g H0")
+        ax.legend(fontsize=8)
+        ax.grid(alpha=0.3)
+    axes[0].set_ylabel("reference height Y [m]")
+    fig.tight_layout()
+    fig.savefig(os.path.join(figures, "shape_profiles.png"), dpi=110)
+
+    # Displacements against the small-strain solution u(Y) = -(rho g / E)(H Y - Y^2 / 2)
+    # (nu = 0), at rho0 g H0 / E = 1e-4 where it is exact to about 1e-4.
+    disp = ["| shape | cells | max \\|u − u_exact\\| / u_top |"]
+    for shape in SHAPES:
+        for cells in (16, 64):
+            Y, _, u, _ = run_column(tsuchi, work, shape, cells, 1e-4)
+            exact = -(1e-4 / H) * (H * Y - 0.5 * Y * Y)
+            disp.append(f"| {shape} | {cells} | {np.max(np.abs(u - exact)) / (0.5e-4 * H):.3g} |")
+    return table, disp
 def disks(tsuchi, work, figures):
     fig, ax = plt.subplots(figsize=(7, 4))
     lines = []
@@ -172,6 +239,11 @@ def main():
     lines, order = column(tsuchi, work, figures)
     print(f"elastic column: | rho0gH0/E | cells | L2 error / rho0gH0 |  (order {order:.3f})")
     print("\n".join(lines))
+    table, disp = shape_study(tsuchi, work, figures)
+    print("shape study: L2 error of sigma_yy / rho0 g H0")
+    print("\n".join(table))
+    print("displacements at rho0 g H0 / E = 1e-4:")
+    print("\n".join(disp))
     print("colliding disks: | scheme | total energy change | run |")
     print("\n".join(disks(tsuchi, work, figures)))
     print(f"figures in {figures}")
