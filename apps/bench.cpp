@@ -1,6 +1,7 @@
-// `tsuchi bench`: a 2-D linear-elastic block on a fixed base under gravity (linear shapes,
-// MUSL), run through the real scenario reader and plugins; reports particle-steps per second
-// on each thread count asked for and the particle storage per particle.
+// `tsuchi bench`: a 2-D linear-elastic block on a fixed base under gravity (MUSL; linear,
+// uGIMP, cpGIMP or bspline shape functions), run through the real scenario reader and
+// plugins; reports particle-steps per second on each thread count asked for, the storage per
+// particle and the time per phase.
 #include <omp.h>
 #include <spdlog/spdlog.h>
 #include <sys/resource.h>
@@ -17,7 +18,7 @@
 namespace tsuchi::app {
 
 namespace {
-std::string scenario_text(long particles) {
+std::string scenario_text(long particles, const std::string& shape) {
   // 2 x 2 particles per cell; a block of nx x ny cells with nx = 2 ny.
   const long cells = std::max(1L, particles / 4);
   const long ny = std::max(1L, static_cast<long>(std::lround(std::sqrt(cells / 2.0))));
@@ -27,7 +28,9 @@ std::string scenario_text(long particles) {
   s << "tsuchi: 1\ntitle: bench\ndimension: 2\n"
     << "grid: {origin: [0, 0], extent: [" << (nx + 4) * h << ", " << (ny + 4) * h
     << "], cell_size: " << h << "}\n"
-    << "shape_function: linear\n"
+    << "shape_function: "
+    << (shape == "uGIMP" || shape == "cpGIMP" ? "{type: gimp, variant: " + shape + "}" : shape)
+    << "\n"
     << "materials:\n  - {name: block, law: linear_elastic, density: 2000, youngs_modulus: 1.0e7, "
        "poisson_ratio: 0.3}\n"
     << "bodies:\n  - {material: block, particles_per_cell: 2, box: {min: [" << 2 * h << ", "
@@ -43,25 +46,30 @@ std::string scenario_text(long particles) {
 
 int bench(const std::vector<std::string>& args) {
   long particles = 140000, steps = 100;
+  std::string shape = "linear";
   std::vector<int> threads{1, 2};
   for (std::size_t i = 0; i < args.size(); ++i) {
     if (args[i] == "--particles" && i + 1 < args.size())
       particles = std::stol(args[++i]);
     else if (args[i] == "--steps" && i + 1 < args.size())
       steps = std::stol(args[++i]);
+    else if (args[i] == "--shape" && i + 1 < args.size())
+      shape = args[++i];
     else if (args[i] == "--threads" && i + 1 < args.size()) {
       threads.clear();
       std::stringstream list(args[++i]);
       std::string item;
       while (std::getline(list, item, ',')) threads.push_back(std::stoi(item));
     } else {
-      throw InputError("bench: unknown option " + args[i] +
-                       " (--particles N, --steps N, --threads 1,2)");
+      throw InputError(
+          "bench: unknown option " + args[i] +
+          " (--particles N, --steps N, --threads 1,2, --shape linear|uGIMP|cpGIMP|bspline)");
     }
   }
   if (particles < 4 || steps < 1) throw InputError("bench: --particles >= 4 and --steps >= 1");
-  const std::string text = scenario_text(particles);
-  std::cout << "tsuchi bench: 2-D linear elastic, linear shapes, MUSL, " << steps << " steps\n";
+  const std::string text = scenario_text(particles, shape);
+  std::cout << "tsuchi bench: 2-D linear elastic, " << shape << " shape functions, MUSL, " << steps
+            << " steps\n";
   double first_rate = 0.0;
   for (int t : threads) {
     omp_set_num_threads(t);

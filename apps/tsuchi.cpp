@@ -21,7 +21,7 @@ constexpr const char* kUsage =
     "  run FILE [--out DIR] [--quiet]   run a scenario, writing HDF5/XDMF fields and CSV series\n"
     "  check FILE                       validate a scenario and print it with every default\n"
     "  plugins [--json]                 list the plugins found, their files and parameters\n"
-    "  bench [--particles N] [--steps N] [--threads N,M]\n"
+    "  bench [--particles N] [--steps N] [--threads N,M] [--shape NAME]\n"
     "                                   particle-steps per second of a 2-D elastic problem\n"
     "Plugins are searched in the scenario's plugin_path, then TSUCHI_PLUGIN_PATH, then\n"
     "<libdir>/tsuchi/plugins. Exit codes: 0 done, 2 bad input, 3 the run failed.\n";

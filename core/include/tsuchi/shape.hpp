@@ -52,4 +52,41 @@ class ShapeFunction {
   virtual Index evaluate(const GridGeometry<Dim>& grid, const ShapeBatch<Dim>& batch) const = 0;
 };
 
+// For tensor-product shape functions: write particle p's stencil from its lowest node `base`
+// and the 1-D weights n[d][k] and derivatives dn[d][k] of the W nodes base[d] + k along each
+// direction, in flat-index order (x fastest).
+template <int Dim, int W>
+inline void write_tensor_product_stencil(const GridGeometry<Dim>& grid, const int* base,
+                                         const double (*n)[W], const double (*dn)[W],
+                                         StencilTable<Dim>& table, Index p) {
+  constexpr int S = Dim == 2 ? W * W : W * W * W;
+  NodeId* node = table.node.data();
+  double* weight = table.weight.data();
+  double* gradient = table.gradient.data();
+  Index e = p * S;
+  if constexpr (Dim == 2) {
+    for (int j = 0; j < W; ++j) {
+      const NodeId row = (base[1] + j) * grid.nodes[0] + base[0];
+      for (int i = 0; i < W; ++i, ++e) {
+        node[e] = row + i;
+        weight[e] = n[0][i] * n[1][j];
+        gradient[2 * e] = dn[0][i] * n[1][j];
+        gradient[2 * e + 1] = n[0][i] * dn[1][j];
+      }
+    }
+  } else {
+    for (int k = 0; k < W; ++k)
+      for (int j = 0; j < W; ++j) {
+        const NodeId row = ((base[2] + k) * grid.nodes[1] + base[1] + j) * grid.nodes[0] + base[0];
+        for (int i = 0; i < W; ++i, ++e) {
+          node[e] = row + i;
+          weight[e] = n[0][i] * n[1][j] * n[2][k];
+          gradient[3 * e] = dn[0][i] * n[1][j] * n[2][k];
+          gradient[3 * e + 1] = n[0][i] * dn[1][j] * n[2][k];
+          gradient[3 * e + 2] = n[0][i] * n[1][j] * dn[2][k];
+        }
+      }
+  }
+}
+
 }  // namespace tsuchi

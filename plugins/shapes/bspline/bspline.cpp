@@ -25,11 +25,7 @@ class QuadraticBSpline final : public ShapeFunction<Dim> {
 
   Index evaluate(const GridGeometry<Dim>& grid, const ShapeBatch<Dim>& batch) const override {
     constexpr int W = 3;
-    constexpr int S = Dim == 2 ? 9 : 27;
     StencilTable<Dim>& table = *batch.table;
-    NodeId* node_out = table.node.data();
-    double* weight_out = table.weight.data();
-    double* gradient_out = table.gradient.data();
     const double inv_h = 1.0 / grid.cell_size;
     for (Index p = batch.begin; p < batch.end; ++p) {
       int base[Dim];
@@ -61,27 +57,7 @@ class QuadraticBSpline final : public ShapeFunction<Dim> {
         }
         base[d] = b;
       }
-      for (int s = 0; s < S; ++s) {
-        std::array<int, Dim> ijk;
-        int o[Dim];
-        int rest = s;
-        for (int d = 0; d < Dim; ++d) {
-          o[d] = rest % W;
-          rest /= W;
-          ijk[d] = base[d] + o[d];
-        }
-        double w = 1.0;
-        for (int d = 0; d < Dim; ++d) w *= n[d][o[d]];
-        const Index e = p * S + s;
-        node_out[e] = grid.flat(ijk);
-        weight_out[e] = w;
-        for (int d = 0; d < Dim; ++d) {
-          double g = dn[d][o[d]];
-          for (int c = 0; c < Dim; ++c)
-            if (c != d) g *= n[c][o[c]];
-          gradient_out[e * Dim + d] = g;
-        }
-      }
+      write_tensor_product_stencil<Dim, W>(grid, base, n, dn, table, p);
     }
     return -1;
   }

@@ -16,7 +16,6 @@ class LinearShape final : public ShapeFunction<Dim> {
   int support_width() const override { return 2; }
 
   Index evaluate(const GridGeometry<Dim>& grid, const ShapeBatch<Dim>& batch) const override {
-    constexpr int S = 1 << Dim;
     StencilTable<Dim>& table = *batch.table;
     const double inv_h = 1.0 / grid.cell_size;
     for (Index p = batch.begin; p < batch.end; ++p) {
@@ -33,23 +32,7 @@ class LinearShape final : public ShapeFunction<Dim> {
         dn[d][0] = -inv_h;
         dn[d][1] = inv_h;
       }
-      for (int s = 0; s < S; ++s) {
-        std::array<int, Dim> ijk;
-        double w = 1.0;
-        double g[Dim];
-        for (int d = 0; d < Dim; ++d) {
-          const int o = (s >> d) & 1;
-          ijk[d] = cell[d] + o;
-          w *= n[d][o];
-          g[d] = dn[d][o];
-          for (int e = 0; e < Dim; ++e)
-            if (e != d) g[d] *= n[e][(s >> e) & 1];
-        }
-        const Index entry = p * S + s;
-        table.node[entry] = grid.flat(ijk);
-        table.weight[entry] = w;
-        for (int d = 0; d < Dim; ++d) table.gradient[entry * Dim + d] = g[d];
-      }
+      write_tensor_product_stencil<Dim, 2>(grid, cell, n, dn, table, p);
     }
     return -1;
   }
