@@ -501,6 +501,7 @@ void Solver<Dim>::update_stress(double dt) {
                   (chunk.begin - range.begin) * range.state_count;
     batch.density = &particles.density[chunk.begin];
     batch.dt = dt;
+    batch.cell_size = grid.geometry.cell_size;
     try {
       laws[chunk.material]->update(batch);
     } catch (...) {

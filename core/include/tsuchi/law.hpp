@@ -25,6 +25,7 @@ struct MaterialPointBatch {
   double* state = nullptr;                     // state_variables().size() per point; in/out
   const double* density = nullptr;             // current density [kg/m^3]
   double dt = 0.0;                             // [s]
+  double cell_size = 0.0;  // grid cell size h [m] (regularised softening); 0 = no grid
   // Set by the law:
   double max_wave_modulus = 0.0;  // max over the batch of the current K + 4G/3 [Pa]
   Index failed = -1;              // first point whose update failed (e.g. no convergence)

@@ -1,0 +1,2 @@
+tsuchi_add_plugin(drucker_prager SOURCES drucker_prager.cpp)
+tsuchi_add_plugin_test(drucker_prager SOURCES test_drucker_prager.cpp)
