@@ -71,13 +71,19 @@ std::vector<double> sample_positions(const GridGeometry<Dim>& g, double half, in
     for (int d = 0; d < Dim; ++d) x.push_back(g.origin[d] + u(rng) * g.cells[d] * h * (1 - 1e-12));
   std::vector<double> along;
   for (int face = 0; face <= g.cells[0]; ++face)
-    for (double offset : {0.0, 1e-14, 1e-9, -1e-9, 0.5 * half, -0.5 * half})
+    for (double offset : {0.0, 1e-14, 1e-9, -1e-9, 0.5 * half, -0.5 * half, 0.125 * h, -0.125 * h,
+                          0.5 * h, 0.5 * h + 1e-9, 0.5 * h - 1e-9})  // faces, and i + 1/2
       along.push_back(face * h + offset);
   for (double c : {half, 1e-3 * h, length - half, length - 1e-3 * h}) along.push_back(c);
+  // Each sample in turn along x, y (and z), the other coordinates off the faces; and corners.
+  int axis = 0;
   for (double c : along) {
     c = std::min(std::max(c, 0.0), length * (1 - 1e-12));
-    for (int d = 0; d < Dim; ++d) x.push_back(g.origin[d] + (d == 0 ? c : 0.37 * h * (d + 1)));
+    for (int d = 0; d < Dim; ++d) x.push_back(g.origin[d] + (d == axis ? c : 0.37 * h * (d + 1)));
+    axis = (axis + 1) % Dim;
   }
+  for (double c : {0.0, 1e-3 * h, length * (1 - 1e-12)})
+    for (int d = 0; d < Dim; ++d) x.push_back(g.origin[d] + c);
   return x;
 }
 
@@ -85,17 +91,36 @@ std::vector<double> sample_positions(const GridGeometry<Dim>& g, double half, in
 // gradients apply where `complete(x)` is true: for GIMP, where the particle's domain lies in
 // the grid (a clipped domain's gradient is the mean of grad N over the clipped box, which is
 // not the derivative of its weight).
+// `finite_difference_count` positions get the finite-difference check (all of them for
+// shapes whose gradient is continuous; the random ones only for `linear`). F, when given, is
+// one deformation gradient applied to every particle (for cpGIMP).
 template <int Dim, class Complete>
 void check_properties(const ShapeFunction<Dim>& shape, const GridGeometry<Dim>& g,
                       const std::vector<double>& x, double half, Complete complete,
-                      int finite_difference_count) {
-  const Evaluated<Dim> r = evaluate(shape, g, x, half);
+                      int finite_difference_count, const std::vector<double>& F_one = {}) {
+  const Index count = static_cast<Index>(x.size() / Dim);
+  std::vector<double> F;
+  for (Index p = 0; !F_one.empty() && p < count; ++p) F.insert(F.end(), F_one.begin(), F_one.end());
+  const Evaluated<Dim> r = evaluate(shape, g, x, half, F);
   ASSERT_EQ(r.outside, -1);
   const Index n = static_cast<Index>(x.size() / Dim);
   const int S = r.table.nodes_per_particle;
   const Index nodes = g.node_count();
+  const int W = r.table.width;
   for (Index p = 0; p < n; ++p) {
     double sum = 0.0, grad[Dim] = {}, moment[Dim] = {};
+    // Layout: the lowest corner first, then flat-index order, x fastest (the scatter relies on
+    // the first entry being the lowest node).
+    const auto corner = g.multi(r.table.node[p * S]);
+    for (int s = 0; s < S; ++s) {
+      std::array<int, Dim> expect;
+      int rest = s;
+      for (int d = 0; d < Dim; ++d) {
+        expect[d] = corner[d] + rest % W;
+        rest /= W;
+      }
+      ASSERT_EQ(r.table.node[p * S + s], g.flat(expect)) << "particle " << p << " entry " << s;
+    }
     for (int s = 0; s < S; ++s) {
       const Index e = p * S + s;
       ASSERT_GE(r.table.node[e], 0);
@@ -118,15 +143,22 @@ void check_properties(const ShapeFunction<Dim>& shape, const GridGeometry<Dim>& 
   }
   // Gradients against central differences at the first positions (random ones). Where the
   // stencil changes between x - eps and x + eps the weights of both are compared node by node.
-  const double eps = 1e-6;
+  // eps = 1e-7: where the second derivative jumps (GIMP and B-splines are only C1) the
+  // central difference is off by O(eps), which 1e-7 keeps below the 2e-6 tolerance.
+  const double eps = 1e-7;
   for (Index p = 0; p < std::min<Index>(n, finite_difference_count); ++p) {
     if (!complete(&x[p * Dim])) continue;
+    bool near_edge = false;  // x +- eps must stay in the grid
+    for (int d = 0; d < Dim; ++d)
+      near_edge = near_edge || x[p * Dim + d] - 2 * eps < g.origin[d] ||
+                  x[p * Dim + d] + 2 * eps >= g.upper()[d];
+    if (near_edge) continue;
     for (int d = 0; d < Dim; ++d) {
       std::vector<double> xp(x.begin() + p * Dim, x.begin() + (p + 1) * Dim), xm = xp;
       xp[d] += eps;
       xm[d] -= eps;
-      const Evaluated<Dim> plus = evaluate(shape, g, xp, half),
-                           minus = evaluate(shape, g, xm, half);
+      const Evaluated<Dim> plus = evaluate(shape, g, xp, half, F_one),
+                           minus = evaluate(shape, g, xm, half, F_one);
       ASSERT_EQ(plus.outside, -1);
       ASSERT_EQ(minus.outside, -1);
       for (int s = 0; s < S; ++s) {
@@ -141,9 +173,11 @@ void check_properties(const ShapeFunction<Dim>& shape, const GridGeometry<Dim>& 
       }
     }
   }
-  // A position outside the grid is reported, not evaluated.
+  // A position outside the grid, or NaN, is reported, not evaluated.
   std::vector<double> outside(Dim, g.origin[0] - 0.1);
   EXPECT_EQ(evaluate(shape, g, outside, half).outside, 0);
+  std::vector<double> nan(Dim, std::nan(""));
+  EXPECT_EQ(evaluate(shape, g, nan, half).outside, 0);
 }
 
 }  // namespace tsuchi::test

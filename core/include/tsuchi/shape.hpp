@@ -59,6 +59,7 @@ template <int Dim, int W>
 inline void write_tensor_product_stencil(const GridGeometry<Dim>& grid, const int* base,
                                          const double (*n)[W], const double (*dn)[W],
                                          StencilTable<Dim>& table, Index p) {
+  static_assert(Dim == 2 || Dim == 3);
   constexpr int S = Dim == 2 ? W * W : W * W * W;
   NodeId* node = table.node.data();
   double* weight = table.weight.data();

@@ -24,9 +24,19 @@ void check_bspline() {
   EXPECT_EQ(shape->support_width(), 3);
   const GridGeometry<Dim> g = test::test_grid<Dim>();
   const double half = g.cell_size / 4;
+  const auto x = test::sample_positions(g, half, 200);  // C1: finite differences everywhere
   test::check_properties(
-      *shape, g, test::sample_positions(g, half, 200), half, [](const double*) { return true; },
-      200);
+      *shape, g, x, half, [](const double*) { return true; }, static_cast<int>(x.size() / Dim));
+  // the smallest grid allowed, two cells per direction
+  GridGeometry<Dim> small = g;
+  for (int d = 0; d < Dim; ++d) {
+    small.cells[d] = 2;
+    small.nodes[d] = 3;
+  }
+  const auto xs = test::sample_positions(small, half, 50);
+  test::check_properties(
+      *shape, small, xs, half, [](const double*) { return true; },
+      static_cast<int>(xs.size() / Dim));
 }
 
 TEST(BSpline, TwoDimensional) {

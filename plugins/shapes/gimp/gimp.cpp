@@ -53,6 +53,7 @@ class GimpShape final : public ShapeFunction<Dim> {
             l += std::fabs(batch.deformation_gradient[p * Dim * Dim + d * Dim + j]) *
                  batch.initial_half_width[p * Dim + j];
         }
+        if (!(l >= 0.0)) return p;  // a NaN deformation gradient: report the particle
         l = std::min(l, 0.5 * h);
         batch.half_width[p * Dim + d] = l;
         const double u = (batch.position[p * Dim + d] - grid.origin[d]) * inv_h;  // cell units
@@ -66,12 +67,13 @@ class GimpShape final : public ShapeFunction<Dim> {
         base[d] = b;
         for (int k = 0; k < W; ++k) {
           const double xi = centre - (b + k);
-          if (half > 1e-12) {
+          if (half > 1e-7) {  // below, the difference quotient loses digits: use the point limit
             n[d][k] = (hat_integral(xi + half) - hat_integral(xi - half)) / (2.0 * half);
             dn[d][k] = (hat(xi + half) - hat(xi - half)) / (2.0 * half) * inv_h;
           } else {  // a point: the linear hat
             n[d][k] = hat(xi);
-            dn[d][k] = (std::fabs(xi) < 1.0 ? (xi > 0.0 ? -1.0 : 1.0) : 0.0) * inv_h;
+            dn[d][k] =
+                (xi >= 0.0 && xi < 1.0 ? -1.0 : (xi < 0.0 && xi >= -1.0 ? 1.0 : 0.0)) * inv_h;
           }
         }
       }

@@ -38,7 +38,21 @@ void check_gimp(const std::string& name) {
         if (x[d] - half < g.origin[d] + 1e-5 || x[d] + half > g.upper()[d] - 1e-5) return false;
       return true;
     };
-    test::check_properties(*shape, g, test::sample_positions(g, half, 150), half, inside, 150);
+    const auto x = test::sample_positions(g, half, 150);
+    test::check_properties(*shape, g, x, half, inside, static_cast<int>(x.size() / Dim));
+    if (name == "cpGIMP") {  // half-widths from a stretched and sheared F (2-D or 3-D)
+      std::vector<double> F(Dim * Dim, 0.0);
+      for (int d = 0; d < Dim; ++d) F[d * Dim + d] = d == 0 ? 1.3 : 0.8;
+      F[1] = 0.2;
+      const double lx = std::min(0.5 * g.cell_size, (1.3 + 0.2) * half);
+      auto inside_f = [&](const double* p) {
+        if (p[0] - lx < g.origin[0] + 1e-5 || p[0] + lx > g.upper()[0] - 1e-5) return false;
+        for (int d = 1; d < Dim; ++d)
+          if (p[d] - half < g.origin[d] + 1e-5 || p[d] + half > g.upper()[d] - 1e-5) return false;
+        return true;
+      };
+      test::check_properties(*shape, g, x, half, inside_f, static_cast<int>(x.size() / Dim), F);
+    }
   }
 }
 
