@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "app.hpp"
+#include "tsuchi/element_test.hpp"
 #include "tsuchi/error.hpp"
 #include "tsuchi/registry.hpp"
 #include "tsuchi/scenario.hpp"
@@ -21,6 +22,7 @@ constexpr const char* kUsage =
     "  run FILE [--out DIR] [--quiet]   run a scenario, writing HDF5/XDMF fields and CSV series\n"
     "  check FILE                       validate a scenario and print it with every default\n"
     "  plugins [--json]                 list the plugins found, their files and parameters\n"
+    "  element-test FILE [--out DIR]    drive one material point through laboratory paths\n"
     "  bench [--particles N] [--steps N] [--threads N,M] [--shape NAME]\n"
     "                                   particle-steps per second of a 2-D elastic problem\n"
     "Plugins are searched in the scenario's plugin_path, then TSUCHI_PLUGIN_PATH, then\n"
@@ -56,6 +58,25 @@ int run(const std::vector<std::string>& args) {
   const RunSummary s = sim->run(options);
   spdlog::info("done: {} steps to t = {:.6g} s in {:.2f} s; output in {}", s.steps, s.time,
                s.wall_seconds, s.output_directory);
+  return 0;
+}
+
+int element_test(const std::vector<std::string>& args) {
+  std::string file, out;
+  for (std::size_t i = 0; i < args.size(); ++i) {
+    if (args[i] == "--out" && i + 1 < args.size())
+      out = args[++i];
+    else if (!args[i].empty() && args[i][0] == '-')
+      throw UsageError("unknown option " + args[i] + " for element-test");
+    else if (file.empty())
+      file = args[i];
+    else
+      throw UsageError("element-test takes one file");
+  }
+  if (file.empty()) throw UsageError("element-test needs a file: tsuchi element-test FILE");
+  Registry registry;
+  for (const std::string& csv : run_element_test_file(file, out, registry))
+    spdlog::info("wrote {}", csv);
   return 0;
 }
 
@@ -137,7 +158,9 @@ int main(int argc, char** argv) {
     if (command == "check") return check(args);
     if (command == "plugins") return plugins(args);
     if (command == "bench") return tsuchi::app::bench(args);
-    throw UsageError("unknown command '" + command + "' (run, check, plugins, bench)");
+    if (command == "element-test") return element_test(args);
+    throw UsageError("unknown command '" + command +
+                     "' (run, check, plugins, element-test, bench)");
   } catch (const UsageError& e) {
     std::cerr << "tsuchi: error: " << e.what() << "\n" << kUsage;
     return 2;

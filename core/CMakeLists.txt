@@ -1,4 +1,5 @@
 add_library(tsuchi SHARED
+  src/element_test.cpp
   src/expression.cpp
   src/node_set.cpp
   src/output.cpp
@@ -14,7 +15,7 @@ target_include_directories(tsuchi PUBLIC
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(tsuchi
   PUBLIC OpenMP::OpenMP_CXX
-  PRIVATE tsuchi_warnings yaml-cpp spdlog::spdlog ${HDF5_C_LIBRARIES} ${CMAKE_DL_LIBS})
+  PRIVATE tsuchi_warnings yaml-cpp spdlog::spdlog Eigen3::Eigen ${HDF5_C_LIBRARIES} ${CMAKE_DL_LIBS})
 target_include_directories(tsuchi PRIVATE ${HDF5_C_INCLUDE_DIRS})
 set_target_properties(tsuchi PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
 install(TARGETS tsuchi LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})

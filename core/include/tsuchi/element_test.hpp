@@ -1,0 +1,49 @@
+#pragma once
+// Element tests: one material point of any constitutive-law plugin driven through a
+// laboratory stress path (docs/user-guide.md, `tsuchi element-test`). Each of the six Voigt
+// components is either strain-controlled or stress-controlled per increment; the strains of
+// the stress-controlled components are found by Newton iteration with a finite-difference
+// Jacobian of the law.
+#include <array>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "tsuchi/law.hpp"
+#include "tsuchi/registry.hpp"
+
+namespace tsuchi {
+
+struct ElementControl {
+  std::array<bool, kVoigt> stress_controlled{};  // false: strain-controlled
+  std::array<double, kVoigt> total_change{};     // over the whole test [Pa] or [1]
+};
+
+struct ElementTestSpec {
+  std::string name;
+  std::string path;  // triaxial_compression, isotropic_compression, oedometer, simple_shear, mixed
+  std::array<double, kVoigt> initial_stress{};  // tension positive [Pa]
+  ElementControl control;
+  int steps = 100;
+  bool log_spacing = false;  // increments growing geometrically (for log-strain plots)
+};
+
+struct ElementRecord {
+  std::array<double, kVoigt> strain{};  // total, tensor shear components
+  std::array<double, kVoigt> stress{};
+  std::vector<double> state;
+};
+
+// Runs one test. Throws RunError if the law fails or the mixed control does not converge.
+std::vector<ElementRecord> run_element_test(const ConstitutiveLaw& law,
+                                            const ElementTestSpec& spec);
+
+// Principal stresses, ascending (tension positive).
+std::array<double, 3> principal_stresses(const std::array<double, kVoigt>& s);
+
+// Reads an element-test file (YAML, `tsuchi: 1`, a `material` block and a list of `tests`),
+// runs every test and writes <out>/<test name>.csv. Returns the files written.
+std::vector<std::string> run_element_test_file(const std::string& file, const std::string& out,
+                                               Registry& registry);
+
+}  // namespace tsuchi

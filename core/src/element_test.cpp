@@ -1,0 +1,278 @@
+// Element tests of constitutive laws (see element_test.hpp).
+#include "tsuchi/element_test.hpp"
+
+#include <Eigen/Eigenvalues>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <sstream>
+
+#include "tsuchi/error.hpp"
+#include "tsuchi/output.hpp"
+#include "tsuchi/stress.hpp"
+#include "yaml_reader.hpp"
+
+namespace tsuchi {
+
+namespace fs = std::filesystem;
+
+std::array<double, 3> principal_stresses(const std::array<double, kVoigt>& s) {
+  Eigen::Matrix3d m;
+  m << s[XX], s[XY], s[XZ], s[XY], s[YY], s[YZ], s[XZ], s[YZ], s[ZZ];
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver(m, Eigen::EigenvaluesOnly);
+  const auto v = solver.eigenvalues();  // ascending
+  return {v[0], v[1], v[2]};
+}
+
+namespace {
+
+// One law update of a single point from (stress, state) with strain increment d.
+void law_step(const ConstitutiveLaw& law, std::array<double, kVoigt>& stress,
+              std::vector<double>& state, const std::array<double, kVoigt>& d) {
+  const double spin[kSpin] = {};
+  MaterialPointBatch b;
+  b.count = 1;
+  b.stress = stress.data();
+  b.strain_increment = d.data();
+  b.rotation_increment = spin;
+  b.state = state.data();
+  b.dt = 1.0;
+  law.update(b);
+  if (b.failed >= 0) throw RunError("the law failed in the element test: " + b.failure);
+}
+
+}  // namespace
+
+std::vector<ElementRecord> run_element_test(const ConstitutiveLaw& law,
+                                            const ElementTestSpec& spec) {
+  std::vector<ElementRecord> records;
+  ElementRecord now;
+  now.stress = spec.initial_stress;
+  for (const auto& v : law.state_variables()) now.state.push_back(v.initial_value);
+  records.push_back(now);
+  std::vector<int> unknown;  // stress-controlled components: their strain is solved for
+  for (int k = 0; k < kVoigt; ++k)
+    if (spec.control.stress_controlled[k]) unknown.push_back(k);
+  const int n = static_cast<int>(unknown.size());
+  double previous_fraction = 0.0;
+  for (int step = 1; step <= spec.steps; ++step) {
+    const double x = static_cast<double>(step) / spec.steps;
+    const double fraction = spec.log_spacing ? std::pow(10.0, -4.0 * (1.0 - x)) : x;
+    const double part = fraction - previous_fraction;
+    previous_fraction = fraction;
+    std::array<double, kVoigt> d{}, target{};
+    for (int k = 0; k < kVoigt; ++k) {
+      if (spec.control.stress_controlled[k])
+        target[k] = now.stress[k] + part * spec.control.total_change[k];
+      else
+        d[k] = part * spec.control.total_change[k];
+    }
+    // Newton on the strains of the stress-controlled components, Jacobian by differences.
+    const double scale = std::max(1.0, [&] {
+      double m = 0.0;
+      for (double s : now.stress) m = std::max(m, std::fabs(s));
+      return m;
+    }());
+    auto evaluate = [&](const std::array<double, kVoigt>& inc, std::array<double, kVoigt>& s,
+                        std::vector<double>& st) {
+      s = now.stress;
+      st = now.state;
+      law_step(law, s, st, inc);
+    };
+    std::array<double, kVoigt> s;
+    std::vector<double> st;
+    bool converged = n == 0;
+    evaluate(d, s, st);
+    for (int it = 0; it < 50 && !converged; ++it) {
+      Eigen::VectorXd r(n);
+      for (int a = 0; a < n; ++a) r[a] = s[unknown[a]] - target[unknown[a]];
+      if (r.cwiseAbs().maxCoeff() <= 1e-10 * scale) {
+        converged = true;
+        break;
+      }
+      Eigen::MatrixXd J(n, n);
+      const double h = 1e-9;
+      for (int b = 0; b < n; ++b) {
+        std::array<double, kVoigt> dp = d, sp;
+        std::vector<double> stp;
+        dp[unknown[b]] += h;
+        evaluate(dp, sp, stp);
+        for (int a = 0; a < n; ++a) J(a, b) = (sp[unknown[a]] - s[unknown[a]]) / h;
+      }
+      const Eigen::VectorXd delta = J.fullPivLu().solve(-r);
+      if (!delta.allFinite())
+        throw RunError("element test '" + spec.name + "': the stress control is singular at step " +
+                       std::to_string(step) + " (the material cannot carry the prescribed stress)");
+      for (int a = 0; a < n; ++a) d[unknown[a]] += delta[a];
+      evaluate(d, s, st);
+    }
+    if (!converged)
+      throw RunError("element test '" + spec.name +
+                     "': the stress control did not converge at step " + std::to_string(step) +
+                     " (the material cannot carry the prescribed stress?)");
+    now.stress = s;
+    now.state = st;
+    for (int k = 0; k < kVoigt; ++k) now.strain[k] += d[k];
+    records.push_back(now);
+  }
+  return records;
+}
+
+namespace {
+
+const char* const kComponents[kVoigt] = {"xx", "yy", "zz", "yz", "xz", "xy"};
+
+ElementTestSpec read_test(MapReader& t, int index) {
+  ElementTestSpec spec;
+  spec.name = t.string("name", "test" + std::to_string(index));
+  spec.path = t.choice(
+      "path",
+      {"triaxial_compression", "isotropic_compression", "oedometer", "simple_shear", "mixed"},
+      "triaxial_compression");
+  spec.steps = static_cast<int>(t.integer("steps", 200));
+  if (spec.steps < 1 || spec.steps > 10000000) t.fail("steps", "must be 1 to 1e7");
+  spec.log_spacing = t.choice("spacing", {"linear", "log"}, "linear") == "log";
+  auto positive = [&](const std::string& key, double fallback) {
+    const double v = t.real(key, fallback);
+    if (v < 0.0) t.fail(key, "must not be negative (compression is positive here) [Pa or 1]");
+    return v;
+  };
+  auto& c = spec.control;
+  if (spec.path == "triaxial_compression") {
+    // sigma3 = confining pressure on x and z; axial strain in y compressive.
+    const double sigma3 = positive("confining_pressure", 100e3);
+    const double axial = positive("axial_strain", 0.1);
+    spec.initial_stress = {-sigma3, -sigma3, -sigma3, 0, 0, 0};
+    c.stress_controlled[XX] = c.stress_controlled[ZZ] = true;
+    c.total_change[YY] = -axial;
+  } else if (spec.path == "isotropic_compression") {
+    const double p0 = positive("initial_pressure", 10e3), p1 = positive("final_pressure", 100e3);
+    spec.initial_stress = {-p0, -p0, -p0, 0, 0, 0};
+    for (int k = 0; k < 3; ++k) {
+      c.stress_controlled[k] = true;
+      c.total_change[k] = -(p1 - p0);
+    }
+  } else if (spec.path == "oedometer") {
+    const double p0 = positive("initial_pressure", 10e3);
+    spec.initial_stress = {-p0, -p0, -p0, 0, 0, 0};
+    c.total_change[YY] = -positive("vertical_strain", 0.05);
+  } else if (spec.path == "simple_shear") {
+    // plane-strain simple shear in x-y at constant normal stress sigma_yy; engineering
+    // shear strain gamma = 2 eps_xy.
+    const double sn = positive("normal_stress", 100e3);
+    spec.initial_stress = {-sn, -sn, -sn, 0, 0, 0};
+    c.stress_controlled[YY] = true;
+    c.total_change[XY] = 0.5 * positive("shear_strain", 0.2);
+  } else {  // mixed: initial_stress and, per component, {stress: change} or {strain: change}
+    const auto init = t.reals("initial_stress", kVoigt);
+    for (int k = 0; k < kVoigt; ++k) spec.initial_stress[k] = init[k];
+    MapReader ctl(t.node("control"), t.file(), t.context() + ".control");
+    for (int k = 0; k < kVoigt; ++k) {
+      if (!ctl.has(kComponents[k])) continue;
+      MapReader comp(ctl.node(kComponents[k]), t.file(), ctl.context() + "." + kComponents[k]);
+      if (comp.has("stress") == comp.has("strain"))
+        throw InputError(
+            comp.where(),
+            comp.context() + ": give either stress or strain (the change over the test)");
+      c.stress_controlled[k] = comp.has("stress");
+      c.total_change[k] = comp.has("stress") ? comp.real("stress") : comp.real("strain");
+      comp.finish({"stress", "strain"});
+    }
+    ctl.finish({"xx", "yy", "zz", "yz", "xz", "xy"});
+  }
+  t.finish();
+  return spec;
+}
+
+std::string number(double v) {
+  std::ostringstream s;
+  s << std::setprecision(10) << v;
+  return s.str();
+}
+
+}  // namespace
+
+std::vector<std::string> run_element_test_file(const std::string& file, const std::string& out,
+                                               Registry& registry) {
+  YAML::Node root;
+  try {
+    root = YAML::LoadFile(file);
+  } catch (const YAML::BadFile&) {
+    throw InputError("cannot open element-test file " + file);
+  } catch (const YAML::Exception& e) {
+    throw InputError(SourceLocation{file, e.mark.line + 1, e.mark.column + 1},
+                     "this is not valid YAML: " + e.msg);
+  }
+  MapReader top(root, file, "element test");
+  if (top.integer("tsuchi") != 1) top.fail("tsuchi", "this Tsuchi reads version 1");
+  top.string("title", fs::path(file).stem().string());
+  std::vector<std::string> dirs;
+  for (const std::string& d : top.strings("plugin_path")) {
+    fs::path p(d);
+    if (p.is_relative()) p = fs::absolute(fs::path(file).parent_path() / p);
+    dirs.push_back(p.lexically_normal().string());
+  }
+  for (const auto& d : Registry::default_search_path()) dirs.push_back(d);
+  registry.load_directories(dirs);
+  MapReader material(top.node("material"), file, "material");
+  const std::string law_name = material.string("law");
+  const PluginEntry& entry = registry.find(PluginKind::law, law_name, material.where("law"));
+  material.real("density", 1000.0);  // accepted for symmetry with scenarios; unused
+  const ParameterSet params =
+      read_parameters(material, entry.schema, 3, "constitutive law '" + law_name + "'");
+  auto law = entry.make_law(params);
+  const YAML::Node tests = top.node("tests");
+  if (!tests.IsSequence() || tests.size() == 0) top.fail("tests", "expected a list of tests");
+  std::vector<ElementTestSpec> specs;
+  for (std::size_t i = 0; i < tests.size(); ++i) {
+    MapReader t(tests[i], file, "tests[" + std::to_string(i) + "]");
+    specs.push_back(read_test(t, static_cast<int>(i)));
+  }
+  const YAML::Node output = top.optional_node("output");
+  std::string directory = out;
+  if (directory.empty()) {
+    directory = (fs::path("results") / fs::path(file).stem()).string();
+    if (output) {
+      MapReader o(output, file, "output");
+      directory = o.string("directory", directory);
+      o.finish({"directory"});
+    }
+  }
+  top.finish({"tsuchi", "title", "plugin_path", "material", "tests", "output"});
+  fs::create_directories(directory);
+  const auto vars = law->state_variables();
+  std::vector<std::string> written;
+  for (const ElementTestSpec& spec : specs) {
+    const auto records = run_element_test(*law, spec);
+    std::ostringstream csv;
+    csv << "step";
+    for (const char* c : kComponents) csv << ",strain_" << c;
+    for (const char* c : kComponents) csv << ",stress_" << c;
+    csv << ",p,q,s,t,axial_strain,volumetric_strain";
+    for (const auto& v : vars) csv << "," << v.name;
+    csv << "\n";
+    for (std::size_t r = 0; r < records.size(); ++r) {
+      const ElementRecord& e = records[r];
+      // Compression-positive summary quantities, as laboratories report them.
+      const auto sp = principal_stresses(e.stress);
+      const double p = -(e.stress[XX] + e.stress[YY] + e.stress[ZZ]) / 3.0;
+      const double q = std::sqrt(3.0 * second_invariant(e.stress.data()));
+      const double s1 = -sp[0], s3 = -sp[2];
+      csv << r;
+      for (double v : e.strain) csv << "," << number(v);
+      for (double v : e.stress) csv << "," << number(v);
+      csv << "," << number(p) << "," << number(q) << "," << number(0.5 * (s1 + s3)) << ","
+          << number(0.5 * (s1 - s3)) << "," << number(-e.strain[YY]) << ","
+          << number(-(e.strain[XX] + e.strain[YY] + e.strain[ZZ]));
+      for (double v : e.state) csv << "," << number(v);
+      csv << "\n";
+    }
+    const std::string path = (fs::path(directory) / (spec.name + ".csv")).string();
+    write_file_atomically(path, csv.str());
+    written.push_back(path);
+  }
+  return written;
+}
+
+}  // namespace tsuchi

@@ -1,0 +1,51 @@
+#!/usr/bin/env python3
+"""Plots of `tsuchi element-test` results: for every <test>.csv in a directory, the
+stress-strain curve (q and t against axial strain), the stress path in p-q and in s-t.
+Compression-positive p, q, s, t as in the CSV. Usage: plot_element_test.py RESULT_DIRECTORY"""
+import csv
+import glob
+import os
+import sys
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+
+
+def read(path):
+    with open(path, newline="") as f:
+        rows = list(csv.DictReader(f))
+    return {k: [float(r[k]) for r in rows] for k in rows[0]}
+
+
+def main(directory):
+    files = sorted(glob.glob(os.path.join(directory, "*.csv")))
+    if not files:
+        sys.exit(f"plot_element_test: no CSV files in {directory}")
+    fig, (a1, a2, a3) = plt.subplots(1, 3, figsize=(15, 4.2))
+    for f in files:
+        d = read(f)
+        name = os.path.splitext(os.path.basename(f))[0]
+        a1.plot(d["axial_strain"], [q / 1e3 for q in d["q"]], label=name)
+        a2.plot([p / 1e3 for p in d["p"]], [q / 1e3 for q in d["q"]], label=name)
+        a3.plot([s / 1e3 for s in d["s"]], [t / 1e3 for t in d["t"]], label=name)
+    a1.set_xlabel("axial strain (compression positive)")
+    a1.set_ylabel("q = √(3 J2) [kPa]")
+    a2.set_xlabel("p = −tr σ / 3 [kPa]")
+    a2.set_ylabel("q [kPa]")
+    a3.set_xlabel("s = (σ1 + σ3)/2 [kPa]")
+    a3.set_ylabel("t = (σ1 − σ3)/2 [kPa]")
+    for a in (a1, a2, a3):
+        a.grid(alpha=0.3)
+        a.legend(fontsize=7)
+    fig.tight_layout()
+    out = os.path.join(directory, "element_tests.png")
+    fig.savefig(out, dpi=110)
+    print(f"plot_element_test: wrote {out}")
+
+
+if __name__ == "__main__":
+    if len(sys.argv) != 2:
+        sys.exit(__doc__)
+    main(sys.argv[1])

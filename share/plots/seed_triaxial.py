@@ -1,0 +1,76 @@
+#!/usr/bin/env python3
+"""The seed study's triaxial figures from `tsuchi element-test share/element_tests/
+seed_triaxial.yaml`: figure 2.2.1-7, t = (σ1 − σ3)/2 against axial strain on a log axis
+(0.001-0.1), and figure 2.2.1-8, t at failure against s with the line t = s sin 33°, and the
+same failure points against σ3 with t = σ3 sin φ / (1 − sin φ).
+Usage: seed_triaxial.py RESULT_DIRECTORY [FIGURE_DIRECTORY]"""
+import csv
+import math
+import os
+import sys
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+
+PHI = math.radians(33.0)
+
+
+def read(path):
+    with open(path, newline="") as f:
+        rows = list(csv.DictReader(f))
+    return {k: [float(r[k]) for r in rows] for k in rows[0]}
+
+
+def main(results, figures):
+    os.makedirs(figures, exist_ok=True)
+    fig1, ax1 = plt.subplots(figsize=(6, 4.2))
+    fails = []
+    for kpa in (10, 20, 30):
+        d = read(os.path.join(results, f"triaxial_{kpa}kPa.csv"))
+        ax1.semilogx(d["axial_strain"][1:], [t / 1e3 for t in d["t"][1:]], label=f"σ3 = {kpa} kPa")
+        fails.append((kpa, d["s"][-1] / 1e3, d["t"][-1] / 1e3))
+    ax1.set_xlim(1e-3, 1e-1)
+    ax1.set_ylim(0, 40)
+    ax1.set_xlabel("axial strain")
+    ax1.set_ylabel("t = (σ1 − σ3)/2 [kN/m²]")
+    ax1.set_title("triaxial compression, Drucker–Prager φ = 33° (fig. 2.2.1-7)")
+    ax1.grid(alpha=0.3, which="both")
+    ax1.legend()
+    fig1.tight_layout()
+    fig1.savefig(os.path.join(figures, "seed_triaxial_stress_strain.png"), dpi=110)
+
+    fig2, (a, b) = plt.subplots(1, 2, figsize=(11, 4.2))
+    s_line = [0, 80]
+    a.plot(s_line, [x * math.sin(PHI) for x in s_line], "k-", label="t = s sin 33°")
+    a.plot([f[1] for f in fails], [f[2] for f in fails], "ro", label="simulated failure")
+    a.set_xlim(0, 80)
+    a.set_ylim(0, 40)
+    a.set_xlabel("s = (σ1 + σ3)/2 at failure [kN/m²]")
+    a.set_ylabel("t at failure [kN/m²]")
+    a.set_title("failure envelope in s–t (fig. 2.2.1-8)")
+    c_line = [0, 40]
+    b.plot(c_line, [x * math.sin(PHI) / (1 - math.sin(PHI)) for x in c_line], "k-",
+           label="t = σ3 sin φ / (1 − sin φ)")
+    b.plot([f[0] for f in fails], [f[2] for f in fails], "ro", label="simulated failure")
+    b.set_xlim(0, 40)
+    b.set_ylim(0, 50)
+    b.set_xlabel("initial confining pressure σ3 [kN/m²]")
+    b.set_ylabel("t at failure [kN/m²]")
+    b.set_title("failure against confining pressure (fig. 2.2.1-8 axis)")
+    for ax in (a, b):
+        ax.grid(alpha=0.3)
+        ax.legend()
+    fig2.tight_layout()
+    fig2.savefig(os.path.join(figures, "seed_triaxial_failure.png"), dpi=110)
+    for kpa, s, t in fails:
+        exact = kpa * math.sin(PHI) / (1 - math.sin(PHI))
+        print(f"sigma3 = {kpa} kPa: t_f = {t:.3f} kPa, s_f = {s:.3f} kPa, "
+              f"sigma3 sin(phi)/(1 - sin(phi)) = {exact:.3f} kPa")
+
+
+if __name__ == "__main__":
+    if len(sys.argv) not in (2, 3):
+        sys.exit(__doc__)
+    main(sys.argv[1], sys.argv[2] if len(sys.argv) == 3 else sys.argv[1])
