@@ -44,9 +44,80 @@ std::string scenario_text(long particles, const std::string& shape) {
 }
 }  // namespace
 
+// Stress updates per second of each law, in batches of 128 points as the solver calls them,
+// from an elastic state (small strain increments inside the yield surface) and a plastic one
+// (shear increments on the yield surface).
+int bench_laws(const std::vector<int>& threads) {
+  Registry registry;
+  registry.load_directories(Registry::default_search_path());
+  struct Case {
+    const char* law;
+    const char* state;
+    double shear;          // strain increment xy per update
+    double initial_shear;  // sigma_xy at the start [Pa] (on the cone for the plastic case)
+  };
+  const Case cases[] = {{"linear_elastic", "elastic", 1e-7, 0.0},
+                        {"drucker_prager", "elastic", 1e-9, 0.0},
+                        {"drucker_prager", "plastic", 1e-5, 77e3}};
+  const Index n = 131072, repeats = 50;
+  std::cout << "tsuchi bench --laws: stress updates per second, " << n << " points x " << repeats
+            << " updates, batches of 128\n";
+  for (const Case& c : cases) {
+    const PluginEntry& e = registry.find(PluginKind::law, c.law, {});
+    ParameterSet p;
+    p.set("youngs_modulus", 1.0e7, {});
+    p.set("poisson_ratio", 0.3, {});
+    if (std::string(c.law) == "drucker_prager") {
+      for (const char* k :
+           {"dilatancy_angle", "cohesion", "softening_start", "softening_end", "band_width"})
+        p.set(k, 0.0, {});
+      p.set("friction_angle", 33.0, {});
+      p.set("cone", std::string("compression"), {});
+    }
+    auto law = e.make_law(p);
+    const int vars = static_cast<int>(law->state_variables().size());
+    for (int t : threads) {
+      omp_set_num_threads(t);
+      std::vector<double> stress(n * kVoigt, 0.0), d(n * kVoigt, 0.0), w(n * kSpin, 0.0),
+          state(n * std::max(vars, 1), 0.0), density(n, 1600.0);
+      for (Index i = 0; i < n; ++i) {
+        for (int k = 0; k < 3; ++k) stress[i * kVoigt + k] = -100e3;
+        stress[i * kVoigt + XY] = c.initial_shear;
+        d[i * kVoigt + XY] = c.shear;
+        d[i * kVoigt + YY] = -0.1 * c.shear;
+      }
+      const auto start = std::chrono::steady_clock::now();
+      for (Index r = 0; r < repeats; ++r) {
+#pragma omp parallel for schedule(static)
+        for (Index b = 0; b < n / 128; ++b) {
+          MaterialPointBatch batch;
+          batch.count = 128;
+          batch.stress = &stress[b * 128 * kVoigt];
+          batch.strain_increment = &d[b * 128 * kVoigt];
+          batch.rotation_increment = &w[b * 128 * kSpin];
+          batch.state = &state[b * 128 * vars];
+          batch.density = &density[b * 128];
+          batch.dt = 1e-4;
+          law->update(batch);
+        }
+      }
+      const double seconds =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      double yielding = 0.0;
+      if (vars >= 3)
+        for (Index i = 0; i < n; ++i) yielding += state[i * vars + 2] != 0.0;
+      std::cout << "  " << c.law << " (" << c.state << ", " << 100.0 * yielding / n
+                << " % yielding at the end)  threads " << t << "  "
+                << static_cast<double>(n) * repeats / seconds / 1e6 << " M updates/s\n";
+    }
+  }
+  return 0;
+}
+
 int bench(const std::vector<std::string>& args) {
   long particles = 140000, steps = 100;
   std::string shape = "linear";
+  bool laws = false;
   std::vector<int> threads{1, 2};
   for (std::size_t i = 0; i < args.size(); ++i) {
     if (args[i] == "--particles" && i + 1 < args.size())
@@ -55,18 +126,21 @@ int bench(const std::vector<std::string>& args) {
       steps = std::stol(args[++i]);
     else if (args[i] == "--shape" && i + 1 < args.size())
       shape = args[++i];
+    else if (args[i] == "--laws")
+      laws = true;
     else if (args[i] == "--threads" && i + 1 < args.size()) {
       threads.clear();
       std::stringstream list(args[++i]);
       std::string item;
       while (std::getline(list, item, ',')) threads.push_back(std::stoi(item));
     } else {
-      throw InputError(
-          "bench: unknown option " + args[i] +
-          " (--particles N, --steps N, --threads 1,2, --shape linear|uGIMP|cpGIMP|bspline)");
+      throw InputError("bench: unknown option " + args[i] +
+                       " (--particles N, --steps N, --threads 1,2, --shape "
+                       "linear|uGIMP|cpGIMP|bspline, --laws)");
     }
   }
   if (particles < 4 || steps < 1) throw InputError("bench: --particles >= 4 and --steps >= 1");
+  if (laws) return bench_laws(threads);
   const std::string text = scenario_text(particles, shape);
   std::cout << "tsuchi bench: 2-D linear elastic, " << shape << " shape functions, MUSL, " << steps
             << " steps\n";

@@ -109,6 +109,8 @@ class DruckerPrager final : public ConstitutiveLaw {
       p.fail("softening_end", "must exceed softening_start when residual values are given");
     band_width_ = p.real("band_width");
     tension_cutoff_ = p.has("tension_cutoff") ? p.real("tension_cutoff") : INFINITY;
+    peak_ = {cone_coefficients(match_, phi_, psi_), cohesion_};  // no trigonometry per update
+    residual_ = {cone_coefficients(match_, phi_residual_, psi_residual_), cohesion_residual_};
   }
 
   std::vector<StateVariable> state_variables() const override {
@@ -129,6 +131,8 @@ class DruckerPrager final : public ConstitutiveLaw {
     const double start = softening_start_ * scale, end = softening_end_ * scale;
     double r = 0.0;
     if (end > start) r = std::clamp((kappa - start) / (end - start), 0.0, 1.0);
+    if (r == 0.0) return peak_;
+    if (r == 1.0) return residual_;
     const double phi = phi_ + r * (phi_residual_ - phi_);
     const double psi = psi_ + r * (psi_residual_ - psi_);
     return {cone_coefficients(match_, phi, psi), cohesion_ + r * (cohesion_residual_ - cohesion_)};
@@ -228,6 +232,7 @@ class DruckerPrager final : public ConstitutiveLaw {
   double phi_residual_ = 0.0, psi_residual_ = 0.0, cohesion_residual_ = 0.0;
   double softening_start_ = 0.0, softening_end_ = 0.0, band_width_ = 0.0;
   double tension_cutoff_ = INFINITY;
+  Strength peak_{}, residual_{};
 };
 
 Schema schema() {
