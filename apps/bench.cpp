@@ -58,7 +58,9 @@ int bench_laws(const std::vector<int>& threads) {
   };
   const Case cases[] = {{"linear_elastic", "elastic", 1e-7, 0.0},
                         {"drucker_prager", "elastic", 1e-9, 0.0},
-                        {"drucker_prager", "plastic", 1e-5, 77e3}};
+                        {"drucker_prager", "plastic", 1e-5, 77e3},
+                        {"mohr_coulomb", "elastic", 1e-9, 0.0},
+                        {"mohr_coulomb", "plastic", 1e-5, 60e3}};
   const Index n = 131072, repeats = 50;
   std::cout << "tsuchi bench --laws: stress updates per second, " << n << " points x " << repeats
             << " updates, batches of 128\n";
@@ -67,11 +69,13 @@ int bench_laws(const std::vector<int>& threads) {
     ParameterSet p;
     p.set("youngs_modulus", 1.0e7, {});
     p.set("poisson_ratio", 0.3, {});
-    if (std::string(c.law) == "drucker_prager") {
-      for (const char* k :
-           {"dilatancy_angle", "cohesion", "softening_start", "softening_end", "band_width"})
-        p.set(k, 0.0, {});
+    if (std::string(c.law) != "linear_elastic") {
+      p.set("dilatancy_angle", 0.0, {});
+      p.set("cohesion", 0.0, {});
       p.set("friction_angle", 33.0, {});
+    }
+    if (std::string(c.law) == "drucker_prager") {
+      for (const char* k : {"softening_start", "softening_end", "band_width"}) p.set(k, 0.0, {});
       p.set("cone", std::string("compression"), {});
     }
     auto law = e.make_law(p);

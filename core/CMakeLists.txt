@@ -1,4 +1,5 @@
 add_library(tsuchi SHARED
+  src/elasticity.cpp
   src/element_test.cpp
   src/expression.cpp
   src/node_set.cpp

@@ -84,7 +84,7 @@ std::vector<ElementRecord> run_element_test(const ConstitutiveLaw& law,
     std::vector<double> st;
     bool converged = n == 0;
     evaluate(d, s, st);
-    for (int it = 0; it < 50 && !converged; ++it) {
+    for (int it = 0; it < 200 && !converged; ++it) {
       Eigen::VectorXd r(n);
       for (int a = 0; a < n; ++a) r[a] = s[unknown[a]] - target[unknown[a]];
       if (r.cwiseAbs().maxCoeff() <= 1e-10 * scale) {
@@ -104,8 +104,20 @@ std::vector<ElementRecord> run_element_test(const ConstitutiveLaw& law,
       if (!delta.allFinite())
         throw RunError("element test '" + spec.name + "': the stress control is singular at step " +
                        std::to_string(step) + " (the material cannot carry the prescribed stress)");
-      for (int a = 0; a < n; ++a) d[unknown[a]] += delta[a];
-      evaluate(d, s, st);
+      // Backtracking: the law's response has kinks (edges of a yield surface), where a full
+      // Newton step can overshoot; halve it until the residual decreases.
+      const double norm = r.cwiseAbs().maxCoeff();
+      std::array<double, kVoigt> trial_d = d;
+      for (double alpha = 1.0; alpha > 1e-6; alpha *= 0.5) {
+        trial_d = d;
+        for (int a = 0; a < n; ++a) trial_d[unknown[a]] += alpha * delta[a];
+        evaluate(trial_d, s, st);
+        double next = 0.0;
+        for (int a = 0; a < n; ++a)
+          next = std::max(next, std::fabs(s[unknown[a]] - target[unknown[a]]));
+        if (next < norm) break;
+      }
+      d = trial_d;
     }
     if (!converged)
       throw RunError("element test '" + spec.name +

@@ -100,7 +100,8 @@ void Solver<Dim>::initialize() {
   for (int d = 0; d < Dim; ++d)
     if (grid.geometry.cells[d] < shape->support_width() - 1)
       throw InputError("the grid has " + std::to_string(grid.geometry.cells[d]) +
-                       " cell(s) in direction " + std::to_string(d) + "; this shape function needs at least " +
+                       " cell(s) in direction " + std::to_string(d) +
+                       "; this shape function needs at least " +
                        std::to_string(shape->support_width() - 1));
   grid.allocate(grid.geometry);
   stencils.allocate(particles.count, shape->support_width());

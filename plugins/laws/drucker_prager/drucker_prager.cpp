@@ -14,6 +14,7 @@
 #include <cmath>
 
 #include "tsuchi/abi.hpp"
+#include "tsuchi/elasticity.hpp"
 #include "tsuchi/registry.hpp"
 #include "tsuchi/stress.hpp"
 
@@ -72,21 +73,9 @@ Cone cone_coefficients(ConeMatch match, double phi, double psi) {
 class DruckerPrager final : public ConstitutiveLaw {
  public:
   explicit DruckerPrager(const ParameterSet& p) {
-    const bool young = p.has("youngs_modulus") || p.has("poisson_ratio");
-    const bool moduli = p.has("bulk_modulus") || p.has("shear_modulus");
-    if (young == moduli || (young && !(p.has("youngs_modulus") && p.has("poisson_ratio"))) ||
-        (moduli && !(p.has("bulk_modulus") && p.has("shear_modulus"))))
-      throw InputError(p.block_location,
-                       "drucker_prager: give youngs_modulus and poisson_ratio, or bulk_modulus "
-                       "and shear_modulus");
-    if (young) {
-      const double E = p.real("youngs_modulus"), nu = p.real("poisson_ratio");
-      bulk_ = E / (3.0 * (1.0 - 2.0 * nu));
-      shear_ = E / (2.0 * (1.0 + nu));
-    } else {
-      bulk_ = p.real("bulk_modulus");
-      shear_ = p.real("shear_modulus");
-    }
+    const ElasticModuli moduli = read_elastic_moduli(p, "drucker_prager");
+    bulk_ = moduli.bulk;
+    shear_ = moduli.shear;
     match_ = cone_match(p.string("cone"));
     phi_ = p.real("friction_angle") * kDegree;
     psi_ = p.real("dilatancy_angle") * kDegree;
@@ -237,15 +226,7 @@ class DruckerPrager final : public ConstitutiveLaw {
 
 Schema schema() {
   Schema s;
-  s.real("youngs_modulus", "Pa", "Young's modulus E (with poisson_ratio)").above(0.0).optional();
-  s.real("poisson_ratio", "1", "Poisson's ratio nu (with youngs_modulus)")
-      .above(-1.0)
-      .below(0.5)
-      .optional();
-  s.real("bulk_modulus", "Pa", "bulk modulus K (with shear_modulus, instead of E and nu)")
-      .above(0.0)
-      .optional();
-  s.real("shear_modulus", "Pa", "shear modulus G (with bulk_modulus)").above(0.0).optional();
+  add_elastic_parameters(s);
   s.real("friction_angle", "deg", "peak friction angle phi").at_least(0.0).below(90.0);
   s.real("dilatancy_angle", "deg", "peak dilatancy angle psi (<= phi; = phi is associated)")
       .at_least(0.0)

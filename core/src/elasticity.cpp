@@ -1,0 +1,31 @@
+#include "tsuchi/elasticity.hpp"
+
+namespace tsuchi {
+
+void add_elastic_parameters(Schema& s) {
+  s.real("youngs_modulus", "Pa", "Young's modulus E (with poisson_ratio)").above(0.0).optional();
+  s.real("poisson_ratio", "1", "Poisson's ratio nu (with youngs_modulus)")
+      .above(-1.0)
+      .below(0.5)
+      .optional();
+  s.real("bulk_modulus", "Pa", "bulk modulus K (with shear_modulus, instead of E and nu)")
+      .above(0.0)
+      .optional();
+  s.real("shear_modulus", "Pa", "shear modulus G (with bulk_modulus)").above(0.0).optional();
+}
+
+ElasticModuli read_elastic_moduli(const ParameterSet& p, const std::string& law) {
+  const bool young = p.has("youngs_modulus") && p.has("poisson_ratio");
+  const bool moduli = p.has("bulk_modulus") && p.has("shear_modulus");
+  const int given = int(p.has("youngs_modulus")) + int(p.has("poisson_ratio")) +
+                    int(p.has("bulk_modulus")) + int(p.has("shear_modulus"));
+  if (given != 2 || !(young || moduli))
+    throw InputError(p.block_location, law +
+                                           ": give youngs_modulus and poisson_ratio, or "
+                                           "bulk_modulus and shear_modulus");
+  if (moduli) return {p.real("bulk_modulus"), p.real("shear_modulus")};
+  const double E = p.real("youngs_modulus"), nu = p.real("poisson_ratio");
+  return {E / (3.0 * (1.0 - 2.0 * nu)), E / (2.0 * (1.0 + nu))};
+}
+
+}  // namespace tsuchi

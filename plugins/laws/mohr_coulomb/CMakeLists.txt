@@ -1,0 +1,3 @@
+tsuchi_add_plugin(mohr_coulomb SOURCES mohr_coulomb.cpp)
+target_link_libraries(tsuchi_mohr_coulomb PRIVATE Eigen3::Eigen)
+tsuchi_add_plugin_test(mohr_coulomb SOURCES test_mohr_coulomb.cpp)
