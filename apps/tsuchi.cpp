@@ -3,6 +3,7 @@
 #include <spdlog/spdlog.h>
 
 #include <cstdlib>
+#include <filesystem>
 #include <iostream>
 #include <string>
 #include <vector>
@@ -22,7 +23,8 @@ constexpr const char* kUsage =
     "  run FILE [--out DIR] [--quiet]   run a scenario, writing HDF5/XDMF fields and CSV series\n"
     "  check FILE                       validate a scenario and print it with every default\n"
     "  plugins [--json]                 list the plugins found, their files and parameters\n"
-    "  element-test FILE [--out DIR]    drive one material point through laboratory paths\n"
+    "  element-test FILE [--out DIR] [--no-plot]\n"
+    "                                   drive one material point through laboratory paths\n"
     "  bench [--particles N] [--steps N] [--threads N,M] [--shape NAME]\n"
     "                                   particle-steps per second of a 2-D elastic problem\n"
     "Plugins are searched in the scenario's plugin_path, then TSUCHI_PLUGIN_PATH, then\n"
@@ -63,9 +65,12 @@ int run(const std::vector<std::string>& args) {
 
 int element_test(const std::vector<std::string>& args) {
   std::string file, out;
+  bool plot = true;
   for (std::size_t i = 0; i < args.size(); ++i) {
     if (args[i] == "--out" && i + 1 < args.size())
       out = args[++i];
+    else if (args[i] == "--no-plot")
+      plot = false;
     else if (!args[i].empty() && args[i][0] == '-')
       throw UsageError("unknown option " + args[i] + " for element-test");
     else if (file.empty())
@@ -75,8 +80,18 @@ int element_test(const std::vector<std::string>& args) {
   }
   if (file.empty()) throw UsageError("element-test needs a file: tsuchi element-test FILE");
   Registry registry;
-  for (const std::string& csv : run_element_test_file(file, out, registry))
-    spdlog::info("wrote {}", csv);
+  const auto files = run_element_test_file(file, out, registry);
+  for (const std::string& csv : files) spdlog::info("wrote {}", csv);
+  // PNG plots (stress-strain, p-q, s-t) with Debian's python3-matplotlib, when present.
+  const std::filesystem::path script =
+      std::filesystem::path(TSUCHI_SHARE_DIR) / "plots" / "plot_element_test.py";
+  if (plot && !files.empty() && std::filesystem::exists(script) &&
+      std::filesystem::exists("/usr/bin/python3")) {
+    const std::string dir = std::filesystem::path(files.front()).parent_path().string();
+    const std::string command = "/usr/bin/python3 '" + script.string() + "' '" + dir + "'";
+    if (std::system(command.c_str()) != 0)
+      spdlog::warn("the plots were not made ({} failed); the CSV files are complete", command);
+  }
   return 0;
 }
 

@@ -14,7 +14,8 @@ set(TSUCHI_TESTS
   test_three_dimensional
   test_kinematics
   test_output
-  test_element_test)
+  test_element_test
+  test_soil_scenarios)
 foreach(t ${TSUCHI_TESTS})
   add_executable(${t} ${t}.cpp)
   target_link_libraries(${t} PRIVATE tsuchi::core tsuchi_test_support tsuchi_warnings
