@@ -14,6 +14,24 @@ void add_elastic_parameters(Schema& s) {
   s.real("shear_modulus", "Pa", "shear modulus G (with bulk_modulus)").above(0.0).optional();
 }
 
+void add_frictional_parameters(Schema& s) {
+  s.real("friction_angle", "deg", "(peak) friction angle phi").at_least(0.0).below(90.0);
+  s.real("dilatancy_angle", "deg", "(peak) dilatancy angle psi (<= phi; = phi is associated)")
+      .at_least(0.0)
+      .below(90.0)
+      .fallback(0.0);
+  s.real("cohesion", "Pa", "(peak) cohesion c").at_least(0.0).fallback(0.0);
+}
+
+FrictionalStrength read_frictional_strength(const ParameterSet& p) {
+  constexpr double degree = 3.14159265358979323846 / 180.0;
+  FrictionalStrength f{p.real("friction_angle") * degree, p.real("dilatancy_angle") * degree,
+                       p.real("cohesion")};
+  if (f.dilatancy_angle > f.friction_angle)
+    p.fail("dilatancy_angle", "must not exceed friction_angle");
+  return f;
+}
+
 ElasticModuli read_elastic_moduli(const ParameterSet& p, const std::string& law) {
   const bool young = p.has("youngs_modulus") && p.has("poisson_ratio");
   const bool moduli = p.has("bulk_modulus") && p.has("shear_modulus");

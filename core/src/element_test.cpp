@@ -25,11 +25,8 @@ std::array<double, 3> principal_stresses(const std::array<double, kVoigt>& s) {
   return {v[0], v[1], v[2]};
 }
 
-namespace {
-
-// One law update of a single point from (stress, state) with strain increment d.
-void law_step(const ConstitutiveLaw& law, std::array<double, kVoigt>& stress,
-              std::vector<double>& state, const std::array<double, kVoigt>& d) {
+void update_point(const ConstitutiveLaw& law, std::array<double, kVoigt>& stress,
+                  std::vector<double>& state, const std::array<double, kVoigt>& d) {
   const double spin[kSpin] = {};
   MaterialPointBatch b;
   b.count = 1;
@@ -41,8 +38,6 @@ void law_step(const ConstitutiveLaw& law, std::array<double, kVoigt>& stress,
   law.update(b);
   if (b.failed >= 0) throw RunError("the law failed in the element test: " + b.failure);
 }
-
-}  // namespace
 
 std::vector<ElementRecord> run_element_test(const ConstitutiveLaw& law,
                                             const ElementTestSpec& spec) {
@@ -78,7 +73,7 @@ std::vector<ElementRecord> run_element_test(const ConstitutiveLaw& law,
                         std::vector<double>& st) {
       s = now.stress;
       st = now.state;
-      law_step(law, s, st, inc);
+      update_point(law, s, st, inc);
     };
     std::array<double, kVoigt> s;
     std::vector<double> st;

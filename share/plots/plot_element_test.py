@@ -2,21 +2,16 @@
 """Plots of `tsuchi element-test` results: for every <test>.csv in a directory, the
 stress-strain curve (q and t against axial strain), the stress path in p-q and in s-t.
 Compression-positive p, q, s, t as in the CSV. Usage: plot_element_test.py RESULT_DIRECTORY"""
-import csv
 import glob
 import os
 import sys
 
 import matplotlib
+from tsuchi_plots import read_csv
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
-
-def read(path):
-    with open(path, newline="") as f:
-        rows = list(csv.DictReader(f))
-    return {k: [float(r[k]) for r in rows] for k in rows[0]}
 
 
 def main(directory):
@@ -25,7 +20,7 @@ def main(directory):
         sys.exit(f"plot_element_test: no CSV files in {directory}")
     fig, (a1, a2, a3) = plt.subplots(1, 3, figsize=(15, 4.2))
     for f in files:
-        d = read(f)
+        d = read_csv(f)
         name = os.path.splitext(os.path.basename(f))[0]
         a1.plot(d["axial_strain"], [q / 1e3 for q in d["q"]], label=name)
         a2.plot([p / 1e3 for p in d["p"]], [q / 1e3 for q in d["q"]], label=name)

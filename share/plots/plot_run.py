@@ -2,26 +2,21 @@
 """Plots of one Tsuchi run directory: energies and momentum against time (series.csv) and the
 particles coloured by mean stress at the first, middle and last field output (HDF5).
 Usage: plot_run.py RUN_DIRECTORY   (writes energy.png and particles.png into it)"""
-import csv
 import glob
 import os
 import sys
 
 import h5py
 import matplotlib
+from tsuchi_plots import read_csv
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
 
-def read_series(path):
-    with open(path, newline="") as f:
-        rows = list(csv.DictReader(f))
-    return {k: [float(r[k]) for r in rows] for k in rows[0]}
-
 
 def main(run):
-    s = read_series(os.path.join(run, "series.csv"))
+    s = read_csv(os.path.join(run, "series.csv"))
     fig, ax = plt.subplots(figsize=(7, 4))
     ax.plot(s["time"], s["kinetic_energy"], label="kinetic")
     ax.plot(s["time"], s["internal_energy"], label="strain (stress work)")

@@ -4,12 +4,12 @@ seed_triaxial.yaml`: figure 2.2.1-7, t = (σ1 − σ3)/2 against axial strain on
 (0.001-0.1), and figure 2.2.1-8, t at failure against s with the line t = s sin 33°, and the
 same failure points against σ3 with t = σ3 sin φ / (1 − sin φ).
 Usage: seed_triaxial.py RESULT_DIRECTORY [FIGURE_DIRECTORY]"""
-import csv
 import math
 import os
 import sys
 
 import matplotlib
+from tsuchi_plots import read_csv
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
@@ -17,18 +17,13 @@ import matplotlib.pyplot as plt  # noqa: E402
 PHI = math.radians(33.0)
 
 
-def read(path):
-    with open(path, newline="") as f:
-        rows = list(csv.DictReader(f))
-    return {k: [float(r[k]) for r in rows] for k in rows[0]}
-
 
 def main(results, figures):
     os.makedirs(figures, exist_ok=True)
     fig1, ax1 = plt.subplots(figsize=(6, 4.2))
     fails = []
     for kpa in (10, 20, 30):
-        d = read(os.path.join(results, f"triaxial_{kpa}kPa.csv"))
+        d = read_csv(os.path.join(results, f"triaxial_{kpa}kPa.csv"))
         ax1.semilogx(d["axial_strain"][1:], [t / 1e3 for t in d["t"][1:]], label=f"σ3 = {kpa} kPa")
         fails.append((kpa, d["s"][-1] / 1e3, d["t"][-1] / 1e3))
     ax1.set_xlim(1e-3, 1e-1)

@@ -3,7 +3,6 @@
 docs/validation.md: the vibrating bar, the elastic column and the colliding disks.
 Usage: validation.py [TSUCHI_BINARY] [FIGURE_DIRECTORY]
 (defaults: build/bin/tsuchi and docs/figures; work files go to build/validation)."""
-import csv
 import glob
 import math
 import os
@@ -14,6 +13,7 @@ import h5py
 import matplotlib
 import numpy as np
 import yaml
+from tsuchi_plots import read_csv
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
@@ -36,9 +36,7 @@ def run_variant(tsuchi, work, name, base, edit):
 
 
 def series(out):
-    with open(os.path.join(out, "series.csv"), newline="") as f:
-        rows = list(csv.DictReader(f))
-    return {k: np.array([float(r[k]) for r in rows]) for k in rows[0]}
+    return {k: np.array(v) for k, v in read_csv(os.path.join(out, "series.csv")).items()}
 
 
 def last_fields(out):

@@ -16,4 +16,14 @@ struct ElasticModuli {
 void add_elastic_parameters(Schema& schema);
 ElasticModuli read_elastic_moduli(const ParameterSet& params, const std::string& law);
 
+// Frictional strength: friction_angle [deg, 0..90), dilatancy_angle [deg, <= phi] and
+// cohesion [Pa], as the Mohr-Coulomb family of laws declares them.
+struct FrictionalStrength {
+  double friction_angle = 0.0;   // [rad]
+  double dilatancy_angle = 0.0;  // [rad]
+  double cohesion = 0.0;         // [Pa]
+};
+void add_frictional_parameters(Schema& schema);
+FrictionalStrength read_frictional_strength(const ParameterSet& params);
+
 }  // namespace tsuchi

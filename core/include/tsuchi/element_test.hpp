@@ -38,6 +38,11 @@ struct ElementRecord {
 std::vector<ElementRecord> run_element_test(const ConstitutiveLaw& law,
                                             const ElementTestSpec& spec);
 
+// One constitutive update of a single point (stress and state in place); throws RunError if
+// the law reports a failure.
+void update_point(const ConstitutiveLaw& law, std::array<double, kVoigt>& stress,
+                  std::vector<double>& state, const std::array<double, kVoigt>& strain_increment);
+
 // Principal stresses, ascending (tension positive).
 std::array<double, 3> principal_stresses(const std::array<double, kVoigt>& s);
 

@@ -77,15 +77,15 @@ class DruckerPrager final : public ConstitutiveLaw {
     bulk_ = moduli.bulk;
     shear_ = moduli.shear;
     match_ = cone_match(p.string("cone"));
-    phi_ = p.real("friction_angle") * kDegree;
-    psi_ = p.real("dilatancy_angle") * kDegree;
-    cohesion_ = p.real("cohesion");
+    const FrictionalStrength peak = read_frictional_strength(p);
+    phi_ = peak.friction_angle;
+    psi_ = peak.dilatancy_angle;
+    cohesion_ = peak.cohesion;
     phi_residual_ =
         p.has("residual_friction_angle") ? p.real("residual_friction_angle") * kDegree : phi_;
     psi_residual_ =
         p.has("residual_dilatancy_angle") ? p.real("residual_dilatancy_angle") * kDegree : psi_;
     cohesion_residual_ = p.has("residual_cohesion") ? p.real("residual_cohesion") : cohesion_;
-    if (psi_ > phi_) p.fail("dilatancy_angle", "must not exceed friction_angle");
     if (phi_residual_ > phi_) p.fail("residual_friction_angle", "must not exceed friction_angle");
     if (psi_residual_ > phi_residual_)
       p.fail("residual_dilatancy_angle", "must not exceed the residual friction angle");
@@ -227,12 +227,7 @@ class DruckerPrager final : public ConstitutiveLaw {
 Schema schema() {
   Schema s;
   add_elastic_parameters(s);
-  s.real("friction_angle", "deg", "peak friction angle phi").at_least(0.0).below(90.0);
-  s.real("dilatancy_angle", "deg", "peak dilatancy angle psi (<= phi; = phi is associated)")
-      .at_least(0.0)
-      .below(90.0)
-      .fallback(0.0);
-  s.real("cohesion", "Pa", "peak cohesion c").at_least(0.0).fallback(0.0);
+  add_frictional_parameters(s);
   s.string("cone", "which Mohr-Coulomb match the cone is")
       .one_of({"compression", "extension", "plane_strain", "inscribed"})
       .fallback(std::string("compression"));

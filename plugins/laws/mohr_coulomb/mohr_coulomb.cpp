@@ -25,21 +25,17 @@ using namespace tsuchi;
 using Eigen::Matrix3d;
 using Eigen::Vector3d;
 
-constexpr double kDegree = M_PI / 180.0;
-
 class MohrCoulomb final : public ConstitutiveLaw {
  public:
   explicit MohrCoulomb(const ParameterSet& p) {
     const ElasticModuli m = read_elastic_moduli(p, "mohr_coulomb");
     bulk_ = m.bulk;
     shear_ = m.shear;
-    const double phi = p.real("friction_angle") * kDegree,
-                 psi = p.real("dilatancy_angle") * kDegree;
-    if (psi > phi) p.fail("dilatancy_angle", "must not exceed friction_angle");
-    sin_phi_ = std::sin(phi);
-    cos_phi_ = std::cos(phi);
-    sin_psi_ = std::sin(psi);
-    cohesion_ = p.real("cohesion");
+    const FrictionalStrength strength = read_frictional_strength(p);
+    sin_phi_ = std::sin(strength.friction_angle);
+    cos_phi_ = std::cos(strength.friction_angle);
+    sin_psi_ = std::sin(strength.dilatancy_angle);
+    cohesion_ = strength.cohesion;
     tension_cutoff_ = p.has("tension_cutoff") ? p.real("tension_cutoff") : INFINITY;
     // D in principal space: lambda 1 (x) 1 + 2 G I
     const double lambda = bulk_ - 2.0 * shear_ / 3.0;
@@ -185,12 +181,7 @@ class MohrCoulomb final : public ConstitutiveLaw {
 Schema schema() {
   Schema s;
   add_elastic_parameters(s);
-  s.real("friction_angle", "deg", "friction angle phi (0: Tresca)").at_least(0.0).below(90.0);
-  s.real("dilatancy_angle", "deg", "dilatancy angle psi (<= phi; = phi is associated)")
-      .at_least(0.0)
-      .below(90.0)
-      .fallback(0.0);
-  s.real("cohesion", "Pa", "cohesion c").at_least(0.0).fallback(0.0);
+  add_frictional_parameters(s);  // friction_angle 0 is Tresca
   s.real("tension_cutoff", "Pa", "largest principal stress (tension positive)")
       .at_least(0.0)
       .optional();

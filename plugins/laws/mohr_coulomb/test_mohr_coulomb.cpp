@@ -34,15 +34,9 @@ std::unique_ptr<ConstitutiveLaw> make(double phi, double psi, double c, double c
 // One update of one point from stress s with strain increment d; returns the yield state.
 double step(const ConstitutiveLaw& law, std::array<double, 6>& s, const std::array<double, 6>& d,
             std::array<double, 3>& state) {
-  const double w[3] = {};
-  MaterialPointBatch b;
-  b.count = 1;
-  b.stress = s.data();
-  b.strain_increment = d.data();
-  b.rotation_increment = w;
-  b.state = state.data();
-  law.update(b);
-  EXPECT_EQ(b.failed, -1) << b.failure;
+  std::vector<double> st(state.begin(), state.end());
+  update_point(law, s, st, d);
+  std::copy(st.begin(), st.end(), state.begin());
   return state[2];
 }
 
