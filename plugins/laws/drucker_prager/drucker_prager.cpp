@@ -34,7 +34,8 @@ ConeMatch cone_match(const std::string& name) {
   if (name == "compression") return ConeMatch::compression;
   if (name == "extension") return ConeMatch::extension;
   if (name == "inscribed") return ConeMatch::inscribed;
-  return ConeMatch::plane_strain;
+  if (name == "plane_strain") return ConeMatch::plane_strain;
+  throw InputError("drucker_prager: unknown cone '" + name + "'");
 }
 
 // Slopes of the yield cone (eta, xi) and of the flow potential (eta_bar) for friction angle
@@ -83,8 +84,9 @@ class DruckerPrager final : public ConstitutiveLaw {
     cohesion_ = peak.cohesion;
     phi_residual_ =
         p.has("residual_friction_angle") ? p.real("residual_friction_angle") * kDegree : phi_;
-    psi_residual_ =
-        p.has("residual_dilatancy_angle") ? p.real("residual_dilatancy_angle") * kDegree : psi_;
+    psi_residual_ = p.has("residual_dilatancy_angle")  // default: the peak, at most phi_r
+                        ? p.real("residual_dilatancy_angle") * kDegree
+                        : std::min(psi_, phi_residual_);
     cohesion_residual_ = p.has("residual_cohesion") ? p.real("residual_cohesion") : cohesion_;
     if (phi_residual_ > phi_) p.fail("residual_friction_angle", "must not exceed friction_angle");
     if (psi_residual_ > phi_residual_)
@@ -152,7 +154,12 @@ class DruckerPrager final : public ConstitutiveLaw {
     const double f_trial = q_trial + now.cone.eta * p_trial - now.cone.xi * now.cohesion;
     state[2] = 0.0;
     double p = p_trial, q = q_trial, kappa = kappa_n;
-    if (f_trial > tolerance) {
+    const double q_at_cutoff = now.cone.xi * now.cohesion - now.cone.eta * tension_cutoff_;
+    if (p_trial > tension_cutoff_ && q_trial <= q_at_cutoff) {
+      // only the tension cut-off is violated: the mean stress returns, the deviator is kept
+      p = tension_cutoff_;
+      state[2] = 3.0;
+    } else if (f_trial > tolerance) {
       // Phi(dg) on the cone for a return of dgamma along the potential's normal.
       auto residual = [&](double dg) {
         const Strength st = strength(kappa_n + dg / std::sqrt(3.0), cell_size);
@@ -166,7 +173,6 @@ class DruckerPrager final : public ConstitutiveLaw {
         const Strength st = strength(kappa, cell_size);
         q = 0.0;
         p = st.cone.eta > 0.0 ? st.cone.xi * st.cohesion / st.cone.eta : p_trial;
-        p = std::min(p, p_trial);
         state[2] = 2.0;
       } else {
         // Illinois (modified regula falsi) on [0, dg_max]: exact in one step when Phi is
@@ -200,10 +206,10 @@ class DruckerPrager final : public ConstitutiveLaw {
         state[2] = 1.0;
       }
     }
-    if (p > tension_cutoff_) {  // tension cut-off on the mean stress
-      const Strength st = strength(kappa, cell_size);
+    if (p > tension_cutoff_) {  // cone (or apex) return above the cut-off: the corner
       p = tension_cutoff_;
-      q = std::min(q, std::max(0.0, st.cone.xi * st.cohesion - st.cone.eta * p));
+      q = std::min(q_trial, std::max(0.0, now.cone.xi * now.cohesion - now.cone.eta * p));
+      kappa = kappa_n + (q_trial - q) / (shear_ * std::sqrt(3.0));
       state[2] = 3.0;
     }
     if (state[2] != 0.0) {
@@ -211,7 +217,7 @@ class DruckerPrager final : public ConstitutiveLaw {
       state[0] = kappa;
       state[1] += (p_trial - p) / bulk_;  // plastic volume change (dilation positive)
     }
-    return std::isfinite(p) && std::isfinite(q);
+    return std::isfinite(p) && std::isfinite(q);  // a non-finite trial fails here
   }
 
  private:

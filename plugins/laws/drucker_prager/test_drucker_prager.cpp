@@ -187,3 +187,97 @@ TEST(DruckerPrager, BadParametersAreRefused) {
 }
 
 }  // namespace
+
+namespace {
+
+// Set the stress to a trial state and update with a zero strain increment.
+void trial(Point& pt, const std::array<double, 6>& s) {
+  for (int k = 0; k < 6; ++k) pt.stress[k] = s[k];
+  const double zero[6] = {};
+  pt.strain(zero);
+}
+
+// A stress with mean p and sqrt(J2) = q (pure shear deviator xy).
+std::array<double, 6> pq(double p, double q) {
+  return {p, p, p, 0, 0, q};
+}
+
+TEST(DruckerPrager, TensionCutOffBranches) {
+  // phi = 33, c = 20 kPa, cut-off 5 kPa (compression cone): xi c / eta = 30.8 kPa apex.
+  const double phi = 33.0 * M_PI / 180.0;
+  const double eta = 6 * std::sin(phi) / (std::sqrt(3.0) * (3 - std::sin(phi)));
+  const double xi = 6 * std::cos(phi) / (std::sqrt(3.0) * (3 - std::sin(phi)));
+  const double at_cutoff = xi * 20e3 - eta * 5e3;  // sqrt(J2) of the corner
+  // only the cut-off violated: p -> 5 kPa, the deviator kept
+  Point a = make({{"cohesion", 20e3}, {"tension_cutoff", 5e3}});
+  trial(a, pq(25e3, 1e3));
+  EXPECT_NEAR(mean_stress(a.stress), 5e3, 1e-6);
+  EXPECT_NEAR(std::sqrt(second_invariant(a.stress)), 1e3, 1e-6);
+  EXPECT_EQ(a.state[0], 0.0);  // no deviatoric plastic strain
+  // beyond the apex with a little shear: the same
+  Point b = make({{"cohesion", 20e3}, {"tension_cutoff", 5e3}});
+  trial(b, pq(40e3, 1e3));
+  EXPECT_NEAR(mean_stress(b.stress), 5e3, 1e-6);
+  EXPECT_NEAR(std::sqrt(second_invariant(b.stress)), 1e3, 1e-6);
+  // cone return landing above the cut-off: the corner (p_t, xi c - eta p_t)
+  Point c = make({{"cohesion", 20e3}, {"tension_cutoff", 5e3}});
+  trial(c, pq(20e3, 30e3));
+  EXPECT_NEAR(mean_stress(c.stress), 5e3, 1e-6);
+  EXPECT_NEAR(std::sqrt(second_invariant(c.stress)), at_cutoff, 1e-6);
+  EXPECT_EQ(c.state[2], 3.0);
+}
+
+TEST(DruckerPrager, SofteningIsRegularisedByTheBandWidth) {
+  // With band_width w the softening strain range scales as w / h: on a cell of w the residual
+  // is reached at the given strain, on a cell of w / 2 at twice it (the band is one cell
+  // wide, so the same displacement jump needs twice the strain). Through the batch's cell size.
+  auto residual_strain = [](double cell) {
+    Point pt =
+        make({{"residual_friction_angle", 25.0}, {"softening_end", 0.01}, {"band_width", 0.02}});
+    pt.stress[XX] = pt.stress[YY] = pt.stress[ZZ] = -100e3;
+    const double d[6] = {0, 0, 0, 0, 0, 2e-5}, spin[3] = {};
+    for (int n = 0; n < 20000; ++n) {
+      MaterialPointBatch b;
+      b.count = 1;
+      b.stress = pt.stress;
+      b.strain_increment = d;
+      b.rotation_increment = spin;
+      b.state = pt.state;
+      b.cell_size = cell;
+      pt.law->update(b);
+      if (std::fabs(yield_value(25.0, pt.stress)) < 1e-6 * 100e3) return pt.state[0];
+    }
+    return -1.0;
+  };
+  const double on_coarse = residual_strain(0.02), on_fine = residual_strain(0.01);
+  EXPECT_NEAR(on_coarse, 0.01, 2e-4);  // w / h = 1: as given
+  EXPECT_NEAR(on_fine, 0.02, 4e-4);    // w / h = 2: twice the strain in a band of one cell
+}
+
+TEST(DruckerPrager, ExtensionAndInscribedCones) {
+  // The extension cone reproduces Mohr-Coulomb in triaxial extension; the inscribed cone is
+  // the associated plane-strain match.
+  const double phi = 30.0 * M_PI / 180.0, s = std::sin(phi);
+  Point ext = make({{"friction_angle", 30.0}, {"cone", std::string("extension")}});
+  // triaxial extension at p: s1 = s2 > s3 (tension positive), on the cone
+  ext.stress[XX] = ext.stress[YY] = ext.stress[ZZ] = -100e3;
+  for (int n = 0; n < 4000; ++n) {  // lateral x and z compressed, y held at -100 kPa
+    const double G = kE / (2 * (1 + kNu)), K = kE / (3 * (1 - 2 * kNu)), lambda = K - 2 * G / 3;
+    const double dx = -1e-4;
+    const double dy = -(ext.stress[YY] + 100e3 + 2 * lambda * dx) / (lambda + 2 * G);
+    const double d[6] = {dx, dy, dx, 0, 0, 0};
+    ext.strain(d);
+  }
+  // at failure in extension: (s1 - s3) / (s1 + s3) in compression = sin(phi)
+  const double s1 = -ext.stress[XX], s3 = -ext.stress[YY];
+  EXPECT_NEAR((s1 - s3) / (s1 + s3), s, 1e-6);
+  Point ins = make(
+      {{"friction_angle", 30.0}, {"dilatancy_angle", 30.0}, {"cone", std::string("inscribed")}});
+  Point ps = make(
+      {{"friction_angle", 30.0}, {"dilatancy_angle", 30.0}, {"cone", std::string("plane_strain")}});
+  trial(ins, pq(-100e3, 90e3));
+  trial(ps, pq(-100e3, 90e3));
+  for (int k = 0; k < 6; ++k) EXPECT_NEAR(ins.stress[k], ps.stress[k], 1e-6);
+}
+
+}  // namespace

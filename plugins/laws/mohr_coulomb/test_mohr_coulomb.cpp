@@ -167,4 +167,34 @@ TEST(MohrCoulomb, BadParametersAreRefused) {
   EXPECT_NE(error("friction_angle: 20, cohesion: -1").find("[0, inf)"), std::string::npos);
 }
 
+TEST(MohrCoulomb, TensionCutOffIsAMultiSurfaceReturn) {
+  const std::array<double, 6> zero{};
+  std::array<double, 3> state{};
+  // Tresca, c = 10 kPa, cut-off 0: a hydrostatic tension of 200 kPa returns to zero stress
+  auto tresca = make(0.0, 0.0, 10e3, 0.0);
+  std::array<double, 6> s{200e3, 200e3, 200e3, 0, 0, 0};
+  step(*tresca, s, zero, state);
+  for (int k = 0; k < 6; ++k) EXPECT_NEAR(s[k], 0.0, 1e-6) << k;
+  // phi = 30, c = 50 kPa, cut-off 5 kPa: (40, -10, -60) kPa needs the Rankine return alone,
+  // sigma1 -> 5 kPa and the others lowered by lambda / (lambda + 2G) of the same multiplier
+  auto mc = make(30.0, 0.0, 50e3, 5e3);
+  s = {40e3, -10e3, -60e3, 0, 0, 0};
+  EXPECT_EQ(step(*mc, s, zero, state), 5.0);
+  const double K = kE / (3 * (1 - 2 * kNu)), G = kE / (2 * (1 + kNu)), lambda = K - 2 * G / 3;
+  const double shift = 35e3 * lambda / (lambda + 2 * G);
+  EXPECT_NEAR(s[XX], 5e3, 1e-6);
+  EXPECT_NEAR(s[YY], -10e3 - shift, 1e-6);
+  EXPECT_NEAR(s[ZZ], -60e3 - shift, 1e-6);
+  // random trials with a cut-off: every result inside both surfaces
+  std::mt19937 rng(5);
+  std::normal_distribution<double> g(0.0, 60e3);
+  for (int n = 0; n < 2000; ++n) {
+    std::array<double, 6> t;
+    for (double& x : t) x = g(rng);
+    step(*mc, t, zero, state);
+    EXPECT_LE(yield_value(t, 30.0, 50e3), 1e-8 * 300e3) << n;
+    EXPECT_LE(principal_stresses(t)[2], 5e3 + 1e-8 * 300e3) << n;
+  }
+}
+
 }  // namespace
