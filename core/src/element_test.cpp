@@ -2,6 +2,7 @@
 #include "tsuchi/element_test.hpp"
 
 #include <Eigen/Eigenvalues>
+#include <cctype>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -26,7 +27,7 @@ std::array<double, 3> principal_stresses(const std::array<double, kVoigt>& s) {
 }
 
 void update_point(const ConstitutiveLaw& law, std::array<double, kVoigt>& stress,
-                  std::vector<double>& state, const std::array<double, kVoigt>& d) {
+                  std::vector<double>& state, const std::array<double, kVoigt>& d, double density) {
   const double spin[kSpin] = {};
   MaterialPointBatch b;
   b.count = 1;
@@ -34,7 +35,8 @@ void update_point(const ConstitutiveLaw& law, std::array<double, kVoigt>& stress
   b.strain_increment = d.data();
   b.rotation_increment = spin;
   b.state = state.data();
-  b.dt = 1.0;
+  b.density = &density;
+  b.dt = 1.0;  // element tests are rate-independent: one unit of time per increment
   law.update(b);
   if (b.failed >= 0) throw RunError("the law failed in the element test: " + b.failure);
 }
@@ -53,7 +55,11 @@ std::vector<ElementRecord> run_element_test(const ConstitutiveLaw& law,
   double previous_fraction = 0.0;
   for (int step = 1; step <= spec.steps; ++step) {
     const double x = static_cast<double>(step) / spec.steps;
-    const double fraction = spec.log_spacing ? std::pow(10.0, -4.0 * (1.0 - x)) : x;
+    // log: from 1e-4 of the total at the first step to all of it at the last, geometrically
+    const double fraction = !spec.log_spacing ? x
+                            : spec.steps == 1
+                                ? 1.0
+                                : std::pow(10.0, -4.0 * (1.0 - (step - 1.0) / (spec.steps - 1.0)));
     const double part = fraction - previous_fraction;
     previous_fraction = fraction;
     std::array<double, kVoigt> d{}, target{};
@@ -64,30 +70,41 @@ std::vector<ElementRecord> run_element_test(const ConstitutiveLaw& law,
         d[k] = part * spec.control.total_change[k];
     }
     // Newton on the strains of the stress-controlled components, Jacobian by differences.
-    const double scale = std::max(1.0, [&] {
+    const double scale = std::max(1.0, [&] {  // the stress level, for the tolerance
       double m = 0.0;
-      for (double s : now.stress) m = std::max(m, std::fabs(s));
+      for (int k = 0; k < kVoigt; ++k)
+        m = std::max({m, std::fabs(now.stress[k]), std::fabs(target[k])});
       return m;
     }());
     auto evaluate = [&](const std::array<double, kVoigt>& inc, std::array<double, kVoigt>& s,
                         std::vector<double>& st) {
       s = now.stress;
       st = now.state;
-      update_point(law, s, st, inc);
+      update_point(law, s, st, inc, spec.density);
     };
     std::array<double, kVoigt> s;
     std::vector<double> st;
     bool converged = n == 0;
     evaluate(d, s, st);
-    for (int it = 0; it < 200 && !converged; ++it) {
-      Eigen::VectorXd r(n);
+    auto residual = [&](Eigen::VectorXd& r) {
       for (int a = 0; a < n; ++a) r[a] = s[unknown[a]] - target[unknown[a]];
-      if (r.cwiseAbs().maxCoeff() <= 1e-10 * scale) {
+      return r.cwiseAbs().maxCoeff();
+    };
+    Eigen::VectorXd r(n);
+    int stagnant = 0;
+    for (int it = 0; it <= 200 && !converged; ++it) {
+      const double norm = residual(r);
+      if (norm <= 1e-10 * scale) {
         converged = true;
         break;
       }
+      if (it == 200) break;
       Eigen::MatrixXd J(n, n);
-      const double h = 1e-9;
+      // finite-difference step: 1e-5 of the strain increment (smaller steps see only one side of
+      // a yield-surface edge and the iteration cycles there)
+      double size = 1e-9;
+      for (double component : d) size = std::max(size, std::fabs(component));
+      const double h = 1e-5 * size;
       for (int b = 0; b < n; ++b) {
         std::array<double, kVoigt> dp = d, sp;
         std::vector<double> stp;
@@ -101,17 +118,18 @@ std::vector<ElementRecord> run_element_test(const ConstitutiveLaw& law,
                        std::to_string(step) + " (the material cannot carry the prescribed stress)");
       // Backtracking: the law's response has kinks (edges of a yield surface), where a full
       // Newton step can overshoot; halve it until the residual decreases.
-      const double norm = r.cwiseAbs().maxCoeff();
       std::array<double, kVoigt> trial_d = d;
-      for (double alpha = 1.0; alpha > 1e-6; alpha *= 0.5) {
+      bool decreased = false;
+      for (double alpha = 1.0; alpha > 1e-6 && !decreased; alpha *= 0.5) {
         trial_d = d;
         for (int a = 0; a < n; ++a) trial_d[unknown[a]] += alpha * delta[a];
         evaluate(trial_d, s, st);
-        double next = 0.0;
-        for (int a = 0; a < n; ++a)
-          next = std::max(next, std::fabs(s[unknown[a]] - target[unknown[a]]));
-        if (next < norm) break;
+        decreased = residual(r) < norm;
       }
+      // At a kink a step may not decrease the residual while the next Jacobian gets through;
+      // take the smallest step then, and stop after ten such steps in a row (reported below).
+      stagnant = decreased ? 0 : stagnant + 1;
+      if (stagnant >= 10) break;
       d = trial_d;
     }
     if (!converged)
@@ -133,6 +151,9 @@ const char* const kComponents[kVoigt] = {"xx", "yy", "zz", "yz", "xz", "xy"};
 ElementTestSpec read_test(MapReader& t, int index) {
   ElementTestSpec spec;
   spec.name = t.string("name", "test" + std::to_string(index));
+  for (char ch : spec.name)
+    if (!(std::isalnum(static_cast<unsigned char>(ch)) || ch == '_' || ch == '-' || ch == '.'))
+      t.fail("name", "use letters, digits, '_', '-' and '.' only (it names the CSV file)");
   spec.path = t.choice(
       "path",
       {"triaxial_compression", "isotropic_compression", "oedometer", "simple_shear", "mixed"},
@@ -225,7 +246,8 @@ std::vector<std::string> run_element_test_file(const std::string& file, const st
   MapReader material(top.node("material"), file, "material");
   const std::string law_name = material.string("law");
   const PluginEntry& entry = registry.find(PluginKind::law, law_name, material.where("law"));
-  material.real("density", 1000.0);  // accepted for symmetry with scenarios; unused
+  const double density = material.real("density", 1000.0);  // handed to the law [kg/m^3]
+  if (!(density > 0.0)) material.fail("density", "must be positive [kg/m^3]");
   const ParameterSet params =
       read_parameters(material, entry.schema, 3, "constitutive law '" + law_name + "'");
   auto law = entry.make_law(params);
@@ -235,17 +257,19 @@ std::vector<std::string> run_element_test_file(const std::string& file, const st
   for (std::size_t i = 0; i < tests.size(); ++i) {
     MapReader t(tests[i], file, "tests[" + std::to_string(i) + "]");
     specs.push_back(read_test(t, static_cast<int>(i)));
+    specs.back().density = density;
+    for (std::size_t k = 0; k + 1 < specs.size(); ++k)
+      if (specs[k].name == specs.back().name)
+        t.fail("name", "test name '" + specs.back().name + "' is used twice");
   }
   const YAML::Node output = top.optional_node("output");
-  std::string directory = out;
-  if (directory.empty()) {
-    directory = (fs::path("results") / fs::path(file).stem()).string();
-    if (output) {
-      MapReader o(output, file, "output");
-      directory = o.string("directory", directory);
-      o.finish({"directory"});
-    }
+  std::string directory = (fs::path("results") / fs::path(file).stem()).string();
+  if (output) {  // read (and checked) even when --out overrides it
+    MapReader o(output, file, "output");
+    directory = o.string("directory", directory);
+    o.finish({"directory"});
   }
+  if (!out.empty()) directory = out;
   top.finish({"tsuchi", "title", "plugin_path", "material", "tests", "output"});
   fs::create_directories(directory);
   const auto vars = law->state_variables();

@@ -1,6 +1,7 @@
 #pragma once
 // Element tests: one material point of any constitutive-law plugin driven through a
-// laboratory stress path (docs/user-guide.md, `tsuchi element-test`). Each of the six Voigt
+// laboratory stress path (docs/user-guide.md, `tsuchi element-test`). The law sees dt = 1 per
+// increment and no grid (cell_size 0: softening is not regularised). Each of the six Voigt
 // components is either strain-controlled or stress-controlled per increment; the strains of
 // the stress-controlled components are found by Newton iteration with a finite-difference
 // Jacobian of the law.
@@ -26,6 +27,7 @@ struct ElementTestSpec {
   ElementControl control;
   int steps = 100;
   bool log_spacing = false;  // increments growing geometrically (for log-strain plots)
+  double density = 1000.0;   // handed to the law [kg/m^3]
 };
 
 struct ElementRecord {
@@ -41,7 +43,8 @@ std::vector<ElementRecord> run_element_test(const ConstitutiveLaw& law,
 // One constitutive update of a single point (stress and state in place); throws RunError if
 // the law reports a failure.
 void update_point(const ConstitutiveLaw& law, std::array<double, kVoigt>& stress,
-                  std::vector<double>& state, const std::array<double, kVoigt>& strain_increment);
+                  std::vector<double>& state, const std::array<double, kVoigt>& strain_increment,
+                  double density = 1000.0);
 
 // Principal stresses, ascending (tension positive).
 std::array<double, 3> principal_stresses(const std::array<double, kVoigt>& s);
