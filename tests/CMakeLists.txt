@@ -22,7 +22,9 @@ foreach(t ${TSUCHI_TESTS})
                         GTest::gtest_main)
   add_dependencies(${t} tsuchi_app tsuchi_linear tsuchi_linear_elastic tsuchi_velocity
                    tsuchi_gravity tsuchi_drucker_prager tsuchi_mohr_coulomb tsuchi_gimp tsuchi_bspline tsuchi_test_bad_abi)
-  gtest_discover_tests(${t} DISCOVERY_TIMEOUT 60)
+  # one OpenMP thread per test process: ctest runs two processes on the two cores (the
+  # thread-count test asks for its two threads itself)
+  gtest_discover_tests(${t} DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "OMP_NUM_THREADS=1")
 endforeach()
 target_include_directories(test_output PRIVATE ${HDF5_C_INCLUDE_DIRS})
 target_link_libraries(test_output PRIVATE ${HDF5_C_LIBRARIES})

@@ -25,6 +25,7 @@ Particles<2> run_with_threads(int threads, int& used, const std::string& shape) 
   }
   Registry registry;
   auto sim = test::load(s, "verification/colliding_disks.yaml", registry);
+  test::as<2>(*sim).solver.min_parallel_particles = 0;  // parallel phases even for this small model
   const RunOptions options = test::quiet_run();
   test::as<2>(*sim).run(options);
   used = test::as<2>(*sim).solver.threads_used();

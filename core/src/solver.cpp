@@ -106,6 +106,9 @@ void Solver<Dim>::initialize() {
   grid.allocate(grid.geometry);
   stencils.allocate(particles.count, shape->support_width());
   shape_errors_.assign((particles.count + kShapeBlock - 1) / kShapeBlock, nullptr);
+  // Small models run each phase on one thread: the fork and join of a parallel region costs
+  // more than it saves below a few thousand particles (results are the same either way).
+  parallel_ = particles.count >= min_parallel_particles;
   // Scatter strips: slabs of cells across one axis. A particle belongs to the strip of its
   // stencil's lowest node; with strips of W - 1 cells (at least one), strips of one colour
   // (every second strip) never touch the same node. The strips run across the last axis, the
@@ -175,7 +178,7 @@ double Solver<Dim>::time_step() const {
   for (std::size_t m = 0; m < particles.materials.size(); ++m) {
     const MaterialRange& range = particles.materials[m];
     const double modulus = material_modulus_[m];
-#pragma omp parallel for reduction(max : max_speed) schedule(static)
+#pragma omp parallel for reduction(max : max_speed) schedule(static) if (parallel_)
     for (Index p = range.begin; p < range.end; ++p) {
       double v2 = 0.0;
       for (int d = 0; d < Dim; ++d)
@@ -228,7 +231,7 @@ void Solver<Dim>::evaluate_shape_functions() {
   PhaseTimer timer(phase_seconds_[kShapePhase]);
   const Index blocks = (particles.count + kShapeBlock - 1) / kShapeBlock;
   Index first_outside = particles.count;
-#pragma omp parallel for reduction(min : first_outside) schedule(static)
+#pragma omp parallel for reduction(min : first_outside) schedule(static) if (parallel_)
   for (Index b = 0; b < blocks; ++b) {
     ShapeBatch<Dim> batch;
     batch.begin = b * kShapeBlock;
@@ -291,7 +294,7 @@ void Solver<Dim>::bin_particles() {
     return (last_axis ? layer : layer % along32) / width32;
   };
   Index* counts = bin_counts_.data();  // kBinBlocks x strips
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (parallel_)
   for (Index b = 0; b < kBinBlocks; ++b) {
     Index* row = counts + b * strips;
     for (Index s = 0; s < strips; ++s) row[s] = 0;
@@ -307,7 +310,7 @@ void Solver<Dim>::bin_particles() {
     }
   }
   strip_begin_[strips] = offset;
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (parallel_)
   for (Index b = 0; b < kBinBlocks; ++b) {
     Index* cursor = counts + b * strips;
     for (Index p = n * b / kBinBlocks; p < n * (b + 1) / kBinBlocks; ++p)
@@ -319,7 +322,7 @@ template <int Dim>
 void Solver<Dim>::clear_grid() {
   PhaseTimer timer(phase_seconds_[kGridPhase]);
   const Index n = grid.node_count();
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (parallel_)
   for (Index i = 0; i < n; ++i) {
     grid.mass[i] = 0.0;
     for (int d = 0; d < Dim; ++d) {
@@ -341,7 +344,7 @@ void Solver<Dim>::map_to_grid(bool mass, bool momentum, bool force) {
   const Particles<Dim>& P = particles;
   for (int colour = 0; colour < 2; ++colour) {
     const Index count = (strips - colour + 1) / 2;
-#pragma omp parallel
+#pragma omp parallel if (parallel_)
     {
 #pragma omp single
       threads_used_ = omp_get_num_threads();
@@ -383,7 +386,7 @@ template <int Dim>
 void Solver<Dim>::compute_nodal_velocity() {
   PhaseTimer timer(phase_seconds_[kGridPhase]);
   const Index n = grid.node_count();
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (parallel_)
   for (Index i = 0; i < n; ++i) {
     const double m = grid.mass[i];
     for (int d = 0; d < Dim; ++d)
@@ -403,7 +406,7 @@ template <int Dim>
 void Solver<Dim>::update_grid(double dt) {
   PhaseTimer timer(phase_seconds_[kGridPhase]);
   const Index n = grid.node_count();
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (parallel_)
   for (Index i = 0; i < n; ++i) {
     const double m = grid.mass[i];
     for (int d = 0; d < Dim; ++d) {
@@ -418,7 +421,7 @@ template <int Dim>
 void Solver<Dim>::update_particles(double dt) {
   PhaseTimer timer(phase_seconds_[kG2PPhase]);
   const int S = stencils.nodes_per_particle;
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (parallel_)
   for (Index p = 0; p < particles.count; ++p) {
     double dx[Dim] = {}, dv[Dim] = {};
     for (int j = 0; j < S; ++j) {
@@ -441,7 +444,7 @@ template <int Dim>
 void Solver<Dim>::remap_velocity() {
   // eq. 66: v_i^{k+1} = sum_p M_p v_p^{k+1} N_i(X_p^k) / m_i, with the step's stencils and mass.
   const Index n = grid.node_count() * Dim;
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (parallel_)
   for (Index i = 0; i < n; ++i) grid.velocity[i] = 0.0;
   map_to_grid(false, true, false);
   compute_nodal_velocity();
@@ -457,7 +460,7 @@ void Solver<Dim>::update_stress(double dt) {
     scratch_.assign(static_cast<std::size_t>(scratch_threads_) * kLawChunk * kScratchPerPoint, 0.0);
   }
   const Index nchunks = static_cast<Index>(chunks.size());
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (parallel_)
   for (Index c = 0; c < nchunks; ++c) {
     const Chunk& chunk = chunks[c];
     const MaterialRange& range = particles.materials[chunk.material];

@@ -42,6 +42,8 @@ class Solver {
   Scheme scheme = Scheme::musl;
   double courant = 0.5;   // C in dt = C h / max_p(c_p + |v_p|)
   double fixed_dt = 0.0;  // > 0: use this time step instead [s]
+  // Models with fewer particles run every phase on one thread (no OpenMP overhead).
+  Index min_parallel_particles = 8192;
 
   // --- State of the run ---
   double time = 0.0;
@@ -96,6 +98,7 @@ class Solver {
   std::array<double, kPhaseCount> phase_seconds_{};
   int scratch_threads_ = 0;
   int threads_used_ = 1;
+  bool parallel_ = true;
   bool initialized_ = false;
 };
 

@@ -31,7 +31,7 @@ class Gravity final : public BoundaryCondition<Dim> {
     const double f = factor(view.context.time + 0.5 * view.context.dt);
     const Index n = grid.node_count();
     double total_mass = 0.0;
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (n > 65536)
     for (Index i = 0; i < n; ++i)
       for (int d = 0; d < Dim; ++d) grid.force[i * Dim + d] += grid.mass[i] * f * acceleration_[d];
     for (Index i = 0; i < n; ++i) total_mass += grid.mass[i];
