@@ -142,4 +142,48 @@ TEST_P(SmoothShapes, NoCellCrossingNoiseAtLargeLoad) {
 INSTANTIATE_TEST_SUITE_P(ShapeFunctions, SmoothShapes,
                          ::testing::Values("uGIMP", "cpGIMP", "bspline"));
 
+// Local damping (the `local_damping` condition): gravity applied at once, the column is
+// brought to rest by damping within ten periods, while without damping it still oscillates
+// about the static state with an amplitude of the order of the static stress itself.
+TEST(ElasticColumn, LocalDampingBringsTheColumnToRest) {
+  auto run = [](bool damped) {
+    YAML::Node s = test::read_yaml("share/scenarios/verification/elastic_column.yaml");
+    const double h = kHeight / 16, youngs = kDensity * kGravity * kHeight / 0.001;
+    const double period = 4.0 * kHeight / std::sqrt(youngs / kDensity);
+    s["grid"]["cell_size"] = h;
+    s["grid"]["extent"][0] = 2 * h;
+    s["grid"]["extent"][1] = kHeight + 4 * h;
+    s["bodies"][0]["box"]["max"][0] = 2 * h;
+    s["materials"][0]["youngs_modulus"] = youngs;
+    s["conditions"][3]["ramp_time"] = 0.0;  // gravity at once
+    if (damped) {
+      YAML::Node d(YAML::NodeType::Map);
+      d["type"] = "local_damping";
+      d["coefficient"] = 0.8;
+      s["conditions"].push_back(d);  // after gravity: it damps the whole unbalanced force
+    }
+    // For a load applied at once, u(t) = u_static (1 - cos(w t)): at 10.5 periods the first
+    // mode is at its largest deviation from the static state (2 u_static).
+    s["time"]["duration"] = 10.5 * period;
+    Registry registry;
+    auto sim = test::load(s, "verification/elastic_column.yaml", registry);
+    test::as<2>(*sim).run(test::quiet_run());
+    const auto& P = test::as<2>(*sim).solver.particles;
+    double sum = 0.0, weight = 0.0;
+    for (Index p = 0; p < P.count; ++p) {
+      const double e = P.stress[p * kVoigt + YY] +
+                       kDensity * kGravity * (kHeight - P.reference_position[p * 2 + 1]);
+      sum += P.mass[p] * e * e;
+      weight += P.mass[p];
+    }
+    return std::sqrt(sum / weight) / (kDensity * kGravity * kHeight);
+  };
+  const double damped = run(true), undamped = run(false);
+  std::printf(
+      "gravity at once, 16 cells, after 10.5 periods: L2 error %.4e damped, %.4e undamped\n",
+      damped, undamped);
+  EXPECT_LE(damped, 0.03);   // at rest: the static error of the discretisation
+  EXPECT_GT(undamped, 0.1);  // still vibrating without damping
+}
+
 }  // namespace

@@ -1,0 +1,1 @@
+tsuchi_add_plugin(local_damping SOURCES local_damping.cpp)
