@@ -1,0 +1,1 @@
+tsuchi_add_plugin(traction SOURCES traction.cpp)

@@ -1,0 +1,112 @@
+// `traction`: a surface traction on a boundary of a body, applied through the particles at that
+// surface (eq. 61b's boundary term): the particles inside a box each carry the force t A_p,
+// A_p the particle's face area normal to `surface` (in 2-D the face length per unit
+// thickness, from the current half-widths: 2 l_p), spread to the nodes with the particle's
+// shape functions, f_i += N_ip t A_p. Constant, or ramped from zero with a half-cosine over
+// ramp_time. Reaction: the total force applied [N; N/m in 2-D].
+#include <array>
+#include <cmath>
+
+#include "tsuchi/abi.hpp"
+#include "tsuchi/registry.hpp"
+
+namespace {
+
+using namespace tsuchi;
+
+template <int Dim>
+class Traction final : public BoundaryCondition<Dim> {
+ public:
+  explicit Traction(const ParameterSet& p)
+      : box_min_(p.real_list("box_min")),
+        box_max_(p.real_list("box_max")),
+        ramp_(p.real("ramp_time")) {
+    const auto& t = p.real_list("traction");
+    for (int d = 0; d < Dim; ++d) traction_[d] = t[d];
+    const std::string& s = p.string("surface");
+    normal_axis_ = s[0] - 'x';
+    if (normal_axis_ >= Dim) p.fail("surface", "'" + s + "' does not exist in 2-D");
+    for (int d = 0; d < Dim; ++d)
+      if (box_max_[d] < box_min_[d]) p.fail("box_max", "must not be below box_min");
+  }
+  unsigned hooks() const override { return kNodalForce; }
+
+  void initialize(const GridGeometry<Dim>&, const Particles<Dim>& particles) override {
+    loaded_.clear();
+    for (Index q = 0; q < particles.count; ++q) {
+      bool inside = true;
+      for (int d = 0; d < Dim; ++d) {
+        const double x = particles.position[q * Dim + d];
+        inside = inside && x >= box_min_[d] && x <= box_max_[d];
+      }
+      if (inside) loaded_.push_back(q);
+    }
+    if (loaded_.empty())
+      throw InputError(
+          "the traction condition's box holds no particle: put it around the "
+          "particles of the loaded surface");
+  }
+
+  void apply(Hook, StepView<Dim>& view) override {
+    const double t = view.context.time + 0.5 * view.context.dt;
+    const double factor =
+        ramp_ <= 0.0 || t >= ramp_ ? 1.0 : 0.5 * (1.0 - std::cos(M_PI * t / ramp_));
+    const Particles<Dim>& P = view.particles;
+    const StencilTable<Dim>& st = view.stencils;
+    const int S = st.nodes_per_particle;
+    reaction_.fill(0.0);
+    // The loaded particles were selected at the start; the solver may have reordered the
+    // particles before that (sorting by cell), never after.
+    for (const Index q : loaded_) {
+      double area = 1.0;
+      for (int d = 0; d < Dim; ++d)
+        if (d != normal_axis_) area *= 2.0 * P.half_width[q * Dim + d];
+      for (int j = 0; j < S; ++j) {
+        const Index e = q * S + j;
+        const Index node = st.node[e];
+        for (int d = 0; d < Dim; ++d) {
+          const double f = st.weight[e] * factor * traction_[d] * area;
+          view.grid.force[node * Dim + d] += f;
+          reaction_[d] += f;
+        }
+      }
+    }
+  }
+
+  std::vector<std::string> reaction_names() const override {
+    std::vector<std::string> names;
+    for (int d = 0; d < Dim; ++d) names.push_back(std::string("force_") + "xyz"[d]);
+    return names;
+  }
+  const double* reactions() const override { return reaction_.data(); }
+
+ private:
+  std::vector<double> box_min_, box_max_;
+  double ramp_;
+  std::array<double, Dim> traction_{};
+  int normal_axis_ = 1;
+  std::vector<Index> loaded_;
+  std::array<double, Dim> reaction_{};
+};
+
+Schema schema() {
+  Schema s;
+  s.real_list("traction", "Pa", "traction vector on the surface, e.g. [0, -100e3] on a top face")
+      .length(-1);
+  s.string("surface", "outward normal of the loaded surface (sets the particles' face area)")
+      .one_of({"x_min", "x_max", "y_min", "y_max", "z_min", "z_max"});
+  s.real_list("box_min", "m", "lower corner of the box holding the surface particles").length(-1);
+  s.real_list("box_max", "m", "upper corner of that box").length(-1);
+  s.real("ramp_time", "s", "time over which the traction rises from zero (half-cosine)")
+      .at_least(0.0)
+      .fallback(0.0);
+  return s;
+}
+
+}  // namespace
+
+TSUCHI_PLUGIN("traction", registry) {
+  registry.add_condition<Traction>(
+      "traction", "Surface traction on the particles of a body's boundary, optionally ramped",
+      schema());
+}
