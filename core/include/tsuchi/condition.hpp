@@ -1,6 +1,7 @@
 #pragma once
 // Boundary-condition plugin interface. A condition acts at named points (hooks) of the step on
 // the grid nodes or particles it selects, and records the force it applied (its reaction).
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -24,6 +25,21 @@ struct StepContext {
   double dt = 0.0;    // [s]
   Scheme scheme = Scheme::musl;
 };
+
+// Reaction names of a condition that reports a force vector: force_x, force_y(, force_z).
+template <int Dim>
+std::vector<std::string> force_component_names() {
+  std::vector<std::string> names;
+  for (int d = 0; d < Dim; ++d) names.push_back(std::string("force_") + "xyz"[d]);
+  return names;
+}
+
+// Fraction of a load at time t when it rises from zero with a half-cosine over ramp_time
+// (1 at once when ramp_time <= 0).
+inline double half_cosine_ramp(double t, double ramp_time) {
+  if (ramp_time <= 0.0 || t >= ramp_time) return 1.0;
+  return 0.5 * (1.0 - std::cos(3.14159265358979323846 * t / ramp_time));
+}
 
 template <int Dim>
 struct StepView {

@@ -20,15 +20,9 @@ class Gravity final : public BoundaryCondition<Dim> {
   }
   unsigned hooks() const override { return kNodalForce; }
 
-  // The fraction of the full body force at time t.
-  double factor(double t) const {
-    if (ramp_time_ <= 0.0 || t >= ramp_time_) return 1.0;
-    return 0.5 * (1.0 - std::cos(M_PI * t / ramp_time_));
-  }
-
   void apply(Hook, StepView<Dim>& view) override {
     Grid<Dim>& grid = view.grid;
-    const double f = factor(view.context.time + 0.5 * view.context.dt);
+    const double f = half_cosine_ramp(view.context.time + 0.5 * view.context.dt, ramp_time_);
     const Index n = grid.node_count();
     double total_mass = 0.0;
 #pragma omp parallel for schedule(static) if (n > 65536)
@@ -39,9 +33,7 @@ class Gravity final : public BoundaryCondition<Dim> {
   }
 
   std::vector<std::string> reaction_names() const override {
-    std::vector<std::string> names;
-    for (int d = 0; d < Dim; ++d) names.push_back(std::string("force_") + "xyz"[d]);
-    return names;
+    return force_component_names<Dim>();
   }
   const double* reactions() const override {
     return reaction_.data();

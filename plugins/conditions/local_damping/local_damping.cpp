@@ -43,11 +43,7 @@ class LocalDamping final : public BoundaryCondition<Dim> {
     }
   }
 
-  std::vector<std::string> reaction_names() const override {
-    std::vector<std::string> names;
-    for (int d = 0; d < Dim; ++d) names.push_back(std::string("force_") + "xyz"[d]);
-    return names;
-  }
+  std::vector<std::string> reaction_names() const override { return force_component_names<Dim>(); }
   const double* reactions() const override { return reaction_.data(); }
 
  private:

@@ -49,8 +49,7 @@ class Traction final : public BoundaryCondition<Dim> {
 
   void apply(Hook, StepView<Dim>& view) override {
     const double t = view.context.time + 0.5 * view.context.dt;
-    const double factor =
-        ramp_ <= 0.0 || t >= ramp_ ? 1.0 : 0.5 * (1.0 - std::cos(M_PI * t / ramp_));
+    const double factor = half_cosine_ramp(t, ramp_);
     const Particles<Dim>& P = view.particles;
     const StencilTable<Dim>& st = view.stencils;
     const int S = st.nodes_per_particle;
@@ -73,11 +72,7 @@ class Traction final : public BoundaryCondition<Dim> {
     }
   }
 
-  std::vector<std::string> reaction_names() const override {
-    std::vector<std::string> names;
-    for (int d = 0; d < Dim; ++d) names.push_back(std::string("force_") + "xyz"[d]);
-    return names;
-  }
+  std::vector<std::string> reaction_names() const override { return force_component_names<Dim>(); }
   const double* reactions() const override { return reaction_.data(); }
 
  private:
