@@ -227,6 +227,47 @@ def disks(tsuchi, work, figures):
     return lines
 
 
+def walls(tsuchi, work, figures):
+    """Rigid walls: the sliding block (Coulomb and frictionless) and the driven wall."""
+    fig, (a, b) = plt.subplots(1, 2, figsize=(10, 4))
+    mu, g, v0 = 0.3, 9.81, 1.0
+    lines = []
+    for contact, style in (("coulomb", "k-"), ("frictionless", "b--")):
+        def edit(s, contact=contact):
+            s["conditions"][0]["contact"] = contact
+            if contact == "frictionless":
+                del s["conditions"][0]["friction_coefficient"]
+                s["time"]["duration"] = 0.3
+
+        out, rc, err = run_variant(tsuchi, work, f"sliding_{contact}", "sliding_block.yaml", edit)
+        s = series(out)
+        a.plot(s["time"], s["momentum_x"] / s["mass"], style, label=f"Tsuchi, {contact}")
+    t = np.linspace(0, 0.5, 200)
+    a.plot(t, np.maximum(v0 - mu * g * t, 0), "r:", lw=2, label="v0 - mu g t")
+    a.set_xlabel("time [s]")
+    a.set_ylabel("block velocity (centre of mass) [m/s]")
+    a.set_title("block on a floor, mu = 0.3")
+    a.legend(fontsize=8)
+    a.grid(alpha=0.3)
+    out, rc, err = run_variant(tsuchi, work, "wall_compression", "wall_compression.yaml", lambda s: None)
+    r = {k: np.array(v) for k, v in read_csv(os.path.join(out, "reactions.csv")).items()}
+    delta = -r["driven_wall.displacement_x"]
+    E, nu, L, H = 1.0e6, 0.3, 0.2, 0.1
+    b.plot(delta * 1e3, r["driven_wall.normal"], "k-", lw=0.8, label="driven wall")
+    b.plot(delta * 1e3, r["fixed_wall.normal"], "b--", lw=0.8, label="fixed wall")
+    b.plot(delta * 1e3, E / (1 - nu**2) * delta / L * H, "r:", lw=2, label="E/(1-nu^2) delta/L H")
+    b.set_xlabel("wall displacement [mm]")
+    b.set_ylabel("normal reaction [N/m]")
+    b.set_title("elastic block squeezed by a driven wall")
+    b.legend(fontsize=8)
+    b.grid(alpha=0.3)
+    fig.tight_layout()
+    fig.savefig(os.path.join(figures, "rigid_walls.png"), dpi=110)
+    end = r["driven_wall.normal"][-1] / (E / (1 - nu**2) * delta[-1] / L * H) - 1
+    lines.append(f"| driven wall | reaction at delta = {delta[-1] * 1e3:.2f} mm | {100 * end:+.2f} % of theory |")
+    return lines
+
+
 def main():
     tsuchi = os.path.abspath(sys.argv[1] if len(sys.argv) > 1 else os.path.join(ROOT, "build", "bin", "tsuchi"))
     figures = os.path.abspath(sys.argv[2] if len(sys.argv) > 2 else os.path.join(ROOT, "docs", "figures"))
@@ -244,6 +285,8 @@ def main():
     print("\n".join(disp))
     print("colliding disks: | scheme | total energy change | run |")
     print("\n".join(disks(tsuchi, work, figures)))
+    print("rigid walls:")
+    print("\n".join(walls(tsuchi, work, figures)))
     print(f"figures in {figures}")
 
 

@@ -1,0 +1,444 @@
+// `rigid_wall`: a moving rigid wall (a segment in 2-D, a rectangle in 3-D) enforced on the
+// grid by velocity projection, the rigid-body limit of the multi-material contact of
+// Bardenhagen et al. (2000): at every node the wall claims, a nodal velocity that approaches
+// the wall has its normal relative velocity removed (no penetration; separation is free) and
+// its tangential relative velocity treated by the wall's rule: frictionless, Coulomb friction
+// (the tangential impulse is at most mu times the normal one) or no-slip. See docs/theory.md
+// ("Rigid walls") for the claim rule, the precedence of walls at shared nodes and the limits.
+//
+// The walls of one model are resolved together, node by node: at a node that several walls
+// claim, the wall the node approaches fastest acts first, and the others act only if the node
+// still approaches them. A node shared by two walls facing the same way (the box halves at the
+// shear plane) is thus held by the more restrictive wall, which alone records the force.
+//
+// Reactions: the force the wall applied to the material in the grid update, m_i dv_i / dt
+// summed over its nodes (force_x, force_y(, force_z)), its normal component (positive:
+// pushing) and tangential component(s) [N; N/m in 2-D]; and the wall's displacement [m].
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <map>
+#include <memory>
+#include <mutex>
+
+#include "tsuchi/abi.hpp"
+#include "tsuchi/registry.hpp"
+
+namespace {
+
+using namespace tsuchi;
+
+enum class Tangential { frictionless, coulomb, no_slip };
+
+template <int Dim>
+class RigidWall;
+
+// The walls of one grid (one model), resolved together. Owned jointly by its walls.
+template <int Dim>
+struct WallGroup {
+  struct Claim {
+    NodeId node;
+    int wall;  // index in walls
+  };
+  std::vector<RigidWall<Dim>*> walls;  // in scenario order
+  std::vector<Claim> claims;           // this step, sorted by node then wall
+  Index claims_step = -1;              // the step the claims were made for
+};
+
+template <int Dim>
+class GroupRegistry {
+ public:
+  static std::shared_ptr<WallGroup<Dim>> join(const void* grid, RigidWall<Dim>* wall) {
+    std::lock_guard<std::mutex> lock(mutex());
+    auto& group = groups()[grid];
+    if (!group) group = std::make_shared<WallGroup<Dim>>();
+    if (std::find(group->walls.begin(), group->walls.end(), wall) == group->walls.end())
+      group->walls.push_back(wall);
+    return group;
+  }
+  static void leave(const void* grid, RigidWall<Dim>* wall) {
+    std::lock_guard<std::mutex> lock(mutex());
+    auto it = groups().find(grid);
+    if (it == groups().end()) return;
+    auto& walls = it->second->walls;
+    walls.erase(std::remove(walls.begin(), walls.end(), wall), walls.end());
+    if (walls.empty()) groups().erase(it);
+  }
+
+ private:
+  static std::mutex& mutex() {
+    static std::mutex m;
+    return m;
+  }
+  static std::map<const void*, std::shared_ptr<WallGroup<Dim>>>& groups() {
+    static std::map<const void*, std::shared_ptr<WallGroup<Dim>>> g;
+    return g;
+  }
+};
+
+template <int Dim>
+class RigidWall final : public BoundaryCondition<Dim> {
+ public:
+  explicit RigidWall(const ParameterSet& p) {
+    const auto& corner = p.real_list("corner");
+    const auto& edge = p.real_list("edge");
+    const auto& normal = p.real_list("normal");
+    for (int d = 0; d < Dim; ++d) {
+      corner_[d] = corner[d];
+      edge_[0][d] = edge[d];
+      normal_[d] = normal[d];
+    }
+    if (Dim == 3) {
+      if (!p.has("edge_2")) p.fail("edge", "a wall in 3-D is a rectangle: give edge_2 as well");
+      const auto& e2 = p.real_list("edge_2");
+      for (int d = 0; d < Dim; ++d) edge_[1][d] = e2[d];
+    } else if (p.has("edge_2")) {
+      p.fail("edge_2", "a wall in 2-D is a segment: give only edge");
+    }
+    const double nn = std::sqrt(dot(normal_, normal_));
+    if (!(nn > 0.0)) p.fail("normal", "must not be zero");
+    for (int d = 0; d < Dim; ++d) normal_[d] /= nn;
+    for (int e = 0; e < Dim - 1; ++e) {
+      const double len = std::sqrt(dot(edge_[e], edge_[e]));
+      const char* name = e == 0 ? "edge" : "edge_2";
+      if (!(len > 0.0)) p.fail(name, "must not be zero");
+      if (std::fabs(dot(edge_[e], normal_)) > 1e-9 * len)
+        p.fail("normal", std::string("must be perpendicular to ") + name);
+      for (int d = 0; d < Dim; ++d) tangent_[e][d] = edge_[e][d] / len;
+    }
+    if (Dim == 3 && std::fabs(dot(tangent_[0], tangent_[1])) > 1e-9)
+      p.fail("edge_2", "must be perpendicular to edge (the wall is a rectangle)");
+
+    const std::string& contact = p.string("contact");
+    rule_ = contact == "coulomb"   ? Tangential::coulomb
+            : contact == "no_slip" ? Tangential::no_slip
+                                   : Tangential::frictionless;
+    friction_ = p.real("friction_coefficient");
+    ahead_ = p.real("reach_ahead");
+    if (rule_ == Tangential::coulomb && !(friction_ > 0.0))
+      p.fail("friction_coefficient", "give mu > 0 for contact: coulomb");
+    if (rule_ != Tangential::coulomb && friction_ > 0.0)
+      p.fail("friction_coefficient", "is used only with contact: coulomb");
+
+    read_velocity(p);
+  }
+  ~RigidWall() override {
+    if (group_) GroupRegistry<Dim>::leave(grid_key_, this);
+  }
+  RigidWall(const RigidWall&) = delete;
+  RigidWall& operator=(const RigidWall&) = delete;
+
+  unsigned hooks() const override { return kNodalMomentum | kGridVelocity | kRemappedVelocity; }
+
+  void initialize(const GridGeometry<Dim>& grid, const Particles<Dim>&) override {
+    if (group_ && grid_key_ != &grid) GroupRegistry<Dim>::leave(grid_key_, this);
+    grid_key_ = &grid;
+    group_ = GroupRegistry<Dim>::join(grid_key_, this);
+    // The wall must meet the grid (a wall outside it would silently do nothing).
+    bool meets = true;
+    const Vec<Dim> lo = grid.origin, hi = grid.upper();
+    for (int d = 0; d < Dim; ++d) {
+      double a = corner_[d], b = corner_[d];
+      for (int e = 0; e < Dim - 1; ++e) (edge_[e][d] < 0 ? a : b) += edge_[e][d];
+      meets = meets && b >= lo[d] - 1e-9 * grid.cell_size && a <= hi[d] + 1e-9 * grid.cell_size;
+    }
+    if (!meets)
+      throw InputError("the rigid wall at corner " + format(corner_) +
+                       " lies outside the grid; check corner and edge against grid.origin "
+                       "and grid.extent");
+  }
+
+  void apply(Hook hook, StepView<Dim>& view) override {
+    WallGroup<Dim>& group = *group_;
+    if (group.walls.front() != this) return;  // the first wall resolves the whole group
+    // v^k is constrained only for USF's stress update: elsewhere a change of v^k would move
+    // the particles without changing their momentum.
+    if (hook == kNodalMomentum && view.context.scheme != Scheme::usf) return;
+    if (group.claims_step != view.context.step) claim_nodes(group, view);
+    resolve(group, view, hook == kGridVelocity);
+  }
+
+  std::vector<std::string> reaction_names() const override {
+    std::vector<std::string> names = force_component_names<Dim>();
+    names.push_back("normal");
+    if (Dim == 2) {
+      names.push_back("tangential");
+    } else {
+      names.push_back("tangential_1");
+      names.push_back("tangential_2");
+    }
+    for (int d = 0; d < Dim; ++d) names.push_back(std::string("displacement_") + "xyz"[d]);
+    return names;
+  }
+  const double* reactions() const override { return record_.data(); }
+
+ private:
+  static double dot(const Vec<Dim>& a, const Vec<Dim>& b) {
+    double s = 0.0;
+    for (int d = 0; d < Dim; ++d) s += a[d] * b[d];
+    return s;
+  }
+  static std::string format(const Vec<Dim>& x) {
+    std::string s = "(";
+    for (int d = 0; d < Dim; ++d) s += (d ? ", " : "") + std::to_string(x[d]);
+    return s + ")";
+  }
+
+  void read_velocity(const ParameterSet& p) {
+    const char* table_names[3] = {"table_velocity_x", "table_velocity_y", "table_velocity_z"};
+    if (!p.has("table_time")) {
+      if (p.has("velocity")) {
+        const auto& v = p.real_list("velocity");
+        for (int d = 0; d < Dim; ++d) constant_velocity_[d] = v[d];
+      }
+      for (int d = 0; d < 3; ++d)
+        if (p.has(table_names[d])) p.fail(table_names[d], "needs table_time");
+      return;
+    }
+    if (p.has("velocity"))
+      p.fail("velocity", "give either velocity (constant) or table_time with table_velocity_*");
+    table_time_ = p.real_list("table_time");
+    if (table_time_.empty()) p.fail("table_time", "must not be empty");
+    for (std::size_t k = 1; k < table_time_.size(); ++k)
+      if (!(table_time_[k] > table_time_[k - 1]))
+        p.fail("table_time", "must increase strictly [s]");
+    for (int d = 0; d < 3; ++d) {
+      if (d >= Dim) {
+        if (p.has(table_names[d])) p.fail(table_names[d], "does not exist in 2-D");
+        continue;
+      }
+      if (!p.has(table_names[d]))
+        table_velocity_[d].assign(table_time_.size(), 0.0);  // a missing component is 0
+      else
+        table_velocity_[d] = p.real_list(table_names[d]);
+      if (table_velocity_[d].size() != table_time_.size())
+        p.fail(table_names[d], "needs one value per entry of table_time (" +
+                                   std::to_string(table_time_.size()) + ")");
+    }
+  }
+
+  // Displacement of the wall from t = 0 to t: the integral of its velocity (exact for the
+  // piecewise-linear table, held at its end values outside it).
+  Vec<Dim> displacement(double t) const {
+    Vec<Dim> u{};
+    if (table_time_.empty()) {
+      for (int d = 0; d < Dim; ++d) u[d] = constant_velocity_[d] * t;
+      return u;
+    }
+    const auto& T = table_time_;
+    const std::size_t n = T.size();
+    auto add = [&](double t0, double t1, std::size_t k0, std::size_t k1, double f0, double f1) {
+      // integral over [t0, t1] of the velocity, linear between V(k0)+(V(k1)-V(k0))*f
+      for (int d = 0; d < Dim; ++d) {
+        const auto& V = table_velocity_[d];
+        const double v0 = V[k0] + (V[k1] - V[k0]) * f0, v1 = V[k0] + (V[k1] - V[k0]) * f1;
+        u[d] += 0.5 * (v0 + v1) * (t1 - t0);
+      }
+    };
+    if (t <= T[0]) {
+      add(0.0, t, 0, 0, 0.0, 0.0);
+      return u;
+    }
+    add(0.0, T[0], 0, 0, 0.0, 0.0);
+    for (std::size_t k = 0; k + 1 < n && T[k] < t; ++k) {
+      const double t1 = std::min(t, T[k + 1]);
+      add(T[k], t1, k, k + 1, 0.0, (t1 - T[k]) / (T[k + 1] - T[k]));
+    }
+    if (t > T[n - 1]) add(T[n - 1], t, n - 1, n - 1, 0.0, 0.0);
+    return u;
+  }
+
+  // Wall position and velocity for this step: at its end (t + dt), moving with its mean
+  // velocity over the step.
+  void prepare(const StepContext& c) {
+    const Vec<Dim> u0 = displacement(c.time), u1 = displacement(c.time + c.dt);
+    for (int d = 0; d < Dim; ++d) {
+      position_[d] = corner_[d] + u1[d];
+      velocity_[d] = (u1[d] - u0[d]) / c.dt;
+      record_[Dim + Dim + d] = u1[d];  // displacement_*, after normal and tangential(s)
+    }
+  }
+
+  // The nodes with mass that lie within the wall's footprint, behind it by less than the
+  // shape functions' reach (every node a particle in front of the wall maps to) or in front
+  // of it by less than reach_ahead cells (so that the force never has to pass through a
+  // nearly empty cell between the wall and the next node). Appends (node, wall) claims.
+  void collect_claims(int index, const StepView<Dim>& view, WallGroup<Dim>& group) const {
+    const GridGeometry<Dim>& g = view.grid.geometry;
+    const double h = g.cell_size;
+    const double reach = 0.5 * view.stencils.width * h;  // h (linear), 1.5 h (3-node)
+    const double tol = 1e-9 * h;
+    std::array<int, Dim> lo{}, hi{};
+    for (int d = 0; d < Dim; ++d) {
+      double a = position_[d], b = position_[d];
+      for (int e = 0; e < Dim - 1; ++e) (edge_[e][d] < 0 ? a : b) += edge_[e][d];
+      a -= reach * std::fabs(normal_[d]);
+      b += reach * std::fabs(normal_[d]);
+      lo[d] = std::max(0, static_cast<int>(std::ceil((a - g.origin[d]) / h - 1e-9)));
+      hi[d] = std::min(g.cells[d], static_cast<int>(std::floor((b - g.origin[d]) / h + 1e-9)));
+      if (lo[d] > hi[d]) return;
+    }
+    std::array<int, Dim> ijk = lo;
+    while (true) {
+      const NodeId n = g.flat(ijk);
+      if (view.grid.mass[n] > 0.0) {
+        Vec<Dim> r{};
+        for (int d = 0; d < Dim; ++d) r[d] = g.node_coordinate(d, ijk[d]) - position_[d];
+        const double distance = dot(r, normal_);  // > 0 on the material's side
+        bool inside = distance < ahead_ * h - tol && distance > -reach + tol;
+        for (int e = 0; e < Dim - 1 && inside; ++e) {
+          const double s = dot(r, edge_[e]) / dot(edge_[e], edge_[e]);
+          inside = s >= -1e-9 && s <= 1.0 + 1e-9;
+        }
+        if (inside) group.claims.push_back({n, index});
+      }
+      int d = 0;
+      for (; d < Dim && ++ijk[d] > hi[d]; ++d) ijk[d] = lo[d];  // next node of the box
+      if (d == Dim) break;
+    }
+  }
+
+  static void claim_nodes(WallGroup<Dim>& group, const StepView<Dim>& view) {
+    group.claims.clear();
+    for (std::size_t w = 0; w < group.walls.size(); ++w) {
+      group.walls[w]->prepare(view.context);
+      group.walls[w]->collect_claims(static_cast<int>(w), view, group);
+    }
+    std::stable_sort(group.claims.begin(), group.claims.end(),
+                     [](const auto& a, const auto& b) { return a.node < b.node; });
+    group.claims_step = view.context.step;
+  }
+
+  // Normal relative velocity of v to this wall (< 0: approaching).
+  double approach(const double* v) const {
+    double u = 0.0;
+    for (int d = 0; d < Dim; ++d) u += (v[d] - velocity_[d]) * normal_[d];
+    return u;
+  }
+
+  // Remove the approach u (< 0) of v and apply the tangential rule; returns dv in `change`.
+  void project(double* v, double u, double* change) const {
+    double rel[Dim];
+    for (int d = 0; d < Dim; ++d) rel[d] = v[d] - velocity_[d] - u * normal_[d];  // tangential
+    double scale = 1.0;  // kept fraction of the tangential relative velocity
+    if (rule_ == Tangential::no_slip) {
+      scale = 0.0;
+    } else if (rule_ == Tangential::coulomb) {
+      double slip = 0.0;
+      for (int d = 0; d < Dim; ++d) slip += rel[d] * rel[d];
+      slip = std::sqrt(slip);
+      const double limit = friction_ * (-u);  // |tangential impulse| <= mu |normal impulse|
+      scale = slip <= limit ? 0.0 : 1.0 - limit / slip;
+    }
+    for (int d = 0; d < Dim; ++d) {
+      const double target = velocity_[d] + scale * rel[d];
+      change[d] = target - v[d];
+      v[d] = target;
+    }
+  }
+
+  // Enforce every wall of the group on the nodal velocities; in the grid update also keep the
+  // accelerations consistent (eq. 65 uses them) and record the forces.
+  static void resolve(WallGroup<Dim>& group, StepView<Dim>& view, bool record) {
+    Grid<Dim>& grid = view.grid;
+    const double dt = view.context.dt;
+    if (record)
+      for (RigidWall* w : group.walls)
+        std::fill(w->record_.begin(), w->record_.begin() + 2 * Dim, 0);
+    const auto& claims = group.claims;
+    for (std::size_t begin = 0; begin < claims.size();) {
+      std::size_t end = begin;
+      while (end < claims.size() && claims[end].node == claims[begin].node) ++end;
+      const Index n = claims[begin].node;
+      double* v = &grid.velocity[n * Dim];
+      unsigned done = 0;  // walls of this node that have acted (at most 32 per node)
+      for (std::size_t round = begin; round < end; ++round) {
+        int best = -1;  // the wall the node approaches fastest
+        double best_u = 0.0;
+        for (std::size_t k = begin; k < end && k - begin < 32; ++k) {
+          if (done & (1u << (k - begin))) continue;
+          const double u = group.walls[claims[k].wall]->approach(v);
+          if (u < best_u) {
+            best_u = u;
+            best = static_cast<int>(k);
+          }
+        }
+        if (best < 0) break;
+        done |= 1u << (best - begin);
+        RigidWall& wall = *group.walls[claims[best].wall];
+        double change[Dim];
+        wall.project(v, best_u, change);
+        if (!record) continue;
+        const double m = grid.mass[n];
+        for (int d = 0; d < Dim; ++d) {
+          grid.acceleration[n * Dim + d] += change[d] / dt;
+          wall.force_[d] += m * change[d] / dt;
+        }
+      }
+      begin = end;
+    }
+    if (!record) return;
+    for (RigidWall* w : group.walls) {
+      for (int d = 0; d < Dim; ++d) w->record_[d] = w->force_[d];
+      w->record_[Dim] = dot(w->force_, w->normal_);
+      for (int e = 0; e < Dim - 1; ++e) w->record_[Dim + 1 + e] = dot(w->force_, w->tangent_[e]);
+      w->force_.fill(0.0);
+    }
+  }
+
+  Vec<Dim> corner_{}, normal_{};
+  std::array<Vec<Dim>, Dim - 1> edge_{}, tangent_{};
+  Tangential rule_ = Tangential::frictionless;
+  double friction_ = 0.0;
+  double ahead_ = 0.5;  // nodes in front of the wall closer than this [cells] are claimed
+  Vec<Dim> constant_velocity_{};
+  std::vector<double> table_time_;
+  std::array<std::vector<double>, 3> table_velocity_;
+  // This step:
+  Vec<Dim> position_{}, velocity_{};  // of the corner at t + dt; mean velocity over the step
+  Vec<Dim> force_{};                  // being summed
+  std::array<double, 3 * Dim>
+      record_{};  // force (Dim), normal, tangential (Dim-1), displacement (Dim)
+  const void* grid_key_ = nullptr;
+  std::shared_ptr<WallGroup<Dim>> group_;
+};
+
+Schema schema() {
+  Schema s;
+  s.real_list("corner", "m",
+              "an end of the segment (2-D) or a corner of the rectangle (3-D) at t = 0")
+      .length(-1);
+  s.real_list("edge", "m", "the segment from corner to its other end (in 3-D: one edge)")
+      .length(-1);
+  s.real_list("edge_2", "m", "3-D: the rectangle's second edge from corner (perpendicular)")
+      .length(-1)
+      .optional();
+  s.real_list("normal", "1", "direction from the wall towards the material (perpendicular)")
+      .length(-1);
+  s.string("contact", "tangential rule while in contact")
+      .one_of({"frictionless", "coulomb", "no_slip"})
+      .fallback(std::string("frictionless"));
+  s.real("friction_coefficient", "1", "mu, for contact: coulomb").at_least(0.0).fallback(0.0);
+  s.real("reach_ahead", "cells",
+         "nodes in front of the wall closer than this are held with it (docs/theory.md)")
+      .at_least(0.0)
+      .at_most(1.0)
+      .fallback(0.5);
+  s.real_list("velocity", "m/s", "constant wall velocity (default 0: a fixed wall)")
+      .length(-1)
+      .optional();
+  s.real_list("table_time", "s", "or: times of a piecewise-linear velocity table").optional();
+  s.real_list("table_velocity_x", "m/s", "x velocity at table_time (default 0)").optional();
+  s.real_list("table_velocity_y", "m/s", "y velocity at table_time (default 0)").optional();
+  s.real_list("table_velocity_z", "m/s", "z velocity at table_time (3-D; default 0)").optional();
+  return s;
+}
+
+}  // namespace
+
+TSUCHI_PLUGIN("rigid_wall", registry) {
+  registry.add_condition<RigidWall>(
+      "rigid_wall",
+      "Moving rigid wall (segment / rectangle): no penetration, frictionless, Coulomb or no-slip",
+      schema());
+}

@@ -1,0 +1,405 @@
+// The rigid wall against mechanics with known answers (docs/validation.md, "Rigid walls"):
+// a block sliding on a Coulomb floor, a block squeezed by a driven wall, a block under a top
+// pressure and gravity in a frictionless box, impulse bookkeeping with several walls, the
+// precedence of walls at shared nodes, and the measured limits (position of a wall off the
+// grid lines, a wall crossing node columns).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <functional>
+
+#include "support.hpp"
+
+namespace {
+
+using namespace tsuchi;
+
+constexpr double kG = 9.81;
+
+struct Totals {
+  double mass = 0.0;
+  Vec<2> momentum{}, centre{};
+};
+Totals totals(const Particles<2>& P) {
+  Totals t;
+  for (Index q = 0; q < P.count; ++q) {
+    t.mass += P.mass[q];
+    for (int d = 0; d < 2; ++d) {
+      t.momentum[d] += P.mass[q] * P.velocity[2 * q + d];
+      t.centre[d] += P.mass[q] * P.position[2 * q + d];
+    }
+  }
+  for (int d = 0; d < 2; ++d) t.centre[d] /= t.mass;
+  return t;
+}
+
+using Observer = std::function<void(const Solver<2>&)>;
+Solver<2>& run(const YAML::Node& s, Registry& registry, std::unique_ptr<Simulation>& sim,
+               const Observer& observer = nullptr) {
+  sim = test::load(s, "verification/test.yaml", registry);
+  test::as<2>(*sim).run(test::quiet_run(), observer);
+  return test::as<2>(*sim).solver;
+}
+
+// Sum of the force_x, force_y reactions of every condition (walls, gravity, damping) [N/m].
+Vec<2> applied_force(const Solver<2>& solver) {
+  Vec<2> f{};
+  for (const auto& c : solver.conditions)
+    for (int d = 0; d < 2; ++d) f[d] += c->reactions()[d];
+  return f;
+}
+
+// A block launched at v0 on a floor with friction mu decelerates at mu g and stops after
+// v0^2 / (2 mu g); on a frictionless floor it keeps its momentum.
+TEST(RigidWall, BlockSlidingOnAFrictionalFloor) {
+  const double mu = 0.3, v0 = 1.0;
+  YAML::Node s = test::read_yaml("share/scenarios/verification/sliding_block.yaml");
+  Registry registry;
+  std::unique_ptr<Simulation> sim;
+  Totals start;
+  double v_at_005 = 0, t_at_005 = 0, v_at_030 = 0, t_at_030 = 0;
+  Solver<2>& solver = run(s, registry, sim, [&](const Solver<2>& sv) {
+    const Totals t = totals(sv.particles);
+    if (sv.step == 1) start = t;
+    if (t_at_005 == 0 && sv.time >= 0.05) t_at_005 = sv.time, v_at_005 = t.momentum[0] / t.mass;
+    if (t_at_030 == 0 && sv.time >= 0.30) t_at_030 = sv.time, v_at_030 = t.momentum[0] / t.mass;
+  });
+  const Totals end = totals(solver.particles);
+  const double deceleration = (v_at_005 - v_at_030) / (t_at_030 - t_at_005);
+  const double stop = v0 * v0 / (2 * mu * kG);
+  const double x0 = 0.5 * (0.04 + 0.20);
+  std::printf("deceleration %.5f m/s2 (mu g = %.5f); travel %.5f m (v0^2/(2 mu g) = %.5f)\n",
+              deceleration, mu * kG, end.centre[0] - x0, stop);
+  EXPECT_NEAR(deceleration, mu * kG, 0.01 * mu * kG);
+  EXPECT_NEAR(end.centre[0] - x0, stop, 0.02 * stop);
+  EXPECT_LT(std::fabs(end.momentum[0] / end.mass), 0.01 * v0);  // at rest: static friction holds
+
+  s["conditions"][0]["contact"] = "frictionless";
+  s["conditions"][0].remove("friction_coefficient");
+  s["time"]["duration"] = 0.3;  // before it reaches the end of the grid
+  Registry registry2;
+  std::unique_ptr<Simulation> sim2;
+  Solver<2>& free = run(s, registry2, sim2);
+  const Totals f = totals(free.particles);
+  std::printf("frictionless: v_x at the end %.15f m/s\n", f.momentum[0] / f.mass);
+  EXPECT_NEAR(f.momentum[0] / f.mass, v0, 1e-12);
+  EXPECT_NEAR(f.centre[0] - x0, v0 * free.time, 1e-9);
+}
+
+// A wall driven into a floating elastic block: the impulses of the walls are the block's
+// momentum change, step by step, and the quasi-static reaction is E / (1 - nu^2) (delta/L) H.
+TEST(RigidWall, DrivenWallSqueezesAnElasticBlock) {
+  YAML::Node s = test::read_yaml("share/scenarios/verification/wall_compression.yaml");
+  Registry registry;
+  std::unique_ptr<Simulation> sim;
+  Vec<2> previous{};
+  double last_time = 0.0, worst = 0.0, scale = 0.0;
+  Solver<2>& solver = run(s, registry, sim, [&](const Solver<2>& sv) {
+    const Totals t = totals(sv.particles);
+    const Vec<2> f = applied_force(sv);
+    const double dt = sv.time - last_time;
+    for (int d = 0; d < 2; ++d) {
+      worst = std::max(worst, std::fabs(t.momentum[d] - previous[d] - f[d] * dt));
+      scale = std::max(scale, std::fabs(f[d] * dt));
+    }
+    previous = t.momentum;
+    last_time = sv.time;
+  });
+  const double E = 1.0e6, nu = 0.3, L = 0.2, H = 0.1;
+  const double* driven = solver.conditions[1]->reactions();  // fx, fy, normal, tangential, ux, uy
+  const double delta = -driven[4];
+  const double expected = E / (1 - nu * nu) * delta / L * H;
+  std::printf(
+      "momentum balance: worst %.3e of a step impulse %.3e; delta %.6f m, reaction %.4f "
+      "N/m, theory %.4f N/m (%.3f %%)\n",
+      worst, scale, delta, driven[2], expected, 100 * (driven[2] / expected - 1));
+  EXPECT_NEAR(delta, 0.001, 1e-12);  // the table: 0.06 * 0.005 / 2 + 0.14 * 0.005
+  EXPECT_LE(worst, 1e-12 * scale);
+  EXPECT_NEAR(driven[2], expected, 0.01 * expected);
+  EXPECT_NEAR(driven[3], 0.0, 1e-12 * expected);  // frictionless
+}
+
+// A block under a top pressure p and gravity in a box with frictionless walls, settled with
+// damping: sigma_yy = -(p + rho g (H - y)), sigma_xx = nu / (1 - nu) sigma_yy, the base carries
+// p w + weight and each side wall the integral of sigma_xx.
+TEST(RigidWall, PressureAndGravityInAFrictionlessBox) {
+  const double p = 10e3, rho = 2000, E = 1e7, nu = 0.3, w = 0.16, H = 0.16, h = 0.02;
+  YAML::Node s = YAML::Load(R"(
+tsuchi: 1
+dimension: 2
+grid: {origin: [0, 0], extent: [0.24, 0.24], cell_size: 0.02}
+shape_function: linear
+materials:
+  - {name: soil, law: linear_elastic, density: 2000, youngs_modulus: 1.0e7, poisson_ratio: 0.3}
+bodies:
+  - {name: block, material: soil, particles_per_cell: 2, box: {min: [0.04, 0.04], max: [0.20, 0.20]}}
+conditions:
+  - {name: floor, type: rigid_wall, corner: [0, 0.04], edge: [0.24, 0], normal: [0, 1]}
+  - {name: left, type: rigid_wall, corner: [0.04, 0], edge: [0, 0.24], normal: [1, 0]}
+  - {name: right, type: rigid_wall, corner: [0.20, 0], edge: [0, 0.24], normal: [-1, 0]}
+  - {name: gravity, type: gravity, acceleration: [0, -9.81], ramp_time: 0.02}
+  - {name: pressure, type: traction, traction: [0, -10.0e3], surface: y_max,
+     box_min: [0.04, 0.195], box_max: [0.20, 0.20], ramp_time: 0.02}
+  - {name: damping, type: local_damping, coefficient: 0.8, end_time: 0.2}
+time: {duration: 0.22, courant: 0.5}
+output: {series_interval: 0.01}
+)");
+  Registry registry;
+  std::unique_ptr<Simulation> sim;
+  Solver<2>& solver = run(s, registry, sim);
+  const auto& P = solver.particles;
+  double worst_yy = 0.0, worst_xx = 0.0;
+  const double top = 0.04 + H;
+  for (Index q = 0; q < P.count; ++q) {
+    const double y = P.reference_position[2 * q + 1];
+    if (y > top - h) continue;  // the loaded top cell
+    const double syy = -(p + rho * kG * (top - y));
+    worst_yy = std::max(worst_yy, std::fabs(P.stress[q * kVoigt + YY] - syy));
+    worst_xx = std::max(worst_xx, std::fabs(P.stress[q * kVoigt + XX] - nu / (1 - nu) * syy));
+  }
+  const double base = solver.conditions[0]->reactions()[1];
+  const double side = solver.conditions[1]->reactions()[0];
+  double integral = 0.0, top_row = 0.0, top_count = 0;  // integral of -sigma_xx over y
+  for (Index q = 0; q < P.count; ++q) {
+    integral -= P.stress[q * kVoigt + XX] * P.volume[q] / w;
+    if (P.reference_position[2 * q + 1] > top - 0.5 * h)
+      top_row += P.stress[q * kVoigt + YY], ++top_count;
+  }
+  std::printf("side wall from the particle stresses %.3f N/m; top row sigma_yy %.1f Pa\n", integral,
+              top_row / top_count);
+  const double load = p * w + rho * kG * w * H;
+  const double side_theory = nu / (1 - nu) * (p * H + 0.5 * rho * kG * H * H);
+  std::printf(
+      "max |sigma_yy error| %.4f %%, |sigma_xx error| %.4f %% of p + rho g H; base "
+      "%.3f N/m (p w + weight %.3f), side %.3f N/m (theory %.3f)\n",
+      100 * worst_yy / (p + rho * kG * H), 100 * worst_xx / (p + rho * kG * H), base, load, side,
+      side_theory);
+  (void)E;
+  EXPECT_LE(worst_yy, 0.01 * (p + rho * kG * H));
+  EXPECT_LE(worst_xx, 0.01 * (p + rho * kG * H));
+  EXPECT_NEAR(base, load, 0.005 * load);
+  // The wall carries what the stresses beside it carry. (The theory's value is 2.8 % higher:
+  // the top row of particles, which carries the traction at its centre, is at 76 % of p, a
+  // finding of the traction plugin, docs/validation.md.)
+  EXPECT_NEAR(side, integral, 1e-3 * side);
+  EXPECT_NEAR(solver.conditions[2]->reactions()[0], -side, 1e-6 * side);  // symmetric
+}
+
+// Walls of every tangential kind, one of them moving, gravity and (for a while) damping: the
+// sum of their impulses is the bodies' momentum change in every step.
+TEST(RigidWall, ImpulsesSumToTheMomentumChange) {
+  YAML::Node s = YAML::Load(R"(
+tsuchi: 1
+dimension: 2
+grid: {origin: [0, 0], extent: [0.4, 0.3], cell_size: 0.02}
+shape_function: {type: gimp, variant: uGIMP}
+materials:
+  - {name: soil, law: linear_elastic, density: 1800, youngs_modulus: 2.0e6, poisson_ratio: 0.3}
+bodies:
+  - {name: a, material: soil, particles_per_cell: 2, box: {min: [0.08, 0.06], max: [0.2, 0.16]},
+     velocity: [-0.5, -0.3]}
+  - {name: b, material: soil, particles_per_cell: 2, box: {min: [0.24, 0.1], max: [0.3, 0.2]},
+     velocity: [0.2, 0.0]}
+conditions:
+  - {name: floor, type: rigid_wall, corner: [0, 0.04], edge: [0.4, 0], normal: [0, 1],
+     contact: coulomb, friction_coefficient: 0.4}
+  - {name: left, type: rigid_wall, corner: [0.04, 0], edge: [0, 0.3], normal: [1, 0],
+     contact: no_slip}
+  - {name: right, type: rigid_wall, corner: [0.34, 0], edge: [0, 0.3], normal: [-1, 0],
+     velocity: [-0.1, 0]}
+  - {name: gravity, type: gravity, acceleration: [0, -9.81]}
+  - {name: damping, type: local_damping, coefficient: 0.5, start_time: 0.05, end_time: 0.1}
+time: {duration: 0.2, courant: 0.5}
+)");
+  Registry registry;
+  std::unique_ptr<Simulation> sim;
+  Vec<2> previous{};
+  double last_time = 0.0, worst = 0.0, scale = 0.0, wall_impulse = 0.0;
+  run(s, registry, sim, [&](const Solver<2>& sv) {
+    const Totals t = totals(sv.particles);
+    const Vec<2> f = applied_force(sv);
+    const double dt = sv.time - last_time;
+    if (sv.step > 1)
+      for (int d = 0; d < 2; ++d) {
+        worst = std::max(worst, std::fabs(t.momentum[d] - previous[d] - f[d] * dt));
+        scale = std::max(scale, std::fabs(f[d] * dt));
+      }
+    for (int c = 0; c < 3; ++c) wall_impulse += std::fabs(sv.conditions[c]->reactions()[0]) * dt;
+    previous = t.momentum;
+    last_time = sv.time;
+  });
+  std::printf("worst momentum-balance error %.3e; largest step impulse %.3e; wall x impulse %.3f\n",
+              worst, scale, wall_impulse);
+  EXPECT_GT(wall_impulse, 0.5);  // the walls did act
+  EXPECT_LE(worst, 1e-12 * scale);
+}
+
+// Two parallel walls claim the same nodes (the halves of a shear box at the shear plane): the
+// lower one drives into the block, the upper one is fixed. The node is held by the wall it
+// approaches fastest, so the result does not depend on the order the walls are listed in, no
+// particle crosses either wall, and the fixed wall takes no force from the driven nodes.
+TEST(RigidWall, SharedNodesFollowTheWallThatHolds) {
+  const char* text = R"(
+tsuchi: 1
+dimension: 2
+grid: {origin: [0, 0], extent: [0.3, 0.28], cell_size: 0.02}
+shape_function: linear
+materials:
+  - {name: soil, law: linear_elastic, density: 1800, youngs_modulus: 2.0e6, poisson_ratio: 0.3}
+bodies:
+  - {name: block, material: soil, particles_per_cell: 2, box: {min: [0.06, 0.04], max: [0.22, 0.2]},
+     velocity: [-0.2, 0]}
+conditions:
+  - {name: lower, type: rigid_wall, corner: [0.06, 0], edge: [0, 0.12], normal: [1, 0],
+     velocity: [0.1, 0]}
+  - {name: upper, type: rigid_wall, corner: [0.06, 0.12], edge: [0, 0.16], normal: [1, 0]}
+time: {duration: 0.1, courant: 0.5}
+)";
+  auto run_order = [&](bool swapped, std::vector<double>& upper_force, double& worst_crossing) {
+    YAML::Node s = YAML::Load(text);
+    if (swapped) {
+      YAML::Node first = YAML::Clone(s["conditions"][0]);
+      s["conditions"][0] = YAML::Clone(s["conditions"][1]);
+      s["conditions"][1] = first;
+    }
+    Registry registry;
+    std::unique_ptr<Simulation> sim;
+    const int upper = swapped ? 0 : 1, lower = 1 - upper;
+    worst_crossing = -1.0;
+    run(s, registry, sim, [&](const Solver<2>& sv) {
+      upper_force.push_back(sv.conditions[upper]->reactions()[0]);
+      upper_force.push_back(sv.conditions[lower]->reactions()[0]);
+      const double wall = 0.06 + 0.1 * sv.time;
+      for (Index q = 0; q < sv.particles.count; ++q) {
+        const double x = sv.particles.position[2 * q] - sv.particles.half_width[2 * q];
+        const double y = sv.particles.position[2 * q + 1];
+        const double crossing = (y < 0.12 ? wall : 0.06) - x;  // > 0: behind the wall
+        worst_crossing = std::max(worst_crossing, crossing);
+      }
+    });
+  };
+  std::vector<double> a, b;
+  double crossing_a = 0, crossing_b = 0;
+  run_order(false, a, crossing_a);
+  run_order(true, b, crossing_b);
+  ASSERT_EQ(a.size(), b.size());
+  for (std::size_t k = 0; k < a.size(); ++k) ASSERT_EQ(a[k], b[k]) << "row " << k / 2;
+  std::printf("first step: upper wall %.4f N/m, lower wall %.4f N/m; deepest crossing %.2e m\n",
+              a[0], a[1], crossing_a);
+  // The block meets the walls at once: the fixed wall stops the upper half (|v| 0.2 m/s), the
+  // driven wall reverses the lower half (0.3 m/s): per node m dv / dt, in that ratio.
+  EXPECT_GT(a[1], 1.4 * a[0]);
+  // no particle behind a wall by more than the approach of one step (0.3 m/s x 2.6e-4 s)
+  EXPECT_LE(crossing_a, 1e-4);
+}
+
+// Measured limits. A block laid flush on a floor that is not on a grid line stays where it
+// is; a block dropped onto it comes to rest short of it, within the claimed zone (two cells).
+TEST(RigidWall, WallBetweenGridLines) {
+  for (const double f : {0.0, 0.25, 0.5, 0.75}) {
+    for (const bool dropped : {false, true}) {
+      const double h = 0.02, wall = 0.04 + f * h, bottom = dropped ? wall + 0.03 : wall;
+      YAML::Node s = YAML::Load(R"(
+tsuchi: 1
+dimension: 2
+grid: {origin: [0, 0], extent: [0.3, 0.3], cell_size: 0.02}
+shape_function: linear
+materials:
+  - {name: block, law: linear_elastic, density: 2000, youngs_modulus: 5.0e6, poisson_ratio: 0.25}
+bodies:
+  - {name: block, material: block, particles_per_cell: 4, box: {min: [0.06, 0], max: [0.22, 0]}}
+conditions:
+  - {name: floor, type: rigid_wall, corner: [0, 0], edge: [0.3, 0], normal: [0, 1]}
+  - {name: gravity, type: gravity, acceleration: [0, -9.81]}
+  - {name: damping, type: local_damping, coefficient: 0.8}
+time: {duration: 0.6, courant: 0.5}
+)");
+      s["bodies"][0]["box"]["min"][1] = bottom;
+      s["bodies"][0]["box"]["max"][1] = bottom + 0.08;
+      s["conditions"][0]["corner"][1] = wall;
+      Registry registry;
+      std::unique_ptr<Simulation> sim;
+      Solver<2>& solver = run(s, registry, sim);
+      double lowest = 1e9;
+      for (Index q = 0; q < solver.particles.count; ++q)
+        lowest = std::min(
+            lowest, solver.particles.position[2 * q + 1] - solver.particles.half_width[2 * q + 1]);
+      const double gap = (lowest - wall) / h;
+      std::printf("wall at %.2f of a cell, block %s: comes to rest %.3f cells above it\n", f,
+                  dropped ? "dropped from 1.5 cells" : "laid flush", gap);
+      EXPECT_GE(gap, -1e-3);  // never behind the wall
+      if (dropped)
+        EXPECT_LE(gap, 2.0);
+      else
+        EXPECT_LE(gap, 0.01);  // stays (its elastic settlement is 1e-4 of a cell)
+    }
+  }
+}
+
+// A wall accelerating a block (a = 1 m/s^2, frictionless floor) across four node columns:
+// the reaction is m a. Per step it chatters (the contact is a velocity projection); averaged
+// over two periods of the block's first mode (4 ms) it stays within a stated bound of m a:
+// 15 % with the default reach_ahead = 0.5 (the excursion comes when the wall passes the middle
+// of a cell and claims the node ahead), 5 % with reach_ahead = 1.
+TEST(RigidWall, WallCrossingNodeColumns) {
+  for (const double reach_ahead : {0.5, 1.0}) {
+    YAML::Node s = YAML::Load(R"(
+tsuchi: 1
+dimension: 2
+grid: {origin: [0, 0], extent: [0.6, 0.24], cell_size: 0.02}
+shape_function: linear
+materials:
+  - {name: block, law: linear_elastic, density: 2000, youngs_modulus: 5.0e7, poisson_ratio: 0.25}
+bodies:
+  - {name: block, material: block, particles_per_cell: 2, box: {min: [0.04, 0.04], max: [0.20, 0.12]}}
+conditions:
+  - {name: floor, type: rigid_wall, corner: [0, 0.04], edge: [0.6, 0], normal: [0, 1]}
+  - {name: pusher, type: rigid_wall, corner: [0.04, 0.0], edge: [0, 0.24], normal: [1, 0]}
+time: {duration: 0.45, courant: 0.5}
+)");
+    // v = a t^2 / (2T) for t < T = 0.05 s (a smooth start), then a (t - T/2).
+    const double a = 1.0, T = 0.05;
+    YAML::Node times(YAML::NodeType::Sequence), speeds(YAML::NodeType::Sequence);
+    for (int k = 0; k <= 20; ++k) {
+      const double t = k * T / 20;
+      times.push_back(t);
+      speeds.push_back(a * t * t / (2 * T));
+    }
+    times.push_back(1.0);
+    speeds.push_back(a * (1.0 - T / 2));
+    s["conditions"][1]["table_time"] = times;
+    s["conditions"][1]["table_velocity_x"] = speeds;
+    s["conditions"][1]["reach_ahead"] = reach_ahead;
+    Registry registry;
+    std::unique_ptr<Simulation> sim;
+    std::vector<double> time, impulse{0.0}, displacement;
+    double last = 0.0, peak = 0.0;
+    const double ma = 2000 * 0.16 * 0.08 * a;
+    run(s, registry, sim, [&](const Solver<2>& sv) {
+      const double* r = sv.conditions[1]->reactions();
+      time.push_back(sv.time);
+      impulse.push_back(impulse.back() + r[0] * (sv.time - last));
+      displacement.push_back(r[4]);
+      if (sv.time > 2 * T) peak = std::max(peak, r[0] / ma);
+      last = sv.time;
+    });
+    const double window = 0.004;
+    double worst = 0.0, worst_at = 0.0;
+    for (std::size_t i = 0, k = 0; i < time.size(); ++i) {
+      if (time[i] < 2 * T + window) continue;
+      while (time[k] < time[i] - window) ++k;
+      const double average = (impulse[i + 1] - impulse[k + 1]) / (time[i] - time[k]) / ma;
+      if (std::fabs(average - 1) > std::fabs(worst))
+        worst = average - 1, worst_at = displacement[i];
+    }
+    std::printf(
+        "reach_ahead %.1f: travel %.4f m; 4 ms averages of the reaction within %.2f %% "
+        "of m a (worst at a wall displacement of %.4f m); largest single step %.2f m a\n",
+        reach_ahead, displacement.back(), 100 * worst, worst_at, peak);
+    EXPECT_GT(displacement.back(), 0.08);  // four node columns
+    EXPECT_LE(std::fabs(worst), reach_ahead < 1.0 ? 0.15 : 0.05);
+  }
+}
+
+}  // namespace

@@ -1,0 +1,54 @@
+# A direct shear box (the seed's Model 30x20, coarse) built from rigid walls: the lower half
+# (floor, left and right walls, and a lip under the upper soil on the left) is driven at
+# 0.2 m/s after a damped consolidation stage; the upper half (left and right walls, and a lip
+# over the lower soil on the right) is held. A pressure of rho g x 1.0 m on the top stands for
+# the loading plate. The lower floor and the lips are long enough for the whole 0.1 m travel.
+# Shear force: reactions.csv, the x forces of the upper walls (or of the lower ones).
+# The full study, with probes, modes and sizes, is share/scenarios/direct_shear/.
+tsuchi: 1
+title: direct shear box 30 x 20 cm from rigid walls
+dimension: 2
+grid:
+  origin: [0, 0]
+  extent: [0.6, 0.3]
+  cell_size: 0.02
+shape_function: {type: gimp, variant: uGIMP}
+materials:
+  - name: sand
+    law: drucker_prager
+    density: 1600
+    youngs_modulus: 10.0e6
+    poisson_ratio: 0.3
+    friction_angle: 33
+    dilatancy_angle: 0
+    cohesion: 0
+    cone: plane_strain
+bodies:
+  - {name: specimen, material: sand, particles_per_cell: 2, box: {min: [0.1, 0.04], max: [0.4, 0.24]}}
+conditions:
+  # lower half: still until t = 0.1 s, then 0.2 m/s to the right (reached at 0.11 s)
+  - name: lower_floor
+    type: rigid_wall
+    corner: [0.0, 0.04]
+    edge: [0.5, 0]
+    normal: [0, 1]
+    contact: no_slip
+    table_time: [0.1, 0.11]
+    table_velocity_x: [0, 0.2]
+  - {name: lower_left, type: rigid_wall, corner: [0.1, 0.04], edge: [0, 0.1], normal: [1, 0],
+     table_time: [0.1, 0.11], table_velocity_x: [0, 0.2]}
+  - {name: lower_right, type: rigid_wall, corner: [0.4, 0.04], edge: [0, 0.1], normal: [-1, 0],
+     table_time: [0.1, 0.11], table_velocity_x: [0, 0.2]}
+  - {name: lower_lip, type: rigid_wall, corner: [0.0, 0.14], edge: [0.1, 0], normal: [0, 1],
+     table_time: [0.1, 0.11], table_velocity_x: [0, 0.2]}
+  # upper half: held
+  - {name: upper_left, type: rigid_wall, corner: [0.1, 0.14], edge: [0, 0.16], normal: [1, 0]}
+  - {name: upper_right, type: rigid_wall, corner: [0.4, 0.14], edge: [0, 0.16], normal: [-1, 0]}
+  - {name: upper_lip, type: rigid_wall, corner: [0.4, 0.14], edge: [0.2, 0], normal: [0, -1]}
+  # load and consolidation
+  - {name: gravity, type: gravity, acceleration: [0, -9.81], ramp_time: 0.05}
+  - {name: pressure, type: traction, traction: [0, -15696], surface: y_max,
+     box_min: [0.1, 0.235], box_max: [0.4, 0.24], ramp_time: 0.05}
+  - {name: damping, type: local_damping, coefficient: 0.7, end_time: 0.1}
+time: {duration: 0.6, courant: 0.5}
+output: {field_interval: 0.05, series_interval: 0.002}
