@@ -5,6 +5,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fstream>
+#include <sstream>
 
 #include "support.hpp"
 #include "tsuchi/output.hpp"
@@ -49,5 +51,54 @@ TEST_P(SoilLaws, SandColumnCollapse) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Laws, SoilLaws, ::testing::Values("drucker_prager", "mohr_coulomb"));
+
+// The shear box built from rigid walls (share/scenarios/examples/shear_box.yaml): after the
+// damped consolidation the lower half is driven; reactions.csv holds every wall's forces. While
+// it shears at a steady speed, the x forces on the two halves balance on average (their sum is
+// the rate of change of the soil's momentum, which barely changes), and the upper half is held
+// back (its walls push against the drive). Row by row they differ by the contact chatter.
+TEST(ShearBox, ReactionsOfTheTwoHalves) {
+  YAML::Node s = test::read_yaml("share/scenarios/examples/shear_box.yaml");
+  s["time"]["duration"] = 0.25;
+  Registry registry;
+  auto sim = test::load(s, "examples/shear_box.yaml", registry);
+  const std::string out = test::temporary_directory("shear_box");
+  test::as<2>(*sim).run(test::quiet_run(out));
+  std::ifstream in(out + "/reactions.csv");
+  std::string line;
+  std::getline(in, line);
+  std::vector<std::string> columns;
+  std::stringstream header(line);
+  for (std::string c; std::getline(header, c, ',');) columns.push_back(c);
+  double worst = 0.0, upper_mean = 0.0, sum_mean = 0.0;
+  int rows = 0;
+  while (std::getline(in, line)) {
+    std::stringstream row(line);
+    double upper = 0.0, lower = 0.0, time = 0.0;
+    std::string cell;
+    for (std::size_t k = 0; std::getline(row, cell, ','); ++k) {
+      const double v = std::stod(cell);
+      const std::string& c = columns[k];
+      if (c == "time") time = v;
+      const bool fx = c.size() > 8 && c.compare(c.size() - 8, 8, ".force_x") == 0;
+      if (fx && c.rfind("upper_", 0) == 0) upper += v;
+      if (fx && c.rfind("lower_", 0) == 0) lower += v;
+    }
+    if (time < 0.15) continue;  // sheared from t = 0.1 s
+    worst = std::max(worst, std::fabs(upper + lower) / std::fabs(upper));
+    upper_mean += upper;
+    sum_mean += upper + lower;
+    ++rows;
+  }
+  ASSERT_GT(rows, 10);
+  upper_mean /= rows;
+  sum_mean /= rows;
+  std::printf(
+      "shear force on the upper half %.1f N/m (nominal tau %.2f kPa); halves balance "
+      "to %.3f %% on average, %.2f %% row by row\n",
+      upper_mean, -upper_mean / 0.3e3, 100 * std::fabs(sum_mean / upper_mean), 100 * worst);
+  EXPECT_LT(upper_mean, 0.0);
+  EXPECT_LE(std::fabs(sum_mean), 0.01 * std::fabs(upper_mean));
+}
 
 }  // namespace

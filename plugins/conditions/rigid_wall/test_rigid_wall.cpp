@@ -403,3 +403,64 @@ time: {duration: 0.45, courant: 0.5}
 }
 
 }  // namespace
+
+namespace {
+
+// In 3-D the wall is a rectangle: a cube launched diagonally on a Coulomb floor decelerates
+// at mu g along its direction of travel, and the floor carries its weight.
+TEST(RigidWall, CubeSlidingOnARectangularFloor) {
+  YAML::Node s = YAML::Load(R"(
+tsuchi: 1
+dimension: 3
+grid: {origin: [0, 0, 0], extent: [0.4, 0.16, 0.4], cell_size: 0.04}
+shape_function: linear
+materials:
+  - {name: block, law: linear_elastic, density: 2000, youngs_modulus: 5.0e7, poisson_ratio: 0.25}
+bodies:
+  - {name: cube, material: block, particles_per_cell: 2, box: {min: [0.04, 0.04, 0.04], max: [0.12, 0.12, 0.12]},
+     velocity: [0.6, 0, 0.8]}
+conditions:
+  - {name: floor, type: rigid_wall, corner: [0, 0.04, 0], edge: [0.4, 0, 0], edge_2: [0, 0, 0.4],
+     normal: [0, 1, 0], contact: coulomb, friction_coefficient: 0.3}
+  - {name: gravity, type: gravity, acceleration: [0, -9.81, 0]}
+time: {duration: 0.2, courant: 0.5}
+)");
+  Registry registry;
+  auto sim = test::load(s, "verification/test.yaml", registry);
+  auto& solver = test::as<3>(*sim).solver;
+  double speed_at_005 = 0, t_at_005 = 0, weight = 0, floor_y = 0, samples = 0;
+  test::as<3>(*sim).run(test::quiet_run(), [&](const Solver<3>& sv) {
+    if (t_at_005 > 0 && sv.time < 0.05) return;
+    double m = 0, p[3] = {};
+    for (Index q = 0; q < sv.particles.count; ++q) {
+      m += sv.particles.mass[q];
+      for (int d = 0; d < 3; ++d) p[d] += sv.particles.mass[q] * sv.particles.velocity[3 * q + d];
+    }
+    if (t_at_005 == 0 && sv.time >= 0.05) {
+      t_at_005 = sv.time;
+      speed_at_005 = std::hypot(p[0], p[2]) / m;
+    }
+    if (sv.time >= 0.05) floor_y += sv.conditions[0]->reactions()[1] * 1.0, ++samples;
+    weight = m * kG;
+  });
+  double m = 0, p[3] = {};
+  for (Index q = 0; q < solver.particles.count; ++q) {
+    m += solver.particles.mass[q];
+    for (int d = 0; d < 3; ++d)
+      p[d] += solver.particles.mass[q] * solver.particles.velocity[3 * q + d];
+  }
+  const double deceleration =
+      (speed_at_005 - std::hypot(p[0], p[2]) / m) / (solver.time - t_at_005);
+  std::printf(
+      "3-D: deceleration %.4f m/s2 (mu g %.4f), direction x:z = %.4f (0.75), mean floor "
+      "force / weight %.4f\n",
+      deceleration, 0.3 * kG, p[0] / p[2], floor_y / samples / weight);
+  EXPECT_NEAR(deceleration, 0.3 * kG, 0.02 * 0.3 * kG);
+  // Friction opposes the sliding direction. Not to round-off: friction acts node by node
+  // with the normal force each node carries, and the cube crosses node columns at different
+  // rates along x and z (measured 0.25 %).
+  EXPECT_NEAR(p[0] / p[2], 0.75, 0.01 * 0.75);
+  EXPECT_NEAR(floor_y / samples, weight, 0.02 * weight);  // on average it carries the weight
+}
+
+}  // namespace
