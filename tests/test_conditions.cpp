@@ -61,4 +61,54 @@ TEST(Conditions, PressureOnTheTopOfAColumn) {
   }
 }
 
+// grid.leaving_particles: remove. A body thrown out of the grid is removed particle by
+// particle as it leaves, while a second body of another material (with state variables) is
+// untouched: the mass left is exactly the second body's, and its particles keep their state
+// and position. A traction on the leaving body loses the removed particles' share.
+TEST(Conditions, ParticlesLeavingTheGridAreRemoved) {
+  YAML::Node s = YAML::Load(R"(
+tsuchi: 1
+dimension: 2
+grid: {origin: [0, 0], extent: [0.4, 0.2], cell_size: 0.02, leaving_particles: remove}
+shape_function: linear
+materials:
+  - {name: a, law: linear_elastic, density: 1000, youngs_modulus: 1.0e5, poisson_ratio: 0.3}
+  - {name: b, law: drucker_prager, density: 1000, youngs_modulus: 1.0e5, poisson_ratio: 0.3,
+     friction_angle: 30, dilatancy_angle: 0, cohesion: 1000}
+bodies:
+  - {name: mover, material: a, particles_per_cell: 2, box: {min: [0.3, 0.06], max: [0.36, 0.12]},
+     velocity: [1.0, 0]}
+  - {name: stayer, material: b, particles_per_cell: 2, box: {min: [0.04, 0.06], max: [0.1, 0.12]}}
+conditions:
+  - {name: push, type: traction, traction: [1.0, 0], surface: x_max,
+     box_min: [0.35, 0.06], box_max: [0.36, 0.12]}
+time: {duration: 0.1, courant: 0.5}
+)");
+  Registry registry;
+  auto sim = test::load(s, "verification/test.yaml", registry);
+  auto& solver = test::as<2>(*sim).solver;
+  Index removed_at_half = -1;
+  test::as<2>(*sim).run(test::quiet_run(), [&](const Solver<2>& sv) {
+    if (removed_at_half < 0 && sv.time >= 0.05) removed_at_half = sv.removed_particles();
+  });
+  const auto& P = solver.particles;
+  double mass = 0.0;
+  for (Index q = 0; q < P.count; ++q) mass += P.mass[q];
+  std::printf("removed %lld particles (%lld by t = 0.05 s); %lld left, mass %.12f kg/m\n",
+              static_cast<long long>(solver.removed_particles()),
+              static_cast<long long>(removed_at_half), static_cast<long long>(P.count), mass);
+  EXPECT_EQ(solver.removed_particles(), 36);  // the whole mover, 6 x 6 particles
+  EXPECT_GT(removed_at_half, 0);              // a column at a time, not all at once
+  EXPECT_LT(removed_at_half, 36);
+  EXPECT_EQ(P.count, 36);
+  EXPECT_NEAR(mass, 1000 * 0.06 * 0.06, 1e-12);
+  ASSERT_EQ(P.materials[0].end - P.materials[0].begin, 0);
+  for (Index q = 0; q < P.count; ++q) {
+    EXPECT_EQ(P.material[q], 1);
+    EXPECT_LT(P.position[2 * q], 0.1 + 1e-9);  // the stayer stayed
+  }
+  EXPECT_EQ(P.state.size(), static_cast<std::size_t>(P.count * P.materials[1].state_count));
+  EXPECT_DOUBLE_EQ(solver.conditions[0]->reactions()[0], 0.0);  // its particles are gone
+}
+
 }  // namespace

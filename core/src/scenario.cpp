@@ -139,7 +139,7 @@ class Builder {
     sim->file = file_;
     sim->title = title_;
     solver.scheme = read_scheme(top);
-    read_grid<Dim>(top, solver.grid.geometry);
+    read_grid<Dim>(top, solver.grid.geometry, solver.remove_leaving_particles);
     read_shape<Dim>(top, solver);
     std::vector<MaterialSpec> materials = read_materials(top);
     std::vector<BodySpec<Dim>> bodies = read_bodies<Dim>(top, materials);
@@ -163,7 +163,7 @@ class Builder {
   }
 
   template <int Dim>
-  void read_grid(MapReader& top, GridGeometry<Dim>& g) {
+  void read_grid(MapReader& top, GridGeometry<Dim>& g, bool& remove_leaving) {
     MapReader grid(top.node("grid"), file_, "grid");
     const auto origin = grid.reals("origin", Dim);
     const auto extent = grid.reals("extent", Dim);
@@ -188,7 +188,8 @@ class Builder {
     for (int d = 0; d < Dim; ++d) nodes *= g.nodes[d];
     if (nodes > 2.0e9) grid.fail("cell_size", "the grid would have more than 2e9 nodes");
     // Node ids are 32-bit (NodeId); 2e9 < 2^31 - 1.
-    grid.finish({"origin", "extent", "cell_size"});
+    remove_leaving = grid.choice("leaving_particles", {"stop", "remove"}, "stop") == "remove";
+    grid.finish({"origin", "extent", "cell_size", "leaving_particles"});
     top.resolved()["grid"] = grid.resolved();
   }
 

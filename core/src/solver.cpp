@@ -3,6 +3,7 @@
 #include "tsuchi/solver.hpp"
 
 #include <omp.h>
+#include <spdlog/spdlog.h>
 
 #include <algorithm>
 #include <chrono>
@@ -105,10 +106,6 @@ void Solver<Dim>::initialize() {
                        std::to_string(shape->support_width() - 1));
   grid.allocate(grid.geometry);
   stencils.allocate(particles.count, shape->support_width());
-  shape_errors_.assign((particles.count + kShapeBlock - 1) / kShapeBlock, nullptr);
-  // Small models run each phase on one thread: the fork and join of a parallel region costs
-  // more than it saves below a few thousand particles (results are the same either way).
-  parallel_ = particles.count >= min_parallel_particles;
   // Scatter strips: slabs of cells across one axis. A particle belongs to the strip of its
   // stencil's lowest node; with strips of W - 1 cells (at least one), strips of one colour
   // (every second strip) never touch the same node. The strips run across the last axis, the
@@ -122,28 +119,76 @@ void Solver<Dim>::initialize() {
   const int strips = grid.geometry.nodes[strip_axis_] / strip_width_ + 1;
   strip_begin_.assign(strips + 1, 0);
   bin_counts_.assign(static_cast<std::size_t>(kBinBlocks) * strips, 0);
-  sorted_.assign(particles.count, 0);
   sort_particles_by_cell();
-
+  size_particle_arrays();
   material_modulus_.resize(laws.size());
   for (std::size_t m = 0; m < laws.size(); ++m)
     material_modulus_[m] = laws[m]->initial_wave_modulus();
+  scratch_threads_ = omp_get_max_threads();
+  scratch_.assign(static_cast<std::size_t>(scratch_threads_) * kLawChunk * kScratchPerPoint, 0.0);
+
+  for (auto& condition : conditions) condition->initialize(grid.geometry, particles);
+  initialized_ = true;
+}
+
+// Arrays sized by the number of particles: at the start and after particles were removed.
+template <int Dim>
+void Solver<Dim>::size_particle_arrays() {
+  stencils.allocate(particles.count, shape->support_width());
+  shape_errors_.assign((particles.count + kShapeBlock - 1) / kShapeBlock, nullptr);
+  sorted_.assign(particles.count, 0);
+  // Small models run each phase on one thread: the fork and join of a parallel region costs
+  // more than it saves below a few thousand particles (results are the same either way).
+  parallel_ = particles.count >= min_parallel_particles;
   chunks_.clear();
   for (int m = 0; m < static_cast<int>(particles.materials.size()); ++m) {
     const MaterialRange& range = particles.materials[m];
     for (Index b = range.begin; b < range.end; b += kLawChunk)
       chunks_.push_back({m, b, std::min(b + kLawChunk, range.end)});
   }
-  const auto& chunks = chunks_;
-  chunk_errors_.assign(chunks.size(), nullptr);
-  chunk_modulus_.assign(chunks.size(), 0.0);
-  chunk_failure_.assign(chunks.size(), -1);
-  chunk_message_.assign(chunks.size(), std::string());
-  scratch_threads_ = omp_get_max_threads();
-  scratch_.assign(static_cast<std::size_t>(scratch_threads_) * kLawChunk * kScratchPerPoint, 0.0);
+  chunk_errors_.assign(chunks_.size(), nullptr);
+  chunk_modulus_.assign(chunks_.size(), 0.0);
+  chunk_failure_.assign(chunks_.size(), -1);
+  chunk_message_.assign(chunks_.size(), std::string());
+}
 
-  for (auto& condition : conditions) condition->initialize(grid.geometry, particles);
-  initialized_ = true;
+// Find every particle whose stencil would leave the grid (the shape function reports the first
+// of a batch; batches are re-run from the particle after it), remove them, and log them.
+template <int Dim>
+void Solver<Dim>::remove_particles_outside() {
+  std::vector<char> keep(particles.count, 1);
+  Index removed = 0;
+  std::ostringstream where;
+  for (Index b = 0; b < particles.count; b += kShapeBlock) {
+    ShapeBatch<Dim> batch;
+    batch.begin = b;
+    batch.end = std::min(particles.count, b + kShapeBlock);
+    batch.position = particles.position.data();
+    batch.deformation_gradient = particles.deformation_gradient.data();
+    batch.initial_half_width = particles.initial_half_width.data();
+    batch.half_width = particles.half_width.data();
+    batch.table = &stencils;
+    while (batch.begin < batch.end) {
+      const Index p = shape->evaluate(grid.geometry, batch);
+      if (p < 0) break;
+      keep[p] = 0;
+      if (removed++ < 5) {
+        where << (removed > 1 ? "; " : "") << "particle " << p << " ('"
+              << material_names[particles.material[p]] << "') at (";
+        for (int d = 0; d < Dim; ++d) where << (d ? ", " : "") << particles.position[p * Dim + d];
+        where << ")";
+      }
+      batch.begin = p + 1;
+    }
+  }
+  if (removed == particles.count)
+    throw RunError("every particle has left the grid by step " + std::to_string(step));
+  const std::vector<Index> new_index = particles.remove_unless(keep);
+  for (auto& condition : conditions) condition->renumber_particles(new_index);
+  size_particle_arrays();
+  removed_particles_ += removed;
+  spdlog::warn("step {}, t = {:.6g} s: removed {} particle(s) that left the grid ({} in all): {}{}",
+               step, time, removed, removed_particles_, where.str(), removed > 5 ? "; ..." : "");
 }
 
 // Order the particles of each material by cell, the strip axis most significant, so that the
@@ -256,6 +301,11 @@ void Solver<Dim>::evaluate_shape_functions() {
       throw RunError("the shape function returned node id " + std::to_string(n) +
                      " outside the grid");
 #endif
+  if (first_outside < particles.count && remove_leaving_particles) {
+    remove_particles_outside();
+    evaluate_shape_functions();
+    return;
+  }
   if (first_outside < particles.count) {
     const Index p = first_outside;
     std::ostringstream msg;
@@ -266,7 +316,7 @@ void Solver<Dim>::evaluate_shape_functions() {
     for (int d = 0; d < Dim; ++d) msg << (d ? ", " : "") << grid.geometry.origin[d];
     msg << ") to (";
     for (int d = 0; d < Dim; ++d) msg << (d ? ", " : "") << grid.geometry.upper()[d];
-    msg << ") m. Enlarge the grid or constrain the body.";
+    msg << ") m. Enlarge the grid, constrain the body, or set grid.leaving_particles: remove.";
     throw RunError(msg.str());
   }
 }

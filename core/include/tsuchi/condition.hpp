@@ -60,6 +60,9 @@ class BoundaryCondition {
     (void)particles;
   }
   virtual void apply(Hook hook, StepView<Dim>& view) = 0;
+  // Particles were removed (they left the grid): new_index[p] is the new index of old particle
+  // p, or -1. Conditions that keep particle indices renumber them here.
+  virtual void renumber_particles(const std::vector<Index>& new_index) { (void)new_index; }
   // Names of the reaction components this condition records (e.g. "force_x"), and a pointer
   // to their values for the last step (reaction_names().size() of them) [N; N/m in 2-D].
   virtual std::vector<std::string> reaction_names() const { return {}; }

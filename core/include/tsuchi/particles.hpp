@@ -54,6 +54,24 @@ struct Particles {
     material.assign(n, 0);
   }
 
+  // Calls f(field, components per particle) for every per-particle array (not the state).
+  template <class F>
+  void for_each_field(F&& f) {
+    f(position, Dim);
+    f(reference_position, Dim);
+    f(velocity, Dim);
+    f(mass, 1);
+    f(volume, 1);
+    f(density, 1);
+    f(stress, kVoigt);
+    f(strain, kVoigt);
+    f(deformation_gradient, Dim * Dim);
+    f(initial_half_width, Dim);
+    f(half_width, Dim);
+    f(internal_energy, 1);
+    f(material, 1);
+  }
+
   // Put the particles in a new order: particle q becomes old particle order[q]. The order must
   // keep every particle inside its material's range.
   void reorder(const std::vector<Index>& order) {
@@ -63,25 +81,51 @@ struct Particles {
         for (int c = 0; c < components; ++c)
           field[q * components + c] = old[order[q] * components + c];
     };
-    apply(position, Dim);
-    apply(reference_position, Dim);
-    apply(velocity, Dim);
-    apply(mass, 1);
-    apply(volume, 1);
-    apply(density, 1);
-    apply(stress, kVoigt);
-    apply(strain, kVoigt);
-    apply(deformation_gradient, Dim * Dim);
-    apply(initial_half_width, Dim);
-    apply(half_width, Dim);
-    apply(internal_energy, 1);
-    apply(material, 1);
+    for_each_field(apply);
     const std::vector<double> old_state = state;
     for (const MaterialRange& r : materials)
       for (Index q = r.begin; q < r.end; ++q)
         for (int k = 0; k < r.state_count; ++k)
           state[r.state_offset + (q - r.begin) * r.state_count + k] =
               old_state[r.state_offset + (order[q] - r.begin) * r.state_count + k];
+  }
+
+  // Keep only the particles with keep[p] true, in their order; material ranges and state
+  // blocks follow. Returns new_index: the new index of each old particle, -1 if removed.
+  std::vector<Index> remove_unless(const std::vector<char>& keep) {
+    std::vector<Index> new_index(count, -1), order;
+    for (Index p = 0; p < count; ++p)
+      if (keep[p]) {
+        new_index[p] = static_cast<Index>(order.size());
+        order.push_back(p);
+      }
+    auto apply = [&](auto& field, int components) {
+      for (std::size_t q = 0; q < order.size(); ++q)
+        for (int c = 0; c < components; ++c)
+          field[q * components + c] = field[order[q] * components + c];  // order[q] >= q
+      field.resize(order.size() * components);
+    };
+    std::vector<double> new_state;
+    std::vector<MaterialRange> new_materials = materials;
+    Index begin = 0;
+    for (std::size_t m = 0; m < materials.size(); ++m) {
+      const MaterialRange& r = materials[m];
+      MaterialRange& n = new_materials[m];
+      n.begin = begin;
+      n.state_offset = static_cast<Index>(new_state.size());
+      for (Index p = r.begin; p < r.end; ++p) {
+        if (!keep[p]) continue;
+        for (int k = 0; k < r.state_count; ++k)
+          new_state.push_back(state[r.state_offset + (p - r.begin) * r.state_count + k]);
+        ++begin;
+      }
+      n.end = begin;
+    }
+    for_each_field(apply);
+    state = std::move(new_state);
+    materials = std::move(new_materials);
+    count = static_cast<Index>(order.size());
+    return new_index;
   }
 
   // Bytes held per particle by the particle arrays (capacity, not size).

@@ -44,6 +44,9 @@ class Solver {
   double fixed_dt = 0.0;  // > 0: use this time step instead [s]
   // Models with fewer particles run every phase on one thread (no OpenMP overhead).
   Index min_parallel_particles = 8192;
+  // A particle that leaves the grid stops the run (RunError naming it), or, when this is set,
+  // is removed (logged with its material and position).
+  bool remove_leaving_particles = false;
 
   // --- State of the run ---
   double time = 0.0;
@@ -58,6 +61,8 @@ class Solver {
   // left the grid.
   void advance(double dt);
 
+  // Particles removed so far because they left the grid.
+  Index removed_particles() const { return removed_particles_; }
   // Threads used by the last parallel phase (to check thread-count independence).
   int threads_used() const { return threads_used_; }
   // Heap bytes per particle held by particles, stencils and the scatter bins.
@@ -66,6 +71,8 @@ class Solver {
 
  private:
   void sort_particles_by_cell();    // memory order = space order
+  void size_particle_arrays();      // stencils, law chunks and scratch for particles.count
+  void remove_particles_outside();  // the leaving_particles: remove option
   void evaluate_shape_functions();  // N_i(X_p), G_ip
   void bin_particles();             // strips for the scatter
   void clear_grid();
@@ -96,6 +103,7 @@ class Solver {
   std::vector<std::exception_ptr> shape_errors_;  // exceptions of shape calls, per block
   std::vector<std::string> chunk_message_;
   std::array<double, kPhaseCount> phase_seconds_{};
+  Index removed_particles_ = 0;
   int scratch_threads_ = 0;
   int threads_used_ = 1;
   bool parallel_ = true;

@@ -55,7 +55,7 @@ class Traction final : public BoundaryCondition<Dim> {
     const int S = st.nodes_per_particle;
     reaction_.fill(0.0);
     // The loaded particles were selected at the start; the solver may have reordered the
-    // particles before that (sorting by cell), never after.
+    // particles before that (sorting by cell), and renumbers them when it removes some.
     for (const Index q : loaded_) {
       double area = 1.0;
       for (int d = 0; d < Dim; ++d)
@@ -70,6 +70,13 @@ class Traction final : public BoundaryCondition<Dim> {
         }
       }
     }
+  }
+
+  void renumber_particles(const std::vector<Index>& new_index) override {
+    std::size_t kept = 0;  // a removed particle no longer carries its share of the load
+    for (const Index q : loaded_)
+      if (new_index[q] >= 0) loaded_[kept++] = new_index[q];
+    loaded_.resize(kept);
   }
 
   std::vector<std::string> reaction_names() const override { return force_component_names<Dim>(); }
