@@ -88,4 +88,48 @@ TEST(Output, FieldsSeriesAndXdmf) {
     EXPECT_NE(f.path().extension(), ".tmp") << f.path();
 }
 
+// reactions.csv holds each force as its mean over the interval since the previous row, so
+// the rows add up to the impulse of every step: their running sum of force x interval equals
+// the steps' running sum of force x dt. A wall's displacement is written as it is.
+TEST(Output, ReactionsAreIntervalMeans) {
+  YAML::Node s = test::read_yaml("share/scenarios/verification/sliding_block.yaml");
+  s["time"]["duration"] = 0.1;
+  s["output"]["series_interval"] = 0.01;
+  Registry registry;
+  auto sim = test::load(s, "verification/sliding_block.yaml", registry);
+  const std::string dir = test::temporary_directory("output_reaction_means");
+  std::vector<double> times, impulse, displacement;
+  double sum = 0.0, last = 0.0;
+  test::as<2>(*sim).run(test::quiet_run(dir), [&](const Solver<2>& sv) {
+    const double* r = sv.conditions[0]->reactions();  // the floor: fx, fy, normal, ...
+    sum += r[1] * (sv.time - last);
+    last = sv.time;
+    times.push_back(sv.time);
+    impulse.push_back(sum);
+    displacement.push_back(r[4]);
+  });
+  std::ifstream csv(dir + "/reactions.csv");
+  std::string line;
+  std::getline(csv, line);
+  ASSERT_EQ(line.rfind("time,step,floor.force_x,floor.force_y,floor.normal", 0), 0u) << line;
+  double previous_time = 0.0, csv_impulse = 0.0, worst = 0.0;
+  int rows = 0;
+  while (std::getline(csv, line)) {
+    std::vector<double> v;
+    std::stringstream row(line);
+    for (std::string cell; std::getline(row, cell, ',');) v.push_back(std::stod(cell));
+    const Index step = static_cast<Index>(v[1]);
+    if (step == 0) continue;
+    csv_impulse += v[3] * (times[step - 1] - previous_time);  // floor.force_y
+    previous_time = times[step - 1];
+    worst = std::max(worst, std::fabs(csv_impulse - impulse[step - 1]));
+    EXPECT_DOUBLE_EQ(v[6], displacement[step - 1]);  // floor.displacement_x: as it is (0)
+    ++rows;
+  }
+  std::printf("%d rows; worst running-impulse difference %.3e of %.3e N s/m\n", rows, worst,
+              impulse.back());
+  EXPECT_GE(rows, 10);
+  EXPECT_LE(worst, 1e-8 * impulse.back());  // the CSV's 10 significant digits
+}
+
 }  // namespace

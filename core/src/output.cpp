@@ -112,9 +112,12 @@ OutputWriter<Dim>::OutputWriter(std::string directory, const Solver<Dim>& solver
     for (const auto& v : solver.laws[m]->state_variables())
       if (std::find(state_names_.begin(), state_names_.end(), v.name) == state_names_.end())
         state_names_.push_back(v.name);
-  for (std::size_t c = 0; c < solver.conditions.size(); ++c)
-    for (const auto& r : solver.conditions[c]->reaction_names())
-      reaction_columns_.push_back(solver.condition_names[c] + "." + r);
+  for (std::size_t c = 0; c < solver.conditions.size(); ++c) {
+    const auto names = solver.conditions[c]->reaction_names();
+    for (const auto& r : names) reaction_columns_.push_back(solver.condition_names[c] + "." + r);
+    reaction_counts_.push_back({names.size(), solver.conditions[c]->force_count()});
+  }
+  reaction_impulse_.assign(reaction_columns_.size(), 0.0);
   H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);  // errors are reported by exceptions
 }
 
@@ -231,13 +234,32 @@ void OutputWriter<Dim>::record_series(const Solver<Dim>& solver, double dt) {
   series_rows_.push_back(std::move(row));
   if (!reaction_columns_.empty()) {
     std::vector<double> r{solver.time, static_cast<double>(solver.step)};
-    for (const auto& c : solver.conditions) {
-      const double* values = c->reactions();
-      const std::size_t count = c->reaction_names().size();
-      for (std::size_t k = 0; k < count; ++k) r.push_back(values ? values[k] : NAN);
+    std::size_t column = 0;
+    for (std::size_t i = 0; i < solver.conditions.size(); ++i) {
+      const double* values = solver.conditions[i]->reactions();
+      const auto [count, forces] = reaction_counts_[i];
+      for (std::size_t k = 0; k < count; ++k, ++column) {
+        const bool mean = k < forces && reaction_time_ > 0.0 && values;
+        r.push_back(mean ? reaction_impulse_[column] / reaction_time_ : values ? values[k] : NAN);
+      }
     }
     reaction_rows_.push_back(std::move(r));
+    reaction_impulse_.assign(reaction_columns_.size(), 0.0);
+    reaction_time_ = 0.0;
   }
+}
+
+template <int Dim>
+void OutputWriter<Dim>::accumulate_reactions(const Solver<Dim>& solver, double dt) {
+  if (reaction_columns_.empty()) return;
+  std::size_t column = 0;
+  for (std::size_t i = 0; i < solver.conditions.size(); ++i) {
+    const double* values = solver.conditions[i]->reactions();
+    const auto [count, forces] = reaction_counts_[i];
+    for (std::size_t k = 0; k < count; ++k, ++column)
+      if (k < forces && values) reaction_impulse_[column] += values[k] * dt;
+  }
+  reaction_time_ += dt;
 }
 
 template <int Dim>

@@ -58,6 +58,7 @@ RunSummary SimulationOf<Dim>::run(const RunOptions& options,
       series_current = false;
       solver.advance(dt);
       last_dt = dt;
+      if (writer) writer->accumulate_reactions(solver, dt);
       if (observer) observer(solver);
       const double tol = 1e-6 * dt;
       if (writer && (output.series_interval <= 0.0 || solver.time + tol >= next_series)) {

@@ -67,6 +67,10 @@ class BoundaryCondition {
   // to their values for the last step (reaction_names().size() of them) [N; N/m in 2-D].
   virtual std::vector<std::string> reaction_names() const { return {}; }
   virtual const double* reactions() const { return nullptr; }
+  // How many of the leading reactions are forces. reactions.csv writes forces averaged over
+  // the interval since its previous row (impulse / time); the others (a wall's displacement)
+  // as they are at the row's time.
+  virtual std::size_t force_count() const { return reaction_names().size(); }
 };
 
 }  // namespace tsuchi

@@ -3,6 +3,7 @@
 // time series of global quantities and of the conditions' reactions. Every file is written
 // under a temporary name and renamed, so an interrupted run never leaves a corrupt file.
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "tsuchi/solver.hpp"
@@ -27,7 +28,10 @@ class OutputWriter {
   OutputWriter(std::string directory, const Solver<Dim>& solver);
   void write_fields(const Solver<Dim>& solver);              // fields_NNNNNN.h5 and fields.xdmf
   void record_series(const Solver<Dim>& solver, double dt);  // one row, kept in memory
-  void flush_series() const;                                 // series.csv and reactions.csv
+  // Add the last step's reaction forces times dt (call after every step): the rows of
+  // reactions.csv hold the mean force since the previous row.
+  void accumulate_reactions(const Solver<Dim>& solver, double dt);
+  void flush_series() const;  // series.csv and reactions.csv
   const std::string& directory() const { return directory_; }
   // Fraction of wall time spent writing (for the performance figures).
   double seconds_writing() const { return seconds_writing_; }
@@ -45,6 +49,9 @@ class OutputWriter {
   std::vector<std::string> reaction_columns_;
   std::vector<std::vector<double>> series_rows_;
   std::vector<std::vector<double>> reaction_rows_;
+  std::vector<std::pair<std::size_t, std::size_t>> reaction_counts_;  // (columns, forces)
+  std::vector<double> reaction_impulse_;  // per reaction column, since the last row
+  double reaction_time_ = 0.0;            // time summed into reaction_impulse_
   double seconds_writing_ = 0.0;
 };
 

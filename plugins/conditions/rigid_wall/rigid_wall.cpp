@@ -171,6 +171,7 @@ class RigidWall final : public BoundaryCondition<Dim> {
     return names;
   }
   const double* reactions() const override { return record_.data(); }
+  std::size_t force_count() const override { return 2 * Dim; }  // then the displacement
 
  private:
   static double dot(const Vec<Dim>& a, const Vec<Dim>& b) {
