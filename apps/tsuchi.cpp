@@ -22,7 +22,7 @@ constexpr const char* kUsage =
     "usage: tsuchi <command> [options]\n"
     "  run FILE [--out DIR] [--quiet]   run a scenario, writing HDF5/XDMF fields and CSV series\n"
     "  check FILE                       validate a scenario and print it with every default\n"
-    "  plugins [--json]                 list the plugins found, their files and parameters\n"
+    "  plugins [--json | --markdown]    list the plugins found, their files and parameters\n"
     "  element-test FILE [--out DIR] [--no-plot]\n"
     "                                   drive one material point through laboratory paths\n"
     "  bench [--particles N] [--steps N] [--threads N,M] [--shape NAME]\n"
@@ -105,16 +105,30 @@ int check(const std::vector<std::string>& args) {
 }
 
 int plugins(const std::vector<std::string>& args) {
-  bool json = false;
+  bool json = false, markdown = false;
   for (const auto& a : args) {
     if (a == "--json")
       json = true;
+    else if (a == "--markdown")
+      markdown = true;
     else
       throw UsageError("unknown option " + a + " for plugins");
   }
+  if (json && markdown) throw UsageError("give --json or --markdown, not both");
   Registry registry;
   registry.load_directories(Registry::default_search_path());
   const PluginKind kinds[] = {PluginKind::law, PluginKind::shape, PluginKind::condition};
+  if (markdown) {  // the generated part of docs/scenario-reference.md
+    for (PluginKind kind : kinds) {
+      std::cout << "### " << to_string(kind) << "s\n";
+      for (const PluginEntry* e : registry.entries(kind))
+        std::cout << "\n#### `" << e->name << "`\n\n"
+                  << e->doc << ".\n\n"
+                  << schema_to_markdown(e->schema);
+      std::cout << "\n";
+    }
+    return 0;
+  }
   if (json) {
     std::cout << "{\n  \"abi_version\": " << TSUCHI_ABI_VERSION << ",\n  \"search_path\": [";
     const auto& dirs = registry.searched();

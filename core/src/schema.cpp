@@ -283,4 +283,26 @@ std::string nearest_name(const std::string& name, const std::vector<std::string>
   return best;
 }
 
+std::string schema_to_markdown(const Schema& schema) {
+  if (schema.specs().empty()) return "No parameters.\n";
+  std::ostringstream s;
+  s << "| parameter | type | unit | default | allowed | meaning |\n"
+    << "| --- | --- | --- | --- | --- | --- |\n";
+  for (const ParameterSpec& p : schema.specs()) {
+    const std::string fallback = p.default_value ? "`" + format_value(*p.default_value) + "`"
+                                 : p.optional    ? "optional"
+                                                 : "required";
+    std::string type = to_string(p.type);
+    if (p.type == ParamType::real_list && p.list_length == -1) type += " of Dim";
+    if (p.type == ParamType::real_list && p.list_length > 0)
+      type += " of " + std::to_string(p.list_length);
+    std::string range = p.range_str();
+    for (std::size_t k = 0; (k = range.find('|', k)) != std::string::npos; k += 2)
+      range.replace(k, 1, "\\|");
+    s << "| `" << p.name << "` | " << type << " | " << (p.unit.empty() ? "" : p.unit) << " | "
+      << fallback << " | " << range << " | " << p.doc << " |\n";
+  }
+  return s.str();
+}
+
 }  // namespace tsuchi

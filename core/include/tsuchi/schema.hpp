@@ -100,6 +100,8 @@ class ParameterSet {
 std::string format_value(const ParamValue& value);  // YAML/JSON-compatible text
 std::string json_escape(const std::string& text);
 std::string schema_to_json(const Schema& schema, int indent);
+// A Markdown table of the parameters (name, type, unit, default, allowed values, meaning).
+std::string schema_to_markdown(const Schema& schema);
 
 // Levenshtein distance, for "did you mean" suggestions.
 std::size_t edit_distance(const std::string& a, const std::string& b);
