@@ -2,8 +2,8 @@
 // particles of the top surface), brought to rest with `local_damping` in a first stage and
 // then left undamped (damping acts on the constrained nodes too and would spoil the measured
 // reaction), without gravity. The exact state is uniform, sigma_yy = -p, and the base carries
-// p times the width. Linear shape functions (with B-splines the stress near the loaded free
-// surface is 12 % off: an open finding, docs/validation.md).
+// p times the width. Linear and uGIMP shape functions (with B-splines the stress near the
+// loaded free surface is 12 % off: an open finding, docs/validation.md).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -15,7 +15,7 @@ namespace {
 using namespace tsuchi;
 
 TEST(Conditions, PressureOnTheTopOfAColumn) {
-  for (const char* shape : {"linear"}) {
+  for (const char* shape : {"linear", "gimp"}) {
     YAML::Node s = test::read_yaml("share/scenarios/verification/elastic_column.yaml");
     const double H = 1.0, h = H / 16, p = 10e3, E = 9.81e6, rho = 1000.0;
     const double period = 4.0 * H / std::sqrt(E / rho);

@@ -87,6 +87,25 @@ TEST(RigidWall, BlockSlidingOnAFrictionalFloor) {
   EXPECT_NEAR(f.centre[0] - x0, v0 * free.time, 1e-9);
 }
 
+// The same with Coulomb friction under USF (the wall also constrains USF's v^k). (USL stops
+// at step 90 with a collapsed particle at the block's leading edge as it enters a new cell:
+// the small-mass-node instability of USL recorded in docs/validation.md, not a wall matter.)
+TEST(RigidWall, BlockSlidingUnderUSF) {
+  const double mu = 0.3, v0 = 1.0;
+  for (const char* scheme : {"usf"}) {
+    YAML::Node s = test::read_yaml("share/scenarios/verification/sliding_block.yaml");
+    s["scheme"] = scheme;
+    Registry registry;
+    std::unique_ptr<Simulation> sim;
+    Solver<2>& solver = run(s, registry, sim);
+    const Totals end = totals(solver.particles);
+    const double stop = v0 * v0 / (2 * mu * kG), travel = end.centre[0] - 0.12;
+    std::printf("%s: travel %.5f m (v0^2/(2 mu g) = %.5f)\n", scheme, travel, stop);
+    EXPECT_NEAR(travel, stop, 0.02 * stop);
+    EXPECT_LT(std::fabs(end.momentum[0] / end.mass), 0.01 * v0);
+  }
+}
+
 // A wall driven into a floating elastic block: the impulses of the walls are the block's
 // momentum change, step by step, and the quasi-static reaction is E / (1 - nu^2) (delta/L) H.
 TEST(RigidWall, DrivenWallSqueezesAnElasticBlock) {
@@ -179,10 +198,9 @@ output: {series_interval: 0.01}
   EXPECT_LE(worst_yy, 0.01 * (p + rho * kG * H));
   EXPECT_LE(worst_xx, 0.01 * (p + rho * kG * H));
   EXPECT_NEAR(base, load, 0.005 * load);
-  // The wall carries what the stresses beside it carry. (The theory's value is 2.8 % higher:
-  // the top row of particles, which carries the traction at its centre, is at 76 % of p, a
-  // finding of the traction plugin, docs/validation.md.)
+  // The wall carries what the stresses beside it carry, and that is the theory's value.
   EXPECT_NEAR(side, integral, 1e-3 * side);
+  EXPECT_NEAR(side, side_theory, 0.01 * side_theory);
   EXPECT_NEAR(solver.conditions[2]->reactions()[0], -side, 1e-6 * side);  // symmetric
 }
 

@@ -2,8 +2,8 @@
 // surface (eq. 61b's boundary term): the particles inside a box each carry the force t A_p,
 // A_p the particle's face area normal to `surface` (in 2-D the face length per unit
 // thickness, from the current half-widths: 2 l_p), spread to the nodes with the particle's
-// shape functions, f_i += N_ip t A_p. Constant, or ramped from zero with a half-cosine over
-// ramp_time. Reaction: the total force applied [N; N/m in 2-D].
+// shape functions at its face, f_i += N_i(x_p + l_p n) t A_p. Constant, or ramped from zero
+// with a half-cosine over ramp_time. Reaction: the total force applied [N; N/m in 2-D].
 #include <array>
 #include <cmath>
 
@@ -25,6 +25,7 @@ class Traction final : public BoundaryCondition<Dim> {
     for (int d = 0; d < Dim; ++d) traction_[d] = t[d];
     const std::string& s = p.string("surface");
     normal_axis_ = s[0] - 'x';
+    normal_sign_ = s.substr(2) == "max" ? 1.0 : -1.0;
     if (normal_axis_ >= Dim) p.fail("surface", "'" + s + "' does not exist in 2-D");
     for (int d = 0; d < Dim; ++d)
       if (box_max_[d] < box_min_[d]) p.fail("box_max", "must not be below box_min");
@@ -60,11 +61,16 @@ class Traction final : public BoundaryCondition<Dim> {
       double area = 1.0;
       for (int d = 0; d < Dim; ++d)
         if (d != normal_axis_) area *= 2.0 * P.half_width[q * Dim + d];
+      // The traction acts on the particle's face, x_s = x_p + l_p n: its shape functions there,
+      // N_i(x_s) ~ N_i(x_p) + l_p n . grad N_i(x_p) (exact for linear functions within a
+      // cell; they still sum to one).
+      const double offset = normal_sign_ * P.half_width[q * Dim + normal_axis_];
       for (int j = 0; j < S; ++j) {
         const Index e = q * S + j;
         const Index node = st.node[e];
+        const double weight = st.weight[e] + offset * st.gradient[e * Dim + normal_axis_];
         for (int d = 0; d < Dim; ++d) {
-          const double f = st.weight[e] * factor * traction_[d] * area;
+          const double f = weight * factor * traction_[d] * area;
           view.grid.force[node * Dim + d] += f;
           reaction_[d] += f;
         }
@@ -87,6 +93,7 @@ class Traction final : public BoundaryCondition<Dim> {
   double ramp_;
   std::array<double, Dim> traction_{};
   int normal_axis_ = 1;
+  double normal_sign_ = 1.0;  // +1: the surface faces the positive axis (x_max ...)
   std::vector<Index> loaded_;
   std::array<double, Dim> reaction_{};
 };
