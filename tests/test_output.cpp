@@ -73,7 +73,8 @@ TEST(Output, FieldsSeriesAndXdmf) {
   std::string header, line;
   std::getline(csv, header);
   EXPECT_EQ(header,
-            "time,step,dt,kinetic_energy,internal_energy,total_energy,mass,momentum_x,momentum_y");
+            "time,step,dt,kinetic_energy,internal_energy,total_energy,mass,momentum_x,momentum_y,"
+            "stage");
   int rows = 0;
   double last_time = -1;
   while (std::getline(csv, line)) {

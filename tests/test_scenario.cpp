@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "support.hpp"
+#include "tsuchi/output.hpp"
 
 namespace {
 
@@ -139,6 +140,79 @@ TEST(Scenario, EmptyNodeSetIsFoundWhenChecking) {
       error_of(replace(kGood, "face: y_min, ", "box_min: [5, 5], box_max: [6, 6], "));
   EXPECT_NE(e.find("case.yaml:8:5: conditions[0]:"), std::string::npos) << e;
   EXPECT_NE(e.find("selects no grid node"), std::string::npos) << e;
+}
+
+// Stages: the shear box's consolidation ends by its energy criterion (kinetic energy below
+// 1e-4 of the strain energy, not before min_duration), well before its 0.3 s; a stage's
+// conditions act only in it, on a clock that starts with it: the driven floor has moved
+// 0.2 m/s x (stage time - 0.005 s) at the end, and the damping force is zero while shearing.
+TEST(Scenario, StagesEndByTheirCriterionAndRunTheirConditionsOnTheirClock) {
+  YAML::Node s = test::read_yaml("share/scenarios/examples/shear_box.yaml");
+  s["stages"][1]["duration"] = 0.05;
+  Registry registry;
+  auto sim = test::load(s, "examples/shear_box.yaml", registry);
+  auto& solver = test::as<2>(*sim).solver;
+  double stage_change = -1.0, ratio_at_change = -1.0, worst_damping = 0.0;
+  int last_stage = 0;
+  test::as<2>(*sim).run(test::quiet_run(), [&](const Solver<2>& sv) {
+    std::size_t damping = 0, floor = 0;
+    for (std::size_t c = 0; c < sv.conditions.size(); ++c) {
+      if (sv.condition_names[c] == "damping") damping = c;
+      if (sv.condition_names[c] == "lower_floor") floor = c;
+    }
+    (void)floor;
+    if (sv.stage() == 0) {
+      const auto q = global_quantities(sv.particles);
+      ratio_at_change = q.kinetic_energy / q.internal_energy;  // the last step of stage 0
+      stage_change = sv.time;
+    }
+    if (sv.stage() == 1 && sv.condition_active(damping)) worst_damping = 1.0;  // must not happen
+    last_stage = sv.stage();
+  });
+  std::size_t floor = 0;
+  for (std::size_t c = 0; c < solver.conditions.size(); ++c)
+    if (solver.condition_names[c] == "lower_floor") floor = c;
+  const double travel = solver.conditions[floor]->reactions()[4];
+  std::printf(
+      "consolidation settled at t = %.5f s (E_kin / E_strain = %.2e); shearing to t = "
+      "%.5f s; floor moved %.6f m\n",
+      stage_change, ratio_at_change, solver.time, travel);
+  EXPECT_EQ(last_stage, 1);
+  EXPECT_GE(stage_change, 0.06);
+  EXPECT_LT(stage_change, 0.3);
+  EXPECT_LT(ratio_at_change, 1e-4);
+  EXPECT_NEAR(solver.time, stage_change + 0.05, 1e-12);
+  EXPECT_NEAR(travel, 0.2 * (0.05 - 0.005), 1e-9);  // the table starts with the stage
+  EXPECT_EQ(worst_damping, 0.0);
+}
+
+TEST(Scenario, StageErrorsNameTheirPlace) {
+  YAML::Node s = test::read_yaml("share/scenarios/examples/shear_box.yaml");
+  s["time"]["duration"] = 1.0;
+  Registry registry;
+  try {
+    test::load(s, "examples/shear_box.yaml", registry);
+    FAIL() << "time.duration with stages was accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("each stage has its own duration"), std::string::npos)
+        << e.what();
+  }
+  YAML::Node t = test::read_yaml("share/scenarios/examples/shear_box.yaml");
+  t["stages"][1]["name"] = "consolidation";
+  try {
+    test::load(t, "examples/shear_box.yaml", registry);
+    FAIL() << "a repeated stage name was accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("used twice"), std::string::npos) << e.what();
+  }
+  YAML::Node u = test::read_yaml("share/scenarios/examples/shear_box.yaml");
+  u["stages"][0]["energy_ratoi"] = 1e-3;
+  try {
+    test::load(u, "examples/shear_box.yaml", registry);
+    FAIL() << "a misspelt stage key was accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("energy_ratio"), std::string::npos) << e.what();
+  }
 }
 
 }  // namespace

@@ -53,13 +53,13 @@ TEST_P(SoilLaws, SandColumnCollapse) {
 INSTANTIATE_TEST_SUITE_P(Laws, SoilLaws, ::testing::Values("drucker_prager", "mohr_coulomb"));
 
 // The shear box built from rigid walls (share/scenarios/examples/shear_box.yaml): after the
-// damped consolidation the lower half is driven; reactions.csv holds every wall's forces. While
-// it shears at a steady speed, the x forces on the two halves balance on average (their sum is
-// the rate of change of the soil's momentum, which barely changes), and the upper half is held
+// damped consolidation stage the lower half is driven; reactions.csv holds every wall's forces.
+// While it shears at a steady speed, the x forces on the two halves balance on average (their sum
+// is the rate of change of the soil's momentum, which barely changes), and the upper half is held
 // back (its walls push against the drive). Row by row they differ by the contact chatter.
 TEST(ShearBox, ReactionsOfTheTwoHalves) {
   YAML::Node s = test::read_yaml("share/scenarios/examples/shear_box.yaml");
-  s["time"]["duration"] = 0.25;
+  s["stages"][1]["duration"] = 0.19;  // of the 0.5 s of shearing
   Registry registry;
   auto sim = test::load(s, "examples/shear_box.yaml", registry);
   const std::string out = test::temporary_directory("shear_box");

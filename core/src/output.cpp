@@ -231,6 +231,7 @@ void OutputWriter<Dim>::record_series(const Solver<Dim>& solver, double dt) {
       solver.time,       static_cast<double>(solver.step),     dt,    q.kinetic_energy,
       q.internal_energy, q.kinetic_energy + q.internal_energy, q.mass};
   for (int d = 0; d < Dim; ++d) row.push_back(q.momentum[d]);
+  row.push_back(solver.stage());
   series_rows_.push_back(std::move(row));
   if (!reaction_columns_.empty()) {
     std::vector<double> r{solver.time, static_cast<double>(solver.step)};
@@ -256,8 +257,9 @@ void OutputWriter<Dim>::accumulate_reactions(const Solver<Dim>& solver, double d
   for (std::size_t i = 0; i < solver.conditions.size(); ++i) {
     const double* values = solver.conditions[i]->reactions();
     const auto [count, forces] = reaction_counts_[i];
+    const bool active = solver.condition_active(i);  // an inactive one applies no force
     for (std::size_t k = 0; k < count; ++k, ++column)
-      if (k < forces && values) reaction_impulse_[column] += values[k] * dt;
+      if (k < forces && values && active) reaction_impulse_[column] += values[k] * dt;
   }
   reaction_time_ += dt;
 }
@@ -269,7 +271,7 @@ void OutputWriter<Dim>::flush_series() const {
   for (int d = 0; d < Dim; ++d)
     s << ",momentum_"
       << "xyz"[d];
-  s << "\n";
+  s << ",stage\n";
   for (const auto& row : series_rows_) {
     for (std::size_t k = 0; k < row.size(); ++k) s << (k ? "," : "") << csv_number(row[k]);
     s << "\n";

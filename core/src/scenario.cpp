@@ -145,12 +145,13 @@ class Builder {
     std::vector<BodySpec<Dim>> bodies = read_bodies<Dim>(top, materials);
     fill_particles<Dim>(solver, materials, bodies);
     read_conditions<Dim>(top, solver);
+    read_stages<Dim>(top, solver, sim->time.stages);
     read_time(top, sim->time);
     solver.courant = sim->time.courant;
     solver.fixed_dt = sim->time.dt;
     read_output(top, sim->output, sim->time);
     top.finish({"tsuchi", "title", "dimension", "plugin_path", "scheme", "grid", "shape_function",
-                "materials", "bodies", "conditions", "time", "output"});
+                "materials", "bodies", "conditions", "stages", "time", "output"});
     YAML::Emitter out;
     out << top.resolved();
     sim->resolved_yaml = std::string(out.c_str()) + "\n";
@@ -482,14 +483,15 @@ class Builder {
   }
 
   template <int Dim>
-  void read_conditions(MapReader& top, Solver<Dim>& solver) {
+  void read_conditions(MapReader& top, Solver<Dim>& solver, int stage = -1,
+                       const std::string& prefix = "") {
     const YAML::Node list = top.optional_node("conditions");
     YAML::Node resolved(YAML::NodeType::Sequence);
     if (list) {
       if (!list.IsSequence())
         top.fail("conditions", "expected a list of conditions, each with a type");
       for (std::size_t i = 0; i < list.size(); ++i) {
-        const std::string context = "conditions[" + std::to_string(i) + "]";
+        const std::string context = prefix + "conditions[" + std::to_string(i) + "]";
         std::unique_ptr<MapReader> block;
         const PluginEntry& e = plugin_block(list[i], PluginKind::condition, context, block);
         const std::string name = block->string("name", e.name + std::to_string(i));
@@ -505,16 +507,56 @@ class Builder {
         }
         solver.conditions.push_back(std::move(condition));
         solver.condition_names.push_back(name);
+        solver.condition_stage.push_back(stage);
         resolved.push_back(block->resolved());
       }
     }
     top.resolved()["conditions"] = resolved;
   }
 
+  template <int Dim>
+  void read_stages(MapReader& top, Solver<Dim>& solver, std::vector<StageSettings>& stages) {
+    const YAML::Node list = top.optional_node("stages");
+    if (!list) return;
+    if (!list.IsSequence() || list.size() == 0)
+      top.fail("stages", "expected a list of stages, each with a name and a duration");
+    YAML::Node resolved(YAML::NodeType::Sequence);
+    for (std::size_t i = 0; i < list.size(); ++i) {
+      const std::string context = "stages[" + std::to_string(i) + "]";
+      MapReader stage(list[i], file_, context);
+      StageSettings st;
+      st.name = stage.string("name", "stage" + std::to_string(i));
+      for (const auto& other : stages)
+        if (other.name == st.name) stage.fail("name", "stage name '" + st.name + "' is used twice");
+      st.duration = stage.real("duration");
+      if (!(st.duration > 0.0)) stage.fail("duration", "must be positive [s]");
+      st.min_duration = stage.real("min_duration", 0.0);
+      if (!(st.min_duration >= 0.0 && st.min_duration <= st.duration))
+        stage.fail("min_duration", "must lie between 0 and the stage's duration [s]");
+      st.energy_ratio = stage.real("energy_ratio", 0.0);
+      if (!(st.energy_ratio >= 0.0))
+        stage.fail("energy_ratio",
+                   "must be zero (off) or positive: the stage ends once the "
+                   "kinetic energy is below this fraction of the strain energy");
+      read_conditions<Dim>(stage, solver, static_cast<int>(i), context + ".");
+      stage.finish({"name", "duration", "min_duration", "energy_ratio", "conditions"});
+      resolved.push_back(stage.resolved());
+      stages.push_back(st);
+    }
+    top.resolved()["stages"] = resolved;
+  }
+
   void read_time(MapReader& top, TimeSettings& t) {
     MapReader time(top.node("time"), file_, "time");
-    t.duration = time.real("duration");
-    if (!(t.duration > 0.0)) time.fail("duration", "must be positive [s]");
+    if (t.stages.empty()) {
+      t.duration = time.real("duration");
+      if (!(t.duration > 0.0)) time.fail("duration", "must be positive [s]");
+    } else {
+      if (time.has("duration"))
+        time.fail("duration", "with stages, each stage has its own duration; remove this one");
+      t.duration = 0.0;
+      for (const auto& st : t.stages) t.duration += st.duration;
+    }
     if (time.has("dt") && time.has("courant"))
       time.fail("dt", "give either dt (a fixed time step) or courant (automatic), not both");
     if (time.has("dt")) {

@@ -32,7 +32,6 @@ RunSummary SimulationOf<Dim>::run(const RunOptions& options,
 
   // Events are compared with a tolerance of a millionth of a step so that round-off in the
   // accumulated time never skips or doubles one.
-  const double end = time.duration;
   // The first event time strictly after t (robust to intervals far below t's resolution).
   auto next_event = [](double t, double interval) {
     return interval * (std::floor(t / interval) + 1.0);
@@ -47,38 +46,70 @@ RunSummary SimulationOf<Dim>::run(const RunOptions& options,
   auto last_report = start;
   bool fields_current = true;
   bool series_current = true;
+  std::vector<StageSettings> stages = time.stages;
+  const bool staged = !stages.empty();
+  if (!staged) stages.push_back(StageSettings{"run", time.duration, 0.0, 0.0});
+  double planned_end = time.duration;  // shrinks when a stage ends early
   try {
-    while (solver.time < end * (1.0 - 1e-12)) {
-      double dt = solver.time_step();
-      if (solver.time + dt > end) dt = end - solver.time;
-      if (solver.time + dt == solver.time)
-        throw RunError("the time step " + std::to_string(dt) +
-                       " s is too small to advance t = " + std::to_string(solver.time) + " s");
-      fields_current = false;  // the state changes from here on, even if the step fails
-      series_current = false;
-      solver.advance(dt);
-      last_dt = dt;
-      if (writer) writer->accumulate_reactions(solver, dt);
-      if (observer) observer(solver);
-      const double tol = 1e-6 * dt;
-      if (writer && (output.series_interval <= 0.0 || solver.time + tol >= next_series)) {
-        writer->record_series(solver, dt);
-        series_current = true;
-        if (output.series_interval > 0.0)
-          next_series = next_event(solver.time + tol, output.series_interval);
+    for (std::size_t k = 0; k < stages.size(); ++k) {
+      const StageSettings& stage = stages[k];
+      const double stage_start = solver.time;
+      const double stage_end = stage_start + stage.duration;
+      if (staged) {
+        solver.begin_stage(static_cast<int>(k));
+        if (options.progress)
+          spdlog::info("stage '{}' begins at t = {:.6g} s (at most {:.6g} s)", stage.name,
+                       stage_start, stage.duration);
       }
-      if (writer && output.field_interval > 0.0 && solver.time + tol >= next_field) {
-        writer->write_fields(solver);
-        fields_current = true;
-        next_field = next_event(solver.time + tol, output.field_interval);
+      bool settled = false;
+      while (solver.time < stage_end - 1e-12 * std::max(1.0, std::fabs(stage_end))) {
+        double dt = solver.time_step();
+        if (solver.time + dt > stage_end) dt = stage_end - solver.time;
+        if (solver.time + dt == solver.time)
+          throw RunError("the time step " + std::to_string(dt) +
+                         " s is too small to advance t = " + std::to_string(solver.time) + " s");
+        fields_current = false;  // the state changes from here on, even if the step fails
+        series_current = false;
+        solver.advance(dt);
+        last_dt = dt;
+        if (writer) writer->accumulate_reactions(solver, dt);
+        if (observer) observer(solver);
+        if (stage.energy_ratio > 0.0 && solver.time - stage_start >= stage.min_duration) {
+          const GlobalQuantities<Dim> q = global_quantities(solver.particles);
+          settled =
+              q.internal_energy > 0.0 && q.kinetic_energy < stage.energy_ratio * q.internal_energy;
+        }
+        const double tol = 1e-6 * dt;
+        if (writer &&
+            (output.series_interval <= 0.0 || solver.time + tol >= next_series || settled)) {
+          writer->record_series(solver, dt);
+          series_current = true;
+          if (output.series_interval > 0.0)
+            next_series = next_event(solver.time + tol, output.series_interval);
+        }
+        if (writer && output.field_interval > 0.0 && solver.time + tol >= next_field) {
+          writer->write_fields(solver);
+          fields_current = true;
+          next_field = next_event(solver.time + tol, output.field_interval);
+        }
+        const auto now = Clock::now();
+        if (options.progress && std::chrono::duration<double>(now - last_report).count() > 2.0) {
+          last_report = now;
+          const double elapsed = std::chrono::duration<double>(now - start).count();
+          const double eta = elapsed * (planned_end - solver.time) / std::max(solver.time, 1e-300);
+          spdlog::info("step {}  t = {:.6g} s of {:.6g} s ({:.1f} %)  dt = {:.3g} s  ETA {:.0f} s",
+                       solver.step, solver.time, planned_end, 100.0 * solver.time / planned_end, dt,
+                       eta);
+        }
+        if (settled) break;
       }
-      const auto now = Clock::now();
-      if (options.progress && std::chrono::duration<double>(now - last_report).count() > 2.0) {
-        last_report = now;
-        const double elapsed = std::chrono::duration<double>(now - start).count();
-        const double eta = elapsed * (end - solver.time) / std::max(solver.time, 1e-300);
-        spdlog::info("step {}  t = {:.6g} s of {:.6g} s ({:.1f} %)  dt = {:.3g} s  ETA {:.0f} s",
-                     solver.step, solver.time, end, 100.0 * solver.time / end, dt, eta);
+      if (settled) {
+        planned_end -= stage_end - solver.time;
+        if (options.progress)
+          spdlog::info(
+              "stage '{}' settled at t = {:.6g} s (kinetic energy below {:g} of the "
+              "strain energy)",
+              stage.name, solver.time, stage.energy_ratio);
       }
     }
   } catch (const RunError&) {

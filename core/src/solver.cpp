@@ -171,6 +171,12 @@ void Solver<Dim>::remove_particles_outside() {
     while (batch.begin < batch.end) {
       const Index p = shape->evaluate(grid.geometry, batch);
       if (p < 0) break;
+      for (int d = 0; d < Dim; ++d)
+        if (!std::isfinite(particles.position[p * Dim + d]))
+          throw RunError("particle " + std::to_string(p) + " (material '" +
+                         material_names[particles.material[p]] +
+                         "') has a position that is not finite at step " + std::to_string(step) +
+                         ": the run became unstable; reduce the time step (time.courant)");
       keep[p] = 0;
       if (removed++ < 5) {
         where << (removed > 1 ? "; " : "") << "particle " << p << " ('"
@@ -181,8 +187,11 @@ void Solver<Dim>::remove_particles_outside() {
       batch.begin = p + 1;
     }
   }
+  if (removed == 0)  // the shape function reported a particle, then none: a plugin defect
+    throw RunError("the shape function reported a particle outside the grid at step " +
+                   std::to_string(step) + " but none when asked again");
   if (removed == particles.count)
-    throw RunError("every particle has left the grid by step " + std::to_string(step));
+    throw RunError("every particle has left the grid at step " + std::to_string(step));
   const std::vector<Index> new_index = particles.remove_unless(keep);
   for (auto& condition : conditions) condition->renumber_particles(new_index);
   size_particle_arrays();
@@ -274,49 +283,54 @@ void Solver<Dim>::advance(double dt) {
 template <int Dim>
 void Solver<Dim>::evaluate_shape_functions() {
   PhaseTimer timer(phase_seconds_[kShapePhase]);
-  const Index blocks = (particles.count + kShapeBlock - 1) / kShapeBlock;
-  Index first_outside = particles.count;
+  for (;;) {
+    const Index blocks = (particles.count + kShapeBlock - 1) / kShapeBlock;
+    Index first_outside = particles.count;
 #pragma omp parallel for reduction(min : first_outside) schedule(static) if (parallel_)
-  for (Index b = 0; b < blocks; ++b) {
-    ShapeBatch<Dim> batch;
-    batch.begin = b * kShapeBlock;
-    batch.end = std::min(particles.count, batch.begin + kShapeBlock);
-    batch.position = particles.position.data();
-    batch.deformation_gradient = particles.deformation_gradient.data();
-    batch.initial_half_width = particles.initial_half_width.data();
-    batch.half_width = particles.half_width.data();
-    batch.table = &stencils;
-    try {
-      const Index outside = shape->evaluate(grid.geometry, batch);
-      if (outside >= 0) first_outside = std::min(first_outside, outside);
-    } catch (...) {
-      shape_errors_[b] = std::current_exception();
+    for (Index b = 0; b < blocks; ++b) {
+      ShapeBatch<Dim> batch;
+      batch.begin = b * kShapeBlock;
+      batch.end = std::min(particles.count, batch.begin + kShapeBlock);
+      batch.position = particles.position.data();
+      batch.deformation_gradient = particles.deformation_gradient.data();
+      batch.initial_half_width = particles.initial_half_width.data();
+      batch.half_width = particles.half_width.data();
+      batch.table = &stencils;
+      try {
+        const Index outside = shape->evaluate(grid.geometry, batch);
+        if (outside >= 0) first_outside = std::min(first_outside, outside);
+      } catch (...) {
+        shape_errors_[b] = std::current_exception();
+      }
     }
-  }
-  rethrow_first(shape_errors_, "the shape function failed at step " + std::to_string(step));
+    rethrow_first(shape_errors_, "the shape function failed at step " + std::to_string(step));
 #ifndef NDEBUG  // a plugin's node ids must lie in the grid
-  const Index nodes = grid.node_count();
-  for (const NodeId n : stencils.node)
-    if (n < 0 || n >= nodes)
-      throw RunError("the shape function returned node id " + std::to_string(n) +
-                     " outside the grid");
+    const Index nodes = grid.node_count();
+    for (const NodeId n : stencils.node)
+      if (n < 0 || n >= nodes)
+        throw RunError("the shape function returned node id " + std::to_string(n) +
+                       " outside the grid");
 #endif
-  if (first_outside < particles.count && remove_leaving_particles) {
-    remove_particles_outside();
-    evaluate_shape_functions();
-    return;
-  }
-  if (first_outside < particles.count) {
+    if (first_outside == particles.count) return;
     const Index p = first_outside;
+    bool finite = true;
+    for (int d = 0; d < Dim; ++d) finite = finite && std::isfinite(particles.position[p * Dim + d]);
+    if (remove_leaving_particles && finite) {
+      remove_particles_outside();  // then evaluate the remaining particles again
+      continue;
+    }
     std::ostringstream msg;
-    msg << "particle " << p << " (material '" << material_names[particles.material[p]]
-        << "') left the grid at step " << step << ", t = " << time << " s: position (";
+    msg << "particle " << p << " (material '" << material_names[particles.material[p]] << "') "
+        << (finite ? "left the grid" : "has a position that is not finite") << " at step " << step
+        << ", t = " << time << " s: position (";
     for (int d = 0; d < Dim; ++d) msg << (d ? ", " : "") << particles.position[p * Dim + d];
     msg << ") m; the grid spans (";
     for (int d = 0; d < Dim; ++d) msg << (d ? ", " : "") << grid.geometry.origin[d];
     msg << ") to (";
     for (int d = 0; d < Dim; ++d) msg << (d ? ", " : "") << grid.geometry.upper()[d];
-    msg << ") m. Enlarge the grid, constrain the body, or set grid.leaving_particles: remove.";
+    msg << (finite ? ") m. Enlarge the grid, constrain the body, or set grid.leaving_particles: "
+                     "remove."
+                   : ") m. The run became unstable: reduce the time step (time.courant).");
     throw RunError(msg.str());
   }
 }
@@ -448,8 +462,28 @@ template <int Dim>
 void Solver<Dim>::apply_conditions(Hook hook, double dt) {
   PhaseTimer timer(phase_seconds_[kConditionPhase]);
   StepView<Dim> view{grid, particles, stencils, StepContext{step, time, dt, scheme}};
-  for (auto& condition : conditions)
-    if (condition->hooks() & hook) condition->apply(hook, view);
+  for (std::size_t c = 0; c < conditions.size(); ++c) {
+    if (!(conditions[c]->hooks() & hook) || !condition_active(c)) continue;
+    view.context.time = condition_started_.empty() ? time : time - condition_started_[c];
+    conditions[c]->apply(hook, view);
+  }
+}
+
+template <int Dim>
+void Solver<Dim>::begin_stage(int stage) {
+  if (!initialized_) initialize();
+  stage_ = stage;
+  condition_active_.resize(conditions.size(), 1);
+  condition_started_.resize(conditions.size(), 0.0);
+  for (std::size_t c = 0; c < conditions.size(); ++c) {
+    const int own = c < condition_stage.size() ? condition_stage[c] : -1;
+    const bool active = own < 0 || own == stage;
+    if (own == stage) condition_started_[c] = time;
+    if (active != static_cast<bool>(condition_active_[c]) || own == stage) {
+      condition_active_[c] = active;
+      conditions[c]->set_active(active);
+    }
+  }
 }
 
 template <int Dim>

@@ -21,7 +21,8 @@ const char* hook_name(Hook hook);
 
 struct StepContext {
   Index step = 0;     // step number, from 0
-  double time = 0.0;  // simulated time at the start of the step [s]
+  double time = 0.0;  // time at the start of the step on the condition's clock [s]: the run's
+                      // time, or for a condition of a stage the time since the stage began
   double dt = 0.0;    // [s]
   Scheme scheme = Scheme::musl;
 };
@@ -60,6 +61,8 @@ class BoundaryCondition {
     (void)particles;
   }
   virtual void apply(Hook hook, StepView<Dim>& view) = 0;
+  // The condition starts or stops acting (stages). Called before the step it applies to.
+  virtual void set_active(bool active) { (void)active; }
   // Particles were removed (they left the grid): new_index[p] is the new index of old particle
   // p, or -1. Conditions that keep particle indices renumber them here.
   virtual void renumber_particles(const std::vector<Index>& new_index) { (void)new_index; }

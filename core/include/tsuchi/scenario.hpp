@@ -11,9 +11,20 @@
 
 namespace tsuchi {
 
+// A stage of the analysis (consolidation, shearing, ...): it runs for `duration`, or ends
+// sooner once the kinetic energy is below energy_ratio times the strain energy (after
+// min_duration). Its own conditions act only while it runs.
+struct StageSettings {
+  std::string name;
+  double duration = 0.0;      // the longest it runs [s]
+  double min_duration = 0.0;  // the energy criterion is not checked before this [s]
+  double energy_ratio = 0.0;  // > 0: end when E_kin < energy_ratio * E_strain
+};
+
 struct TimeSettings {
-  double duration = 0.0;  // [s]
-  double dt = 0.0;        // fixed time step [s]; 0 = automatic (Courant)
+  double duration = 0.0;              // [s]: the sum of the stages' durations when there are stages
+  std::vector<StageSettings> stages;  // empty: one stage, the whole run
+  double dt = 0.0;                    // fixed time step [s]; 0 = automatic (Courant)
   double courant = 0.5;
 };
 

@@ -39,6 +39,9 @@ class Solver {
   std::vector<std::string> material_names;
   std::vector<std::unique_ptr<BoundaryCondition<Dim>>> conditions;
   std::vector<std::string> condition_names;
+  // The stage each condition belongs to: -1 (or an empty vector) = every stage. A stage's
+  // conditions act only while it runs, on a clock that starts with it (StepContext::time).
+  std::vector<int> condition_stage;
   Scheme scheme = Scheme::musl;
   double courant = 0.5;   // C in dt = C h / max_p(c_p + |v_p|)
   double fixed_dt = 0.0;  // > 0: use this time step instead [s]
@@ -60,6 +63,14 @@ class Solver {
   // One explicit step of length dt (eqs. 60-70). Throws RunError on NaN or a particle that
   // left the grid.
   void advance(double dt);
+
+  // Start stage `stage` now: its conditions become active, with their clocks at zero, and
+  // those of the previous stage stop. Before the first call every condition is active.
+  void begin_stage(int stage);
+  int stage() const { return stage_; }
+  bool condition_active(std::size_t c) const {
+    return condition_active_.empty() || condition_active_[c];
+  }
 
   // Particles removed so far because they left the grid.
   Index removed_particles() const { return removed_particles_; }
@@ -104,6 +115,9 @@ class Solver {
   std::vector<std::string> chunk_message_;
   std::array<double, kPhaseCount> phase_seconds_{};
   Index removed_particles_ = 0;
+  int stage_ = 0;
+  std::vector<char> condition_active_;     // per condition (empty: all active)
+  std::vector<double> condition_started_;  // time its clock started [s]
   int scratch_threads_ = 0;
   int threads_used_ = 1;
   bool parallel_ = true;

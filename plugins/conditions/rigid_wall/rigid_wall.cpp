@@ -6,10 +6,12 @@
 // (the tangential impulse is at most mu times the normal one) or no-slip. See docs/theory.md
 // ("Rigid walls") for the claim rule, the precedence of walls at shared nodes and the limits.
 //
-// The walls of one model are resolved together, node by node: at a node that several walls
-// claim, the wall the node approaches fastest acts first, and the others act only if the node
-// still approaches them. A node shared by two walls facing the same way (the box halves at the
-// shear plane) is thus held by the more restrictive wall, which alone records the force.
+// The walls of one model are resolved together (by the last active one, once all have seen
+// the step), node by node: at a node that several walls claim, the wall the node approaches
+// fastest acts, then whichever it still approaches fastest, until it approaches none (on an
+// exact tie the first listed acts). A node shared by two walls facing the same way (the box
+// halves at the shear plane) is thus held by the more restrictive wall, which alone records
+// the force.
 //
 // Reactions: the force the wall applied to the material in the grid update, m_i dv_i / dt
 // summed over its nodes (force_x, force_y(, force_z)), its normal component (positive:
@@ -134,6 +136,7 @@ class RigidWall final : public BoundaryCondition<Dim> {
     if (group_ && grid_key_ != &grid) GroupRegistry<Dim>::leave(grid_key_, this);
     grid_key_ = &grid;
     group_ = GroupRegistry<Dim>::join(grid_key_, this);
+    group_->claims_step = -1;
     // The wall must meet the grid (a wall outside it would silently do nothing).
     bool meets = true;
     const Vec<Dim> lo = grid.origin, hi = grid.upper();
@@ -149,13 +152,24 @@ class RigidWall final : public BoundaryCondition<Dim> {
   }
 
   void apply(Hook hook, StepView<Dim>& view) override {
+    context_ = view.context;  // this wall's clock (a wall of a stage runs on the stage's)
     WallGroup<Dim>& group = *group_;
-    if (group.walls.front() != this) return;  // the first wall resolves the whole group
+    // The last active wall of the group resolves them all, once each has seen the step.
+    RigidWall* last = nullptr;
+    for (RigidWall* w : group.walls)
+      if (w->active_) last = w;
+    if (last != this) return;
     // v^k is constrained only for USF's stress update: elsewhere a change of v^k would move
     // the particles without changing their momentum.
     if (hook == kNodalMomentum && view.context.scheme != Scheme::usf) return;
     if (group.claims_step != view.context.step) claim_nodes(group, view);
     resolve(group, view, hook == kGridVelocity);
+  }
+
+  void set_active(bool active) override {
+    active_ = active;
+    if (!active) std::fill(record_.begin(), record_.begin() + 2 * Dim, 0.0);  // no force now
+    if (group_) group_->claims_step = -1;
   }
 
   std::vector<std::string> reaction_names() const override {
@@ -200,6 +214,7 @@ class RigidWall final : public BoundaryCondition<Dim> {
       p.fail("velocity", "give either velocity (constant) or table_time with table_velocity_*");
     table_time_ = p.real_list("table_time");
     if (table_time_.empty()) p.fail("table_time", "must not be empty");
+    if (table_time_[0] < 0.0) p.fail("table_time", "starts at t = 0 or later [s]");
     for (std::size_t k = 1; k < table_time_.size(); ++k)
       if (!(table_time_[k] > table_time_[k - 1]))
         p.fail("table_time", "must increase strictly [s]");
@@ -286,7 +301,7 @@ class RigidWall final : public BoundaryCondition<Dim> {
         Vec<Dim> r{};
         for (int d = 0; d < Dim; ++d) r[d] = g.node_coordinate(d, ijk[d]) - position_[d];
         const double distance = dot(r, normal_);  // > 0 on the material's side
-        bool inside = distance < ahead_ * h - tol && distance > -reach + tol;
+        bool inside = distance < std::max(ahead_ * h - tol, tol) && distance > -reach + tol;
         for (int e = 0; e < Dim - 1 && inside; ++e) {
           const double s = dot(r, edge_[e]) / dot(edge_[e], edge_[e]);
           inside = s >= -1e-9 && s <= 1.0 + 1e-9;
@@ -302,8 +317,10 @@ class RigidWall final : public BoundaryCondition<Dim> {
   static void claim_nodes(WallGroup<Dim>& group, const StepView<Dim>& view) {
     group.claims.clear();
     for (std::size_t w = 0; w < group.walls.size(); ++w) {
-      group.walls[w]->prepare(view.context);
-      group.walls[w]->collect_claims(static_cast<int>(w), view, group);
+      RigidWall& wall = *group.walls[w];
+      if (!wall.active_) continue;
+      wall.prepare(wall.context_);
+      wall.collect_claims(static_cast<int>(w), view, group);
     }
     std::stable_sort(group.claims.begin(), group.claims.end(),
                      [](const auto& a, const auto& b) { return a.node < b.node; });
@@ -345,19 +362,21 @@ class RigidWall final : public BoundaryCondition<Dim> {
     const double dt = view.context.dt;
     if (record)
       for (RigidWall* w : group.walls)
-        std::fill(w->record_.begin(), w->record_.begin() + 2 * Dim, 0);
+        if (w->active_) std::fill(w->record_.begin(), w->record_.begin() + 2 * Dim, 0);
     const auto& claims = group.claims;
     for (std::size_t begin = 0; begin < claims.size();) {
       std::size_t end = begin;
       while (end < claims.size() && claims[end].node == claims[begin].node) ++end;
       const Index n = claims[begin].node;
       double* v = &grid.velocity[n * Dim];
-      unsigned done = 0;  // walls of this node that have acted (at most 32 per node)
-      for (std::size_t round = begin; round < end; ++round) {
-        int best = -1;  // the wall the node approaches fastest
-        double best_u = 0.0;
-        for (std::size_t k = begin; k < end && k - begin < 32; ++k) {
-          if (done & (1u << (k - begin))) continue;
+      // Repeatedly let the wall the node approaches fastest act, until it approaches none
+      // (a later projection can make it approach an earlier wall again: walls at an acute
+      // angle, or friction). Walls at right angles or parallel settle in one pass each.
+      const std::size_t rounds = 4 * (end - begin);
+      for (std::size_t round = 0; round < rounds; ++round) {
+        int best = -1;
+        double best_u = -1e-14;  // [m/s]: a round-off approach left by a projection is none
+        for (std::size_t k = begin; k < end; ++k) {
           const double u = group.walls[claims[k].wall]->approach(v);
           if (u < best_u) {
             best_u = u;
@@ -365,7 +384,6 @@ class RigidWall final : public BoundaryCondition<Dim> {
           }
         }
         if (best < 0) break;
-        done |= 1u << (best - begin);
         RigidWall& wall = *group.walls[claims[best].wall];
         double change[Dim];
         wall.project(v, best_u, change);
@@ -380,6 +398,7 @@ class RigidWall final : public BoundaryCondition<Dim> {
     }
     if (!record) return;
     for (RigidWall* w : group.walls) {
+      if (!w->active_) continue;
       for (int d = 0; d < Dim; ++d) w->record_[d] = w->force_[d];
       w->record_[Dim] = dot(w->force_, w->normal_);
       for (int e = 0; e < Dim - 1; ++e) w->record_[Dim + 1 + e] = dot(w->force_, w->tangent_[e]);
@@ -401,6 +420,8 @@ class RigidWall final : public BoundaryCondition<Dim> {
   std::array<double, 3 * Dim>
       record_{};  // force (Dim), normal, tangential (Dim-1), displacement (Dim)
   const void* grid_key_ = nullptr;
+  bool active_ = true;
+  StepContext context_{};  // of this step, on this wall's clock
   std::shared_ptr<WallGroup<Dim>> group_;
 };
 

@@ -1,10 +1,11 @@
-# A direct shear box (the seed's Model 30x20, coarse) built from rigid walls: the lower half
-# (floor, left and right walls, and a lip under the upper soil on the left) is driven at
-# 0.2 m/s after a damped consolidation stage; the upper half (left and right walls, and a lip
-# over the lower soil on the right) is held. A pressure of rho g x 1.0 m on the top stands for
-# the loading plate. The lower floor and the lips are long enough for the whole 0.1 m travel.
-# Shear force: reactions.csv, the x forces of the upper walls (or of the lower ones).
-# The full study, with probes, modes and sizes, is share/scenarios/direct_shear/.
+# A direct shear box (the seed's Model 30x20, coarse) built from rigid walls, in two stages.
+# Consolidation: gravity and a pressure of rho g x 1.0 m on the top (standing for the loading
+# plate) are ramped on, with local damping, until the kinetic energy is below 1e-4 of the
+# strain energy. Shearing: the lower half (floor, left and right walls, and a lip under the
+# upper soil on the left) is driven at 0.2 m/s, undamped; the upper half (left and right
+# walls, and a lip over the lower soil on the right) is held throughout. The floor and the
+# lips are long enough for the whole 0.1 m travel. Shear force: reactions.csv, the x forces of
+# the upper walls. The full study, with probes, modes and sizes, is share/scenarios/direct_shear/.
 tsuchi: 1
 title: direct shear box 30 x 20 cm from rigid walls
 dimension: 2
@@ -25,30 +26,34 @@ materials:
     cone: plane_strain
 bodies:
   - {name: specimen, material: sand, particles_per_cell: 2, box: {min: [0.1, 0.04], max: [0.4, 0.24]}}
-conditions:
-  # lower half: still until t = 0.1 s, then 0.2 m/s to the right (reached at 0.11 s)
-  - name: lower_floor
-    type: rigid_wall
-    corner: [0.0, 0.04]
-    edge: [0.5, 0]
-    normal: [0, 1]
-    contact: no_slip
-    table_time: [0.1, 0.11]
-    table_velocity_x: [0, 0.2]
-  - {name: lower_left, type: rigid_wall, corner: [0.1, 0.04], edge: [0, 0.1], normal: [1, 0],
-     table_time: [0.1, 0.11], table_velocity_x: [0, 0.2]}
-  - {name: lower_right, type: rigid_wall, corner: [0.4, 0.04], edge: [0, 0.1], normal: [-1, 0],
-     table_time: [0.1, 0.11], table_velocity_x: [0, 0.2]}
-  - {name: lower_lip, type: rigid_wall, corner: [0.0, 0.14], edge: [0.1, 0], normal: [0, 1],
-     table_time: [0.1, 0.11], table_velocity_x: [0, 0.2]}
-  # upper half: held
+conditions:  # in both stages
   - {name: upper_left, type: rigid_wall, corner: [0.1, 0.14], edge: [0, 0.16], normal: [1, 0]}
   - {name: upper_right, type: rigid_wall, corner: [0.4, 0.14], edge: [0, 0.16], normal: [-1, 0]}
   - {name: upper_lip, type: rigid_wall, corner: [0.4, 0.14], edge: [0.2, 0], normal: [0, -1]}
-  # load and consolidation
   - {name: gravity, type: gravity, acceleration: [0, -9.81], ramp_time: 0.05}
   - {name: pressure, type: traction, traction: [0, -15696], surface: y_max,
      box_min: [0.1, 0.235], box_max: [0.4, 0.24], ramp_time: 0.05}
-  - {name: damping, type: local_damping, coefficient: 0.7, end_time: 0.1}
-time: {duration: 0.6, courant: 0.5}
+stages:
+  - name: consolidation
+    duration: 0.3
+    min_duration: 0.06
+    energy_ratio: 1.0e-4
+    conditions:  # the lower half held, and damping
+      - {name: held_floor, type: rigid_wall, corner: [0.0, 0.04], edge: [0.5, 0], normal: [0, 1],
+         contact: no_slip}
+      - {name: held_left, type: rigid_wall, corner: [0.1, 0.04], edge: [0, 0.1], normal: [1, 0]}
+      - {name: held_right, type: rigid_wall, corner: [0.4, 0.04], edge: [0, 0.1], normal: [-1, 0]}
+      - {name: damping, type: local_damping, coefficient: 0.7}
+  - name: shearing
+    duration: 0.5
+    conditions:  # the lower half driven: 0.2 m/s, reached 0.01 s into the stage
+      - {name: lower_floor, type: rigid_wall, corner: [0.0, 0.04], edge: [0.5, 0], normal: [0, 1],
+         contact: no_slip, table_time: [0, 0.01], table_velocity_x: [0, 0.2]}
+      - {name: lower_left, type: rigid_wall, corner: [0.1, 0.04], edge: [0, 0.1], normal: [1, 0],
+         table_time: [0, 0.01], table_velocity_x: [0, 0.2]}
+      - {name: lower_right, type: rigid_wall, corner: [0.4, 0.04], edge: [0, 0.1], normal: [-1, 0],
+         table_time: [0, 0.01], table_velocity_x: [0, 0.2]}
+      - {name: lower_lip, type: rigid_wall, corner: [0.0, 0.14], edge: [0.1, 0], normal: [0, 1],
+         table_time: [0, 0.01], table_velocity_x: [0, 0.2]}
+time: {courant: 0.5}
 output: {field_interval: 0.05, series_interval: 0.002}
