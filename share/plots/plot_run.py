@@ -6,9 +6,8 @@ import glob
 import os
 import sys
 
-import h5py
 import matplotlib
-from tsuchi_plots import read_csv
+from tsuchi_plots import particle_snapshot, read_csv
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
@@ -32,15 +31,8 @@ def main(run):
     picks = [files[0], files[len(files) // 2], files[-1]] if len(files) >= 3 else files
     fig, axes = plt.subplots(1, len(picks), figsize=(4.2 * len(picks), 4), squeeze=False)
     for ax, name in zip(axes[0], picks):
-        with h5py.File(name, "r") as h5:
-            x = h5["position"][:]
-            p = h5["pressure"][:]
-            t = h5.attrs["time"]
-        sc = ax.scatter(x[:, 0], x[:, 1], c=p, s=4, cmap="coolwarm")
-        ax.set_aspect("equal")
-        ax.set_title(f"t = {t:.3g} s")
+        particle_snapshot(fig, ax, name, "pressure", "pressure -tr(σ)/3 [Pa]", "coolwarm")
         ax.set_xlabel("x [m]")
-        fig.colorbar(sc, ax=ax, label="pressure -tr(σ)/3 [Pa]", shrink=0.8)
     axes[0][0].set_ylabel("y [m]")
     fig.tight_layout()
     fig.savefig(os.path.join(run, "particles.png"), dpi=120)

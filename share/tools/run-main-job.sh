@@ -1,13 +1,16 @@
 #!/usr/bin/env bash
-# README command 1: install what is missing, build, and run the main job, writing HDF5 + XDMF
-# fields, CSV series and PNG plots under results/. For now the main job is the colliding-disks
-# verification case (Sulsky et al. 1995); the direct-shear study replaces it.
+# README command 1: install what is missing, build, and run the main job: the seed study's
+# direct shear Model 30x20 (share/scenarios/direct_shear/model_30x20.yaml), writing HDF5 + XDMF
+# fields, CSV series and reactions, and the seed's figures as PNG under results/.
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 bash share/tools/install-dependencies.sh
 cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DTSUCHI_WERROR=ON -DTSUCHI_BUILD_TESTS=ON
 cmake --build build -j "$(nproc)"
-out=results/colliding_disks
-build/bin/tsuchi run share/scenarios/verification/colliding_disks.yaml --out "$out"
+out=results/direct_shear_30x20
+scenario=share/scenarios/direct_shear/model_30x20.yaml
+build/bin/tsuchi run "$scenario" --out "$out"
+/usr/bin/python3 share/plots/direct_shear.py model "$out" "$scenario"
 /usr/bin/python3 share/plots/plot_run.py "$out"
-echo "main job done: open $out/fields.xdmf in ParaView; plots: $out/*.png; series: $out/series.csv"
+echo "main job done: $out/shear_stress_time.png (seed fig. 2.2.1-5), $out/shear_stress_displacement.png"
+echo "(fig. 2.2.1-6), dilatancy.png, shear_band.png; data: reactions.csv, series.csv, fields.xdmf (ParaView)"

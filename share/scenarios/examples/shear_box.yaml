@@ -4,8 +4,10 @@
 # strain energy. Shearing: the lower half (floor, left and right walls, and a lip under the
 # upper soil on the left) is driven at 0.2 m/s, undamped; the upper half (left and right
 # walls, and a lip over the lower soil on the right) is held throughout. The floor and the
-# lips are long enough for the whole 0.1 m travel. Shear force: reactions.csv, the x forces of
-# the upper walls. The full study, with probes, modes and sizes, is share/scenarios/direct_shear/.
+# lips are long enough for the whole 0.1 m travel. The walls of the two halves end 2.5 mm short
+# of the shear plane (y = 0.14), so that no row of nodes belongs to both halves. Shear force:
+# reactions.csv, the x forces of the upper walls; band stresses: the `probe` columns. The full
+# study, generated for seven sizes, is share/scenarios/direct_shear/.
 tsuchi: 1
 title: direct shear box 30 x 20 cm from rigid walls
 dimension: 2
@@ -27,12 +29,13 @@ materials:
 bodies:
   - {name: specimen, material: sand, particles_per_cell: 2, box: {min: [0.1, 0.04], max: [0.4, 0.24]}}
 conditions:  # in both stages
-  - {name: upper_left, type: rigid_wall, corner: [0.1, 0.14], edge: [0, 0.16], normal: [1, 0]}
-  - {name: upper_right, type: rigid_wall, corner: [0.4, 0.14], edge: [0, 0.16], normal: [-1, 0]}
-  - {name: upper_lip, type: rigid_wall, corner: [0.4, 0.14], edge: [0.2, 0], normal: [0, -1]}
+  - {name: upper_left, type: rigid_wall, corner: [0.1, 0.1425], edge: [0, 0.1575], normal: [1, 0]}
+  - {name: upper_right, type: rigid_wall, corner: [0.4, 0.1425], edge: [0, 0.1575], normal: [-1, 0]}
+  - {name: upper_lip, type: rigid_wall, corner: [0.4, 0.1425], edge: [0.2, 0], normal: [0, -1]}
   - {name: gravity, type: gravity, acceleration: [0, -9.81], ramp_time: 0.05}
   - {name: pressure, type: traction, traction: [0, -15696], surface: y_max,
      box_min: [0.1, 0.235], box_max: [0.4, 0.24], ramp_time: 0.05}
+  - {name: probe, type: shear_plane, plane_y: 0.14, x_min: 0.1, x_max: 0.4}
 stages:
   - name: consolidation
     duration: 0.3
@@ -41,19 +44,19 @@ stages:
     conditions:  # the lower half held, and damping
       - {name: held_floor, type: rigid_wall, corner: [0.0, 0.04], edge: [0.5, 0], normal: [0, 1],
          contact: no_slip}
-      - {name: held_left, type: rigid_wall, corner: [0.1, 0.04], edge: [0, 0.1], normal: [1, 0]}
-      - {name: held_right, type: rigid_wall, corner: [0.4, 0.04], edge: [0, 0.1], normal: [-1, 0]}
+      - {name: held_left, type: rigid_wall, corner: [0.1, 0.04], edge: [0, 0.0975], normal: [1, 0]}
+      - {name: held_right, type: rigid_wall, corner: [0.4, 0.04], edge: [0, 0.0975], normal: [-1, 0]}
       - {name: damping, type: local_damping, coefficient: 0.7}
   - name: shearing
     duration: 0.5
     conditions:  # the lower half driven: 0.2 m/s, reached 0.01 s into the stage
       - {name: lower_floor, type: rigid_wall, corner: [0.0, 0.04], edge: [0.5, 0], normal: [0, 1],
          contact: no_slip, table_time: [0, 0.01], table_velocity_x: [0, 0.2]}
-      - {name: lower_left, type: rigid_wall, corner: [0.1, 0.04], edge: [0, 0.1], normal: [1, 0],
+      - {name: lower_left, type: rigid_wall, corner: [0.1, 0.04], edge: [0, 0.0975], normal: [1, 0],
          table_time: [0, 0.01], table_velocity_x: [0, 0.2]}
-      - {name: lower_right, type: rigid_wall, corner: [0.4, 0.04], edge: [0, 0.1], normal: [-1, 0],
+      - {name: lower_right, type: rigid_wall, corner: [0.4, 0.04], edge: [0, 0.0975], normal: [-1, 0],
          table_time: [0, 0.01], table_velocity_x: [0, 0.2]}
-      - {name: lower_lip, type: rigid_wall, corner: [0.0, 0.14], edge: [0.1, 0], normal: [0, 1],
+      - {name: lower_lip, type: rigid_wall, corner: [0.0, 0.1375], edge: [0.1, 0], normal: [0, 1],
          table_time: [0, 0.01], table_velocity_x: [0, 0.2]}
 time: {courant: 0.5}
 output: {field_interval: 0.05, series_interval: 0.002}

@@ -1,0 +1,202 @@
+#!/usr/bin/env python3
+"""Direct shear: plots of one run, or the whole seven-model study.
+
+  direct_shear.py model RUN_DIR SCENARIO   plots of one run (the seed's figures 2.2.1-5 and -6,
+                                           dilatancy, shear-band snapshots) and summary.json
+  direct_shear.py study [--tsuchi PATH] [--out DIR] [--jobs 2] [--scenarios DIR]
+                                           runs the seven models of share/scenarios/direct_shear,
+                                           plots each, writes summary.md / summary.csv and a
+                                           comparison of tau / sigma_n against displacement
+
+Shear stress: tau from the box = the x reaction of the held (upper) half's walls divided by
+the contact length, nominal (L) or area-corrected (L - delta). sigma_n = the load plus the
+soil above the plane, per unit length of the top: the normal stress on the contact length
+(the part of the upper soil beyond it rests on the lower half's lip). tau / sigma_n uses the
+area-corrected tau.
+Band stresses (left, centre, right of the plane) come from the `shear_plane` probe.
+"""
+import argparse
+import glob
+import json
+import os
+import subprocess
+import sys
+import time
+
+import matplotlib
+import numpy as np
+import yaml
+from tsuchi_plots import finish, particle_snapshot, read_csv
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+
+ROOT = os.path.abspath(os.path.join(os.path.dirname(__file__), "..", ".."))
+SIZES = ["30x10", "30x20", "30x30", "60x20", "60x60", "90x30", "90x90"]
+
+
+def geometry(scenario):
+    """Width, height, load and density of the model from its scenario file."""
+    with open(scenario) as f:
+        s = yaml.safe_load(f)
+    conds = {c["name"]: c for c in s["conditions"]}
+    probe = conds["probe"]
+    L = probe["x_max"] - probe["x_min"]
+    sand = next(m for m in s["materials"] if m["name"] == "sand")
+    box = next(b for b in s["bodies"] if b["name"] == "specimen")["box"]
+    height = box["max"][1] - box["min"][1]
+    g = -conds["gravity"]["acceleration"][1]
+    if "pressure" in conds:
+        load = -conds["pressure"]["traction"][1] * L
+    else:
+        plate = next(m for m in s["materials"] if m["name"] == "plate")
+        pbox = next(b for b in s["bodies"] if b["name"] == "plate")["box"]
+        load = plate["density"] * g * (pbox["max"][1] - pbox["min"][1]) * L
+    above = sand["density"] * g * (box["max"][1] - probe["plane_y"]) * L
+    return {"L": L, "H": height, "normal_force": load + above, "sigma_n": (load + above) / L}
+
+
+def shearing_rows(run):
+    r = {k: np.array(v) for k, v in read_csv(os.path.join(run, "reactions.csv")).items()}
+    s = {k: np.array(v) for k, v in read_csv(os.path.join(run, "series.csv")).items()}
+    start = s["time"][np.argmax(s["stage"] >= 1)] if np.any(s["stage"] >= 1) else 0.0
+    upper = sum(r[k] for k in r if k.startswith("upper_") and k.endswith(".force_x"))
+    keep = r["time"] > start
+    out = {k: v[keep] for k, v in r.items()}
+    out["shear_force"] = -upper[keep]
+    out["t"] = out["time"] - start
+    return out
+
+
+def analyse(run, scenario):
+    geo = geometry(scenario)
+    r = shearing_rows(run)
+    delta = np.abs(r["probe.displacement"])
+    ratio = r["shear_force"] / (geo["L"] - delta) / geo["sigma_n"]
+    smooth = np.convolve(ratio, np.ones(5) / 5, mode="same")
+    travel = delta[-1]
+    late = delta >= 0.8 * travel
+    i = int(np.argmax(smooth))
+    return geo, r, {
+        "peak_ratio": float(smooth[i]),
+        "displacement_at_peak_mm": float(delta[i] * 1e3),
+        "residual_ratio": float(np.mean(ratio[late])),
+        "plane_ratio_residual": float(np.mean(r["probe.tau_plane"][late] / r["probe.sigma_n_plane"][late])),
+        "dilation_mm": float(r["probe.top_displacement"][-1] * 1e3),
+        "travel_mm": float(travel * 1e3),
+        "energy_ratio_max": float(np.nanmax(r["probe.energy_ratio"])),
+        "sigma_n_kPa": geo["sigma_n"] / 1e3,
+    }
+
+
+def plot_model(run, scenario, name):
+    geo, r, summary = analyse(run, scenario)
+    L = geo["L"]
+    delta = np.abs(r["probe.displacement"])
+    tau_nominal = r["shear_force"] / L
+    tau_corrected = r["shear_force"] / (L - delta)
+    # figure 2.2.1-5: shear stress on the plane against time, left / centre / right
+    fig, ax = plt.subplots(figsize=(7, 4))
+    for zone, style in (("left", "b-"), ("centre", "k-"), ("right", "r-")):
+        ax.plot(r["t"], r[f"probe.tau_{zone}"] / 1e3, style, lw=1, label=zone if zone == "centre" else f"{zone} side")
+    ax.plot(r["t"], tau_corrected / 1e3, "g--", lw=1, label="box: reaction / (L - δ)")
+    finish(fig, ax, os.path.join(run, "shear_stress_time.png"), "time since shearing began [s]",
+           "shear stress [kN/m²]", f"{name}: shear stress on the shear plane (cf. seed fig. 2.2.1-5)")
+    # figure 2.2.1-6: shear stress against horizontal displacement
+    fig, ax = plt.subplots(figsize=(7, 4))
+    ax.plot(delta * 1e3, tau_nominal / 1e3, "k-", lw=1, label="box: reaction / L")
+    ax.plot(delta * 1e3, tau_corrected / 1e3, "g--", lw=1, label="box: reaction / (L - δ)")
+    ax.plot(delta * 1e3, r["probe.tau_plane"] / 1e3, "b:", lw=1, label="particles on the plane (mean)")
+    finish(fig, ax, os.path.join(run, "shear_stress_displacement.png"), "horizontal displacement δ [mm]",
+           "shear stress [kN/m²]", f"{name}: shear stress against displacement (cf. seed fig. 2.2.1-6)")
+    fig, ax = plt.subplots(figsize=(6, 3.5))
+    ax.plot(delta * 1e3, r["probe.top_displacement"] * 1e3, "k-")
+    finish(fig, ax, os.path.join(run, "dilatancy.png"), "horizontal displacement δ [mm]",
+           "vertical displacement of the top [mm]", f"{name}: dilatancy (up is positive)", legend=False)
+    # shear band: particles coloured by equivalent plastic strain
+    files = sorted(glob.glob(os.path.join(run, "fields_*.h5")))
+    picks = [files[len(files) // 3], files[2 * len(files) // 3], files[-1]] if len(files) >= 3 else files
+    fig, axes = plt.subplots(1, len(picks), figsize=(4.5 * len(picks), 3.2), squeeze=False)
+    for ax, f in zip(axes[0], picks):
+        particle_snapshot(fig, ax, f, "state_equivalent_plastic_strain", "equivalent plastic strain",
+                          "viridis", vmin=0.0, vmax=1.0)
+    fig.tight_layout()
+    fig.savefig(os.path.join(run, "shear_band.png"), dpi=110)
+    plt.close(fig)
+    with open(os.path.join(run, "summary.json"), "w") as f:
+        json.dump(summary, f, indent=1)
+    return geo, r, summary
+
+
+def study(args):
+    tsuchi = os.path.abspath(args.tsuchi)
+    out = os.path.abspath(args.out)
+    os.makedirs(out, exist_ok=True)
+    scen = os.path.abspath(args.scenarios)
+    start = time.time()
+    pending = list(SIZES)
+    running = []
+    while pending or running:
+        while pending and len(running) < args.jobs:
+            m = pending.pop(0)
+            log = open(os.path.join(out, f"model_{m}.log"), "w")
+            p = subprocess.Popen([tsuchi, "run", os.path.join(scen, f"model_{m}.yaml"), "--out",
+                                  os.path.join(out, f"model_{m}"), "--quiet"], stdout=log, stderr=subprocess.STDOUT)
+            running.append((m, p, time.time()))
+        time.sleep(0.2)
+        for item in list(running):
+            m, p, t0 = item
+            if p.poll() is not None:
+                running.remove(item)
+                print(f"model {m}: exit {p.returncode} in {time.time() - t0:.1f} s", flush=True)
+                if p.returncode != 0:
+                    sys.exit(f"model {m} failed: see {out}/model_{m}.log")
+    wall = time.time() - start
+    rows = []
+    fig, ax = plt.subplots(figsize=(8, 4.5))
+    for m in SIZES:
+        run = os.path.join(out, f"model_{m}")
+        geo, r, s = plot_model(run, os.path.join(scen, f"model_{m}.yaml"), f"Model {m}")
+        rows.append((m, s))
+        d = np.abs(r["probe.displacement"])
+        ax.plot(d / geo["L"], r["shear_force"] / (geo["L"] - d) / geo["sigma_n"], lw=1, label=f"Model {m}")
+    finish(fig, ax, os.path.join(out, "size_comparison.png"), "horizontal displacement / width δ/L",
+           "τ / σn (area-corrected τ)", "direct shear, seven specimen sizes")
+    keys = ["peak_ratio", "displacement_at_peak_mm", "residual_ratio", "plane_ratio_residual", "dilation_mm", "energy_ratio_max"]
+    with open(os.path.join(out, "summary.csv"), "w") as f:
+        f.write("model," + ",".join(keys) + "\n")
+        for m, s in rows:
+            f.write(m + "," + ",".join(f"{s[k]:.6g}" for k in keys) + "\n")
+    with open(os.path.join(out, "summary.md"), "w") as f:
+        f.write(f"Seven models in {wall:.1f} s of wall time ({args.jobs} at a time).\n\n")
+        f.write("| model | peak τ/σn | δ at peak [mm] | residual τ/σn | residual on the plane (particles) | dilation of the top [mm] | max E_kin/E_strain |\n")
+        f.write("| --- | --- | --- | --- | --- | --- | --- |\n")
+        for m, s in rows:
+            f.write(f"| {m} | {s['peak_ratio']:.3f} | {s['displacement_at_peak_mm']:.1f} | {s['residual_ratio']:.3f} | "
+                    f"{s['plane_ratio_residual']:.3f} | {s['dilation_mm']:.2f} | {s['energy_ratio_max']:.3g} |\n")
+    print(open(os.path.join(out, "summary.md")).read())
+    print(f"study: figures and tables in {out}")
+
+
+def main():
+    ap = argparse.ArgumentParser(description="direct shear plots and study")
+    sub = ap.add_subparsers(dest="command", required=True)
+    a = sub.add_parser("model")
+    a.add_argument("run")
+    a.add_argument("scenario")
+    b = sub.add_parser("study")
+    b.add_argument("--tsuchi", default=os.path.join(ROOT, "build", "bin", "tsuchi"))
+    b.add_argument("--out", default=os.path.join(ROOT, "results", "direct_shear"))
+    b.add_argument("--scenarios", default=os.path.join(ROOT, "share", "scenarios", "direct_shear"))
+    b.add_argument("--jobs", type=int, default=2)
+    args = ap.parse_args()
+    if args.command == "model":
+        _, _, s = plot_model(args.run, args.scenario, os.path.basename(os.path.normpath(args.run)))
+        print(json.dumps(s, indent=1))
+        print(f"direct_shear: figures in {args.run}")
+    else:
+        study(args)
+
+
+if __name__ == "__main__":
+    main()

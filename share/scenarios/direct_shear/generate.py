@@ -1,0 +1,162 @@
+#!/usr/bin/env python3
+"""The direct shear scenarios of the seed's study, from one template.
+
+Writes model_<W>x<H>.yaml for the seed's seven specimen sizes (width x height in cm: 30x10,
+30x20, 30x30, 60x20, 60x60, 90x30, 90x90) into this folder, or one model with --model. The
+files committed here are this script's output with the defaults (a test checks that).
+
+The box: a lower half (floor, left and right walls, and a lip on the left under the upper
+soil) held during a damped consolidation stage, then driven along +x at 0.2 m/s x (W / 30 cm)
+for 0.5 s (a travel of W / 3); an upper half (left and right walls, and a lip on the right
+over the lower soil) held throughout. The floor and the lips are long enough for the whole
+travel. A gap between the halves' walls (default a quarter cell) keeps the two halves from
+claiming the same row of nodes at the shear plane. The normal load sigma_n = rho g x 1.0 m is
+a pressure on the top (default) or the seed's loading plate (5 cm thick, density 20 rho).
+
+Usage: generate.py [--model 30x20] [--cell 0.02] [--ppc 2] [--load pressure|plate]
+                   [--cone plane_strain|compression] [--softening] [--out DIR]
+"""
+import argparse
+import math
+import os
+
+SIZES = ["30x10", "30x20", "30x30", "60x20", "60x60", "90x30", "90x90"]
+HERE = os.path.dirname(os.path.abspath(__file__))
+
+# Soil (the scan gives only phi = 33 deg, c = 0): a medium dense sand at 10-30 kPa.
+DENSITY = 1600.0  # kg/m^3
+YOUNGS_MODULUS = 10.0e6  # Pa
+POISSON_RATIO = 0.3
+FRICTION_ANGLE = 33.0  # deg
+G = 9.81
+NORMAL_STRESS = DENSITY * G * 1.0  # the weight of 1.0 m of soil [Pa]
+PLATE_THICKNESS = 0.05  # m
+PLATE_DENSITY = 20 * DENSITY  # kg/m^3: 5 cm of it weighs as 1.0 m of soil
+
+
+def fmt(x):
+    return f"{x:.10g}"
+
+
+def wall(name, corner, edge, normal, extra=""):
+    c = ", ".join(fmt(v) for v in corner)
+    e = ", ".join(fmt(v) for v in edge)
+    n = ", ".join(fmt(v) for v in normal)
+    return f"      - {{name: {name}, type: rigid_wall, corner: [{c}], edge: [{e}], normal: [{n}]{extra}}}\n"
+
+
+def scenario(model, cell, ppc, load, cone, softening):
+    w_cm, h_cm = (int(v) for v in model.split("x"))
+    W, H = w_cm / 100.0, h_cm / 100.0
+    h = cell
+    speed = 0.2 * W / 0.30
+    shear_time = 0.5
+    travel = speed * shear_time
+    gap = 0.25 * h
+    x_l = 2 * h  # left wall of both halves at t = 0
+    x_r = x_l + W
+    # The shear plane lies on a grid line (the walls of the two halves end just short of it,
+    # so that no node row is claimed by both); the floor and the top may then fall between
+    # grid lines (when H / 2 is not a whole number of cells).
+    y_s = math.ceil((2 * h + H / 2) / h - 1e-9) * h
+    y_b = y_s - H / 2  # floor
+    y_t = y_s + H / 2  # top of the soil
+    top = y_t + (PLATE_THICKNESS if load == "plate" else 0.0)
+    extent_x = x_r + travel + 3 * h
+    extent_y = top + 4 * h
+    n_cells = round(extent_x / h), round(extent_y / h)
+    extent_x, extent_y = n_cells[0] * h, n_cells[1] * h
+    ramp = 0.05
+    drive = f", table_time: [0, 0.01], table_velocity_x: [0, {fmt(speed)}]"
+    law = (f"    law: drucker_prager\n    density: {fmt(DENSITY)}\n"
+           f"    youngs_modulus: {fmt(YOUNGS_MODULUS)}\n    poisson_ratio: {fmt(POISSON_RATIO)}\n"
+           f"    friction_angle: {fmt(FRICTION_ANGLE)}\n    dilatancy_angle: 0\n    cohesion: 0\n"
+           f"    cone: {cone}\n")
+    if softening:
+        law += ("    residual_friction_angle: 28\n    softening_start: 0.02\n"
+                "    softening_end: 0.2\n    band_width: 0.02\n")
+    s = f"""# Direct shear, Model {model} (width x height {w_cm} x {h_cm} cm), written by generate.py
+# (edit the template there, not this file). Load: {load}; cone: {cone}; softening: {'on' if softening else 'off'};
+# cell {fmt(h)} m, {ppc} x {ppc} particles per cell. Lower half driven at {fmt(speed)} m/s for {fmt(shear_time)} s.
+tsuchi: 1
+title: direct shear Model {model}
+dimension: 2
+grid:
+  origin: [0, 0]
+  extent: [{fmt(extent_x)}, {fmt(extent_y)}]
+  cell_size: {fmt(h)}
+shape_function: {{type: gimp, variant: uGIMP}}
+materials:
+  - name: sand
+{law}"""
+    if load == "plate":
+        s += (f"  - {{name: plate, law: linear_elastic, density: {fmt(PLATE_DENSITY)}, "
+              f"youngs_modulus: 1.0e9, poisson_ratio: 0.2}}\n")
+    s += f"""bodies:
+  - {{name: specimen, material: sand, particles_per_cell: {ppc}, box: {{min: [{fmt(x_l)}, {fmt(y_b)}], max: [{fmt(x_r)}, {fmt(y_t)}]}}}}
+"""
+    if load == "plate":
+        s += (f"  - {{name: plate, material: plate, particles_per_cell: {ppc}, "
+              f"box: {{min: [{fmt(x_l)}, {fmt(y_t)}], max: [{fmt(x_r)}, {fmt(top)}]}}}}\n")
+    s += "conditions:  # in both stages: the upper half, the load, the probe\n"
+    upper = extent_y - (y_s + gap / 2)
+    s += wall("upper_left", [x_l, y_s + gap / 2], [0, upper], [1, 0])[4:]
+    s += wall("upper_right", [x_r, y_s + gap / 2], [0, upper], [-1, 0])[4:]
+    s += wall("upper_lip", [x_r, y_s + gap / 2], [travel + 2 * h, 0], [0, -1])[4:]
+    s += f"  - {{name: gravity, type: gravity, acceleration: [0, {fmt(-G)}], ramp_time: {fmt(ramp)}}}\n"
+    if load == "pressure":
+        s += (f"  - {{name: pressure, type: traction, traction: [0, {fmt(-NORMAL_STRESS)}], surface: y_max,\n"
+              f"     box_min: [{fmt(x_l)}, {fmt(y_t - h / 2)}], box_max: [{fmt(x_r)}, {fmt(y_t)}], ramp_time: {fmt(ramp)}}}\n")
+    s += (f"  - {{name: probe, type: shear_plane, plane_y: {fmt(y_s)}, x_min: {fmt(x_l)}, "
+          f"x_max: {fmt(x_r)}}}\n")
+    lower = H / 2 - gap / 2
+    floor_corner = [x_l - 2 * h, y_b]
+    floor_edge = [W + travel + 4 * h, 0]
+    lip_corner = [x_l - travel - 2 * h, y_s - gap / 2]
+    lip_edge = [travel + 2 * h, 0]
+    s += f"""stages:
+  - name: consolidation  # the lower half held, damped, until at rest
+    duration: 0.5
+    min_duration: {fmt(2 * ramp)}
+    energy_ratio: 1.0e-4
+    conditions:
+"""
+    s += wall("held_floor", floor_corner, floor_edge, [0, 1], ", contact: no_slip")
+    s += wall("held_left", [x_l, y_b], [0, lower], [1, 0])
+    s += wall("held_right", [x_r, y_b], [0, lower], [-1, 0])
+    s += wall("held_lip", lip_corner, lip_edge, [0, 1])
+    s += "      - {name: damping, type: local_damping, coefficient: 0.7}\n"
+    s += f"""  - name: shearing  # the lower half driven, undamped
+    duration: {fmt(shear_time)}
+    conditions:
+"""
+    s += wall("lower_floor", floor_corner, floor_edge, [0, 1], ", contact: no_slip" + drive)
+    s += wall("lower_left", [x_l, y_b], [0, lower], [1, 0], drive)
+    s += wall("lower_right", [x_r, y_b], [0, lower], [-1, 0], drive)
+    s += wall("lower_lip", lip_corner, lip_edge, [0, 1], drive)
+    s += f"""time: {{courant: 0.5}}
+output: {{field_interval: 0.05, series_interval: 0.002}}
+"""
+    return s
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    ap.add_argument("--model", choices=SIZES, help="one model (default: all seven)")
+    ap.add_argument("--cell", type=float, default=0.02, help="cell size [m]")
+    ap.add_argument("--ppc", type=int, default=2, help="particles per cell per direction")
+    ap.add_argument("--load", choices=["pressure", "plate"], default="pressure")
+    ap.add_argument("--cone", choices=["plane_strain", "compression"], default="plane_strain")
+    ap.add_argument("--softening", action="store_true", help="peak-to-residual softening")
+    ap.add_argument("--out", default=HERE, help="folder to write into")
+    a = ap.parse_args()
+    os.makedirs(a.out, exist_ok=True)
+    for model in [a.model] if a.model else SIZES:
+        path = os.path.join(a.out, f"model_{model}.yaml")
+        with open(path, "w") as f:
+            f.write(scenario(model, a.cell, a.ppc, a.load, a.cone, a.softening))
+        print(path)
+
+
+if __name__ == "__main__":
+    main()

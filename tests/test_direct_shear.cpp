@@ -1,0 +1,107 @@
+// The direct shear scenarios (share/scenarios/direct_shear/, written by generate.py) and the
+// `shear_plane` probe, against statics: the committed files are the generator's output; at
+// the end of consolidation the normal stress on the plane is the load plus the weight of the
+// soil above it, less what the box carries (the side walls by friction, here frictionless:
+// zero; the lower half's lip at the corner node it shares with the plane), within 2 %; and early in
+// shearing the box's shear force over the contact length equals the mean shear stress of the
+// particles on the plane.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "support.hpp"
+
+namespace {
+
+using namespace tsuchi;
+namespace fs = std::filesystem;
+
+std::string slurp(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+std::size_t condition(const Solver<2>& solver, const std::string& name) {
+  for (std::size_t c = 0; c < solver.conditions.size(); ++c)
+    if (solver.condition_names[c] == name) return c;
+  ADD_FAILURE() << "no condition " << name;
+  return 0;
+}
+
+TEST(DirectShear, ScenariosAreTheGeneratorsOutput) {
+  const std::string dir = test::temporary_directory("direct_shear_generated");
+  const std::string command = "python3 " +
+                              test::source_path("share/scenarios/direct_shear/generate.py") +
+                              " --out " + dir + " > /dev/null";
+  ASSERT_EQ(std::system(command.c_str()), 0) << command;
+  int files = 0;
+  for (const auto& f : fs::directory_iterator(dir)) {
+    const std::string committed =
+        test::source_path("share/scenarios/direct_shear/" + f.path().filename().string());
+    EXPECT_EQ(slurp(f.path().string()), slurp(committed))
+        << committed << " differs from generate.py's output: run the script";
+    ++files;
+  }
+  EXPECT_EQ(files, 7);
+}
+
+TEST(DirectShear, NormalStressOnThePlaneAfterConsolidation) {
+  YAML::Node s = test::read_yaml("share/scenarios/direct_shear/model_30x20.yaml");
+  s["stages"][1]["duration"] = 1e-6;  // stop as shearing begins
+  Registry registry;
+  auto sim = test::load(s, "direct_shear/model_30x20.yaml", registry);
+  auto& solver = test::as<2>(*sim).solver;
+  test::as<2>(*sim).run(test::quiet_run());
+  const double L = 0.3, p = 15696, rho = 1600, g = 9.81, above = 0.1;
+  // side friction: the upper walls' tangential (y) forces, carried by the walls, not the plane
+  const double friction = solver.conditions[condition(solver, "upper_left")]->reactions()[1] +
+                          solver.conditions[condition(solver, "upper_right")]->reactions()[1];
+  // and what the lower half's lip holds up at the corner node it shares with the plane
+  const double lip = solver.conditions[condition(solver, "held_lip")]->reactions()[1];
+  const double expected = p + rho * g * above - (friction + lip) / L;
+  const double* probe = solver.conditions[condition(solver, "probe")]->reactions();
+  const double measured = probe[7];  // sigma_n_plane
+  std::printf(
+      "sigma_n on the plane %.1f Pa, load + weight - (friction + lip) / L %.1f Pa "
+      "(%+.2f %%; the lip holds %.1f N/m); left %.1f, centre %.1f, right %.1f Pa\n",
+      measured, expected, 100 * (measured / expected - 1), lip, probe[1], probe[3], probe[5]);
+  EXPECT_NEAR(friction, 0.0, 1e-9 * p * L);  // frictionless walls
+  EXPECT_NEAR(measured, expected, 0.02 * expected);
+}
+
+TEST(DirectShear, BoxForceMatchesThePlaneEarlyInShearing) {
+  YAML::Node s = test::read_yaml("share/scenarios/direct_shear/model_30x20.yaml");
+  s["stages"][1]["duration"] = 0.1;  // 20 mm of travel
+  Registry registry;
+  auto sim = test::load(s, "direct_shear/model_30x20.yaml", registry);
+  auto& solver = test::as<2>(*sim).solver;
+  const std::size_t probe = condition(solver, "probe");
+  const std::size_t left = condition(solver, "upper_left"),
+                    right = condition(solver, "upper_right");
+  double box = 0, plane = 0;
+  int samples = 0;
+  test::as<2>(*sim).run(test::quiet_run(), [&](const Solver<2>& sv) {
+    if (sv.stage() != 1) return;
+    const double* r = sv.conditions[probe]->reactions();
+    const double delta = std::fabs(r[8]);
+    if (delta < 0.005) return;  // past the first 5 mm
+    box += -(sv.conditions[left]->reactions()[0] + sv.conditions[right]->reactions()[0]) /
+           (0.3 - delta);
+    plane += r[6];  // tau_plane
+    ++samples;
+  });
+  box /= samples;
+  plane /= samples;
+  std::printf("mean over 5-20 mm: box tau %.1f Pa, particles on the plane %.1f Pa (%+.2f %%)\n",
+              box, plane, 100 * (box / plane - 1));
+  ASSERT_GT(samples, 100);
+  EXPECT_NEAR(box, plane, 0.05 * plane);
+}
+
+}  // namespace
