@@ -27,7 +27,7 @@ std::string slurp(const std::string& path) {
   return s.str();
 }
 
-std::size_t condition(const Solver<2>& solver, const std::string& name) {
+std::size_t condition(const Solver<2>& solver, const std::string& name) {  // by name
   for (std::size_t c = 0; c < solver.conditions.size(); ++c)
     if (solver.condition_names[c] == name) return c;
   ADD_FAILURE() << "no condition " << name;
@@ -57,20 +57,25 @@ TEST(DirectShear, NormalStressOnThePlaneAfterConsolidation) {
   Registry registry;
   auto sim = test::load(s, "direct_shear/model_30x20.yaml", registry);
   auto& solver = test::as<2>(*sim).solver;
-  test::as<2>(*sim).run(test::quiet_run());
   const double L = 0.3, p = 15696, rho = 1600, g = 9.81, above = 0.1;
-  // side friction: the upper walls' tangential (y) forces, carried by the walls, not the plane
-  const double friction = solver.conditions[condition(solver, "upper_left")]->reactions()[1] +
-                          solver.conditions[condition(solver, "upper_right")]->reactions()[1];
-  // and what the lower half's lip holds up at the corner node it shares with the plane
-  const double lip = solver.conditions[condition(solver, "held_lip")]->reactions()[1];
-  const double expected = p + rho * g * above - (friction + lip) / L;
-  const double* probe = solver.conditions[condition(solver, "probe")]->reactions();
+  double carried = 0.0, friction = 0.0, probe[8] = {};
+  test::as<2>(*sim).run(test::quiet_run(), [&](const Solver<2>& sv) {
+    if (sv.stage() != 0) return;  // the state at the end of consolidation
+    // What the box carries: the side walls by friction (their y forces; here frictionless)
+    // and the lower half's lip (its y force).
+    friction = sv.conditions[condition(sv, "upper_left")]->reactions()[1] +
+               sv.conditions[condition(sv, "upper_right")]->reactions()[1];
+    carried = friction + sv.conditions[condition(sv, "held_lip")]->reactions()[1];
+    const double* r = sv.conditions[condition(sv, "probe")]->reactions();
+    for (int k = 0; k < 8; ++k) probe[k] = r[k];
+  });
+  (void)solver;
+  const double expected = p + rho * g * above - carried / L;
   const double measured = probe[7];  // sigma_n_plane
-  std::printf(
-      "sigma_n on the plane %.1f Pa, load + weight - (friction + lip) / L %.1f Pa "
-      "(%+.2f %%; the lip holds %.1f N/m); left %.1f, centre %.1f, right %.1f Pa\n",
-      measured, expected, 100 * (measured / expected - 1), lip, probe[1], probe[3], probe[5]);
+  std::printf("sigma_n on the plane %.1f Pa, load + weight - carried by the box / L %.1f Pa "
+              "(%+.2f %%; the box carries %.2f N/m); left %.1f, centre %.1f, right %.1f Pa\n",
+              measured, expected, 100 * (measured / expected - 1), carried, probe[1], probe[3],
+              probe[5]);
   EXPECT_NEAR(friction, 0.0, 1e-9 * p * L);  // frictionless walls
   EXPECT_NEAR(measured, expected, 0.02 * expected);
 }

@@ -15,8 +15,11 @@ using namespace tsuchi;
 Particles<2> run_with_threads(int threads, int& used, const std::string& shape) {
   omp_set_num_threads(threads);
   YAML::Node s = test::read_yaml("share/scenarios/verification/colliding_disks.yaml");
-  s["time"]["duration"] = 2.0;  // through the collision
-  if (shape == "cpGIMP") {
+  s["time"]["duration"] = 2.0;           // through the collision
+  if (shape == "linear+cell_average") {  // the volumetric averaging's cell sums too
+    s["shape_function"] = "linear";
+    s["volumetric_strain"] = "cell_average";
+  } else if (shape == "cpGIMP") {
     s["shape_function"] = YAML::Node(YAML::NodeType::Map);
     s["shape_function"]["type"] = "gimp";
     s["shape_function"]["variant"] = "cpGIMP";
@@ -57,6 +60,7 @@ TEST_P(Threads, OneAndTwoThreadsGiveBitIdenticalResults) {
   EXPECT_FALSE(same_bits(one.position, one.reference_position));
 }
 
-INSTANTIATE_TEST_SUITE_P(ShapeFunctions, Threads, ::testing::Values("linear", "cpGIMP", "bspline"));
+INSTANTIATE_TEST_SUITE_P(ShapeFunctions, Threads,
+                         ::testing::Values("linear", "cpGIMP", "bspline", "linear+cell_average"));
 
 }  // namespace

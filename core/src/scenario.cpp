@@ -139,6 +139,8 @@ class Builder {
     sim->file = file_;
     sim->title = title_;
     solver.scheme = read_scheme(top);
+    solver.cell_averaged_volumetric_strain =
+        top.choice("volumetric_strain", {"particle", "cell_average"}, "particle") == "cell_average";
     read_grid<Dim>(top, solver.grid.geometry, solver.remove_leaving_particles);
     read_shape<Dim>(top, solver);
     std::vector<MaterialSpec> materials = read_materials(top);
@@ -150,8 +152,9 @@ class Builder {
     solver.courant = sim->time.courant;
     solver.fixed_dt = sim->time.dt;
     read_output(top, sim->output, sim->time);
-    top.finish({"tsuchi", "title", "dimension", "plugin_path", "scheme", "grid", "shape_function",
-                "materials", "bodies", "conditions", "stages", "time", "output"});
+    top.finish({"tsuchi", "title", "dimension", "plugin_path", "scheme", "volumetric_strain",
+                "grid", "shape_function", "materials", "bodies", "conditions", "stages", "time",
+                "output"});
     YAML::Emitter out;
     out << top.resolved();
     sim->resolved_yaml = std::string(out.c_str()) + "\n";

@@ -534,9 +534,54 @@ void Solver<Dim>::remap_velocity() {
   compute_nodal_velocity();
 }
 
+// The volumetric strain increment tr(L) dt of every particle, averaged over the particles of
+// each cell (weighted by volume); volumetric_correction_[p] = cell mean - own. The cell sums
+// are taken in particle order: the same whatever the number of threads.
+template <int Dim>
+void Solver<Dim>::average_volumetric_strain(double dt) {
+  const int S = stencils.nodes_per_particle;
+  const GridGeometry<Dim>& g = grid.geometry;
+  volumetric_correction_.resize(particles.count);
+  Index cells = 1;
+  for (int d = 0; d < Dim; ++d) cells *= g.cells[d];
+  cell_volume_.assign(cells, 0.0);
+  cell_volumetric_.assign(cells, 0.0);
+  std::vector<double>& e = volumetric_correction_;
+#pragma omp parallel for schedule(static) if (parallel_)
+  for (Index p = 0; p < particles.count; ++p) {
+    double trace = 0.0;
+    for (int j = 0; j < S; ++j) {
+      const Index k = p * S + j;
+      const double* v = &grid.velocity[static_cast<Index>(stencils.node[k]) * Dim];
+      const double* grad = &stencils.gradient[k * Dim];
+      for (int a = 0; a < Dim; ++a) trace += v[a] * grad[a];
+    }
+    e[p] = trace * dt;
+  }
+  auto cell_of = [&](Index p) {
+    Index c = 0;
+    for (int d = Dim - 1; d >= 0; --d) {
+      const double xi = (particles.position[p * Dim + d] - g.origin[d]) / g.cell_size;
+      c = c * g.cells[d] + std::clamp<Index>(static_cast<Index>(std::floor(xi)), 0, g.cells[d] - 1);
+    }
+    return c;
+  };
+  for (Index p = 0; p < particles.count; ++p) {
+    const Index c = cell_of(p);
+    cell_volume_[c] += particles.volume[p];
+    cell_volumetric_[c] += particles.volume[p] * e[p];
+  }
+#pragma omp parallel for schedule(static) if (parallel_)
+  for (Index p = 0; p < particles.count; ++p) {
+    const Index c = cell_of(p);
+    e[p] = cell_volumetric_[c] / cell_volume_[c] - e[p];
+  }
+}
+
 template <int Dim>
 void Solver<Dim>::update_stress(double dt) {
   PhaseTimer timer(phase_seconds_[kStressPhase]);
+  if (cell_averaged_volumetric_strain) average_volumetric_strain(dt);
   const int S = stencils.nodes_per_particle;
   const auto& chunks = chunks_;
   if (omp_get_max_threads() > scratch_threads_) {
@@ -565,6 +610,8 @@ void Solver<Dim>::update_stress(double dt) {
       double* de = &strain_increment[i * kVoigt];  // eq. 67
       double* w = &rotation[i * kSpin];
       strain_and_rotation_increments(L, dt, de, w);
+      if (cell_averaged_volumetric_strain)  // in-plane only in 2-D: eps_zz stays 0
+        for (int a = 0; a < Dim; ++a) de[a] += volumetric_correction_[p] / Dim;
       double* sv = &particles.stress[p * kVoigt];
       rotate_stress_jaumann(sv, w);  // objective rate, applied before the law
       for (int k = 0; k < kVoigt; ++k) stress_before[i * kVoigt + k] = sv[k];

@@ -3,6 +3,8 @@
 
   direct_shear.py model RUN_DIR SCENARIO   plots of one run (the seed's figures 2.2.1-5 and -6,
                                            dilatancy, shear-band snapshots) and summary.json
+  direct_shear.py compare OUT.png LABEL=RUN_DIR=SCENARIO ...
+                                           tau / sigma_n against displacement of several runs
   direct_shear.py study [--tsuchi PATH] [--out DIR] [--jobs 2] [--scenarios DIR]
                                            runs the seven models of share/scenarios/direct_shear,
                                            plots each, writes summary.md / summary.csv and a
@@ -178,9 +180,27 @@ def study(args):
     print(f"study: figures and tables in {out}")
 
 
+def compare(out, runs):
+    fig, ax = plt.subplots(figsize=(8, 4.5))
+    lines = ["| run | peak τ/σn | δ at peak [mm] | residual τ/σn | residual on the plane | dilation [mm] |",
+             "| --- | --- | --- | --- | --- | --- |"]
+    for item in runs:
+        label, run, scenario = item.rsplit("=", 2)
+        geo, r, s = analyse(run, scenario)
+        d = np.abs(r["probe.displacement"])
+        ax.plot(d * 1e3, r["shear_force"] / (geo["L"] - d) / geo["sigma_n"], lw=1, label=label)
+        lines.append(f"| {label} | {s['peak_ratio']:.3f} | {s['displacement_at_peak_mm']:.1f} | {s['residual_ratio']:.3f} | "
+                     f"{s['plane_ratio_residual']:.3f} | {s['dilation_mm']:.2f} |")
+    finish(fig, ax, out, "horizontal displacement δ [mm]", "τ / σn (area-corrected τ)")
+    print("\n".join(lines))
+
+
 def main():
     ap = argparse.ArgumentParser(description="direct shear plots and study")
     sub = ap.add_subparsers(dest="command", required=True)
+    c = sub.add_parser("compare")
+    c.add_argument("out")
+    c.add_argument("runs", nargs="+")
     a = sub.add_parser("model")
     a.add_argument("run")
     a.add_argument("scenario")
@@ -190,7 +210,9 @@ def main():
     b.add_argument("--scenarios", default=os.path.join(ROOT, "share", "scenarios", "direct_shear"))
     b.add_argument("--jobs", type=int, default=2)
     args = ap.parse_args()
-    if args.command == "model":
+    if args.command == "compare":
+        compare(args.out, args.runs)
+    elif args.command == "model":
         _, _, s = plot_model(args.run, args.scenario, os.path.basename(os.path.normpath(args.run)))
         print(json.dumps(s, indent=1))
         print(f"direct_shear: figures in {args.run}")

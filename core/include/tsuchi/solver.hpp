@@ -47,6 +47,10 @@ class Solver {
   double fixed_dt = 0.0;  // > 0: use this time step instead [s]
   // Models with fewer particles run every phase on one thread (no OpenMP overhead).
   Index min_parallel_particles = 8192;
+  // Against volumetric locking: replace the volumetric part of each particle's strain
+  // increment by the volume-weighted mean over the particles in its cell (a B-bar-type
+  // projection, docs/theory.md), before the constitutive law sees it.
+  bool cell_averaged_volumetric_strain = false;
   // A particle that leaves the grid stops the run (RunError naming it), or, when this is set,
   // is removed (logged with its material and position).
   bool remove_leaving_particles = false;
@@ -90,10 +94,11 @@ class Solver {
   void map_to_grid(bool mass, bool momentum, bool force);  // eqs. 60, 61a
   void compute_nodal_velocity();                           // v_i = (m v)_i / m_i
   void apply_conditions(Hook hook, double dt);
-  void update_grid(double dt);       // eqs. 62-63
-  void update_particles(double dt);  // eqs. 64-65
-  void remap_velocity();             // eq. 66
-  void update_stress(double dt);     // eqs. 67-70
+  void update_grid(double dt);                // eqs. 62-63
+  void update_particles(double dt);           // eqs. 64-65
+  void remap_velocity();                      // eq. 66
+  void average_volumetric_strain(double dt);  // the volumetric correction per particle
+  void update_stress(double dt);              // eqs. 67-70
 
   struct Chunk {  // a batch for one constitutive-law call
     int material;
@@ -101,14 +106,16 @@ class Solver {
   };
   std::vector<Chunk> chunks_;
   int strip_axis_ = 0;
-  int strip_width_ = 1;                    // cells per strip
-  std::vector<Index> strip_begin_;         // particles of strip s: sorted_[strip_begin_[s] ..)
-  std::vector<Index> sorted_;              // particle indices sorted by strip (stable)
-  static constexpr Index kBinBlocks = 64;  // particle blocks of the parallel counting sort
-  std::vector<Index> bin_counts_;          // kBinBlocks x strips
-  std::vector<double> scratch_;            // per-thread work arrays for the stress update
-  std::vector<double> material_modulus_;   // current max wave modulus per material [Pa]
-  std::vector<double> chunk_modulus_;      // per chunk, reduced in a fixed order
+  int strip_width_ = 1;                        // cells per strip
+  std::vector<Index> strip_begin_;             // particles of strip s: sorted_[strip_begin_[s] ..)
+  std::vector<Index> sorted_;                  // particle indices sorted by strip (stable)
+  static constexpr Index kBinBlocks = 64;      // particle blocks of the parallel counting sort
+  std::vector<Index> bin_counts_;              // kBinBlocks x strips
+  std::vector<double> scratch_;                // per-thread work arrays for the stress update
+  std::vector<double> volumetric_correction_;  // per particle (cell averaging only)
+  std::vector<double> cell_volume_, cell_volumetric_;  // per cell (cell averaging only)
+  std::vector<double> material_modulus_;               // current max wave modulus per material [Pa]
+  std::vector<double> chunk_modulus_;                  // per chunk, reduced in a fixed order
   std::vector<Index> chunk_failure_;
   std::vector<std::exception_ptr> chunk_errors_;  // exceptions of law calls, per chunk
   std::vector<std::exception_ptr> shape_errors_;  // exceptions of shape calls, per block

@@ -9,8 +9,10 @@ The box: a lower half (floor, left and right walls, and a lip on the left under 
 soil) held during a damped consolidation stage, then driven along +x at 0.2 m/s x (W / 30 cm)
 for 0.5 s (a travel of W / 3); an upper half (left and right walls, and a lip on the right
 over the lower soil) held throughout. The floor and the lips are long enough for the whole
-travel. A gap between the halves' walls (default a quarter cell) keeps the two halves from
-claiming the same row of nodes at the shear plane. The normal load sigma_n = rho g x 1.0 m is
+travel. The shear plane lies on a grid line. At the plane, the walls the soil moves away from
+(the upper half's left wall, the lower half's right wall) reach it and keep the soil in; the
+two that would drag the other half's soil through the shared row of nodes (the lower half's
+left wall, the upper half's right wall) end a quarter cell short of it. The normal load sigma_n = rho g x 1.0 m is
 a pressure on the top (default) or the seed's loading plate (5 cm thick, density 20 rho).
 
 Usage: generate.py [--model 30x20] [--cell 0.02] [--ppc 2] [--load pressure|plate]
@@ -91,7 +93,7 @@ materials:
 {law}"""
     if load == "plate":
         s += (f"  - {{name: plate, law: linear_elastic, density: {fmt(PLATE_DENSITY)}, "
-              f"youngs_modulus: 1.0e9, poisson_ratio: 0.2}}\n")
+              f"youngs_modulus: 1.0e8, poisson_ratio: 0.2}}\n")
     s += f"""bodies:
   - {{name: specimen, material: sand, particles_per_cell: {ppc}, box: {{min: [{fmt(x_l)}, {fmt(y_b)}], max: [{fmt(x_r)}, {fmt(y_t)}]}}}}
 """
@@ -99,10 +101,13 @@ materials:
         s += (f"  - {{name: plate, material: plate, particles_per_cell: {ppc}, "
               f"box: {{min: [{fmt(x_l)}, {fmt(y_t)}], max: [{fmt(x_r)}, {fmt(top)}]}}}}\n")
     s += "conditions:  # in both stages: the upper half, the load, the probe\n"
-    upper = extent_y - (y_s + gap / 2)
-    s += wall("upper_left", [x_l, y_s + gap / 2], [0, upper], [1, 0])[4:]
-    s += wall("upper_right", [x_r, y_s + gap / 2], [0, upper], [-1, 0])[4:]
-    s += wall("upper_lip", [x_r, y_s + gap / 2], [travel + 2 * h, 0], [0, -1])[4:]
+    # Where the soil moves away from a wall at the plane, that wall reaches the plane and
+    # keeps the soil in; where it would drag the other half's soil, it ends gap / 2 short.
+    s += wall("upper_left", [x_l, y_s], [0, extent_y - y_s], [1, 0])[4:]
+    s += wall("upper_right", [x_r, y_s + gap / 2], [0, extent_y - y_s - gap / 2], [-1, 0])[4:]
+    # The lips start half a cell beyond the specimen's ends, so that at rest they hold no node
+    # of the specimen's corners (the soil there rests on soil, not on the box).
+    s += wall("upper_lip", [x_r + h / 2, y_s + gap / 2], [travel + 2 * h, 0], [0, -1])[4:]
     s += f"  - {{name: gravity, type: gravity, acceleration: [0, {fmt(-G)}], ramp_time: {fmt(ramp)}}}\n"
     if load == "pressure":
         s += (f"  - {{name: pressure, type: traction, traction: [0, {fmt(-NORMAL_STRESS)}], surface: y_max,\n"
@@ -113,7 +118,7 @@ materials:
     floor_corner = [x_l - 2 * h, y_b]
     floor_edge = [W + travel + 4 * h, 0]
     lip_corner = [x_l - travel - 2 * h, y_s - gap / 2]
-    lip_edge = [travel + 2 * h, 0]
+    lip_edge = [travel + 1.5 * h, 0]
     s += f"""stages:
   - name: consolidation  # the lower half held, damped, until at rest
     duration: 0.5
@@ -123,7 +128,7 @@ materials:
 """
     s += wall("held_floor", floor_corner, floor_edge, [0, 1], ", contact: no_slip")
     s += wall("held_left", [x_l, y_b], [0, lower], [1, 0])
-    s += wall("held_right", [x_r, y_b], [0, lower], [-1, 0])
+    s += wall("held_right", [x_r, y_b], [0, H / 2], [-1, 0])
     s += wall("held_lip", lip_corner, lip_edge, [0, 1])
     s += "      - {name: damping, type: local_damping, coefficient: 0.7}\n"
     s += f"""  - name: shearing  # the lower half driven, undamped
@@ -132,7 +137,7 @@ materials:
 """
     s += wall("lower_floor", floor_corner, floor_edge, [0, 1], ", contact: no_slip" + drive)
     s += wall("lower_left", [x_l, y_b], [0, lower], [1, 0], drive)
-    s += wall("lower_right", [x_r, y_b], [0, lower], [-1, 0], drive)
+    s += wall("lower_right", [x_r, y_b], [0, H / 2], [-1, 0], drive)
     s += wall("lower_lip", lip_corner, lip_edge, [0, 1], drive)
     s += f"""time: {{courant: 0.5}}
 output: {{field_interval: 0.05, series_interval: 0.002}}
