@@ -72,10 +72,10 @@ TEST(DirectShear, NormalStressOnThePlaneAfterConsolidation) {
   (void)solver;
   const double expected = p + rho * g * above - carried / L;
   const double measured = probe[7];  // sigma_n_plane
-  std::printf("sigma_n on the plane %.1f Pa, load + weight - carried by the box / L %.1f Pa "
-              "(%+.2f %%; the box carries %.2f N/m); left %.1f, centre %.1f, right %.1f Pa\n",
-              measured, expected, 100 * (measured / expected - 1), carried, probe[1], probe[3],
-              probe[5]);
+  std::printf(
+      "sigma_n on the plane %.1f Pa, load + weight - carried by the box / L %.1f Pa "
+      "(%+.2f %%; the box carries %.2f N/m); left %.1f, centre %.1f, right %.1f Pa\n",
+      measured, expected, 100 * (measured / expected - 1), carried, probe[1], probe[3], probe[5]);
   EXPECT_NEAR(friction, 0.0, 1e-9 * p * L);  // frictionless walls
   EXPECT_NEAR(measured, expected, 0.02 * expected);
 }
@@ -107,6 +107,42 @@ TEST(DirectShear, BoxForceMatchesThePlaneEarlyInShearing) {
               box, plane, 100 * (box / plane - 1));
   ASSERT_GT(samples, 100);
   EXPECT_NEAR(box, plane, 0.05 * plane);
+}
+
+}  // namespace
+
+namespace {
+
+// Near-uniform shearing (frictionless side walls, perfect plasticity, h = 0.01 m): at
+// residual the particles on the plane carry tau / sigma_n = sin(phi) cos(psi) /
+// (1 - sin(phi) sin(psi)) (Davis 1968), for the law's plane-strain phi = 33 deg and psi = 0:
+// 0.5446, within 5 %. (The box's own reaction is not used: at residual it disagrees with the
+// plane by 13 %, an open finding in docs/validation/direct-shear.md.)
+TEST(DirectShear, ResidualOnThePlaneIsDavis) {
+  const std::string dir = test::temporary_directory("direct_shear_fine");
+  const std::string command = "python3 " +
+                              test::source_path("share/scenarios/direct_shear/generate.py") +
+                              " --model 30x20 --cell 0.01 --out " + dir + " > /dev/null";
+  ASSERT_EQ(std::system(command.c_str()), 0) << command;
+  YAML::Node s = YAML::LoadFile(dir + "/model_30x20.yaml");
+  Registry registry;
+  auto sim = test::load(s, "direct_shear/model_30x20.yaml", registry);
+  auto& solver = test::as<2>(*sim).solver;
+  const std::size_t probe = condition(solver, "probe");
+  double tau = 0, sigma = 0;
+  int samples = 0;
+  test::as<2>(*sim).run(test::quiet_run(), [&](const Solver<2>& sv) {
+    const double* r = sv.conditions[probe]->reactions();
+    if (sv.stage() != 1 || std::fabs(r[8]) < 0.08) return;  // the last 20 mm of travel
+    tau += r[6];
+    sigma += r[7];
+    ++samples;
+  });
+  const double davis = std::sin(33.0 * 3.14159265358979323846 / 180.0);
+  std::printf("residual on the plane: tau / sigma_n = %.4f (Davis %.4f, %+.2f %%), %d samples\n",
+              tau / sigma, davis, 100 * (tau / sigma / davis - 1), samples);
+  ASSERT_GT(samples, 100);
+  EXPECT_NEAR(tau / sigma, davis, 0.05 * davis);
 }
 
 }  // namespace

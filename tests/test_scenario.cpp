@@ -215,4 +215,60 @@ TEST(Scenario, StageErrorsNameTheirPlace) {
   }
 }
 
+// A geostatic initial stress (bodies[].initial_stress) puts the elastic column in
+// equilibrium with gravity applied at once: sigma_yy = -rho g (H - y), and the column stays
+// at rest (with no initial stress the same column, loaded at once, swings to twice its
+// static deflection). With nu = 0, K0 = 0 keeps the lateral stress zero; a given k0 sets
+// sigma_xx = sigma_zz = k0 sigma_yy; without k0 the default is 1 - sin(phi) of the material.
+TEST(Scenario, GeostaticInitialStress) {
+  const double rho = 1000, g = 9.81, H = 1.0;
+  auto run = [&](bool geostatic, double& worst, double& kinetic) {
+    YAML::Node s = test::read_yaml("share/scenarios/verification/elastic_column.yaml");
+    s["conditions"][3]["ramp_time"] = 0.0;  // gravity at once
+    s["time"]["duration"] = 0.1;            // 2.5 periods
+    if (geostatic) {
+      s["bodies"][0]["initial_stress"]["k0"] = 0.0001;
+      s["bodies"][0]["initial_stress"]["surface"] = H;
+    }
+    Registry registry;
+    auto sim = test::load(s, "verification/elastic_column.yaml", registry);
+    auto& solver = test::as<2>(*sim).solver;
+    if (geostatic) {  // at t = 0, as asked
+      const auto& P = solver.particles;
+      for (Index q = 0; q < P.count; ++q) {
+        const double y = P.position[2 * q + 1];
+        EXPECT_DOUBLE_EQ(P.stress[q * kVoigt + YY], -rho * g * (H - y));
+        EXPECT_DOUBLE_EQ(P.stress[q * kVoigt + XX], 0.0001 * P.stress[q * kVoigt + YY]);
+      }
+    }
+    kinetic = 0.0;
+    test::as<2>(*sim).run(test::quiet_run(), [&](const Solver<2>& sv) {
+      kinetic = std::max(kinetic, global_quantities(sv.particles).kinetic_energy);
+    });
+    worst = 0.0;
+    const auto& P = solver.particles;
+    for (Index q = 0; q < P.count; ++q)
+      worst = std::max(worst, std::fabs(P.stress[q * kVoigt + YY] +
+                                        rho * g * (H - P.reference_position[2 * q + 1])));
+  };
+  double worst_geo, kinetic_geo, worst_plain, kinetic_plain;
+  run(true, worst_geo, kinetic_geo);
+  run(false, worst_plain, kinetic_plain);
+  std::printf(
+      "gravity at once: with the geostatic stress max |sigma_yy error| %.3e of rho g H, "
+      "peak kinetic energy %.3e J/m; without %.3e, %.3e J/m\n",
+      worst_geo / (rho * g * H), kinetic_geo, worst_plain / (rho * g * H), kinetic_plain);
+  EXPECT_LE(worst_geo, 0.03 * rho * g * H);
+  EXPECT_LT(kinetic_geo, 1e-3 * kinetic_plain);
+
+  YAML::Node s = test::read_yaml("share/scenarios/examples/sand_column_collapse.yaml");
+  s["bodies"][0]["initial_stress"]["surface"] = 0.2;
+  Registry registry;
+  auto sim = test::load(s, "examples/sand_column_collapse.yaml", registry);
+  const auto& P = test::as<2>(*sim).solver.particles;
+  const double k0 = 1 - std::sin(33 * 3.14159265358979323846 / 180);
+  EXPECT_DOUBLE_EQ(P.stress[XX], k0 * P.stress[YY]);  // the default: 1 - sin(phi)
+  EXPECT_NE(sim->resolved_yaml.find("k0:"), std::string::npos);
+}
+
 }  // namespace

@@ -59,6 +59,7 @@ struct Region {
 struct MaterialSpec {
   std::string name;
   double density = 0.0;
+  double friction_angle = NAN;  // [deg], when the law has one (for K0 = 1 - sin phi)
   std::unique_ptr<ConstitutiveLaw> law;
 };
 
@@ -70,6 +71,10 @@ struct BodySpec {
   int particles_per_cell = 2;
   std::array<Expression, Dim> velocity;
   SourceLocation where;
+  // Geostatic initial stress (vertical axis y): sigma_yy = -(surcharge + rho g (surface - y)),
+  // the horizontal normal stresses k0 times that.
+  bool geostatic = false;
+  double k0 = 0.0, surface = 0.0, surcharge = 0.0, gravity = 0.0;
 };
 
 template <int Dim>
@@ -241,6 +246,7 @@ class Builder {
       const ParameterSet params =
           read_parameters(m, e.schema, dimension_, "constitutive law '" + e.name + "'");
       spec.law = e.make_law(params);
+      if (params.has("friction_angle")) spec.friction_angle = params.real("friction_angle");
       resolved.push_back(m.resolved());
       materials.push_back(std::move(spec));
     }
@@ -282,8 +288,9 @@ class Builder {
       body.particles_per_cell = static_cast<int>(per_cell);
       read_region<Dim>(b, body.region);
       read_velocity<Dim>(b, body);
+      read_initial_stress<Dim>(b, body, materials[body.material]);
       b.finish({"name", "material", "particles_per_cell", "box", "circle", "sphere", "polygon",
-                "velocity"});
+                "velocity", "initial_stress"});
       resolved.push_back(b.resolved());
       bodies.push_back(std::move(body));
     }
@@ -351,6 +358,33 @@ class Builder {
       out["vertices"] = resolved;
       b.resolved()["polygon"] = out;
     }
+  }
+
+  template <int Dim>
+  void read_initial_stress(MapReader& b, BodySpec<Dim>& body, const MaterialSpec& material) {
+    const YAML::Node node = b.optional_node("initial_stress");
+    if (!node) return;
+    MapReader g(node, file_, b.context() + ".initial_stress");
+    const std::string type = g.choice("type", {"geostatic"}, "geostatic");
+    (void)type;
+    body.geostatic = true;
+    if (g.has("k0")) {
+      body.k0 = g.real("k0");
+    } else if (std::isfinite(material.friction_angle)) {
+      body.k0 = 1.0 - std::sin(material.friction_angle * 3.14159265358979323846 / 180.0);
+      g.resolved()["k0"] = body.k0;
+    } else {
+      g.fail("k0", "give k0: material '" + material.name +
+                       "' has no friction_angle for the default 1 - sin(phi)");
+    }
+    if (!(body.k0 > 0.0)) g.fail("k0", "must be positive");
+    body.surface = g.real("surface");  // the top of the body (or of the soil above it) [m]
+    body.surcharge = g.real("surcharge", 0.0);
+    if (body.surcharge < 0.0) g.fail("surcharge", "must be zero or positive: a pressure [Pa]");
+    body.gravity = g.real("gravity", 9.81);
+    if (body.gravity < 0.0) g.fail("gravity", "must be zero or positive [m/s^2], acting along -y");
+    g.finish({"type", "k0", "surface", "surcharge", "gravity"});
+    b.resolved()["initial_stress"] = g.resolved();
   }
 
   template <int Dim>
@@ -463,6 +497,13 @@ class Builder {
             throw InputError(body.where,
                              "body '" + body.name + "': the initial velocity is not finite at (" +
                                  std::to_string(s.x[0]) + ", " + std::to_string(s.x[1]) + ")");
+        if (body.geostatic) {  // tension positive: compression is negative
+          const double vertical =
+              -(body.surcharge + materials[m].density * body.gravity * (body.surface - s.x[1]));
+          double* sigma = &P.stress[p * kVoigt];
+          sigma[YY] = std::min(vertical, 0.0);
+          sigma[XX] = sigma[ZZ] = body.k0 * sigma[YY];
+        }
         P.density[p] = materials[m].density;
         P.volume[p] = s.volume;
         P.mass[p] = s.volume * materials[m].density;

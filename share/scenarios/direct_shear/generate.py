@@ -16,7 +16,7 @@ left wall, the upper half's right wall) end a quarter cell short of it. The norm
 a pressure on the top (default) or the seed's loading plate (5 cm thick, density 20 rho).
 
 Usage: generate.py [--model 30x20] [--cell 0.02] [--ppc 2] [--load pressure|plate]
-                   [--cone plane_strain|compression] [--softening] [--out DIR]
+                   [--cone plane_strain|compression] [--softening] [--geostatic] [--out DIR]
 """
 import argparse
 import math
@@ -47,7 +47,7 @@ def wall(name, corner, edge, normal, extra=""):
     return f"      - {{name: {name}, type: rigid_wall, corner: [{c}], edge: [{e}], normal: [{n}]{extra}}}\n"
 
 
-def scenario(model, cell, ppc, load, cone, softening):
+def scenario(model, cell, ppc, load, cone, softening, geostatic=False):
     w_cm, h_cm = (int(v) for v in model.split("x"))
     W, H = w_cm / 100.0, h_cm / 100.0
     h = cell
@@ -68,7 +68,7 @@ def scenario(model, cell, ppc, load, cone, softening):
     extent_y = top + 4 * h
     n_cells = round(extent_x / h), round(extent_y / h)
     extent_x, extent_y = n_cells[0] * h, n_cells[1] * h
-    ramp = 0.05
+    ramp = 0.0 if geostatic else 0.05  # with geostatic stresses the loads act at once
     drive = f", table_time: [0, 0.01], table_velocity_x: [0, {fmt(speed)}]"
     law = (f"    law: drucker_prager\n    density: {fmt(DENSITY)}\n"
            f"    youngs_modulus: {fmt(YOUNGS_MODULUS)}\n    poisson_ratio: {fmt(POISSON_RATIO)}\n"
@@ -94,9 +94,15 @@ materials:
     if load == "plate":
         s += (f"  - {{name: plate, law: linear_elastic, density: {fmt(PLATE_DENSITY)}, "
               f"youngs_modulus: 1.0e8, poisson_ratio: 0.2}}\n")
+    initial = ""
+    if geostatic:  # K0 = 1 - sin(phi), the default of initial_stress
+        initial = (f",\n     initial_stress: {{type: geostatic, surface: {fmt(y_t)}, "
+                   f"surcharge: {fmt(NORMAL_STRESS)}, gravity: {fmt(G)}}}")
     s += f"""bodies:
-  - {{name: specimen, material: sand, particles_per_cell: {ppc}, box: {{min: [{fmt(x_l)}, {fmt(y_b)}], max: [{fmt(x_r)}, {fmt(y_t)}]}}}}
+  - {{name: specimen, material: sand, particles_per_cell: {ppc}, box: {{min: [{fmt(x_l)}, {fmt(y_b)}], max: [{fmt(x_r)}, {fmt(y_t)}]}}{initial}}}
 """
+    if load == "plate" and geostatic:
+        raise SystemExit("--geostatic is for --load pressure (the plate has no initial stress)")
     if load == "plate":
         s += (f"  - {{name: plate, material: plate, particles_per_cell: {ppc}, "
               f"box: {{min: [{fmt(x_l)}, {fmt(y_t)}], max: [{fmt(x_r)}, {fmt(top)}]}}}}\n")
@@ -122,7 +128,7 @@ materials:
     s += f"""stages:
   - name: consolidation  # the lower half held, damped, until at rest
     duration: 0.5
-    min_duration: {fmt(2 * ramp)}
+    min_duration: {fmt(max(2 * ramp, 0.05))}
     energy_ratio: 1.0e-4
     conditions:
 """
@@ -153,13 +159,15 @@ def main():
     ap.add_argument("--load", choices=["pressure", "plate"], default="pressure")
     ap.add_argument("--cone", choices=["plane_strain", "compression"], default="plane_strain")
     ap.add_argument("--softening", action="store_true", help="peak-to-residual softening")
+    ap.add_argument("--geostatic", action="store_true",
+                    help="start from geostatic stresses with K0 = 1 - sin(phi) (loads at once)")
     ap.add_argument("--out", default=HERE, help="folder to write into")
     a = ap.parse_args()
     os.makedirs(a.out, exist_ok=True)
     for model in [a.model] if a.model else SIZES:
         path = os.path.join(a.out, f"model_{model}.yaml")
         with open(path, "w") as f:
-            f.write(scenario(model, a.cell, a.ppc, a.load, a.cone, a.softening))
+            f.write(scenario(model, a.cell, a.ppc, a.load, a.cone, a.softening, a.geostatic))
         print(path)
 
 
