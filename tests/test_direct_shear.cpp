@@ -34,12 +34,18 @@ std::size_t condition(const Solver<2>& solver, const std::string& name) {  // by
   return 0;
 }
 
-TEST(DirectShear, ScenariosAreTheGeneratorsOutput) {
-  const std::string dir = test::temporary_directory("direct_shear_generated");
+// Run share/scenarios/direct_shear/generate.py with `options` into a fresh folder; returns it.
+std::string generate(const std::string& name, const std::string& options) {
+  const std::string dir = test::temporary_directory(name);
   const std::string command = "python3 " +
-                              test::source_path("share/scenarios/direct_shear/generate.py") +
-                              " --out " + dir + " > /dev/null";
-  ASSERT_EQ(std::system(command.c_str()), 0) << command;
+                              test::source_path("share/scenarios/direct_shear/generate.py") + " " +
+                              options + " --out " + dir + " > /dev/null";
+  EXPECT_EQ(std::system(command.c_str()), 0) << command;
+  return dir;
+}
+
+TEST(DirectShear, ScenariosAreTheGeneratorsOutput) {
+  const std::string dir = generate("direct_shear_generated", "");
   int files = 0;
   for (const auto& f : fs::directory_iterator(dir)) {
     const std::string committed =
@@ -119,11 +125,7 @@ namespace {
 // 0.5446, within 5 %. (The box's own reaction is not used: at residual it disagrees with the
 // plane by 13 %, an open finding in docs/validation/direct-shear.md.)
 TEST(DirectShear, ResidualOnThePlaneIsDavis) {
-  const std::string dir = test::temporary_directory("direct_shear_fine");
-  const std::string command = "python3 " +
-                              test::source_path("share/scenarios/direct_shear/generate.py") +
-                              " --model 30x20 --cell 0.01 --out " + dir + " > /dev/null";
-  ASSERT_EQ(std::system(command.c_str()), 0) << command;
+  const std::string dir = generate("direct_shear_fine", "--model 30x20 --cell 0.01");
   YAML::Node s = YAML::LoadFile(dir + "/model_30x20.yaml");
   Registry registry;
   auto sim = test::load(s, "direct_shear/model_30x20.yaml", registry);
