@@ -42,6 +42,8 @@ def geometry(scenario):
     with open(scenario) as f:
         s = yaml.safe_load(f)
     conds = {c["name"]: c for c in s["conditions"]}
+    for stage in s.get("stages", []):
+        conds.update({c["name"]: c for c in stage.get("conditions", [])})
     probe = conds["probe"]
     L = probe["x_max"] - probe["x_min"]
     sand = next(m for m in s["materials"] if m["name"] == "sand")
@@ -55,7 +57,8 @@ def geometry(scenario):
         pbox = next(b for b in s["bodies"] if b["name"] == "plate")["box"]
         load = plate["density"] * g * (pbox["max"][1] - pbox["min"][1]) * L
     above = sand["density"] * g * (box["max"][1] - probe["plane_y"]) * L
-    return {"L": L, "H": height, "normal_force": load + above, "sigma_n": (load + above) / L}
+    return {"L": L, "H": height, "normal_force": load + above, "sigma_n": (load + above) / L,
+            "above": above, "constant_volume": "top" in conds}
 
 
 def shearing_rows(run):
@@ -74,7 +77,11 @@ def analyse(run, scenario):
     geo = geometry(scenario)
     r = shearing_rows(run)
     delta = np.abs(r["probe.displacement"])
-    ratio = r["shear_force"] / (geo["L"] - delta) / geo["sigma_n"]
+    if geo["constant_volume"]:  # the normal stress is what the held top carries
+        r["sigma_n"] = (r["top.normal"] + geo["above"]) / geo["L"]
+    else:
+        r["sigma_n"] = np.full_like(delta, geo["sigma_n"])
+    ratio = r["shear_force"] / (geo["L"] - delta) / r["sigma_n"]
     smooth = np.convolve(ratio, np.ones(5) / 5, mode="same")
     travel = delta[-1]
     late = delta >= 0.8 * travel
@@ -87,7 +94,7 @@ def analyse(run, scenario):
         "dilation_mm": float(r["probe.top_displacement"][-1] * 1e3),
         "travel_mm": float(travel * 1e3),
         "energy_ratio_max": float(np.nanmax(r["probe.energy_ratio"])),
-        "sigma_n_kPa": geo["sigma_n"] / 1e3,
+        "sigma_n_kPa": float(r["sigma_n"][-1]) / 1e3,
     }
 
 
@@ -161,7 +168,7 @@ def study(args):
         geo, r, s = plot_model(run, os.path.join(scen, f"model_{m}.yaml"), f"Model {m}")
         rows.append((m, s))
         d = np.abs(r["probe.displacement"])
-        ax.plot(d / geo["L"], r["shear_force"] / (geo["L"] - d) / geo["sigma_n"], lw=1, label=f"Model {m}")
+        ax.plot(d / geo["L"], r["shear_force"] / (geo["L"] - d) / r["sigma_n"], lw=1, label=f"Model {m}")
     finish(fig, ax, os.path.join(out, "size_comparison.png"), "horizontal displacement / width δ/L",
            "τ / σn (area-corrected τ)", "direct shear, seven specimen sizes")
     keys = ["peak_ratio", "displacement_at_peak_mm", "residual_ratio", "plane_ratio_residual", "dilation_mm", "energy_ratio_max"]
@@ -188,7 +195,7 @@ def compare(out, runs):
         label, run, scenario = item.rsplit("=", 2)
         geo, r, s = analyse(run, scenario)
         d = np.abs(r["probe.displacement"])
-        ax.plot(d * 1e3, r["shear_force"] / (geo["L"] - d) / geo["sigma_n"], lw=1, label=label)
+        ax.plot(d * 1e3, r["shear_force"] / (geo["L"] - d) / r["sigma_n"], lw=1, label=label)
         lines.append(f"| {label} | {s['peak_ratio']:.3f} | {s['displacement_at_peak_mm']:.1f} | {s['residual_ratio']:.3f} | "
                      f"{s['plane_ratio_residual']:.3f} | {s['dilation_mm']:.2f} |")
     finish(fig, ax, out, "horizontal displacement δ [mm]", "τ / σn (area-corrected τ)")

@@ -40,7 +40,8 @@ template <int Dim>
 struct WallGroup {
   struct Claim {
     NodeId node;
-    int wall;  // index in walls
+    int wall;            // index in walls
+    bool acted = false;  // the wall held the node in this step's grid update
   };
   std::vector<RigidWall<Dim>*> walls;  // in scenario order
   std::vector<Claim> claims;           // this step, sorted by node then wall
@@ -117,6 +118,7 @@ class RigidWall final : public BoundaryCondition<Dim> {
                                    : Tangential::frictionless;
     friction_ = p.real("friction_coefficient");
     ahead_ = p.real("reach_ahead");
+    place_on_contact_ = p.string("place") == "on_contact";
     if (rule_ == Tangential::coulomb && !(friction_ > 0.0))
       p.fail("friction_coefficient", "give mu > 0 for contact: coulomb");
     if (rule_ != Tangential::coulomb && friction_ > 0.0)
@@ -153,6 +155,7 @@ class RigidWall final : public BoundaryCondition<Dim> {
 
   void apply(Hook hook, StepView<Dim>& view) override {
     context_ = view.context;  // this wall's clock (a wall of a stage runs on the stage's)
+    if (place_on_contact_ && !placed_) place_on_contact(view.particles);
     WallGroup<Dim>& group = *group_;
     // The last active wall of the group resolves them all, once each has seen the step.
     RigidWall* last = nullptr;
@@ -163,10 +166,14 @@ class RigidWall final : public BoundaryCondition<Dim> {
     // the particles without changing their momentum.
     if (hook == kNodalMomentum && view.context.scheme != Scheme::usf) return;
     if (group.claims_step != view.context.step) claim_nodes(group, view);
-    resolve(group, view, hook == kGridVelocity);
+    if (hook == kRemappedVelocity)
+      hold_remapped(group, view);
+    else
+      resolve(group, view, hook == kGridVelocity);
   }
 
   void set_active(bool active) override {
+    if (active && !active_) placed_ = false;  // placed again each time it starts acting
     active_ = active;
     if (!active) std::fill(record_.begin(), record_.begin() + 2 * Dim, 0.0);  // no force now
     if (group_) group_->claims_step = -1;
@@ -264,12 +271,39 @@ class RigidWall final : public BoundaryCondition<Dim> {
     return u;
   }
 
+  // place: on_contact. Move the wall along its normal until it touches the material: the
+  // nearest particle face (centre minus its half-width along n) within the footprint.
+  void place_on_contact(const Particles<Dim>& P) {
+    double nearest = INFINITY;
+    for (Index q = 0; q < P.count; ++q) {
+      Vec<Dim> r{};
+      double reach = 0.0;
+      for (int d = 0; d < Dim; ++d) {
+        r[d] = P.position[q * Dim + d] - corner_[d];
+        reach += std::fabs(normal_[d]) * P.half_width[q * Dim + d];
+      }
+      bool inside = true;
+      for (int e = 0; e < Dim - 1 && inside; ++e) {
+        const double t = dot(r, edge_[e]) / dot(edge_[e], edge_[e]);
+        inside = t >= 0.0 && t <= 1.0;
+      }
+      if (inside) nearest = std::min(nearest, dot(r, normal_) - reach);
+    }
+    if (!std::isfinite(nearest))
+      throw RunError(
+          "rigid wall with place: on_contact: no particle lies within its footprint "
+          "(corner " +
+          format(corner_) + ")");
+    for (int d = 0; d < Dim; ++d) placement_[d] = nearest * normal_[d];
+    placed_ = true;
+  }
+
   // Wall position and velocity for this step: at its end (t + dt), moving with its mean
   // velocity over the step.
   void prepare(const StepContext& c) {
     const Vec<Dim> u0 = displacement(c.time), u1 = displacement(c.time + c.dt);
     for (int d = 0; d < Dim; ++d) {
-      position_[d] = corner_[d] + u1[d];
+      position_[d] = corner_[d] + placement_[d] + u1[d];
       velocity_[d] = (u1[d] - u0[d]) / c.dt;
       record_[Dim + Dim + d] = u1[d];  // displacement_*, after normal and tangential(s)
     }
@@ -306,7 +340,7 @@ class RigidWall final : public BoundaryCondition<Dim> {
           const double s = dot(r, edge_[e]) / dot(edge_[e], edge_[e]);
           inside = s >= -1e-9 && s <= 1.0 + 1e-9;
         }
-        if (inside) group.claims.push_back({n, index});
+        if (inside) group.claims.push_back({n, index, false});
       }
       int d = 0;
       for (; d < Dim && ++ijk[d] > hi[d]; ++d) ijk[d] = lo[d];  // next node of the box
@@ -363,7 +397,7 @@ class RigidWall final : public BoundaryCondition<Dim> {
     if (record)
       for (RigidWall* w : group.walls)
         if (w->active_) std::fill(w->record_.begin(), w->record_.begin() + 2 * Dim, 0);
-    const auto& claims = group.claims;
+    auto& claims = group.claims;
     for (std::size_t begin = 0; begin < claims.size();) {
       std::size_t end = begin;
       while (end < claims.size() && claims[end].node == claims[begin].node) ++end;
@@ -388,6 +422,7 @@ class RigidWall final : public BoundaryCondition<Dim> {
         double change[Dim];
         wall.project(v, best_u, change);
         if (!record) continue;
+        claims[best].acted = true;
         const double m = grid.mass[n];
         for (int d = 0; d < Dim; ++d) {
           grid.acceleration[n * Dim + d] += change[d] / dt;
@@ -406,6 +441,25 @@ class RigidWall final : public BoundaryCondition<Dim> {
     }
   }
 
+  // MUSL: after the re-map (eq. 66) each node a wall held in this step's grid update is held
+  // again, as a two-sided constraint for the rest of the step (its normal relative velocity
+  // set to zero, and for no-slip its tangential one), and no other node is touched: the
+  // strain increment then sees the same contact state the particles moved with. (Projecting
+  // the re-mapped velocities afresh, approach only, let a body held between two walls gain
+  // energy step by step: docs/theory.md.)
+  static void hold_remapped(WallGroup<Dim>& group, StepView<Dim>& view) {
+    for (const auto& claim : group.claims) {
+      if (!claim.acted) continue;
+      const RigidWall& wall = *group.walls[claim.wall];
+      double* v = &view.grid.velocity[static_cast<Index>(claim.node) * Dim];
+      const double u = wall.approach(v);
+      double rel[Dim];
+      for (int d = 0; d < Dim; ++d) rel[d] = v[d] - wall.velocity_[d] - u * wall.normal_[d];
+      const double keep = wall.rule_ == Tangential::no_slip ? 0.0 : 1.0;
+      for (int d = 0; d < Dim; ++d) v[d] = wall.velocity_[d] + keep * rel[d];
+    }
+  }
+
   Vec<Dim> corner_{}, normal_{};
   std::array<Vec<Dim>, Dim - 1> edge_{}, tangent_{};
   Tangential rule_ = Tangential::frictionless;
@@ -421,6 +475,8 @@ class RigidWall final : public BoundaryCondition<Dim> {
       record_{};  // force (Dim), normal, tangential (Dim-1), displacement (Dim)
   const void* grid_key_ = nullptr;
   bool active_ = true;
+  bool place_on_contact_ = false, placed_ = false;
+  Vec<Dim> placement_{};   // shift of the corner by place: on_contact [m]
   StepContext context_{};  // of this step, on this wall's clock
   std::shared_ptr<WallGroup<Dim>> group_;
 };
@@ -441,6 +497,11 @@ Schema schema() {
       .one_of({"frictionless", "coulomb", "no_slip"})
       .fallback(std::string("frictionless"));
   s.real("friction_coefficient", "1", "mu, for contact: coulomb").at_least(0.0).fallback(0.0);
+  s.string("place",
+           "given: at corner; on_contact: moved along its normal to touch the material "
+           "when it starts acting (e.g. a top plate at the consolidated height)")
+      .one_of({"given", "on_contact"})
+      .fallback(std::string("given"));
   s.real("reach_ahead", "cells",
          "nodes in front of the wall closer than this are held with it (docs/theory.md)")
       .at_least(0.0)

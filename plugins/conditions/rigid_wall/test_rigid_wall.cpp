@@ -10,6 +10,7 @@
 #include <functional>
 
 #include "support.hpp"
+#include "tsuchi/output.hpp"
 
 namespace {
 
@@ -479,6 +480,50 @@ time: {duration: 0.2, courant: 0.5}
   // rates along x and z (measured 0.25 %).
   EXPECT_NEAR(p[0] / p[2], 0.75, 0.01 * 0.75);
   EXPECT_NEAR(floor_y / samples, weight, 0.02 * weight);  // on average it carries the weight
+}
+
+}  // namespace
+
+namespace {
+
+// A body held between two walls facing each other (a floor and a fixed top, no gap), launched
+// at 0.1 m/s against the top: the contacts are inelastic at the nodes, so the total energy
+// (kinetic + strain) may only fall. (When the MUSL re-mapped velocities were projected
+// afresh, approach only, this energy grew 7500-fold in 0.3 s; now each node held in the grid
+// update is held through the re-map: docs/theory.md.) (USF, which has no re-map, gains 7.6 %
+// here, its known energy drift: +2.3 % on the colliding disks, docs/validation.md.)
+TEST(RigidWall, BodyBetweenTwoWallsGainsNoEnergy) {
+  for (const char* scheme : {"musl"}) {
+    YAML::Node s = YAML::Load(R"(
+tsuchi: 1
+dimension: 2
+grid: {origin: [0, 0], extent: [0.3, 0.3], cell_size: 0.02}
+shape_function: linear
+materials:
+  - {name: soil, law: linear_elastic, density: 1600, youngs_modulus: 1.0e7, poisson_ratio: 0.3}
+bodies:
+  - {name: block, material: soil, particles_per_cell: 2, box: {min: [0.04, 0.04], max: [0.24, 0.24]},
+     velocity: [0, 0.1]}
+conditions:
+  - {name: floor, type: rigid_wall, corner: [0, 0.04], edge: [0.3, 0], normal: [0, 1]}
+  - {name: top, type: rigid_wall, corner: [0.04, 0.24], edge: [0.2, 0], normal: [0, -1]}
+time: {duration: 0.3, courant: 0.5}
+)");
+    s["scheme"] = scheme;
+    Registry registry;
+    std::unique_ptr<Simulation> sim;
+    double initial = -1.0, highest = 0.0, last = 0.0;
+    run(s, registry, sim, [&](const Solver<2>& sv) {
+      const auto q = global_quantities(sv.particles);
+      last = q.kinetic_energy + q.internal_energy;
+      if (initial < 0) initial = 0.5 * 1600 * 0.2 * 0.2 * 0.1 * 0.1;
+      highest = std::max(highest, last);
+    });
+    std::printf("%s: total energy %.5f J/m at the start, at most %.5f, %.5f at the end\n", scheme,
+                initial, highest, last);
+    EXPECT_LE(highest, 1.001 * initial);
+    EXPECT_GT(last, 0.5 * initial);  // and it did not just stop
+  }
 }
 
 }  // namespace

@@ -16,7 +16,8 @@ left wall, the upper half's right wall) end a quarter cell short of it. The norm
 a pressure on the top (default) or the seed's loading plate (5 cm thick, density 20 rho).
 
 Usage: generate.py [--model 30x20] [--cell 0.02] [--ppc 2] [--load pressure|plate]
-                   [--cone plane_strain|compression] [--softening] [--geostatic] [--out DIR]
+                   [--cone plane_strain|compression] [--softening] [--geostatic]
+                   [--mode constant_pressure|constant_volume] [--out DIR]
 """
 import argparse
 import math
@@ -47,7 +48,7 @@ def wall(name, corner, edge, normal, extra=""):
     return f"      - {{name: {name}, type: rigid_wall, corner: [{c}], edge: [{e}], normal: [{n}]{extra}}}\n"
 
 
-def scenario(model, cell, ppc, load, cone, softening, geostatic=False):
+def scenario(model, cell, ppc, load, cone, softening, geostatic=False, mode="constant_pressure"):
     w_cm, h_cm = (int(v) for v in model.split("x"))
     W, H = w_cm / 100.0, h_cm / 100.0
     h = cell
@@ -101,6 +102,8 @@ materials:
     s += f"""bodies:
   - {{name: specimen, material: sand, particles_per_cell: {ppc}, box: {{min: [{fmt(x_l)}, {fmt(y_b)}], max: [{fmt(x_r)}, {fmt(y_t)}]}}{initial}}}
 """
+    if load == "plate" and mode == "constant_volume":
+        raise SystemExit("--mode constant_volume holds the top with a wall: use --load pressure")
     if load == "plate" and geostatic:
         raise SystemExit("--geostatic is for --load pressure (the plate has no initial stress)")
     if load == "plate":
@@ -115,9 +118,12 @@ materials:
     # of the specimen's corners (the soil there rests on soil, not on the box).
     s += wall("upper_lip", [x_r + h / 2, y_s + gap / 2], [travel + 2 * h, 0], [0, -1])[4:]
     s += f"  - {{name: gravity, type: gravity, acceleration: [0, {fmt(-G)}], ramp_time: {fmt(ramp)}}}\n"
+    pressure = ""
     if load == "pressure":
-        s += (f"  - {{name: pressure, type: traction, traction: [0, {fmt(-NORMAL_STRESS)}], surface: y_max,\n"
-              f"     box_min: [{fmt(x_l)}, {fmt(y_t - h / 2)}], box_max: [{fmt(x_r)}, {fmt(y_t)}], ramp_time: {fmt(ramp)}}}\n")
+        pressure = (f"  - {{name: pressure, type: traction, traction: [0, {fmt(-NORMAL_STRESS)}], surface: y_max,\n"
+                    f"     box_min: [{fmt(x_l)}, {fmt(y_t - h / 2)}], box_max: [{fmt(x_r)}, {fmt(y_t)}], ramp_time: {fmt(ramp)}}}\n")
+    if mode == "constant_pressure":
+        s += pressure
     s += (f"  - {{name: probe, type: shear_plane, plane_y: {fmt(y_s)}, x_min: {fmt(x_l)}, "
           f"x_max: {fmt(x_r)}}}\n")
     lower = H / 2 - gap / 2
@@ -137,6 +143,8 @@ materials:
     s += wall("held_right", [x_r, y_b], [0, H / 2], [-1, 0])
     s += wall("held_lip", lip_corner, lip_edge, [0, 1])
     s += "      - {name: damping, type: local_damping, coefficient: 0.7}\n"
+    if mode == "constant_volume":  # the load acts while consolidating only
+        s += "".join("    " + line + "\n" for line in pressure.splitlines())
     s += f"""  - name: shearing  # the lower half driven, undamped
     duration: {fmt(shear_time)}
     conditions:
@@ -145,6 +153,8 @@ materials:
     s += wall("lower_left", [x_l, y_b], [0, lower], [1, 0], drive)
     s += wall("lower_right", [x_r, y_b], [0, H / 2], [-1, 0], drive)
     s += wall("lower_lip", lip_corner, lip_edge, [0, 1], drive)
+    if mode == "constant_volume":  # JGS 0561: the top held at its consolidated height
+        s += wall("top", [x_l, y_t + h], [W, 0], [0, -1], ", place: on_contact")
     s += f"""time: {{courant: 0.5}}
 output: {{field_interval: 0.05, series_interval: 0.002}}
 """
@@ -159,6 +169,9 @@ def main():
     ap.add_argument("--load", choices=["pressure", "plate"], default="pressure")
     ap.add_argument("--cone", choices=["plane_strain", "compression"], default="plane_strain")
     ap.add_argument("--softening", action="store_true", help="peak-to-residual softening")
+    ap.add_argument("--mode", choices=["constant_pressure", "constant_volume"],
+                    default="constant_pressure",
+                    help="JGS 0560 (the load stays) or JGS 0561 (the top's height is held)")
     ap.add_argument("--geostatic", action="store_true",
                     help="start from geostatic stresses with K0 = 1 - sin(phi) (loads at once)")
     ap.add_argument("--out", default=HERE, help="folder to write into")
@@ -167,7 +180,8 @@ def main():
     for model in [a.model] if a.model else SIZES:
         path = os.path.join(a.out, f"model_{model}.yaml")
         with open(path, "w") as f:
-            f.write(scenario(model, a.cell, a.ppc, a.load, a.cone, a.softening, a.geostatic))
+            f.write(scenario(model, a.cell, a.ppc, a.load, a.cone, a.softening, a.geostatic,
+                             a.mode))
         print(path)
 
 
