@@ -73,6 +73,28 @@ def shearing_rows(run):
     return out
 
 
+def band_thickness(run, scenario):
+    """Thickness of the shear band at the end [m]: the height over which the equivalent plastic
+    strain of the particles in the middle third of the plane exceeds half its peak."""
+    with open(scenario) as f:
+        s = yaml.safe_load(f)
+    probe = next(c for c in s["conditions"] if c["name"] == "probe")
+    files = sorted(glob.glob(os.path.join(run, "fields_*.h5")))
+    import h5py
+
+    with h5py.File(files[-1], "r") as h5:
+        x = h5["position"][:]
+        e = np.nan_to_num(h5["state_equivalent_plastic_strain"][:])
+    L = probe["x_max"] - probe["x_min"]
+    mid = (x[:, 0] > probe["x_min"] + L / 3) & (x[:, 0] < probe["x_max"] - L / 3)
+    if not np.any(mid) or e[mid].max() <= 0:
+        return float("nan")
+    y, ep = x[mid, 1], e[mid]
+    inside = y[ep >= 0.5 * ep.max()]
+    spacing = np.min(np.diff(np.unique(np.round(y, 6)))) if len(np.unique(np.round(y, 6))) > 1 else 0.0
+    return float(inside.max() - inside.min() + spacing)
+
+
 def analyse(run, scenario):
     geo = geometry(scenario)
     r = shearing_rows(run)
@@ -95,6 +117,7 @@ def analyse(run, scenario):
         "travel_mm": float(travel * 1e3),
         "energy_ratio_max": float(np.nanmax(r["probe.energy_ratio"])),
         "sigma_n_kPa": float(r["sigma_n"][-1]) / 1e3,
+        "band_thickness_mm": band_thickness(run, scenario) * 1e3,
     }
 
 
@@ -171,18 +194,19 @@ def study(args):
         ax.plot(d / geo["L"], r["shear_force"] / (geo["L"] - d) / r["sigma_n"], lw=1, label=f"Model {m}")
     finish(fig, ax, os.path.join(out, "size_comparison.png"), "horizontal displacement / width δ/L",
            "τ / σn (area-corrected τ)", "direct shear, seven specimen sizes")
-    keys = ["peak_ratio", "displacement_at_peak_mm", "residual_ratio", "plane_ratio_residual", "dilation_mm", "energy_ratio_max"]
+    keys = ["peak_ratio", "displacement_at_peak_mm", "residual_ratio", "plane_ratio_residual", "dilation_mm",
+            "band_thickness_mm", "energy_ratio_max"]
     with open(os.path.join(out, "summary.csv"), "w") as f:
         f.write("model," + ",".join(keys) + "\n")
         for m, s in rows:
             f.write(m + "," + ",".join(f"{s[k]:.6g}" for k in keys) + "\n")
     with open(os.path.join(out, "summary.md"), "w") as f:
         f.write(f"Seven models in {wall:.1f} s of wall time ({args.jobs} at a time).\n\n")
-        f.write("| model | peak τ/σn | δ at peak [mm] | residual τ/σn | residual on the plane (particles) | dilation of the top [mm] | max E_kin/E_strain |\n")
-        f.write("| --- | --- | --- | --- | --- | --- | --- |\n")
+        f.write("| model | peak τ/σn | δ at peak [mm] | residual τ/σn | residual on the plane (particles) | dilation of the top [mm] | band thickness [mm] | max E_kin/E_strain |\n")
+        f.write("| --- | --- | --- | --- | --- | --- | --- | --- |\n")
         for m, s in rows:
             f.write(f"| {m} | {s['peak_ratio']:.3f} | {s['displacement_at_peak_mm']:.1f} | {s['residual_ratio']:.3f} | "
-                    f"{s['plane_ratio_residual']:.3f} | {s['dilation_mm']:.2f} | {s['energy_ratio_max']:.3g} |\n")
+                    f"{s['plane_ratio_residual']:.3f} | {s['dilation_mm']:.2f} | {s['band_thickness_mm']:.0f} | {s['energy_ratio_max']:.3g} |\n")
     print(open(os.path.join(out, "summary.md")).read())
     print(f"study: figures and tables in {out}")
 
