@@ -17,7 +17,7 @@ a pressure on the top (default) or the seed's loading plate (5 cm thick, density
 
 Usage: generate.py [--model 30x20] [--cell 0.02] [--ppc 2] [--load pressure|plate]
                    [--cone plane_strain|compression] [--softening] [--geostatic]
-                   [--mode constant_pressure|constant_volume] [--out DIR]
+                   [--mode constant_pressure|constant_volume] [--drive-ramp 0.01] [--out DIR]
 """
 import argparse
 import math
@@ -48,7 +48,8 @@ def wall(name, corner, edge, normal, extra=""):
     return f"      - {{name: {name}, type: rigid_wall, corner: [{c}], edge: [{e}], normal: [{n}]{extra}}}\n"
 
 
-def scenario(model, cell, ppc, load, cone, softening, geostatic=False, mode="constant_pressure"):
+def scenario(model, cell, ppc, load, cone, softening, geostatic=False, mode="constant_pressure",
+             drive_ramp=0.01):
     w_cm, h_cm = (int(v) for v in model.split("x"))
     W, H = w_cm / 100.0, h_cm / 100.0
     h = cell
@@ -70,7 +71,7 @@ def scenario(model, cell, ppc, load, cone, softening, geostatic=False, mode="con
     n_cells = round(extent_x / h), round(extent_y / h)
     extent_x, extent_y = n_cells[0] * h, n_cells[1] * h
     ramp = 0.0 if geostatic else 0.05  # with geostatic stresses the loads act at once
-    drive = f", table_time: [0, 0.01], table_velocity_x: [0, {fmt(speed)}]"
+    drive = f", table_time: [0, {fmt(drive_ramp)}], table_velocity_x: [0, {fmt(speed)}]"
     law = (f"    law: drucker_prager\n    density: {fmt(DENSITY)}\n"
            f"    youngs_modulus: {fmt(YOUNGS_MODULUS)}\n    poisson_ratio: {fmt(POISSON_RATIO)}\n"
            f"    friction_angle: {fmt(FRICTION_ANGLE)}\n    dilatancy_angle: 0\n    cohesion: 0\n"
@@ -172,6 +173,8 @@ def main():
     ap.add_argument("--mode", choices=["constant_pressure", "constant_volume"],
                     default="constant_pressure",
                     help="JGS 0560 (the load stays) or JGS 0561 (the top's height is held)")
+    ap.add_argument("--drive-ramp", type=float, default=0.01,
+                    help="time over which the drive reaches its speed [s]")
     ap.add_argument("--geostatic", action="store_true",
                     help="start from geostatic stresses with K0 = 1 - sin(phi) (loads at once)")
     ap.add_argument("--out", default=HERE, help="folder to write into")
@@ -181,7 +184,7 @@ def main():
         path = os.path.join(a.out, f"model_{model}.yaml")
         with open(path, "w") as f:
             f.write(scenario(model, a.cell, a.ppc, a.load, a.cone, a.softening, a.geostatic,
-                             a.mode))
+                             a.mode, a.drive_ramp))
         print(path)
 
 
