@@ -67,3 +67,16 @@ add_subdirectory(apps)
 if(TSUCHI_BUILD_TESTS)
   add_subdirectory(tests)
 endif()
+
+# The CMake package for out-of-tree plugins: find_package(Tsuchi) after `cmake --install`.
+include(CMakePackageConfigHelpers)
+set(TSUCHI_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/Tsuchi)
+install(EXPORT TsuchiTargets NAMESPACE tsuchi:: DESTINATION ${TSUCHI_CMAKE_DIR})
+configure_package_config_file(share/cmake/TsuchiConfig.cmake.in
+  ${PROJECT_BINARY_DIR}/TsuchiConfig.cmake INSTALL_DESTINATION ${TSUCHI_CMAKE_DIR})
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/TsuchiConfigVersion.cmake
+  COMPATIBILITY SameMinorVersion)
+install(FILES ${PROJECT_BINARY_DIR}/TsuchiConfig.cmake ${PROJECT_BINARY_DIR}/TsuchiConfigVersion.cmake
+  share/cmake/TsuchiPlugin.cmake DESTINATION ${TSUCHI_CMAKE_DIR})
+install(DIRECTORY share/plots DESTINATION ${CMAKE_INSTALL_DATADIR}/tsuchi
+  FILES_MATCHING PATTERN "*.py")

@@ -83,8 +83,13 @@ int element_test(const std::vector<std::string>& args) {
   const auto files = run_element_test_file(file, out, registry);
   for (const std::string& csv : files) spdlog::info("wrote {}", csv);
   // PNG plots (stress-strain, p-q, s-t) with Debian's python3-matplotlib, when present.
-  const std::filesystem::path script =
-      std::filesystem::path(TSUCHI_SHARE_DIR) / "plots" / "plot_element_test.py";
+  // The script installed beside the app (<prefix>/share/tsuchi/plots), else the source tree's.
+  std::error_code ec;
+  const std::filesystem::path exe = std::filesystem::read_symlink("/proc/self/exe", ec);
+  std::filesystem::path script =
+      exe.parent_path().parent_path() / "share" / "tsuchi" / "plots" / "plot_element_test.py";
+  if (ec || !std::filesystem::exists(script))
+    script = std::filesystem::path(TSUCHI_SHARE_DIR) / "plots" / "plot_element_test.py";
   if (plot && !files.empty() && std::filesystem::exists(script) &&
       std::filesystem::exists("/usr/bin/python3")) {
     const std::string dir = std::filesystem::path(files.front()).parent_path().string();

@@ -19,5 +19,6 @@ target_link_libraries(tsuchi
   PRIVATE tsuchi_warnings yaml-cpp spdlog::spdlog Eigen3::Eigen ${HDF5_C_LIBRARIES} ${CMAKE_DL_LIBS})
 target_include_directories(tsuchi PRIVATE ${HDF5_C_INCLUDE_DIRS})
 set_target_properties(tsuchi PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
-install(TARGETS tsuchi LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+set_target_properties(tsuchi PROPERTIES EXPORT_NAME core)  # tsuchi::core, as in this tree
+install(TARGETS tsuchi EXPORT TsuchiTargets LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(DIRECTORY include/tsuchi DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})

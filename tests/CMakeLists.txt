@@ -36,3 +36,9 @@ tsuchi_add_plugin(test_other_mode SOURCES plugins/other_mode.cpp NO_INSTALL
                   OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/plugins/other_mode)
 target_compile_options(tsuchi_test_other_mode PRIVATE $<IF:$<CONFIG:Debug>,-DNDEBUG,-UNDEBUG>)
 add_dependencies(test_plugin_loading tsuchi_test_other_mode)
+
+# Out-of-tree plugins: install into a temporary prefix, build share/examples/undrained_clay
+# against it with find_package(Tsuchi), run its scenario (needs the whole build first).
+add_test(NAME OutOfTree.ExampleLawBuildsAgainstTheInstalledTsuchi
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_out_of_tree.sh ${PROJECT_BINARY_DIR}
+                 ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/out_of_tree)

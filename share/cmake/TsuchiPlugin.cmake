@@ -1,6 +1,8 @@
-# tsuchi_add_plugin(<name> SOURCES <files...>)
-# Builds libtsuchi_<name>.so, a Tsuchi plugin, into the plugin directory that the loader
-# searches (lib/tsuchi/plugins beside libtsuchi.so) and installs it there.
+# tsuchi_add_plugin(<name> SOURCES <files...> [NO_INSTALL] [OUTPUT_DIRECTORY dir])
+# Builds libtsuchi_<name>.so, a Tsuchi plugin, and installs it into lib/tsuchi/plugins (where
+# the loader looks beside libtsuchi.so). In Tsuchi's own build it goes to the build tree's
+# plugin directory; in a project that found Tsuchi with find_package, to that project's build
+# folder (use it with TSUCHI_PLUGIN_PATH, or install it into Tsuchi's prefix).
 function(tsuchi_add_plugin name)
   cmake_parse_arguments(ARG "NO_INSTALL" "OUTPUT_DIRECTORY" "SOURCES" ${ARGN})
   if(NOT ARG_SOURCES)
@@ -13,7 +15,14 @@ function(tsuchi_add_plugin name)
     target_link_libraries(${target} PRIVATE tsuchi_warnings)
   endif()
   if(NOT ARG_OUTPUT_DIRECTORY)
-    set(ARG_OUTPUT_DIRECTORY ${TSUCHI_PLUGIN_OUTPUT_DIRECTORY})
+    if(TSUCHI_PLUGIN_OUTPUT_DIRECTORY)
+      set(ARG_OUTPUT_DIRECTORY ${TSUCHI_PLUGIN_OUTPUT_DIRECTORY})
+    else()
+      set(ARG_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+    endif()
+  endif()
+  if(NOT CMAKE_INSTALL_LIBDIR)
+    include(GNUInstallDirs)
   endif()
   set_target_properties(${target} PROPERTIES
     PREFIX "lib"

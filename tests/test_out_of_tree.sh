@@ -1,0 +1,35 @@
+#!/usr/bin/env bash
+# Out-of-tree plugins, as share/examples/undrained_clay/README.md tells a third party: install
+# this build of Tsuchi into a temporary prefix, build the example law against it with
+# find_package(Tsuchi), and run its scenario with the installed app. Physics: a vertical cut
+# in undrained clay stands below Taylor's critical height H_c = 3.83 s_u / (rho g) = 2.17 m
+# and fails above it: in 1 s the 1.5 m cut's face moves < 2 cm, the 3 m cut's > 30 cm.
+# Usage: test_out_of_tree.sh BUILD_DIR SOURCE_DIR WORK_DIR
+set -euo pipefail
+build=$1 source=$2 work=$3
+rm -rf "$work" && mkdir -p "$work"
+cmake --install "$build" --prefix "$work/prefix" > "$work/install.log"
+example="$source/share/examples/undrained_clay"
+cmake -S "$example" -B "$work/clay" -DCMAKE_PREFIX_PATH="$work/prefix" -DCMAKE_BUILD_TYPE=Release \
+  > "$work/configure.log"
+cmake --build "$work/clay" > "$work/build.log"
+test -f "$work/clay/libtsuchi_undrained_clay.so"
+export TSUCHI_PLUGIN_PATH="$work/clay" OMP_NUM_THREADS=1
+"$work/prefix/bin/tsuchi" plugins | grep "undrained_clay - Example out-of-tree law" > /dev/null
+"$work/prefix/bin/tsuchi" run "$example/slope.yaml" --out "$work/tall" --quiet
+sed 's/max: \[3, 3\]/max: [3, 1.5]/' "$example/slope.yaml" > "$work/low.yaml"
+"$work/prefix/bin/tsuchi" run "$work/low.yaml" --out "$work/low" --quiet
+/usr/bin/python3 - "$work" <<'PY'
+import glob, sys
+import h5py
+work = sys.argv[1]
+def runout(run):
+    last = sorted(glob.glob(f"{work}/{run}/fields_*.h5"))[-1]
+    with h5py.File(last, "r") as h5:
+        return float(h5["position"][:, 0].max() + h5["half_width"][:, 0].max())
+tall, low = runout("tall"), runout("low")
+print(f"out-of-tree undrained_clay: 3 m cut runs out to {tall:.2f} m, 1.5 m cut to {low:.3f} m (face at 3 m)")
+assert tall > 3.3, "the 3 m cut (above Taylor's 2.17 m) should fail"
+assert low < 3.02, "the 1.5 m cut (below Taylor's 2.17 m) should stand"
+PY
+echo "out-of-tree plugin: built against the installed Tsuchi and ran"
