@@ -13,7 +13,7 @@ import h5py
 import matplotlib
 import numpy as np
 import yaml
-from tsuchi_plots import read_csv
+from tsuchi_plots import finish, read_csv
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
@@ -218,12 +218,7 @@ def disks(tsuchi, work, figures):
         note = "completed" if rc == 0 else f"stopped at t = {s['time'][-1]:.3g} s (exit {rc})"
         lines.append(f"| {scheme.upper()} | {100 * end:+.2f} % at t = {s['time'][-1]:.3g} s | {note} |")
     ax.set_ylim(0, 2)
-    ax.set_xlabel("time [s]")
-    ax.set_ylabel("energy / initial total energy")
-    ax.legend(fontsize=8)
-    ax.grid(alpha=0.3)
-    fig.tight_layout()
-    fig.savefig(os.path.join(figures, "colliding_disks.png"), dpi=110)
+    finish(fig, ax, os.path.join(figures, "colliding_disks.png"), "time [s]", "energy / initial total energy")
     return lines
 
 
@@ -256,13 +251,8 @@ def walls(tsuchi, work, figures):
     b.plot(delta * 1e3, r["driven_wall.normal"], "k-", lw=0.8, label="driven wall")
     b.plot(delta * 1e3, r["fixed_wall.normal"], "b--", lw=0.8, label="fixed wall")
     b.plot(delta * 1e3, E / (1 - nu**2) * delta / L * H, "r:", lw=2, label="E/(1-nu^2) delta/L H")
-    b.set_xlabel("wall displacement [mm]")
-    b.set_ylabel("normal reaction [N/m]")
-    b.set_title("elastic block squeezed by a driven wall")
-    b.legend(fontsize=8)
-    b.grid(alpha=0.3)
-    fig.tight_layout()
-    fig.savefig(os.path.join(figures, "rigid_walls.png"), dpi=110)
+    finish(fig, b, os.path.join(figures, "rigid_walls.png"), "wall displacement [mm]", "normal reaction [N/m]",
+           "elastic block squeezed by a driven wall")
     end = r["driven_wall.normal"][-1] / (E / (1 - nu**2) * delta[-1] / L * H) - 1
     lines.append(f"| driven wall | reaction at delta = {delta[-1] * 1e3:.2f} mm | {100 * end:+.2f} % of theory |")
     return lines

@@ -51,6 +51,20 @@ Vec<2> applied_force(const Solver<2>& solver) {
   return f;
 }
 
+// A 2-D model of one elastic body on a grid of 0.02 m cells with linear shape functions:
+// the grid's extent, the material's {density, E, nu}, the body's box (and any further body
+// keys), then the scenario's other blocks (conditions, time) as YAML text.
+YAML::Node one_body(const std::string& extent, const std::string& material, const std::string& body,
+                    const std::string& rest) {
+  return YAML::Load("tsuchi: 1\ndimension: 2\ngrid: {origin: [0, 0], extent: " + extent +
+                    ", cell_size: 0.02}\nshape_function: linear\nmaterials:\n"
+                    "  - {name: soil, law: linear_elastic, " +
+                    material +
+                    "}\nbodies:\n"
+                    "  - {name: block, material: soil, " +
+                    body + "}\n" + rest);
+}
+
 // A block launched at v0 on a floor with friction mu decelerates at mu g and stops after
 // v0^2 / (2 mu g); on a frictionless floor it keeps its momentum.
 TEST(RigidWall, BlockSlidingOnAFrictionalFloor) {
@@ -145,15 +159,9 @@ TEST(RigidWall, DrivenWallSqueezesAnElasticBlock) {
 // p w + weight and each side wall the integral of sigma_xx.
 TEST(RigidWall, PressureAndGravityInAFrictionlessBox) {
   const double p = 10e3, rho = 2000, E = 1e7, nu = 0.3, w = 0.16, H = 0.16, h = 0.02;
-  YAML::Node s = YAML::Load(R"(
-tsuchi: 1
-dimension: 2
-grid: {origin: [0, 0], extent: [0.24, 0.24], cell_size: 0.02}
-shape_function: linear
-materials:
-  - {name: soil, law: linear_elastic, density: 2000, youngs_modulus: 1.0e7, poisson_ratio: 0.3}
-bodies:
-  - {name: block, material: soil, particles_per_cell: 2, box: {min: [0.04, 0.04], max: [0.20, 0.20]}}
+  YAML::Node s =
+      one_body("[0.24, 0.24]", "density: 2000, youngs_modulus: 1.0e7, poisson_ratio: 0.3",
+               "particles_per_cell: 2, box: {min: [0.04, 0.04], max: [0.20, 0.20]}", R"(
 conditions:
   - {name: floor, type: rigid_wall, corner: [0, 0.04], edge: [0.24, 0], normal: [0, 1]}
   - {name: left, type: rigid_wall, corner: [0.04, 0], edge: [0, 0.24], normal: [1, 0]}
@@ -363,15 +371,9 @@ time: {duration: 0.6, courant: 0.5}
 // of a cell and claims the node ahead), 5 % with reach_ahead = 1.
 TEST(RigidWall, WallCrossingNodeColumns) {
   for (const double reach_ahead : {0.5, 1.0}) {
-    YAML::Node s = YAML::Load(R"(
-tsuchi: 1
-dimension: 2
-grid: {origin: [0, 0], extent: [0.6, 0.24], cell_size: 0.02}
-shape_function: linear
-materials:
-  - {name: block, law: linear_elastic, density: 2000, youngs_modulus: 5.0e7, poisson_ratio: 0.25}
-bodies:
-  - {name: block, material: block, particles_per_cell: 2, box: {min: [0.04, 0.04], max: [0.20, 0.12]}}
+    YAML::Node s =
+        one_body("[0.6, 0.24]", "density: 2000, youngs_modulus: 5.0e7, poisson_ratio: 0.25",
+                 "particles_per_cell: 2, box: {min: [0.04, 0.04], max: [0.20, 0.12]}", R"(
 conditions:
   - {name: floor, type: rigid_wall, corner: [0, 0.04], edge: [0.6, 0], normal: [0, 1]}
   - {name: pusher, type: rigid_wall, corner: [0.04, 0.0], edge: [0, 0.24], normal: [1, 0]}
@@ -494,16 +496,10 @@ namespace {
 // here, its known energy drift: +2.3 % on the colliding disks, docs/validation.md.)
 TEST(RigidWall, BodyBetweenTwoWallsGainsNoEnergy) {
   for (const char* scheme : {"musl"}) {
-    YAML::Node s = YAML::Load(R"(
-tsuchi: 1
-dimension: 2
-grid: {origin: [0, 0], extent: [0.3, 0.3], cell_size: 0.02}
-shape_function: linear
-materials:
-  - {name: soil, law: linear_elastic, density: 1600, youngs_modulus: 1.0e7, poisson_ratio: 0.3}
-bodies:
-  - {name: block, material: soil, particles_per_cell: 2, box: {min: [0.04, 0.04], max: [0.24, 0.24]},
-     velocity: [0, 0.1]}
+    YAML::Node s = one_body(
+        "[0.3, 0.3]", "density: 1600, youngs_modulus: 1.0e7, poisson_ratio: 0.3",
+        "particles_per_cell: 2, box: {min: [0.04, 0.04], max: [0.24, 0.24]}, velocity: [0, 0.1]",
+        R"(
 conditions:
   - {name: floor, type: rigid_wall, corner: [0, 0.04], edge: [0.3, 0], normal: [0, 1]}
   - {name: top, type: rigid_wall, corner: [0.04, 0.24], edge: [0.2, 0], normal: [0, -1]}
