@@ -42,3 +42,9 @@ add_dependencies(test_plugin_loading tsuchi_test_other_mode)
 add_test(NAME OutOfTree.ExampleLawBuildsAgainstTheInstalledTsuchi
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_out_of_tree.sh ${PROJECT_BINARY_DIR}
                  ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/out_of_tree)
+
+# Regression guard for the benchmark (issue 8): the smallest case runs once in every CI build
+# and prints its figures; no timing is asserted.
+add_test(NAME Bench.SmallestCaseRuns
+         COMMAND $<TARGET_FILE:tsuchi_app> bench --particles 20000 --steps 5 --threads 1,2)
+set_tests_properties(Bench.SmallestCaseRuns PROPERTIES PASS_REGULAR_EXPRESSION "M particle-steps/s")
