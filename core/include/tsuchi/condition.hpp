@@ -7,6 +7,7 @@
 
 #include "tsuchi/grid.hpp"
 #include "tsuchi/particles.hpp"
+#include "tsuchi/schema.hpp"
 #include "tsuchi/shape.hpp"
 
 namespace tsuchi {
@@ -40,6 +41,16 @@ std::vector<std::string> force_component_names() {
 inline double half_cosine_ramp(double t, double ramp_time) {
   if (ramp_time <= 0.0 || t >= ramp_time) return 1.0;
   return 0.5 * (1.0 - std::cos(3.14159265358979323846 * t / ramp_time));
+}
+
+// Declares `ramp_time` [s] (>= 0, default 0: at once) for a load that rises with
+// half_cosine_ramp; `what` names the load in the doc line.
+inline void add_ramp_time_parameter(Schema& schema, const std::string& what) {
+  schema
+      .real("ramp_time", "s",
+            "time over which " + what + " rises from zero (half-cosine); 0 = at once")
+      .at_least(0.0)
+      .fallback(0.0);
 }
 
 template <int Dim>

@@ -49,9 +49,7 @@ Schema schema() {
   Schema s;
   s.real_list("acceleration", "m/s^2", "gravitational acceleration vector, e.g. [0, -9.81]")
       .length(-1);
-  s.real("ramp_time", "s", "time over which gravity rises from zero (half-cosine); 0 = at once")
-      .at_least(0.0)
-      .fallback(0.0);
+  add_ramp_time_parameter(s, "gravity");
   return s;
 }
 

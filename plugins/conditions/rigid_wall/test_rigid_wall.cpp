@@ -267,16 +267,7 @@ time: {duration: 0.2, courant: 0.5}
 // approaches fastest, so the result does not depend on the order the walls are listed in, no
 // particle crosses either wall, and the fixed wall takes no force from the driven nodes.
 TEST(RigidWall, SharedNodesFollowTheWallThatHolds) {
-  const char* text = R"(
-tsuchi: 1
-dimension: 2
-grid: {origin: [0, 0], extent: [0.3, 0.28], cell_size: 0.02}
-shape_function: linear
-materials:
-  - {name: soil, law: linear_elastic, density: 1800, youngs_modulus: 2.0e6, poisson_ratio: 0.3}
-bodies:
-  - {name: block, material: soil, particles_per_cell: 2, box: {min: [0.06, 0.04], max: [0.22, 0.2]},
-     velocity: [-0.2, 0]}
+  const std::string rest = R"(
 conditions:
   - {name: lower, type: rigid_wall, corner: [0.06, 0], edge: [0, 0.12], normal: [1, 0],
      velocity: [0.1, 0]}
@@ -284,7 +275,11 @@ conditions:
 time: {duration: 0.1, courant: 0.5}
 )";
   auto run_order = [&](bool swapped, std::vector<double>& upper_force, double& worst_crossing) {
-    YAML::Node s = YAML::Load(text);
+    YAML::Node s =
+        one_body("[0.3, 0.28]", "density: 1800, youngs_modulus: 2.0e6, poisson_ratio: 0.3",
+                 "particles_per_cell: 2, box: {min: [0.06, 0.04], max: [0.22, 0.2]}, "
+                 "velocity: [-0.2, 0]",
+                 rest);
     if (swapped) {
       YAML::Node first = YAML::Clone(s["conditions"][0]);
       s["conditions"][0] = YAML::Clone(s["conditions"][1]);
@@ -327,15 +322,9 @@ TEST(RigidWall, WallBetweenGridLines) {
   for (const double f : {0.0, 0.25, 0.5, 0.75}) {
     for (const bool dropped : {false, true}) {
       const double h = 0.02, wall = 0.04 + f * h, bottom = dropped ? wall + 0.03 : wall;
-      YAML::Node s = YAML::Load(R"(
-tsuchi: 1
-dimension: 2
-grid: {origin: [0, 0], extent: [0.3, 0.3], cell_size: 0.02}
-shape_function: linear
-materials:
-  - {name: block, law: linear_elastic, density: 2000, youngs_modulus: 5.0e6, poisson_ratio: 0.25}
-bodies:
-  - {name: block, material: block, particles_per_cell: 4, box: {min: [0.06, 0], max: [0.22, 0]}}
+      YAML::Node s =
+          one_body("[0.3, 0.3]", "density: 2000, youngs_modulus: 5.0e6, poisson_ratio: 0.25",
+                   "particles_per_cell: 4, box: {min: [0.06, 0], max: [0.22, 0]}", R"(
 conditions:
   - {name: floor, type: rigid_wall, corner: [0, 0], edge: [0.3, 0], normal: [0, 1]}
   - {name: gravity, type: gravity, acceleration: [0, -9.81]}

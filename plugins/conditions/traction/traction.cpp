@@ -106,9 +106,7 @@ Schema schema() {
       .one_of({"x_min", "x_max", "y_min", "y_max", "z_min", "z_max"});
   s.real_list("box_min", "m", "lower corner of the box holding the surface particles").length(-1);
   s.real_list("box_max", "m", "upper corner of that box").length(-1);
-  s.real("ramp_time", "s", "time over which the traction rises from zero (half-cosine)")
-      .at_least(0.0)
-      .fallback(0.0);
+  add_ramp_time_parameter(s, "the traction");
   return s;
 }
 
