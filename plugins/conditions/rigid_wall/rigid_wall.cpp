@@ -356,134 +356,132 @@ class RigidWall final : public BoundaryCondition<Dim> {
       wall.prepare(wall.context_);
       wall.collect_claims(static_cast<int>(w), view, group);
     }
-    // (node, wall) pairs are unique: an unstable sort on both gives one order, without the
-    // buffer a stable sort would allocate every step
+    // (node, wall) pairs are unique: sorting on both gives one order, without the buffer a
+    // stable sort would allocate every step
     std::sort(group.claims.begin(), group.claims.end(), [](const auto& a, const auto& b) {
       return a.node != b.node ? a.node < b.node : a.wall < b.wall;
     });
-  });
-  group.claims_step = view.context.step;
-}
-
-// Normal relative velocity of v to this wall (< 0: approaching).
-double
-approach(const double* v) const {
-  double u = 0.0;
-  for (int d = 0; d < Dim; ++d) u += (v[d] - velocity_[d]) * normal_[d];
-  return u;
-}
-
-// Remove the approach u (< 0) of v and apply the tangential rule; returns dv in `change`.
-void project(double* v, double u, double* change) const {
-  double rel[Dim];
-  for (int d = 0; d < Dim; ++d) rel[d] = v[d] - velocity_[d] - u * normal_[d];  // tangential
-  double scale = 1.0;  // kept fraction of the tangential relative velocity
-  if (rule_ == Tangential::no_slip) {
-    scale = 0.0;
-  } else if (rule_ == Tangential::coulomb) {
-    double slip = 0.0;
-    for (int d = 0; d < Dim; ++d) slip += rel[d] * rel[d];
-    slip = std::sqrt(slip);
-    const double limit = friction_ * (-u);  // |tangential impulse| <= mu |normal impulse|
-    scale = slip <= limit ? 0.0 : 1.0 - limit / slip;
+    group.claims_step = view.context.step;
   }
-  for (int d = 0; d < Dim; ++d) {
-    const double target = velocity_[d] + scale * rel[d];
-    change[d] = target - v[d];
-    v[d] = target;
-  }
-}
 
-// Enforce every wall of the group on the nodal velocities; in the grid update also keep the
-// accelerations consistent (eq. 65 uses them) and record the forces.
-static void resolve(WallGroup<Dim>& group, StepView<Dim>& view, bool record) {
-  Grid<Dim>& grid = view.grid;
-  const double dt = view.context.dt;
-  if (record)
-    for (RigidWall* w : group.walls)
-      if (w->active_) std::fill(w->record_.begin(), w->record_.begin() + 2 * Dim, 0);
-  auto& claims = group.claims;
-  for (std::size_t begin = 0; begin < claims.size();) {
-    std::size_t end = begin;
-    while (end < claims.size() && claims[end].node == claims[begin].node) ++end;
-    const Index n = claims[begin].node;
-    double* v = &grid.velocity[n * Dim];
-    // Repeatedly let the wall the node approaches fastest act, until it approaches none
-    // (a later projection can make it approach an earlier wall again: walls at an acute
-    // angle, or friction). Walls at right angles or parallel settle in one pass each.
-    const std::size_t rounds = 4 * (end - begin);
-    for (std::size_t round = 0; round < rounds; ++round) {
-      int best = -1;
-      double best_u = -1e-14;  // [m/s]: a round-off approach left by a projection is none
-      for (std::size_t k = begin; k < end; ++k) {
-        const double u = group.walls[claims[k].wall]->approach(v);
-        if (u < best_u) {
-          best_u = u;
-          best = static_cast<int>(k);
+  // Normal relative velocity of v to this wall (< 0: approaching).
+  double approach(const double* v) const {
+    double u = 0.0;
+    for (int d = 0; d < Dim; ++d) u += (v[d] - velocity_[d]) * normal_[d];
+    return u;
+  }
+
+  // Remove the approach u (< 0) of v and apply the tangential rule; returns dv in `change`.
+  void project(double* v, double u, double* change) const {
+    double rel[Dim];
+    for (int d = 0; d < Dim; ++d) rel[d] = v[d] - velocity_[d] - u * normal_[d];  // tangential
+    double scale = 1.0;  // kept fraction of the tangential relative velocity
+    if (rule_ == Tangential::no_slip) {
+      scale = 0.0;
+    } else if (rule_ == Tangential::coulomb) {
+      double slip = 0.0;
+      for (int d = 0; d < Dim; ++d) slip += rel[d] * rel[d];
+      slip = std::sqrt(slip);
+      const double limit = friction_ * (-u);  // |tangential impulse| <= mu |normal impulse|
+      scale = slip <= limit ? 0.0 : 1.0 - limit / slip;
+    }
+    for (int d = 0; d < Dim; ++d) {
+      const double target = velocity_[d] + scale * rel[d];
+      change[d] = target - v[d];
+      v[d] = target;
+    }
+  }
+
+  // Enforce every wall of the group on the nodal velocities; in the grid update also keep the
+  // accelerations consistent (eq. 65 uses them) and record the forces.
+  static void resolve(WallGroup<Dim>& group, StepView<Dim>& view, bool record) {
+    Grid<Dim>& grid = view.grid;
+    const double dt = view.context.dt;
+    if (record)
+      for (RigidWall* w : group.walls)
+        if (w->active_) std::fill(w->record_.begin(), w->record_.begin() + 2 * Dim, 0);
+    auto& claims = group.claims;
+    for (std::size_t begin = 0; begin < claims.size();) {
+      std::size_t end = begin;
+      while (end < claims.size() && claims[end].node == claims[begin].node) ++end;
+      const Index n = claims[begin].node;
+      double* v = &grid.velocity[n * Dim];
+      // Repeatedly let the wall the node approaches fastest act, until it approaches none
+      // (a later projection can make it approach an earlier wall again: walls at an acute
+      // angle, or friction). Walls at right angles or parallel settle in one pass each.
+      const std::size_t rounds = 4 * (end - begin);
+      for (std::size_t round = 0; round < rounds; ++round) {
+        int best = -1;
+        double best_u = -1e-14;  // [m/s]: a round-off approach left by a projection is none
+        for (std::size_t k = begin; k < end; ++k) {
+          const double u = group.walls[claims[k].wall]->approach(v);
+          if (u < best_u) {
+            best_u = u;
+            best = static_cast<int>(k);
+          }
+        }
+        if (best < 0) break;
+        RigidWall& wall = *group.walls[claims[best].wall];
+        double change[Dim];
+        wall.project(v, best_u, change);
+        if (!record) continue;
+        claims[best].acted = true;
+        const double m = grid.mass[n];
+        for (int d = 0; d < Dim; ++d) {
+          grid.acceleration[n * Dim + d] += change[d] / dt;
+          wall.force_[d] += m * change[d] / dt;
         }
       }
-      if (best < 0) break;
-      RigidWall& wall = *group.walls[claims[best].wall];
-      double change[Dim];
-      wall.project(v, best_u, change);
-      if (!record) continue;
-      claims[best].acted = true;
-      const double m = grid.mass[n];
-      for (int d = 0; d < Dim; ++d) {
-        grid.acceleration[n * Dim + d] += change[d] / dt;
-        wall.force_[d] += m * change[d] / dt;
-      }
+      begin = end;
     }
-    begin = end;
+    if (!record) return;
+    for (RigidWall* w : group.walls) {
+      if (!w->active_) continue;
+      for (int d = 0; d < Dim; ++d) w->record_[d] = w->force_[d];
+      w->record_[Dim] = dot(w->force_, w->normal_);
+      for (int e = 0; e < Dim - 1; ++e) w->record_[Dim + 1 + e] = dot(w->force_, w->tangent_[e]);
+      w->force_.fill(0.0);
+    }
   }
-  if (!record) return;
-  for (RigidWall* w : group.walls) {
-    if (!w->active_) continue;
-    for (int d = 0; d < Dim; ++d) w->record_[d] = w->force_[d];
-    w->record_[Dim] = dot(w->force_, w->normal_);
-    for (int e = 0; e < Dim - 1; ++e) w->record_[Dim + 1 + e] = dot(w->force_, w->tangent_[e]);
-    w->force_.fill(0.0);
-  }
-}
 
-// MUSL: after the re-map (eq. 66) each node a wall held in this step's grid update is held
-// again, as a two-sided constraint for the rest of the step (its normal relative velocity
-// set to zero, and for no-slip its tangential one), and no other node is touched: the
-// strain increment then sees the same contact state the particles moved with. (Projecting
-// the re-mapped velocities afresh, approach only, let a body held between two walls gain
-// energy step by step: docs/theory.md.)
-static void hold_remapped(WallGroup<Dim>& group, StepView<Dim>& view) {
-  for (const auto& claim : group.claims) {
-    if (!claim.acted) continue;
-    const RigidWall& wall = *group.walls[claim.wall];
-    double* v = &view.grid.velocity[static_cast<Index>(claim.node) * Dim];
-    const double u = wall.approach(v);
-    double rel[Dim];
-    for (int d = 0; d < Dim; ++d) rel[d] = v[d] - wall.velocity_[d] - u * wall.normal_[d];
-    const double keep = wall.rule_ == Tangential::no_slip ? 0.0 : 1.0;
-    for (int d = 0; d < Dim; ++d) v[d] = wall.velocity_[d] + keep * rel[d];
+  // MUSL: after the re-map (eq. 66) each node a wall held in this step's grid update is held
+  // again, as a two-sided constraint for the rest of the step (its normal relative velocity
+  // set to zero, and for no-slip its tangential one), and no other node is touched: the
+  // strain increment then sees the same contact state the particles moved with. (Projecting
+  // the re-mapped velocities afresh, approach only, let a body held between two walls gain
+  // energy step by step: docs/theory.md.)
+  static void hold_remapped(WallGroup<Dim>& group, StepView<Dim>& view) {
+    for (const auto& claim : group.claims) {
+      if (!claim.acted) continue;
+      const RigidWall& wall = *group.walls[claim.wall];
+      double* v = &view.grid.velocity[static_cast<Index>(claim.node) * Dim];
+      const double u = wall.approach(v);
+      double rel[Dim];
+      for (int d = 0; d < Dim; ++d) rel[d] = v[d] - wall.velocity_[d] - u * wall.normal_[d];
+      const double keep = wall.rule_ == Tangential::no_slip ? 0.0 : 1.0;
+      for (int d = 0; d < Dim; ++d) v[d] = wall.velocity_[d] + keep * rel[d];
+    }
   }
-}
 
-Vec<Dim> corner_{}, normal_{};
-std::array<Vec<Dim>, Dim - 1> edge_{}, tangent_{};
-Tangential rule_ = Tangential::frictionless;
-double friction_ = 0.0;
-double ahead_ = 0.5;  // nodes in front of the wall closer than this [cells] are claimed
-Vec<Dim> constant_velocity_{};
-std::vector<double> table_time_;
-std::array<std::vector<double>, 3> table_velocity_;
-// This step:
-Vec<Dim> position_{}, velocity_{};  // of the corner at t + dt; mean velocity over the step
-Vec<Dim> force_{};                  // being summed
-std::array<double, 3 * Dim>
-    record_{};  // force (Dim), normal, tangential (Dim-1), displacement (Dim)
-const void* grid_key_ = nullptr;
-bool active_ = true;
-bool place_on_contact_ = false, placed_ = false;
-Vec<Dim> placement_{};   // shift of the corner by place: on_contact [m]
-StepContext context_{};  // of this step, on this wall's clock
-std::shared_ptr<WallGroup<Dim>> group_;
+  Vec<Dim> corner_{}, normal_{};
+  std::array<Vec<Dim>, Dim - 1> edge_{}, tangent_{};
+  Tangential rule_ = Tangential::frictionless;
+  double friction_ = 0.0;
+  double ahead_ = 0.5;  // nodes in front of the wall closer than this [cells] are claimed
+  Vec<Dim> constant_velocity_{};
+  std::vector<double> table_time_;
+  std::array<std::vector<double>, 3> table_velocity_;
+  // This step:
+  Vec<Dim> position_{}, velocity_{};  // of the corner at t + dt; mean velocity over the step
+  Vec<Dim> force_{};                  // being summed
+  std::array<double, 3 * Dim>
+      record_{};  // force (Dim), normal, tangential (Dim-1), displacement (Dim)
+  const void* grid_key_ = nullptr;
+  bool active_ = true;
+  bool place_on_contact_ = false, placed_ = false;
+  Vec<Dim> placement_{};   // shift of the corner by place: on_contact [m]
+  StepContext context_{};  // of this step, on this wall's clock
+  std::shared_ptr<WallGroup<Dim>> group_;
 };
 
 Schema schema() {
