@@ -4,7 +4,8 @@
 // soil above it, less what the box carries (the side walls by friction, here frictionless:
 // zero; the lower half's lip at the corner node it shares with the plane), within 2 %; the box's
 // shear force over the contact length equals the mean shear stress of the particles on the
-// plane (5 %) early in shearing, and at residual in a wide model; and near-uniform shearing
+// plane (5 %) early in shearing, and at residual in a wide model and, on a fine grid, in the
+// tallest narrow one; and near-uniform shearing
 // reaches Davis's ratio.
 #include <gtest/gtest.h>
 
@@ -91,13 +92,21 @@ TEST(DirectShear, NormalStressOnThePlaneAfterConsolidation) {
 // the mean shear stress of the particles on the plane, early in shearing (5-20 mm of travel)
 // and at residual (the last 20 % of the travel). Returns {box, plane} for both windows [Pa].
 // Also, at residual, the friction ratios: the box's F / N (N the normal force on the contact:
-// load and soil above, less what the lower half's lip holds up) and the particles' tau / sigma_n.
+// load and soil above, less what the lower half's lip holds up) and the particles' tau / sigma_n,
+// each a ratio of sums over the window (a mean of F / N would be biased upwards where the lip's
+// force, and so N, fluctuates: 30x30 at h = 0.005 m).
 struct BoxAndPlane {
   double box[2] = {}, plane[2] = {};
   double box_ratio = 0.0, plane_ratio = 0.0;
 };
-BoxAndPlane box_and_plane(const std::string& model, double width, double height) {
-  YAML::Node s = test::read_yaml("share/scenarios/direct_shear/model_" + model + ".yaml");
+// The committed scenario (cell 0), or the generator's at another cell size [m].
+BoxAndPlane box_and_plane(const std::string& model, double width, double height,
+                          const std::string& cell = "") {
+  const std::string file = "model_" + model + ".yaml";
+  YAML::Node s = cell.empty() ? test::read_yaml("share/scenarios/direct_shear/" + file)
+                              : YAML::LoadFile(generate("direct_shear_" + model + "_" + cell,
+                                                        "--model " + model + " --cell " + cell) +
+                                               "/" + file);
   Registry registry;
   auto sim = test::load(s, "direct_shear/model_" + model + ".yaml", registry);
   auto& solver = test::as<2>(*sim).solver;
@@ -108,7 +117,7 @@ BoxAndPlane box_and_plane(const std::string& model, double width, double height)
   const double normal_force = (15696 + 1600 * 9.81 * height / 2) * width;  // load + soil above
   BoxAndPlane out;
   int samples[2] = {};
-  double tau = 0.0, sigma = 0.0;
+  double tau = 0.0, sigma = 0.0, box_force = 0.0, box_normal = 0.0;
   test::as<2>(*sim).run(test::quiet_run(), [&](const Solver<2>& sv) {
     if (sv.stage() != 1) return;
     const double* r = sv.conditions[probe]->reactions();
@@ -121,12 +130,13 @@ BoxAndPlane box_and_plane(const std::string& model, double width, double height)
     out.plane[window] += r[6];  // tau_plane
     ++samples[window];
     if (window == 1) {
-      out.box_ratio += force / (normal_force - sv.conditions[lip]->reactions()[1]);
+      box_force += force;
+      box_normal += normal_force - sv.conditions[lip]->reactions()[1];
       tau += r[6];
       sigma += r[7];  // sigma_n_plane
     }
   });
-  out.box_ratio /= std::max(samples[1], 1);
+  out.box_ratio = box_force / box_normal;
   out.plane_ratio = tau / sigma;
   std::printf("Model %s, residual: box F / N %.4f, particles tau / sigma_n %.4f (%+.2f %%)\n",
               model.c_str(), out.box_ratio, out.plane_ratio,
@@ -150,13 +160,21 @@ TEST(DirectShear, BoxForceMatchesThePlaneInTheMainModel) {
   EXPECT_NEAR(r.box_ratio, r.plane_ratio, 0.05 * r.plane_ratio);
 }
 
-// The stresses at residual, within 5 %, in a wide model (Model 60x20). The 30 cm models miss it
-// as stresses (30x10 -5 %, 30x20 +7 %, 30x30 +16 %: docs/validation/direct-shear.md, "Checks"),
-// their friction ratios agree.
+// The stresses at residual, within 5 %, in a wide model (Model 60x20) at the default grid.
 TEST(DirectShear, BoxForceMatchesThePlaneAtResidualInAWideModel) {
   const BoxAndPlane r = box_and_plane("60x20", 0.6, 0.2);
   EXPECT_NEAR(r.box[0], r.plane[0], 0.05 * r.plane[0]);
   EXPECT_NEAR(r.box[1], r.plane[1], 0.05 * r.plane[1]);
+}
+
+// The 30 cm models miss the stresses at residual at h = 0.02 m, where their contact is some ten
+// cells long (30x10 -5 %, 30x20 +7 %, 30x30 +17 %), and converge to them as the grid is refined
+// (30x30: +8 % at h = 0.01 m; docs/validation/direct-shear.md, "Checks"). The worst of them,
+// Model 30x30, at h = 0.005 m: the stresses at residual and the friction ratios, within 5 %.
+TEST(DirectShear, BoxForceMatchesThePlaneAtResidualInTheTallestNarrowModelOnAFineGrid) {
+  const BoxAndPlane r = box_and_plane("30x30", 0.3, 0.3, "0.005");
+  EXPECT_NEAR(r.box[1], r.plane[1], 0.05 * r.plane[1]);
+  EXPECT_NEAR(r.box_ratio, r.plane_ratio, 0.05 * r.plane_ratio);
 }
 
 }  // namespace

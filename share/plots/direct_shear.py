@@ -9,6 +9,10 @@
                                            runs the seven models of share/scenarios/direct_shear,
                                            plots each, writes summary.md / summary.csv and a
                                            comparison of tau / sigma_n against displacement
+  direct_shear.py variants [--tsuchi PATH] [--out DIR] [--jobs 2]
+                                           runs the report's variants of Model 30x20 and the
+                                           other 30 cm models on finer grids (from generate.py);
+                                           writes variants.md and two comparison plots
 
 Shear stress: tau from the box = the x reaction of the held (upper) half's walls divided by
 the contact length, nominal (L) or area-corrected (L - delta). sigma_n = the load plus the
@@ -108,7 +112,6 @@ def analyse(run, scenario):
     # load and the soil above less what the lower half's lip holds up (the upper soil resting
     # on it as the halves part)
     lip = r.get("lower_lip.force_y", np.zeros_like(delta))
-    contact_ratio = r["shear_force"] / (r["sigma_n"] * geo["L"] - lip)
     smooth = np.convolve(ratio, np.ones(5) / 5, mode="same")
     travel = delta[-1]
     late = delta >= 0.8 * travel
@@ -117,9 +120,16 @@ def analyse(run, scenario):
         "peak_ratio": float(smooth[i]),
         "displacement_at_peak_mm": float(delta[i] * 1e3),
         "residual_ratio": float(np.mean(ratio[late])),
-        "residual_ratio_contact": float(np.mean(contact_ratio[late])),
+        # ratios of sums over the window, as the tests take them (a mean of ratios would be
+        # biased upwards where the lip's force, and so the denominator, fluctuates)
+        "residual_ratio_contact": float(np.sum(r["shear_force"][late]) /
+                                        np.sum(r["sigma_n"][late] * geo["L"] - lip[late])),
         "lip_share_residual": float(np.mean(lip[late] / (r["sigma_n"][late] * geo["L"]))),
-        "plane_ratio_residual": float(np.mean(r["probe.tau_plane"][late] / r["probe.sigma_n_plane"][late])),
+        "plane_ratio_residual": float(np.sum(r["probe.tau_plane"][late]) / np.sum(r["probe.sigma_n_plane"][late])),
+        # the residual check as stresses: the box's tau = F / (L - delta) over the particles'
+        # mean tau on the contact
+        "residual_box_over_plane": float(np.mean(r["shear_force"][late] / (geo["L"] - delta[late])) /
+                                         np.mean(r["probe.tau_plane"][late])),
         "dilation_mm": float(r["probe.top_displacement"][-1] * 1e3),
         "travel_mm": float(travel * 1e3),
         "energy_ratio_max": float(np.nanmax(r["probe.energy_ratio"])),
@@ -167,29 +177,44 @@ def plot_model(run, scenario, name):
     return geo, r, summary
 
 
+def env_threads(jobs):
+    return os.environ.get("OMP_NUM_THREADS", str(max(1, (os.cpu_count() or 1) // jobs)))
+
+
+def run_all(tsuchi, runs, jobs):
+    """Runs [(name, scenario, out_dir)] `jobs` at a time; returns {name: wall seconds}. Each run
+    gets its share of the cores (OMP_NUM_THREADS, unless set): more threads than cores make
+    OpenMP's barriers spin against each other."""
+    pending, running, walls = list(runs), [], {}
+    env = dict(os.environ)
+    env["OMP_NUM_THREADS"] = env_threads(jobs)
+    while pending or running:
+        while pending and len(running) < jobs:
+            name, scenario, out = pending.pop(0)
+            log = open(out.rstrip("/") + ".log", "w")
+            p = subprocess.Popen([tsuchi, "run", scenario, "--out", out, "--quiet"], stdout=log,
+                                 stderr=subprocess.STDOUT, env=env)
+            running.append((name, out, p, time.time()))
+        time.sleep(0.2)
+        for item in list(running):
+            name, out, p, t0 = item
+            if p.poll() is not None:
+                running.remove(item)
+                walls[name] = time.time() - t0
+                print(f"{name}: exit {p.returncode} in {walls[name]:.1f} s", flush=True)
+                if p.returncode != 0:
+                    sys.exit(f"{name} failed: see {out.rstrip('/')}.log")
+    return walls
+
+
 def study(args):
     tsuchi = os.path.abspath(args.tsuchi)
     out = os.path.abspath(args.out)
     os.makedirs(out, exist_ok=True)
     scen = os.path.abspath(args.scenarios)
     start = time.time()
-    pending = list(SIZES)
-    running = []
-    while pending or running:
-        while pending and len(running) < args.jobs:
-            m = pending.pop(0)
-            log = open(os.path.join(out, f"model_{m}.log"), "w")
-            p = subprocess.Popen([tsuchi, "run", os.path.join(scen, f"model_{m}.yaml"), "--out",
-                                  os.path.join(out, f"model_{m}"), "--quiet"], stdout=log, stderr=subprocess.STDOUT)
-            running.append((m, p, time.time()))
-        time.sleep(0.2)
-        for item in list(running):
-            m, p, t0 = item
-            if p.poll() is not None:
-                running.remove(item)
-                print(f"model {m}: exit {p.returncode} in {time.time() - t0:.1f} s", flush=True)
-                if p.returncode != 0:
-                    sys.exit(f"model {m} failed: see {out}/model_{m}.log")
+    run_all(tsuchi, [(f"model {m}", os.path.join(scen, f"model_{m}.yaml"), os.path.join(out, f"model_{m}"))
+                     for m in SIZES], args.jobs)
     wall = time.time() - start
     rows = []
     fig, ax = plt.subplots(figsize=(8, 4.5))
@@ -202,37 +227,85 @@ def study(args):
     finish(fig, ax, os.path.join(out, "size_comparison.png"), "horizontal displacement / width δ/L",
            "τ / σn (area-corrected τ)", "direct shear, seven specimen sizes")
     keys = ["peak_ratio", "displacement_at_peak_mm", "residual_ratio", "residual_ratio_contact",
-            "plane_ratio_residual", "lip_share_residual", "dilation_mm", "band_thickness_mm", "energy_ratio_max"]
+            "plane_ratio_residual", "residual_box_over_plane", "lip_share_residual", "dilation_mm", "band_thickness_mm", "energy_ratio_max"]
     with open(os.path.join(out, "summary.csv"), "w") as f:
         f.write("model," + ",".join(keys) + "\n")
         for m, s in rows:
             f.write(m + "," + ",".join(f"{s[k]:.6g}" for k in keys) + "\n")
     with open(os.path.join(out, "summary.md"), "w") as f:
-        f.write(f"Seven models in {wall:.1f} s of wall time ({args.jobs} at a time).\n\n")
-        f.write("| model | peak τ/σn | δ at peak [mm] | residual τ/σn | residual F/N (box, contact) | residual on the plane (particles) | load on the lip | dilation of the top [mm] | band thickness [mm] | max E_kin/E_strain |\n")
-        f.write("| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |\n")
+        f.write(f"Seven models in {wall:.1f} s of wall time ({args.jobs} at a time, "
+                f"{env_threads(args.jobs)} thread(s) each).\n\n")
+        f.write(TABLE_HEAD[0].replace("| run |", "| model |") + " band [mm] | max E_kin/E_strain |\n")
+        f.write(TABLE_HEAD[1] + " --- | --- |\n")
         for m, s in rows:
-            f.write(f"| {m} | {s['peak_ratio']:.3f} | {s['displacement_at_peak_mm']:.1f} | {s['residual_ratio']:.3f} | "
-                    f"{s['residual_ratio_contact']:.3f} | {s['plane_ratio_residual']:.3f} | {100 * s['lip_share_residual']:.0f} % | "
-                    f"{s['dilation_mm']:.2f} | {s['band_thickness_mm']:.0f} | {s['energy_ratio_max']:.3g} |\n")
+            f.write(table_row(m, s, f" {s['band_thickness_mm']:.0f} | {s['energy_ratio_max']:.3g} |") + "\n")
     print(open(os.path.join(out, "summary.md")).read())
     print(f"study: figures and tables in {out}")
 
 
-def compare(out, runs):
+TABLE_HEAD = ["| run | peak τ/σn | δ at peak [mm] | residual τ/σn | residual F/N (box, contact) | residual on the plane | residual box τ / plane τ | load on the lip | top [mm] |",
+              "| --- | --- | --- | --- | --- | --- | --- | --- | --- |"]
+
+
+def table_row(label, s, extra=""):
+    return (f"| {label} | {s['peak_ratio']:.3f} | {s['displacement_at_peak_mm']:.1f} | {s['residual_ratio']:.3f} | "
+            f"{s['residual_ratio_contact']:.3f} | {s['plane_ratio_residual']:.3f} | "
+            f"{100 * (s['residual_box_over_plane'] - 1):+.1f} % | "
+            f"{100 * s['lip_share_residual']:.0f} % | {s['dilation_mm']:.2f} |{extra}")
+
+
+def compare(out, runs, walls=None):
+    """Plots tau / sigma_n against displacement of [(label, run, scenario)] into `out`;
+    returns the table's lines (with a wall-time column when `walls` are given)."""
     fig, ax = plt.subplots(figsize=(8, 4.5))
-    lines = ["| run | peak τ/σn | δ at peak [mm] | residual τ/σn | residual F/N (box, contact) | residual on the plane | load on the lip | dilation [mm] |",
-             "| --- | --- | --- | --- | --- | --- | --- | --- |"]
-    for item in runs:
-        label, run, scenario = item.rsplit("=", 2)
+    lines = list(TABLE_HEAD)
+    if walls:
+        lines = [lines[0] + " wall time |", lines[1] + " --- |"]
+    for label, run, scenario in runs:
         geo, r, s = analyse(run, scenario)
         d = np.abs(r["probe.displacement"])
         ax.plot(d * 1e3, r["shear_force"] / (geo["L"] - d) / r["sigma_n"], lw=1, label=label)
-        lines.append(f"| {label} | {s['peak_ratio']:.3f} | {s['displacement_at_peak_mm']:.1f} | {s['residual_ratio']:.3f} | "
-                     f"{s['residual_ratio_contact']:.3f} | {s['plane_ratio_residual']:.3f} | "
-                     f"{100 * s['lip_share_residual']:.0f} % | {s['dilation_mm']:.2f} |")
+        lines.append(table_row(label, s, f" {walls[label]:.1f} s |" if walls else ""))
     finish(fig, ax, out, "horizontal displacement δ [mm]", "τ / σn (area-corrected τ)")
+    return lines
+
+
+# The variants of Model 30x20 the report compares (label, generator options), and the other
+# 30 cm models on finer grids (the residual check as stresses converges with the grid).
+VARIANTS = [
+    ("default (plane-strain cone, pressure, h = 0.02 m)", "--model 30x20"),
+    ("h = 0.01 m", "--model 30x20 --cell 0.01"),
+    ("h = 0.005 m", "--model 30x20 --cell 0.005"),
+    ("cell-averaged volumetric strain", "--model 30x20 --volumetric-strain cell_average"),
+    ("compression cone (triaxial calibration taken literally)", "--model 30x20 --cone compression"),
+    ("softening, φ 33° → 28° between plastic strains 0.02 and 0.2", "--model 30x20 --softening"),
+    ("loading plate (E = 100 MPa)", "--model 30x20 --load plate"),
+    ("geostatic start, K0 = 1 − sin φ (`--geostatic`; loads at once)", "--model 30x20 --geostatic"),
+    ("constant volume (JGS 0561, `--mode constant_volume`)", "--model 30x20 --mode constant_volume"),
+]
+GRID = [(f"{m}, h = {c} m", f"--model {m} --cell {c}") for m in ("30x10", "30x30")
+        for c in ("0.02", "0.01", "0.005")]
+
+
+def variants(args):
+    tsuchi = os.path.abspath(args.tsuchi)
+    out = os.path.abspath(args.out)
+    runs = []
+    for k, (label, options) in enumerate(VARIANTS + GRID):
+        folder = os.path.join(out, f"run_{k}")
+        subprocess.run([sys.executable, os.path.join(ROOT, "share", "scenarios", "direct_shear", "generate.py"),
+                        *options.split(), "--out", folder], check=True, stdout=subprocess.DEVNULL)
+        model = options.split()[1]
+        runs.append((label, os.path.join(folder, f"model_{model}.yaml"), os.path.join(folder, "out")))
+    walls = run_all(tsuchi, runs, args.jobs)
+    done = [(label, run, scenario) for label, scenario, run in runs]
+    lines = compare(os.path.join(out, "variants_30x20.png"), done[:len(VARIANTS)], walls)
+    lines += ["", "30 cm models on finer grids (30x20 above):", ""]
+    lines += compare(os.path.join(out, "grid_30cm.png"), done[len(VARIANTS):], walls)
+    with open(os.path.join(out, "variants.md"), "w") as f:
+        f.write("\n".join(lines) + f"\n\n({args.jobs} runs at a time, {env_threads(args.jobs)} thread(s) each.)\n")
     print("\n".join(lines))
+    print(f"variants: figures and tables in {out}")
 
 
 def main():
@@ -249,9 +322,15 @@ def main():
     b.add_argument("--out", default=os.path.join(ROOT, "results", "direct_shear"))
     b.add_argument("--scenarios", default=os.path.join(ROOT, "share", "scenarios", "direct_shear"))
     b.add_argument("--jobs", type=int, default=2)
+    v = sub.add_parser("variants")
+    v.add_argument("--tsuchi", default=os.path.join(ROOT, "build", "bin", "tsuchi"))
+    v.add_argument("--out", default=os.path.join(ROOT, "results", "direct_shear_variants"))
+    v.add_argument("--jobs", type=int, default=2)
     args = ap.parse_args()
     if args.command == "compare":
-        compare(args.out, args.runs)
+        print("\n".join(compare(args.out, [item.rsplit("=", 2) for item in args.runs])))
+    elif args.command == "variants":
+        variants(args)
     elif args.command == "model":
         _, _, s = plot_model(args.run, args.scenario, os.path.basename(os.path.normpath(args.run)))
         print(json.dumps(s, indent=1))

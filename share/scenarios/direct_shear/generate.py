@@ -17,7 +17,8 @@ a pressure on the top (default) or the seed's loading plate (5 cm thick, density
 
 Usage: generate.py [--model 30x20] [--cell 0.02] [--ppc 2] [--load pressure|plate]
                    [--cone plane_strain|compression] [--softening] [--geostatic]
-                   [--mode constant_pressure|constant_volume] [--drive-ramp 0.01] [--out DIR]
+                   [--mode constant_pressure|constant_volume] [--drive-ramp 0.01]
+                   [--volumetric-strain particle|cell_average] [--out DIR]
 """
 import argparse
 import math
@@ -52,7 +53,7 @@ def wall(name, corner, edge, normal, extra=""):
 
 
 def scenario(model, cell, ppc, load, cone, softening, geostatic=False, mode="constant_pressure",
-             drive_ramp=0.01):
+             drive_ramp=0.01, volumetric_strain="particle"):
     w_cm, h_cm = (int(v) for v in model.split("x"))
     W, H = w_cm / 100.0, h_cm / 100.0
     h = cell
@@ -93,7 +94,7 @@ grid:
   extent: [{fmt(extent_x)}, {fmt(extent_y)}]
   cell_size: {fmt(h)}
 shape_function: {{type: gimp, variant: uGIMP}}
-materials:
+{"volumetric_strain: cell_average" + chr(10) if volumetric_strain == "cell_average" else ""}materials:
   - name: sand
 {law}"""
     if load == "plate":
@@ -183,6 +184,8 @@ def main():
                     help="time over which the drive reaches its speed [s]")
     ap.add_argument("--geostatic", action="store_true",
                     help="start from geostatic stresses with K0 = 1 - sin(phi) (loads at once)")
+    ap.add_argument("--volumetric-strain", choices=["particle", "cell_average"], default="particle",
+                    help="cell_average: the core's anti-locking option")
     ap.add_argument("--out", default=HERE, help="folder to write into")
     a = ap.parse_args()
     os.makedirs(a.out, exist_ok=True)
@@ -190,7 +193,7 @@ def main():
         path = os.path.join(a.out, f"model_{model}.yaml")
         with open(path, "w") as f:
             f.write(scenario(model, a.cell, a.ppc, a.load, a.cone, a.softening, a.geostatic,
-                             a.mode, a.drive_ramp))
+                             a.mode, a.drive_ramp, a.volumetric_strain))
         print(path)
 
 
