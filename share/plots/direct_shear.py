@@ -282,6 +282,9 @@ VARIANTS = [
     ("loading plate (E = 100 MPa)", "--model 30x20 --load plate"),
     ("geostatic start, K0 = 1 − sin φ (`--geostatic`; loads at once)", "--model 30x20 --geostatic"),
     ("constant volume (JGS 0561, `--mode constant_volume`)", "--model 30x20 --mode constant_volume"),
+    ("gap 2.5 mm (`--gap 0.0025`; default 5 mm)", "--model 30x20 --gap 0.0025"),
+    ("gap 10 mm", "--model 30x20 --gap 0.01"),
+    ("gap 15 mm", "--model 30x20 --gap 0.015"),
 ]
 GRID = [(f"{m}, h = {c} m", f"--model {m} --cell {c}") for m in ("30x10", "30x30")
         for c in ("0.02", "0.01", "0.005")]

@@ -12,13 +12,15 @@ over the lower soil) held throughout. The floor and the lips are long enough for
 travel. The shear plane lies on a grid line. At the plane, the walls the soil moves away from
 (the upper half's left wall, the lower half's right wall) reach it and keep the soil in; the
 two that would drag the other half's soil through the shared row of nodes (the lower half's
-left wall, the upper half's right wall) end a quarter cell short of it. The normal load sigma_n = rho g x 1.0 m is
-a pressure on the top (default) or the seed's loading plate (5 cm thick, density 20 rho).
+left wall, the upper half's right wall) end half the gap short of it (the gap between the
+halves, --gap, a quarter cell by default; the lips lie half the gap off the plane). The normal
+load sigma_n = rho g x 1.0 m is a pressure on the top (default) or the seed's loading plate
+(5 cm thick, density 20 rho).
 
 Usage: generate.py [--model 30x20] [--cell 0.02] [--ppc 2] [--load pressure|plate]
                    [--cone plane_strain|compression] [--softening] [--geostatic]
                    [--mode constant_pressure|constant_volume] [--drive-ramp 0.01]
-                   [--volumetric-strain particle|cell_average] [--out DIR]
+                   [--volumetric-strain particle|cell_average] [--gap 0.005] [--out DIR]
 """
 import argparse
 import math
@@ -53,14 +55,18 @@ def wall(name, corner, edge, normal, extra=""):
 
 
 def scenario(model, cell, ppc, load, cone, softening, geostatic=False, mode="constant_pressure",
-             drive_ramp=0.01, volumetric_strain="particle"):
+             drive_ramp=0.01, volumetric_strain="particle", gap=None):
     w_cm, h_cm = (int(v) for v in model.split("x"))
     W, H = w_cm / 100.0, h_cm / 100.0
     h = cell
     speed = 0.2 * W / 0.30
     shear_time = 0.5
     travel = speed * shear_time
-    gap = 0.25 * h
+    gap = 0.25 * h if gap is None else gap  # between the halves' walls at the plane [m]
+    if not 0.0 < gap < h:  # the walls claim whole node rows: any gap in (0, h) gives one row
+        raise SystemExit(f"--gap {gap} m: must lie between 0 and the cell size {h} m (with 0 the "
+                         "walls of both halves hold the plane's node row and the box's force "
+                         "doubles; every gap below a cell gives the same result)")
     x_l = 2 * h  # left wall of both halves at t = 0
     x_r = x_l + W
     # The shear plane lies on a grid line (the walls of the two halves end just short of it,
@@ -186,6 +192,8 @@ def main():
                     help="start from geostatic stresses with K0 = 1 - sin(phi) (loads at once)")
     ap.add_argument("--volumetric-strain", choices=["particle", "cell_average"], default="particle",
                     help="cell_average: the core's anti-locking option")
+    ap.add_argument("--gap", type=float, default=None,
+                    help="gap between the halves at the plane [m] (default: a quarter cell)")
     ap.add_argument("--out", default=HERE, help="folder to write into")
     a = ap.parse_args()
     os.makedirs(a.out, exist_ok=True)
@@ -193,7 +201,7 @@ def main():
         path = os.path.join(a.out, f"model_{model}.yaml")
         with open(path, "w") as f:
             f.write(scenario(model, a.cell, a.ppc, a.load, a.cone, a.softening, a.geostatic,
-                             a.mode, a.drive_ramp, a.volumetric_strain))
+                             a.mode, a.drive_ramp, a.volumetric_strain, a.gap))
         print(path)
 
 
