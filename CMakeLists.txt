@@ -34,6 +34,9 @@ add_library(tsuchi_warnings INTERFACE)
 target_compile_options(tsuchi_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow
                        $<$<CXX_COMPILER_ID:GNU>:-Wno-restrict>
                        $<$<BOOL:${TSUCHI_WERROR}>:-Werror>)
+# No errno from the math library (nothing reads it): std::sqrt becomes one instruction and
+# loops over it vectorise. Values are unchanged (IEEE square roots either way).
+add_compile_options($<$<COMPILE_LANGUAGE:CXX>:-fno-math-errno>)
 if(TSUCHI_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)

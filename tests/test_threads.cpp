@@ -52,7 +52,7 @@ TEST_P(Threads, OneAndTwoThreadsGiveBitIdenticalResults) {
   EXPECT_TRUE(same_bits(one.velocity, two.velocity));
   EXPECT_TRUE(same_bits(one.stress, two.stress));
   EXPECT_TRUE(same_bits(one.strain, two.strain));
-  EXPECT_TRUE(same_bits(one.density, two.density));
+  EXPECT_TRUE(same_bits(one.volume, two.volume));
   EXPECT_TRUE(same_bits(one.deformation_gradient, two.deformation_gradient));
   EXPECT_TRUE(same_bits(one.internal_energy, two.internal_energy));
   EXPECT_TRUE(same_bits(one.half_width, two.half_width));

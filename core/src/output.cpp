@@ -151,10 +151,11 @@ void OutputWriter<Dim>::write_fields(const Solver<Dim>& solver) {
     padded(P.position, "position");
     padded(P.reference_position, "reference_position");
     padded(P.velocity, "velocity");
-    padded(P.half_width, "half_width");
+    padded(P.current_half_width(), "half_width");
     file.write("mass", P.mass.data(), n, 1);
     file.write("volume", P.volume.data(), n, 1);
-    file.write("density", P.density.data(), n, 1);
+    for (Index p = 0; p < n; ++p) buffer[p] = P.density(p);
+    file.write("density", buffer.data(), n, 1);
     file.write("internal_energy", P.internal_energy.data(), n, 1);
     file.write("material", P.material.data(), n);
     file.write("deformation_gradient", P.deformation_gradient.data(), n, Dim * Dim);

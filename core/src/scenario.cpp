@@ -491,7 +491,6 @@ class Builder {
           P.reference_position[p * Dim + d] = s.x[d];
           P.velocity[p * Dim + d] = body.velocity[d](s.x[0], s.x[1], z);
           P.initial_half_width[p * Dim + d] = s.half;
-          P.half_width[p * Dim + d] = s.half;
         }
         for (int d = 0; d < Dim; ++d)
           if (!std::isfinite(P.velocity[p * Dim + d]))
@@ -505,7 +504,6 @@ class Builder {
           sigma[YY] = std::min(vertical, 0.0);
           sigma[XX] = sigma[ZZ] = body.k0 * sigma[YY];
         }
-        P.density[p] = materials[m].density;
         P.volume[p] = s.volume;
         P.mass[p] = s.volume * materials[m].density;
         P.material[p] = static_cast<std::int32_t>(m);

@@ -9,6 +9,7 @@
 #include <chrono>
 #include <cmath>
 #include <exception>
+#include <limits>
 #include <sstream>
 
 #include "tsuchi/error.hpp"
@@ -20,7 +21,7 @@ namespace {
 constexpr Index kShapeBlock = 2048;  // particles per shape-function call
 constexpr Index kLawChunk = 128;     // particles per constitutive-law call
 // strain increment (6), rotation (3), stress before (6), F at the start and the end (9 + 9)
-constexpr int kScratchPerPoint = 33;
+constexpr int kScratchPerPoint = 34;
 
 }  // namespace
 
@@ -107,6 +108,11 @@ void Solver<Dim>::initialize() {
                        std::to_string(shape->support_width() - 1));
   grid.allocate(grid.geometry);
   stencils.allocate(particles.count, shape->support_width());
+  // Current half-widths only where the shape function changes them (cpGIMP); else l0 serves.
+  if (!shape->updates_half_width())
+    std::vector<double>().swap(particles.half_width);
+  else if (particles.half_width.size() != particles.initial_half_width.size())
+    particles.half_width = particles.initial_half_width;
   // Scatter strips: slabs of cells across one axis. A particle belongs to the strip of its
   // stencil's lowest node; with strips of W - 1 cells (at least one), strips of one colour
   // (every second strip) never touch the same node. The strips run across the last axis, the
@@ -122,9 +128,6 @@ void Solver<Dim>::initialize() {
   bin_counts_.assign(static_cast<std::size_t>(kBinBlocks) * strips, 0);
   sort_particles_by_cell();
   size_particle_arrays();
-  material_modulus_.resize(laws.size());
-  for (std::size_t m = 0; m < laws.size(); ++m)
-    material_modulus_[m] = laws[m]->initial_wave_modulus();
   scratch_threads_ = omp_get_max_threads();
   scratch_.assign(static_cast<std::size_t>(scratch_threads_) * kLawChunk * kScratchPerPoint, 0.0);
 
@@ -137,7 +140,11 @@ template <int Dim>
 void Solver<Dim>::size_particle_arrays() {
   stencils.allocate(particles.count, shape->support_width());
   shape_errors_.assign((particles.count + kShapeBlock - 1) / kShapeBlock, nullptr);
+  if (particles.count > std::numeric_limits<ParticleId>::max())
+    throw InputError("the model has " + std::to_string(particles.count) + " particles; at most " +
+                     std::to_string(std::numeric_limits<ParticleId>::max()) + " are supported");
   sorted_.assign(particles.count, 0);
+  bins_current_ = false;
   // Small models run each phase on one thread: the fork and join of a parallel region costs
   // more than it saves below a few thousand particles (results are the same either way).
   parallel_ = particles.count >= min_parallel_particles;
@@ -148,7 +155,11 @@ void Solver<Dim>::size_particle_arrays() {
       chunks_.push_back({m, b, std::min(b + kLawChunk, range.end)});
   }
   chunk_errors_.assign(chunks_.size(), nullptr);
-  chunk_modulus_.assign(chunks_.size(), 0.0);
+  chunk_modulus_.resize(chunks_.size());
+  for (std::size_t c = 0; c < chunks_.size(); ++c)
+    chunk_modulus_[c] = laws[chunks_[c].material]->initial_wave_modulus();
+  chunk_speed_.assign(chunks_.size(), 0.0);
+  chunk_speed_current_ = false;
   chunk_failure_.assign(chunks_.size(), -1);
   chunk_message_.assign(chunks_.size(), std::string());
 }
@@ -167,7 +178,7 @@ void Solver<Dim>::remove_particles_outside() {
     batch.position = particles.position.data();
     batch.deformation_gradient = particles.deformation_gradient.data();
     batch.initial_half_width = particles.initial_half_width.data();
-    batch.half_width = particles.half_width.data();
+    batch.half_width = particles.half_width.empty() ? nullptr : particles.half_width.data();
     batch.table = &stencils;
     while (batch.begin < batch.end) {
       const Index p = shape->evaluate(grid.geometry, batch);
@@ -228,24 +239,42 @@ template <int Dim>
 double Solver<Dim>::time_step() const {
   if (!initialized_) throw RunError("Solver::time_step called before initialize()");
   if (fixed_dt > 0.0) return fixed_dt;
-  // dt = C h / max_p (c_p + |v_p|), c_p = sqrt((K + 4G/3) / rho_p).
+  // dt = C h / max_p (c_p + |v_p|), c_p = sqrt(M / rho_p), M the wave modulus K + 4G/3 of the
+  // particle's law batch. The stress update leaves each batch's speed where nothing changes
+  // the particles after it (MUSL, USL); otherwise it is taken here.
+  const Index nchunks = static_cast<Index>(chunks_.size());
   double max_speed = 0.0;
-  for (std::size_t m = 0; m < particles.materials.size(); ++m) {
-    const MaterialRange& range = particles.materials[m];
-    const double modulus = material_modulus_[m];
+  if (chunk_speed_current_) {
+    for (Index c = 0; c < nchunks; ++c) max_speed = std::max(max_speed, chunk_speed_[c]);
+  } else {
 #pragma omp parallel for reduction(max : max_speed) schedule(static) if (parallel_)
-    for (Index p = range.begin; p < range.end; ++p) {
-      double v2 = 0.0;
-      for (int d = 0; d < Dim; ++d)
-        v2 += particles.velocity[p * Dim + d] * particles.velocity[p * Dim + d];
-      const double speed = std::sqrt(modulus / particles.density[p]) + std::sqrt(v2);
-      max_speed = std::max(max_speed, std::isnan(speed) ? INFINITY : speed);  // NaN stops the run
-    }
+    for (Index c = 0; c < nchunks; ++c) max_speed = std::max(max_speed, wave_speed(c));
   }
   if (!(max_speed > 0.0) || !std::isfinite(max_speed))
     throw RunError("cannot choose a time step: the wave speed is " + std::to_string(max_speed) +
                    " m/s (set time.dt, or check the materials' stiffness and density)");
   return courant * grid.geometry.cell_size / max_speed;
+}
+
+// Max over the particles of law batch c of c_p + |v_p| (NaN gives infinity: it stops the run).
+template <int Dim>
+double Solver<Dim>::wave_speed(Index c) const {
+  const Chunk& chunk = chunks_[c];
+  const double modulus = chunk_modulus_[c];
+  const Index n = chunk.end - chunk.begin;
+  const double* v = &particles.velocity[chunk.begin * Dim];
+  const double* mass = &particles.mass[chunk.begin];
+  const double* volume = &particles.volume[chunk.begin];
+  double speed[kLawChunk];  // first every speed (a loop the compiler vectorises), then the max
+  for (Index i = 0; i < n; ++i) {
+    double v2 = 0.0;
+    for (int d = 0; d < Dim; ++d) v2 += v[i * Dim + d] * v[i * Dim + d];
+    speed[i] = std::sqrt(modulus / (mass[i] / volume[i])) + std::sqrt(v2);
+  }
+  double max_speed = 0.0;
+  for (Index i = 0; i < n; ++i)
+    max_speed = std::max(max_speed, std::isnan(speed[i]) ? INFINITY : speed[i]);
+  return max_speed;
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -295,7 +324,7 @@ void Solver<Dim>::evaluate_shape_functions() {
       batch.position = particles.position.data();
       batch.deformation_gradient = particles.deformation_gradient.data();
       batch.initial_half_width = particles.initial_half_width.data();
-      batch.half_width = particles.half_width.data();
+      batch.half_width = particles.half_width.empty() ? nullptr : particles.half_width.data();
       batch.table = &stencils;
       try {
         const Index outside = shape->evaluate(grid.geometry, batch);
@@ -340,7 +369,8 @@ template <int Dim>
 void Solver<Dim>::bin_particles() {
   PhaseTimer timer(phase_seconds_[kBinPhase]);
   // Stable counting sort of the particles by strip, in parallel over a fixed number of
-  // particle blocks: the result is the unique stable order, whatever the thread count.
+  // particle blocks: the result is the unique stable order, whatever the thread count. Where
+  // no particle left its strip since the last sort, that order is still the stable one.
   Index stride = 1;
   for (int d = 0; d < strip_axis_; ++d) stride *= grid.geometry.nodes[d];
   const Index nodes_along = grid.geometry.nodes[strip_axis_];
@@ -358,6 +388,15 @@ void Solver<Dim>::bin_particles() {
     const std::uint32_t layer = static_cast<std::uint32_t>(node[p * S]) / stride32;
     return (last_axis ? layer : layer % along32) / width32;
   };
+  if (bins_current_) {  // keep last step's bins if no particle changed strip: the same order
+    bool same = true;
+#pragma omp parallel for reduction(&& : same) schedule(static) if (parallel_)
+    for (Index s = 0; s < strips; ++s)
+      for (Index q = strip_begin_[s]; q < strip_begin_[s + 1]; ++q)
+        same = same && strip_of(sorted_[q]) == s;
+    if (same) return;
+  }
+  bins_current_ = true;
   Index* counts = bin_counts_.data();  // kBinBlocks x strips
 #pragma omp parallel for schedule(static) if (parallel_)
   for (Index b = 0; b < kBinBlocks; ++b) {
@@ -379,7 +418,7 @@ void Solver<Dim>::bin_particles() {
   for (Index b = 0; b < kBinBlocks; ++b) {
     Index* cursor = counts + b * strips;
     for (Index p = n * b / kBinBlocks; p < n * (b + 1) / kBinBlocks; ++p)
-      sorted_[cursor[strip_of(p)]++] = p;
+      sorted_[cursor[strip_of(p)]++] = static_cast<ParticleId>(p);
   }
 }
 
@@ -599,7 +638,10 @@ void Solver<Dim>::update_stress(double dt) {
     double* stress_before = rotation + kSpin * kLawChunk;
     double* F_old = stress_before + kVoigt * kLawChunk;  // 3x3, for laws that read F
     double* F_new = F_old + 9 * kLawChunk;
+    double* density = F_new + 9 * kLawChunk;  // before this step's volume change
     const bool copy_F = laws[chunk.material]->needs_deformation_gradient();
+    for (Index p = chunk.begin; p < chunk.end; ++p)  // a loop of its own: it vectorises
+      density[p - chunk.begin] = particles.mass[p] / particles.volume[p];
     for (Index p = chunk.begin; p < chunk.end; ++p) {
       const Index i = p - chunk.begin;
       // L_ab = sum_i v_ia G_ib (velocity gradient from eq. 67's gradients)
@@ -643,7 +685,7 @@ void Solver<Dim>::update_stress(double dt) {
     batch.rotation_increment = rotation;
     batch.state = particles.state.data() + range.state_offset +
                   (chunk.begin - range.begin) * range.state_count;
-    batch.density = &particles.density[chunk.begin];
+    batch.density = density;
     batch.dt = dt;
     batch.cell_size = grid.geometry.cell_size;
     batch.strain = &particles.strain[chunk.begin * kVoigt];
@@ -661,7 +703,8 @@ void Solver<Dim>::update_stress(double dt) {
       chunk_errors_[c] = std::current_exception();
       continue;
     }
-    chunk_modulus_[c] = batch.max_wave_modulus;
+    chunk_modulus_[c] = batch.max_wave_modulus > 0.0 ? batch.max_wave_modulus
+                                                     : laws[chunk.material]->initial_wave_modulus();
     chunk_failure_[c] = batch.failed >= 0 ? chunk.begin + batch.failed : -1;
     if (batch.failed >= 0) chunk_message_[c] = batch.failure;
 
@@ -680,7 +723,6 @@ void Solver<Dim>::update_stress(double dt) {
       const double volume_ratio = 1.0 + de[XX] + de[YY] + de[ZZ];
       const double volume_before = particles.volume[p];
       particles.volume[p] = volume_before * volume_ratio;  // eq. 70: rho V = m kept
-      particles.density[p] = particles.mass[p] / particles.volume[p];
       particles.internal_energy[p] += work * 0.5 * (volume_before + particles.volume[p]);
       if (!finite && chunk_failure_[c] < 0) {
         chunk_failure_[c] = p;
@@ -693,12 +735,10 @@ void Solver<Dim>::update_stress(double dt) {
             "); reduce the time step";
       }
     }
+    chunk_speed_[c] = wave_speed(c);  // for the next time step (the batch is in cache)
   }
   rethrow_first(chunk_errors_, "a constitutive law failed at step " + std::to_string(step));
-  for (std::size_t m = 0; m < material_modulus_.size(); ++m) material_modulus_[m] = 0.0;
   for (Index c = 0; c < nchunks; ++c) {
-    double& modulus = material_modulus_[chunks[c].material];
-    modulus = std::max(modulus, chunk_modulus_[c]);
     if (chunk_failure_[c] >= 0) {
       const Index p = chunk_failure_[c];
       std::ostringstream msg;
@@ -709,15 +749,15 @@ void Solver<Dim>::update_stress(double dt) {
       throw RunError(msg.str());
     }
   }
-  for (std::size_t m = 0; m < material_modulus_.size(); ++m)
-    if (material_modulus_[m] <= 0.0) material_modulus_[m] = laws[m]->initial_wave_modulus();
+  chunk_speed_current_ = scheme != Scheme::usf;  // USF moves the particles after this
 }
 
 template <int Dim>
 double Solver<Dim>::bytes_per_particle() const {
   if (particles.count == 0) return 0.0;
   const double stencil_bytes = 4.0 * stencils.node.capacity() + 8.0 * stencils.weight.capacity() +
-                               8.0 * stencils.gradient.capacity() + 8.0 * sorted_.capacity();
+                               8.0 * stencils.gradient.capacity() +
+                               sizeof(ParticleId) * sorted_.capacity();
   return particles.bytes_per_particle() + stencil_bytes / static_cast<double>(particles.count);
 }
 

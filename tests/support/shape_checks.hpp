@@ -54,7 +54,13 @@ Evaluated<Dim> evaluate(const ShapeFunction<Dim>& shape, const GridGeometry<Dim>
   std::vector<double> initial(n * Dim, half);
   r.half_width.assign(n * Dim, half);
   r.table.allocate(n, shape.support_width());
-  ShapeBatch<Dim> batch{0, n, x.data(), F.data(), initial.data(), r.half_width.data(), &r.table};
+  ShapeBatch<Dim> batch{0,
+                        n,
+                        x.data(),
+                        F.data(),
+                        initial.data(),
+                        shape.updates_half_width() ? r.half_width.data() : nullptr,
+                        &r.table};
   r.outside = shape.evaluate(g, batch);
   return r;
 }

@@ -24,16 +24,16 @@ struct Particles {
   std::vector<double> reference_position;    // Dim per particle: position at t = 0 [m]
   std::vector<double> velocity;              // Dim per particle [m/s]
   std::vector<double> mass;                  // [kg]
-  std::vector<double> volume;                // [m^3]
-  std::vector<double> density;               // [kg/m^3]
+  std::vector<double> volume;                // [m^3] (the density is mass / volume)
   std::vector<double> stress;                // 6 per particle (Voigt, tension positive) [Pa]
   std::vector<double> strain;                // 6 per particle: sum of strain increments [1]
   std::vector<double> deformation_gradient;  // Dim*Dim per particle, row-major F_ij
   std::vector<double> initial_half_width;    // Dim per particle: l0 [m]
-  std::vector<double> half_width;            // Dim per particle: current l [m]
-  std::vector<double> internal_energy;       // work done on the particle by stress [J]
-  std::vector<std::int32_t> material;        // material index (scenario order)
-  std::vector<double> state;                 // per-material blocks, see MaterialRange
+  std::vector<double> half_width;       // Dim per particle: current l [m]; empty where the shape
+                                        // function keeps l0 (read current_half_width())
+  std::vector<double> internal_energy;  // work done on the particle by stress [J]
+  std::vector<std::int32_t> material;   // material index (scenario order)
+  std::vector<double> state;            // per-material blocks, see MaterialRange
   std::vector<MaterialRange> materials;
 
   void resize(Index n) {
@@ -43,19 +43,24 @@ struct Particles {
     velocity.assign(n * Dim, 0.0);
     mass.assign(n, 0.0);
     volume.assign(n, 0.0);
-    density.assign(n, 0.0);
     stress.assign(n * kVoigt, 0.0);
     strain.assign(n * kVoigt, 0.0);
     deformation_gradient.assign(n * Dim * Dim, 0.0);
     for (Index p = 0; p < n; ++p)
       for (int d = 0; d < Dim; ++d) deformation_gradient[p * Dim * Dim + d * Dim + d] = 1.0;
     initial_half_width.assign(n * Dim, 0.0);
-    half_width.assign(n * Dim, 0.0);
+    half_width.clear();  // the solver fills it if the shape function updates it
     internal_energy.assign(n, 0.0);
     material.assign(n, 0);
   }
 
-  // Calls f(field, components per particle) for every per-particle array (not the state).
+  double density(Index p) const { return mass[p] / volume[p]; }  // [kg/m^3]
+  // The particles' current half-widths: half_width, or l0 where the shape function keeps it.
+  const std::vector<double>& current_half_width() const {
+    return half_width.empty() ? initial_half_width : half_width;
+  }
+
+  // Calls f(field, components per particle) for every per-particle array in use (not the state).
   template <class F>
   void for_each_field(F&& f) {
     f(position, Dim);
@@ -63,12 +68,11 @@ struct Particles {
     f(velocity, Dim);
     f(mass, 1);
     f(volume, 1);
-    f(density, 1);
     f(stress, kVoigt);
     f(strain, kVoigt);
     f(deformation_gradient, Dim * Dim);
     f(initial_half_width, Dim);
-    f(half_width, Dim);
+    if (!half_width.empty()) f(half_width, Dim);
     f(internal_energy, 1);
     f(material, 1);
   }
@@ -153,8 +157,8 @@ struct Particles {
     if (count == 0) return 0.0;
     const double bytes =
         8.0 * (position.capacity() + reference_position.capacity() + velocity.capacity() +
-               mass.capacity() + volume.capacity() + density.capacity() + stress.capacity() +
-               strain.capacity() + deformation_gradient.capacity() + initial_half_width.capacity() +
+               mass.capacity() + volume.capacity() + stress.capacity() + strain.capacity() +
+               deformation_gradient.capacity() + initial_half_width.capacity() +
                half_width.capacity() + internal_energy.capacity() + state.capacity()) +
         4.0 * material.capacity();
     return bytes / static_cast<double>(count);

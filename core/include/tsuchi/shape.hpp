@@ -36,7 +36,7 @@ struct ShapeBatch {
   const double* position = nullptr;              // Dim per particle
   const double* deformation_gradient = nullptr;  // Dim*Dim per particle
   const double* initial_half_width = nullptr;    // Dim per particle
-  double* half_width = nullptr;                  // Dim per particle (may be updated)
+  double* half_width = nullptr;  // Dim per particle, written if updates_half_width(), else null
   StencilTable<Dim>* table = nullptr;
 };
 
@@ -50,6 +50,10 @@ class ShapeFunction {
   // corner; the stencil then runs over W nodes per direction in flat-index order. Returns the
   // index of the first particle whose stencil does not fit in the grid, or -1.
   virtual Index evaluate(const GridGeometry<Dim>& grid, const ShapeBatch<Dim>& batch) const = 0;
+  // Whether evaluate() writes particles' current half-widths (a deforming domain, as in
+  // cpGIMP). Where it does not, the core keeps only the initial ones, and batch.half_width is
+  // null.
+  virtual bool updates_half_width() const { return false; }
 };
 
 // For tensor-product shape functions: write particle p's stencil from its lowest node `base`

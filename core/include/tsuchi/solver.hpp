@@ -108,14 +108,18 @@ class Solver {
   int strip_axis_ = 0;
   int strip_width_ = 1;                        // cells per strip
   std::vector<Index> strip_begin_;             // particles of strip s: sorted_[strip_begin_[s] ..)
-  std::vector<Index> sorted_;                  // particle indices sorted by strip (stable)
+  using ParticleId = std::int32_t;             // 32 bits: half the memory traffic of Index
+  std::vector<ParticleId> sorted_;             // particle indices sorted by strip (stable)
+  bool bins_current_ = false;                  // sorted_ is a binning of these particles
   static constexpr Index kBinBlocks = 64;      // particle blocks of the parallel counting sort
   std::vector<Index> bin_counts_;              // kBinBlocks x strips
   std::vector<double> scratch_;                // per-thread work arrays for the stress update
   std::vector<double> volumetric_correction_;  // per particle (cell averaging only)
   std::vector<double> cell_volume_, cell_volumetric_;  // per cell (cell averaging only)
-  std::vector<double> material_modulus_;               // current max wave modulus per material [Pa]
-  std::vector<double> chunk_modulus_;                  // per chunk, reduced in a fixed order
+  double wave_speed(Index chunk) const;                // max c_p + |v_p| over a law batch [m/s]
+  std::vector<double> chunk_modulus_;                  // per chunk: the law's max wave modulus [Pa]
+  std::vector<double> chunk_speed_;   // per chunk: wave_speed() after the stress update
+  bool chunk_speed_current_ = false;  // chunk_speed_ holds for the particles as they are
   std::vector<Index> chunk_failure_;
   std::vector<std::exception_ptr> chunk_errors_;  // exceptions of law calls, per chunk
   std::vector<std::exception_ptr> shape_errors_;  // exceptions of shape calls, per block

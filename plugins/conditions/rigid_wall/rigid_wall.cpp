@@ -297,7 +297,7 @@ class RigidWall final : public BoundaryCondition<Dim> {
       double reach = 0.0;
       for (int d = 0; d < Dim; ++d) {
         r[d] = P.position[q * Dim + d] - corner_[d];
-        reach += std::fabs(normal_[d]) * P.half_width[q * Dim + d];
+        reach += std::fabs(normal_[d]) * P.current_half_width()[q * Dim + d];
       }
       bool inside = true;
       for (int e = 0; e < Dim - 1 && inside; ++e) {
@@ -421,13 +421,14 @@ class RigidWall final : public BoundaryCondition<Dim> {
     touched_.clear();
     const int S = view.stencils.nodes_per_particle;
     const double reach = 0.5 * view.stencils.width * h;
+    const double* half_widths = P.current_half_width().data();
     for (Index q = 0; q < P.count; ++q) {
       Vec<Dim> r{};
       for (int d = 0; d < Dim; ++d) r[d] = P.position[q * Dim + d] - position_[d];
       const double distance = dot(r, normal_);
       if (distance > reach + h) continue;  // reaches no node the wall claims
       double half_width = 0.0;             // of the particle's domain along the normal
-      for (int d = 0; d < Dim; ++d) half_width += std::fabs(normal_[d]) * P.half_width[q * Dim + d];
+      for (int d = 0; d < Dim; ++d) half_width += std::fabs(normal_[d]) * half_widths[q * Dim + d];
       // the wall's material now: in front of it, or its own (tagged) not wholly behind it
       const bool own = in_front(r) || (front_[q] && distance + half_width >= 0.0);
       if (!own) continue;

@@ -297,7 +297,7 @@ time: {duration: 0.1, courant: 0.5}
       upper_force.push_back(sv.conditions[lower]->reactions()[0]);
       const double wall = 0.06 + 0.1 * sv.time;
       for (Index q = 0; q < sv.particles.count; ++q) {
-        const double x = sv.particles.position[2 * q] - sv.particles.half_width[2 * q];
+        const double x = sv.particles.position[2 * q] - sv.particles.current_half_width()[2 * q];
         const double y = sv.particles.position[2 * q + 1];
         const double crossing = (y < 0.12 ? wall : 0.06) - x;  // > 0: behind the wall
         worst_crossing = std::max(worst_crossing, crossing);
@@ -342,8 +342,8 @@ time: {duration: 0.6, courant: 0.5}
       Solver<2>& solver = run(s, registry, sim);
       double lowest = 1e9;
       for (Index q = 0; q < solver.particles.count; ++q)
-        lowest = std::min(
-            lowest, solver.particles.position[2 * q + 1] - solver.particles.half_width[2 * q + 1]);
+        lowest = std::min(lowest, solver.particles.position[2 * q + 1] -
+                                      solver.particles.current_half_width()[2 * q + 1]);
       const double gap = (lowest - wall) / h;
       std::printf("wall at %.2f of a cell, block %s: comes to rest %.3f cells above it\n", f,
                   dropped ? "dropped from 1.5 cells" : "laid flush", gap);

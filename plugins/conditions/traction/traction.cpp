@@ -54,17 +54,18 @@ class Traction final : public BoundaryCondition<Dim> {
     const Particles<Dim>& P = view.particles;
     const StencilTable<Dim>& st = view.stencils;
     const int S = st.nodes_per_particle;
+    const double* half_width = P.current_half_width().data();
     reaction_.fill(0.0);
     // The loaded particles were selected at the start; the solver may have reordered the
     // particles before that (sorting by cell), and renumbers them when it removes some.
     for (const Index q : loaded_) {
       double area = 1.0;
       for (int d = 0; d < Dim; ++d)
-        if (d != normal_axis_) area *= 2.0 * P.half_width[q * Dim + d];
+        if (d != normal_axis_) area *= 2.0 * half_width[q * Dim + d];
       // The traction acts on the particle's face, x_s = x_p + l_p n: its shape functions there,
       // N_i(x_s) ~ N_i(x_p) + l_p n . grad N_i(x_p) (exact for linear functions within a
       // cell; they still sum to one).
-      const double offset = normal_sign_ * P.half_width[q * Dim + normal_axis_];
+      const double offset = normal_sign_ * half_width[q * Dim + normal_axis_];
       for (int j = 0; j < S; ++j) {
         const Index e = q * S + j;
         const Index node = st.node[e];

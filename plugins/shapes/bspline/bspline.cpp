@@ -31,7 +31,6 @@ class QuadraticBSpline final : public ShapeFunction<Dim> {
       int base[Dim];
       double n[Dim][W], dn[Dim][W];
       for (int d = 0; d < Dim; ++d) {
-        batch.half_width[p * Dim + d] = batch.initial_half_width[p * Dim + d];
         const double x = (batch.position[p * Dim + d] - grid.origin[d]) * inv_h;
         if (!(x >= 0.0 && x < grid.cells[d])) return p;  // also NaN
         int b = static_cast<int>(std::floor(x + 0.5)) - 1;

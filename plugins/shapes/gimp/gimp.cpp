@@ -36,6 +36,7 @@ class GimpShape final : public ShapeFunction<Dim> {
  public:
   explicit GimpShape(const ParameterSet& p) : deform_(p.string("variant") == "cpGIMP") {}
   int support_width() const override { return 3; }
+  bool updates_half_width() const override { return deform_; }
 
   Index evaluate(const GridGeometry<Dim>& grid, const ShapeBatch<Dim>& batch) const override {
     constexpr int W = 3;
@@ -55,7 +56,7 @@ class GimpShape final : public ShapeFunction<Dim> {
         }
         if (!(l >= 0.0)) return p;  // a NaN deformation gradient: report the particle
         l = std::min(l, 0.5 * h);
-        batch.half_width[p * Dim + d] = l;
+        if (deform_) batch.half_width[p * Dim + d] = l;
         const double u = (batch.position[p * Dim + d] - grid.origin[d]) * inv_h;  // cell units
         if (!(u >= 0.0 && u < grid.cells[d])) return p;                           // also NaN
         // the domain [u - a, u + a], clipped to the grid [0, cells]

@@ -108,9 +108,11 @@ TEST(Gimp, CpGimpHalfWidthsFollowTheDeformedBoundingBox) {
   EXPECT_NEAR(r.half_width[1], (1.2 * s + c) * l0, 1e-15);
   EXPECT_NEAR(r.half_width[2], 0.5 * l0, 1e-15);
   EXPECT_NEAR(r.half_width[3], l0, 1e-15);
-  // uGIMP ignores F
+  // uGIMP ignores F: it keeps l0 (the core then holds no current half-widths)
+  EXPECT_TRUE(cp->updates_half_width());
+  EXPECT_FALSE(u->updates_half_width());
   const auto ru = test::evaluate(*u, g, x, l0, F);
-  for (int k = 0; k < 4; ++k) EXPECT_EQ(ru.half_width[k], l0);
+  ASSERT_EQ(ru.outside, -1);
   // a stretch beyond a cell is clamped to h/2 (stencil of 3 nodes)
   const std::vector<double> big{3.0, 0.0, 0.0, 3.0, 3.0, 0.0, 0.0, 3.0};
   const auto rb = test::evaluate(*cp, g, x, l0, big);
