@@ -107,7 +107,7 @@ void Solver<Dim>::initialize() {
                        "; this shape function needs at least " +
                        std::to_string(shape->support_width() - 1));
   grid.allocate(grid.geometry);
-  stencils.allocate(particles.count, shape->support_width());
+  stencils.allocate(particles.count, shape->support_width(), grid.geometry);
   // Current half-widths only where the shape function changes them (cpGIMP); else l0 serves.
   if (!shape->updates_half_width())
     std::vector<double>().swap(particles.half_width);
@@ -138,7 +138,7 @@ void Solver<Dim>::initialize() {
 // Arrays sized by the number of particles: at the start and after particles were removed.
 template <int Dim>
 void Solver<Dim>::size_particle_arrays() {
-  stencils.allocate(particles.count, shape->support_width());
+  stencils.allocate(particles.count, shape->support_width(), grid.geometry);
   shape_errors_.assign((particles.count + kShapeBlock - 1) / kShapeBlock, nullptr);
   if (particles.count > std::numeric_limits<ParticleId>::max())
     throw InputError("the model has " + std::to_string(particles.count) + " particles; at most " +
@@ -336,10 +336,10 @@ void Solver<Dim>::evaluate_shape_functions() {
     rethrow_first(shape_errors_, "the shape function failed at step " + std::to_string(step));
 #ifndef NDEBUG  // a plugin's node ids must lie in the grid
     const Index nodes = grid.node_count();
-    for (const NodeId n : stencils.node)
-      if (n < 0 || n >= nodes)
-        throw RunError("the shape function returned node id " + std::to_string(n) +
-                       " outside the grid");
+    for (const NodeId n : stencils.first_node)
+      if (n < 0 || n + stencils.offset[stencils.nodes_per_particle - 1] >= nodes)
+        throw RunError("the shape function returned a stencil from node id " + std::to_string(n) +
+                       " that leaves the grid");
 #endif
     if (first_outside == particles.count) return;
     const Index p = first_outside;
@@ -374,18 +374,17 @@ void Solver<Dim>::bin_particles() {
   Index stride = 1;
   for (int d = 0; d < strip_axis_; ++d) stride *= grid.geometry.nodes[d];
   const Index nodes_along = grid.geometry.nodes[strip_axis_];
-  const Index S = stencils.nodes_per_particle;
   const Index strips = static_cast<Index>(strip_begin_.size()) - 1;
   const Index width = strip_width_;
   const Index n = particles.count;
-  const NodeId* node = stencils.node.data();
+  const NodeId* first_node = stencils.first_node.data();
   // 32-bit divisions (node ids are 32-bit); no modulo when the strip axis is the last one.
   const std::uint32_t stride32 = static_cast<std::uint32_t>(stride);
   const std::uint32_t along32 = static_cast<std::uint32_t>(nodes_along);
   const std::uint32_t width32 = static_cast<std::uint32_t>(width);
   const bool last_axis = strip_axis_ == Dim - 1;
   auto strip_of = [=](Index p) -> Index {
-    const std::uint32_t layer = static_cast<std::uint32_t>(node[p * S]) / stride32;
+    const std::uint32_t layer = static_cast<std::uint32_t>(first_node[p]) / stride32;
     return (last_axis ? layer : layer % along32) / width32;
   };
   if (bins_current_) {  // keep last step's bins if no particle changed strip: the same order
@@ -464,9 +463,10 @@ void Solver<Dim>::map_to_grid(bool mass, bool momentum, bool force) {
           // sigma as a full 3x3 (only the in-plane block is used in 2-D)
           const double sigma[3][3] = {
               {sv[XX], sv[XY], sv[XZ]}, {sv[XY], sv[YY], sv[YZ]}, {sv[XZ], sv[YZ], sv[ZZ]}};
+          const Index first = stencils.first_node[p];
           for (int j = 0; j < S; ++j) {
             const Index e = p * S + j;
-            const Index n = stencils.node[e];
+            const Index n = first + stencils.offset[j];
             const double w = stencils.weight[e];
             const double* g = &stencils.gradient[e * Dim];
             if (mass) grid.mass[n] += w * m;  // eq. 60
@@ -548,9 +548,10 @@ void Solver<Dim>::update_particles(double dt) {
 #pragma omp parallel for schedule(static) if (parallel_)
   for (Index p = 0; p < particles.count; ++p) {
     double dx[Dim] = {}, dv[Dim] = {};
+    const Index first = stencils.first_node[p];
     for (int j = 0; j < S; ++j) {
       const Index e = p * S + j;
-      const Index n = stencils.node[e];
+      const Index n = first + stencils.offset[j];
       const double w = stencils.weight[e];
       for (int d = 0; d < Dim; ++d) {
         dx[d] += w * grid.velocity[n * Dim + d];
@@ -592,7 +593,7 @@ void Solver<Dim>::average_volumetric_strain(double dt) {
     double trace = 0.0;
     for (int j = 0; j < S; ++j) {
       const Index k = p * S + j;
-      const double* v = &grid.velocity[static_cast<Index>(stencils.node[k]) * Dim];
+      const double* v = &grid.velocity[static_cast<Index>(stencils.node(p, j)) * Dim];
       const double* grad = &stencils.gradient[k * Dim];
       for (int a = 0; a < Dim; ++a) trace += v[a] * grad[a];
     }
@@ -646,9 +647,10 @@ void Solver<Dim>::update_stress(double dt) {
       const Index i = p - chunk.begin;
       // L_ab = sum_i v_ia G_ib (velocity gradient from eq. 67's gradients)
       double L[3][3] = {};
+      const Index first = stencils.first_node[p];
       for (int j = 0; j < S; ++j) {
         const Index e = p * S + j;
-        const double* v = &grid.velocity[static_cast<Index>(stencils.node[e]) * Dim];
+        const double* v = &grid.velocity[(first + stencils.offset[j]) * Dim];
         const double* g = &stencils.gradient[e * Dim];
         for (int a = 0; a < Dim; ++a)
           for (int b = 0; b < Dim; ++b) L[a][b] += v[a] * g[b];
@@ -755,9 +757,9 @@ void Solver<Dim>::update_stress(double dt) {
 template <int Dim>
 double Solver<Dim>::bytes_per_particle() const {
   if (particles.count == 0) return 0.0;
-  const double stencil_bytes = 4.0 * stencils.node.capacity() + 8.0 * stencils.weight.capacity() +
-                               8.0 * stencils.gradient.capacity() +
-                               sizeof(ParticleId) * sorted_.capacity();
+  const double stencil_bytes =
+      4.0 * stencils.first_node.capacity() + 8.0 * stencils.weight.capacity() +
+      8.0 * stencils.gradient.capacity() + sizeof(ParticleId) * sorted_.capacity();
   return particles.bytes_per_particle() + stencil_bytes / static_cast<double>(particles.count);
 }
 

@@ -53,7 +53,7 @@ Evaluated<Dim> evaluate(const ShapeFunction<Dim>& shape, const GridGeometry<Dim>
   Evaluated<Dim> r;
   std::vector<double> initial(n * Dim, half);
   r.half_width.assign(n * Dim, half);
-  r.table.allocate(n, shape.support_width());
+  r.table.allocate(n, shape.support_width(), g);
   ShapeBatch<Dim> batch{0,
                         n,
                         x.data(),
@@ -117,7 +117,7 @@ void check_properties(const ShapeFunction<Dim>& shape, const GridGeometry<Dim>& 
     double sum = 0.0, grad[Dim] = {}, moment[Dim] = {};
     // Layout: the lowest corner first, then flat-index order, x fastest (the scatter relies on
     // the first entry being the lowest node).
-    const auto corner = g.multi(r.table.node[p * S]);
+    const auto corner = g.multi(r.table.node(p, 0));
     for (int s = 0; s < S; ++s) {
       std::array<int, Dim> expect;
       int rest = s;
@@ -125,13 +125,13 @@ void check_properties(const ShapeFunction<Dim>& shape, const GridGeometry<Dim>& 
         expect[d] = corner[d] + rest % W;
         rest /= W;
       }
-      ASSERT_EQ(r.table.node[p * S + s], g.flat(expect)) << "particle " << p << " entry " << s;
+      ASSERT_EQ(r.table.node(p, s), g.flat(expect)) << "particle " << p << " entry " << s;
     }
     for (int s = 0; s < S; ++s) {
       const Index e = p * S + s;
-      ASSERT_GE(r.table.node[e], 0);
-      ASSERT_LT(r.table.node[e], nodes);
-      const auto xi = g.node_position(r.table.node[e]);
+      ASSERT_GE(r.table.node(p, s), 0);
+      ASSERT_LT(r.table.node(p, s), nodes);
+      const auto xi = g.node_position(r.table.node(p, s));
       sum += r.table.weight[e];
       EXPECT_GE(r.table.weight[e], -1e-15) << "particle " << p;
       for (int d = 0; d < Dim; ++d) {
@@ -168,11 +168,11 @@ void check_properties(const ShapeFunction<Dim>& shape, const GridGeometry<Dim>& 
       ASSERT_EQ(plus.outside, -1);
       ASSERT_EQ(minus.outside, -1);
       for (int s = 0; s < S; ++s) {
-        const NodeId node = r.table.node[p * S + s];
+        const NodeId node = r.table.node(p, s);
         double wp = 0.0, wm = 0.0;
         for (int t = 0; t < S; ++t) {
-          if (plus.table.node[t] == node) wp = plus.table.weight[t];
-          if (minus.table.node[t] == node) wm = minus.table.weight[t];
+          if (plus.table.node(0, t) == node) wp = plus.table.weight[t];
+          if (minus.table.node(0, t) == node) wm = minus.table.weight[t];
         }
         EXPECT_NEAR(r.table.gradient[(p * S + s) * Dim + d], (wp - wm) / (2 * eps), 2e-6)
             << "particle " << p << " node " << node << " direction " << d;

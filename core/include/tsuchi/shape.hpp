@@ -1,29 +1,48 @@
 #pragma once
 // Shape-function plugin interface. A shape function declares its support (nodes per direction
-// per particle, W) and, for a batch of particles, writes W^Dim node ids, weights N_i(X_p) and
-// gradients G_ip = grad N_i(X_p) into the stencil table the core owns. Per-particle sizes
+// per particle, W) and, for a batch of particles, writes each stencil's lowest node and its
+// W^Dim weights N_i(X_p) and gradients G_ip = grad N_i(X_p) into the stencil table the core
+// owns. Per-particle sizes
 // (half-widths, for GIMP) and the deformation gradient (for cpGIMP) are inputs; a shape
 // function may update the current half-widths. Weights must sum to one to round-off.
+#include <array>
 #include <vector>
 
+#include "tsuchi/error.hpp"
 #include "tsuchi/grid.hpp"
 #include "tsuchi/types.hpp"
 
 namespace tsuchi {
 
+// A particle's stencil is the block of W nodes per direction from its lowest node, in
+// flat-index order (x fastest): entry j is node first_node[p] + offset[j], the same offsets for
+// every particle. So one node id per particle is stored, not W^Dim.
 template <int Dim>
 struct StencilTable {
-  int width = 0;                 // W: nodes per direction
-  int nodes_per_particle = 0;    // S = W^Dim
-  std::vector<NodeId> node;      // S per particle
-  std::vector<double> weight;    // S per particle
-  std::vector<double> gradient;  // S * Dim per particle [1/m]
+  static constexpr int kMaxNodes = Dim == 2 ? 16 : 64;  // W <= 4
+  int width = 0;                                        // W: nodes per direction
+  int nodes_per_particle = 0;                           // S = W^Dim
+  std::vector<NodeId> first_node;                       // per particle: the stencil's lowest node
+  std::array<NodeId, kMaxNodes> offset{};               // node of entry j minus the lowest node
+  std::vector<double> weight;                           // S per particle
+  std::vector<double> gradient;                         // S * Dim per particle [1/m]
 
-  void allocate(Index particles, int w) {
+  NodeId node(Index p, int j) const { return first_node[p] + offset[j]; }
+
+  void allocate(Index particles, int w, const GridGeometry<Dim>& grid) {
+    if (w < 1 || w > 4) throw InputError("a shape function's support must be 1 to 4 nodes wide");
     width = w;
     nodes_per_particle = 1;
     for (int d = 0; d < Dim; ++d) nodes_per_particle *= w;
-    node.assign(particles * nodes_per_particle, 0);
+    for (int j = 0; j < nodes_per_particle; ++j) {
+      NodeId o = 0, stride = 1;
+      for (int d = 0, k = j; d < Dim; ++d, k /= w) {
+        o += static_cast<NodeId>(k % w) * stride;
+        stride *= static_cast<NodeId>(grid.nodes[d]);
+      }
+      offset[j] = o;
+    }
+    first_node.assign(particles, 0);
     weight.assign(particles * nodes_per_particle, 0.0);
     gradient.assign(particles * nodes_per_particle * Dim, 0.0);
   }
@@ -46,9 +65,10 @@ class ShapeFunction {
   virtual ~ShapeFunction() = default;
   // Nodes per direction that one particle touches (2 for linear, 3 for GIMP and B-splines).
   virtual int support_width() const = 0;
-  // Fill the stencils of the batch. The first node of each particle's stencil is its lowest
-  // corner; the stencil then runs over W nodes per direction in flat-index order. Returns the
-  // index of the first particle whose stencil does not fit in the grid, or -1.
+  // Fill the stencils of the batch: each particle's lowest node (first_node) and the weights
+  // and gradients of its W nodes per direction in flat-index order (write_tensor_product_stencil
+  // does both). Returns the index of the first particle whose stencil does not fit in the grid,
+  // or -1.
   virtual Index evaluate(const GridGeometry<Dim>& grid, const ShapeBatch<Dim>& batch) const = 0;
   // Whether evaluate() writes particles' current half-widths (a deforming domain, as in
   // cpGIMP). Where it does not, the core keeps only the initial ones, and batch.half_width is
@@ -65,26 +85,23 @@ inline void write_tensor_product_stencil(const GridGeometry<Dim>& grid, const in
                                          StencilTable<Dim>& table, Index p) {
   static_assert(Dim == 2 || Dim == 3);
   constexpr int S = Dim == 2 ? W * W : W * W * W;
-  NodeId* node = table.node.data();
   double* weight = table.weight.data();
   double* gradient = table.gradient.data();
   Index e = p * S;
   if constexpr (Dim == 2) {
+    table.first_node[p] = base[1] * grid.nodes[0] + base[0];
     for (int j = 0; j < W; ++j) {
-      const NodeId row = (base[1] + j) * grid.nodes[0] + base[0];
       for (int i = 0; i < W; ++i, ++e) {
-        node[e] = row + i;
         weight[e] = n[0][i] * n[1][j];
         gradient[2 * e] = dn[0][i] * n[1][j];
         gradient[2 * e + 1] = n[0][i] * dn[1][j];
       }
     }
   } else {
+    table.first_node[p] = (base[2] * grid.nodes[1] + base[1]) * grid.nodes[0] + base[0];
     for (int k = 0; k < W; ++k)
       for (int j = 0; j < W; ++j) {
-        const NodeId row = ((base[2] + k) * grid.nodes[1] + base[1] + j) * grid.nodes[0] + base[0];
         for (int i = 0; i < W; ++i, ++e) {
-          node[e] = row + i;
           weight[e] = n[0][i] * n[1][j] * n[2][k];
           gradient[3 * e] = dn[0][i] * n[1][j] * n[2][k];
           gradient[3 * e + 1] = n[0][i] * dn[1][j] * n[2][k];

@@ -435,7 +435,7 @@ class RigidWall final : public BoundaryCondition<Dim> {
       for (int j = 0; j < S; ++j) {
         const double w = view.stencils.weight[q * S + j];
         if (!(w > 0.0)) continue;
-        const NodeId n = view.stencils.node[q * S + j];
+        const NodeId n = view.stencils.node(q, j);
         if (front_mass_[n] == 0.0) touched_.push_back(n);
         front_mass_[n] += w * P.mass[q];
       }

@@ -68,7 +68,7 @@ class Traction final : public BoundaryCondition<Dim> {
       const double offset = normal_sign_ * half_width[q * Dim + normal_axis_];
       for (int j = 0; j < S; ++j) {
         const Index e = q * S + j;
-        const Index node = st.node[e];
+        const Index node = st.node(q, j);
         const double weight = st.weight[e] + offset * st.gradient[e * Dim + normal_axis_];
         for (int d = 0; d < Dim; ++d) {
           const double f = weight * factor * traction_[d] * area;

@@ -58,7 +58,7 @@ TEST(BSpline, InteriorWeightsAndBoundaryInterpolation) {
   const auto r = test::evaluate(*shape, g, x, h / 4);
   for (int p = 0; p < 100; ++p)
     for (int s = 0; s < 9; ++s) {
-      const auto xi = g.node_position(r.table.node[p * 9 + s]);
+      const auto xi = g.node_position(r.table.node(p, s));
       EXPECT_NEAR(
           r.table.weight[p * 9 + s],
           quadratic_bspline((x[2 * p] - xi[0]) / h) * quadratic_bspline((x[2 * p + 1] - xi[1]) / h),
@@ -71,7 +71,7 @@ TEST(BSpline, InteriorWeightsAndBoundaryInterpolation) {
     const auto b = test::evaluate(*shape, g, {g.origin[0] + t * h, y}, h / 4);
     double n0 = 0.0, n1 = 0.0;
     for (int s = 0; s < 9; ++s) {
-      const auto xi = g.node_position(b.table.node[s]);
+      const auto xi = g.node_position(b.table.node(0, s));
       if (std::fabs(xi[1] - y) > 1e-12) continue;
       if (std::fabs(xi[0] - g.origin[0]) < 1e-12) n0 = b.table.weight[s] / 0.75;
       if (std::fabs(xi[0] - g.origin[0] - h) < 1e-12) n1 = b.table.weight[s] / 0.75;

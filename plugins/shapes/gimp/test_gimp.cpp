@@ -83,7 +83,7 @@ TEST(Gimp, MatchesThePiecewiseFormulas) {
     ASSERT_EQ(r.outside, -1);
     for (int p = 0; p < 100; ++p)
       for (int s = 0; s < 9; ++s) {
-        const auto xi = g.node_position(r.table.node[p * 9 + s]);
+        const auto xi = g.node_position(r.table.node(p, s));
         const double expected = piecewise_gimp(x[2 * p] - xi[0], L, half) *
                                 piecewise_gimp(x[2 * p + 1] - xi[1], L, half);
         EXPECT_NEAR(r.table.weight[p * 9 + s], expected, 1e-14);
