@@ -123,7 +123,7 @@ int bench_laws(const std::vector<int>& threads) {
 }
 
 int bench(const std::vector<std::string>& args) {
-  long particles = 140000, steps = 100;
+  long particles = 140000, steps = 100, repeat = 3;
   std::string shape = "linear", law = "linear_elastic";
   bool laws = false;
   std::vector<int> threads{1, 2};
@@ -132,6 +132,8 @@ int bench(const std::vector<std::string>& args) {
       particles = std::stol(args[++i]);
     else if (args[i] == "--steps" && i + 1 < args.size())
       steps = std::stol(args[++i]);
+    else if (args[i] == "--repeat" && i + 1 < args.size())
+      repeat = std::stol(args[++i]);
     else if (args[i] == "--shape" && i + 1 < args.size())
       shape = args[++i];
     else if (args[i] == "--law" && i + 1 < args.size())
@@ -145,20 +147,27 @@ int bench(const std::vector<std::string>& args) {
       while (std::getline(list, item, ',')) threads.push_back(std::stoi(item));
     } else {
       throw InputError("bench: unknown option " + args[i] +
-                       " (--particles N, --steps N, --threads 1,2, --shape "
+                       " (--particles N, --steps N, --repeat N, --threads 1,2, --shape "
                        "linear|uGIMP|cpGIMP|bspline, --law linear_elastic|drucker_prager, "
                        "--laws)");
     }
   }
-  if (particles < 4 || steps < 1) throw InputError("bench: --particles >= 4 and --steps >= 1");
+  if (particles < 4 || steps < 1 || repeat < 1)
+    throw InputError("bench: --particles >= 4, --steps >= 1 and --repeat >= 1");
   if (laws) return bench_laws(threads);
   if (law != "linear_elastic" && law != "drucker_prager")
     throw InputError("bench: --law linear_elastic or drucker_prager");
   const std::string text = scenario_text(particles, shape, law);
-  std::cout << "tsuchi bench: 2-D " << law << ", " << shape << " shape functions, MUSL, " << steps
-            << " steps\n";
-  double first_rate = 0.0;
-  std::vector<double> rates;
+  const bool reference = shape == "linear" && law == "linear_elastic";
+  std::cout << "tsuchi bench: 2-D " << law << ", " << shape << " shape functions, MUSL, " << repeat
+            << " x " << steps << " steps per thread count"
+            << (reference ? ", each round followed by the reference kernel's" : "")
+            << "; the best round of each is reported\n";
+  // Rounds alternate between Tsuchi and the reference, so that both see the machine at the
+  // same moments (a shared virtual machine's speed drifts by tens of per cent over minutes).
+  std::vector<double> rates, reference_rates;
+  std::vector<double> checksums;
+  long reference_particles = 0;
   for (int t : threads) {
     omp_set_num_threads(t);
     Registry registry;
@@ -166,38 +175,49 @@ int bench(const std::vector<std::string>& args) {
     auto& solver = dynamic_cast<SimulationOf<2>&>(*sim).solver;
     solver.initialize();
     solver.advance(solver.time_step());  // warm-up
-    const auto start = std::chrono::steady_clock::now();
-    for (long k = 0; k < steps; ++k) solver.advance(solver.time_step());
-    const double seconds =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    const double rate = static_cast<double>(solver.particles.count) * steps / seconds;
-    if (first_rate == 0.0) first_rate = rate;
-    rates.push_back(rate);
-    rusage usage{};
-    getrusage(RUSAGE_SELF, &usage);
+    double best = 0.0, best_reference = 0.0, checksum = 0.0, peak_mib = 0.0;
+    for (long round = 0; round < repeat; ++round) {
+      const auto start = std::chrono::steady_clock::now();
+      for (long k = 0; k < steps; ++k) solver.advance(solver.time_step());
+      const double seconds =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      best = std::max(best, static_cast<double>(solver.particles.count) * steps / seconds);
+      if (round == 0) {  // Tsuchi's own peak, before the reference allocates anything
+        rusage usage{};
+        getrusage(RUSAGE_SELF, &usage);
+        peak_mib = usage.ru_maxrss / 1024.0;
+      }
+      if (!reference) continue;
+      const ReferenceResult r = run_reference_kernel(particles, steps, t);
+      best_reference = std::max(best_reference, r.rate);
+      checksum = r.checksum;
+      reference_particles = r.particles;
+    }
+    rates.push_back(best);
+    reference_rates.push_back(best_reference);
+    checksums.push_back(checksum);
     std::cout << "  particles " << solver.particles.count << "  threads " << solver.threads_used()
-              << "  " << rate / 1e6 << " M particle-steps/s  (speed-up " << rate / first_rate
-              << ")  arrays " << solver.bytes_per_particle() << " B/particle  peak RSS "
-              << usage.ru_maxrss / 1024.0 << " MiB\n    time per step by phase [ms]:";
+              << "  " << best / 1e6 << " M particle-steps/s  (speed-up " << best / rates[0]
+              << ")  arrays " << solver.bytes_per_particle() << " B/particle  peak RSS " << peak_mib
+              << " MiB"
+              << (reference && t != threads.front() ? " (the reference's arrays included)" : "")
+              << "\n    time per step by phase [ms]:";
     for (int phase = 0; phase < kPhaseCount; ++phase)
       std::cout << "  " << phase_name(phase) << " "
-                << 1e3 * solver.phase_seconds()[phase] / (steps + 1);
+                << 1e3 * solver.phase_seconds()[phase] / (repeat * steps + 1);
     std::cout << "\n";
   }
-  if (shape == "linear" && law == "linear_elastic") {  // the reference, in the same run
+  if (reference) {
     std::cout << "  reference: a minimal hand-written 2-D MUSL kernel (reference_kernel.cpp), same "
                  "problem\n";
-    double first = 0.0, checksum = 0.0;
-    for (std::size_t k = 0; k < threads.size(); ++k) {
-      const ReferenceResult r = run_reference_kernel(particles, steps, threads[k]);
-      if (first == 0.0) first = r.rate, checksum = r.checksum;
-      std::cout << "  particles " << r.particles << "  threads " << threads[k] << "  "
-                << r.rate / 1e6 << " M particle-steps/s  (speed-up " << r.rate / first
-                << ")  Tsuchi / reference " << rates[k] / r.rate
-                << (r.checksum == checksum ? "  (same result as on the first thread count)"
-                                           : "  (RESULT DIFFERS from the first thread count)")
+    for (std::size_t k = 0; k < threads.size(); ++k)
+      std::cout << "  particles " << reference_particles << "  threads " << threads[k] << "  "
+                << reference_rates[k] / 1e6 << " M particle-steps/s  (speed-up "
+                << reference_rates[k] / reference_rates[0] << ")  Tsuchi / reference "
+                << rates[k] / reference_rates[k]
+                << (checksums[k] == checksums[0] ? "  (same result as on the first thread count)"
+                                                 : "  (RESULT DIFFERS from the first thread count)")
                 << "\n";
-    }
   }
   return 0;
 }

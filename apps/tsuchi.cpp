@@ -25,7 +25,7 @@ constexpr const char* kUsage =
     "  plugins [--json | --markdown]    list the plugins found, their files and parameters\n"
     "  element-test FILE [--out DIR] [--no-plot]\n"
     "                                   drive one material point through laboratory paths\n"
-    "  bench [--particles N] [--steps N] [--threads N,M] [--shape NAME]\n"
+    "  bench [--particles N] [--steps N] [--repeat N] [--threads N,M] [--shape NAME]\n"
     "                                   particle-steps per second of a 2-D elastic problem\n"
     "Plugins are searched in the scenario's plugin_path, then TSUCHI_PLUGIN_PATH, then\n"
     "<libdir>/tsuchi/plugins. Exit codes: 0 done, 2 bad input, 3 the run failed.\n";
