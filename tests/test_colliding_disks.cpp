@@ -2,9 +2,11 @@
 // colliding_disks.yaml: with MUSL the total energy (kinetic + strain) at the end is within 5 %
 // of the start; USF and USL are run and recorded beside it (USL gains energy after the contact
 // through nodes of tiny mass and its particles eventually leave the grid: docs/validation.md).
-// Momentum is conserved by every scheme (no boundary is touched), checked to round-off.
+// Momentum is conserved by every scheme (no boundary is touched), checked to round-off. The time
+// step of every scheme is the Courant condition of the particles as they are.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "support.hpp"
@@ -76,6 +78,37 @@ TEST(CollidingDisks, UslRecorded) {
   EXPECT_LT(r.max_momentum_drift, 1e-12);
   if (!r.failure.empty()) {
     EXPECT_NE(r.failure.find("at particle"), std::string::npos) << r.failure;
+  }
+}
+
+// The time step after every step, for each scheme, is the Courant condition of the particles
+// as they are: dt = C h / max_p (sqrt(M / rho_p) + |v_p|), M the linear-elastic law's wave
+// modulus, rho_p = m_p / V_p. (The solver takes the wave speed inside the stress update under
+// MUSL and USL, where nothing moves the particles after it, and in a pass of its own under USF
+// and before the first step.)
+TEST(CollidingDisks, TimeStepIsTheCourantConditionOfTheParticlesAsTheyAre) {
+  for (const char* scheme : {"musl", "usl", "usf"}) {
+    YAML::Node s = test::read_yaml("share/scenarios/verification/colliding_disks.yaml");
+    s["scheme"] = scheme;
+    Registry registry;
+    auto sim = test::load(s, "verification/colliding_disks.yaml", registry);
+    Solver<2>& solver = test::as<2>(*sim).solver;
+    solver.initialize();
+    const double modulus = solver.laws[0]->initial_wave_modulus();
+    for (int step = 0; step <= 60; ++step) {  // to the contact (USL fails soon after it)
+      const Particles<2>& P = solver.particles;
+      double max_speed = 0.0;
+      for (Index p = 0; p < P.count; ++p) {
+        double v2 = 0.0;
+        for (int d = 0; d < 2; ++d) v2 += P.velocity[2 * p + d] * P.velocity[2 * p + d];
+        max_speed =
+            std::max(max_speed, std::sqrt(modulus / (P.mass[p] / P.volume[p])) + std::sqrt(v2));
+      }
+      const double dt = solver.time_step();
+      ASSERT_DOUBLE_EQ(dt, solver.courant * solver.grid.geometry.cell_size / max_speed)
+          << scheme << ", step " << step;
+      solver.advance(dt);
+    }
   }
 }
 

@@ -37,7 +37,8 @@ Particles<2> run_with_threads(int threads, int& used, const std::string& shape) 
 
 template <class T>
 bool same_bits(const std::vector<T>& a, const std::vector<T>& b) {
-  return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(T)) == 0;
+  return a.size() == b.size() &&
+         (a.empty() || std::memcmp(a.data(), b.data(), a.size() * sizeof(T)) == 0);
 }
 
 class Threads : public ::testing::TestWithParam<const char*> {};

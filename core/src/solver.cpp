@@ -100,6 +100,9 @@ void Solver<Dim>::initialize() {
     throw InputError("each material needs one constitutive law and a name");
   if (condition_names.size() != conditions.size()) throw InputError("each condition needs a name");
   if (particles.count == 0) throw InputError("the model has no particles (bodies are empty)");
+  if (particles.count > std::numeric_limits<ParticleId>::max())
+    throw InputError("the model has " + std::to_string(particles.count) + " particles; at most " +
+                     std::to_string(std::numeric_limits<ParticleId>::max()) + " are supported");
   for (int d = 0; d < Dim; ++d)
     if (grid.geometry.cells[d] < shape->support_width() - 1)
       throw InputError("the grid has " + std::to_string(grid.geometry.cells[d]) +
@@ -140,9 +143,6 @@ template <int Dim>
 void Solver<Dim>::size_particle_arrays() {
   stencils.allocate(particles.count, shape->support_width(), grid.geometry);
   shape_errors_.assign((particles.count + kShapeBlock - 1) / kShapeBlock, nullptr);
-  if (particles.count > std::numeric_limits<ParticleId>::max())
-    throw InputError("the model has " + std::to_string(particles.count) + " particles; at most " +
-                     std::to_string(std::numeric_limits<ParticleId>::max()) + " are supported");
   sorted_.assign(particles.count, 0);
   bins_current_ = false;
   // Small models run each phase on one thread: the fork and join of a parallel region costs
@@ -282,7 +282,8 @@ double Solver<Dim>::wave_speed(Index c) const {
 template <int Dim>
 void Solver<Dim>::advance(double dt) {
   if (!initialized_) initialize();
-  evaluate_shape_functions();  // N_i(X_p^k), G_ip, once per step, reused by every pass
+  chunk_speed_current_ = false;  // until this step's stress update has taken them
+  evaluate_shape_functions();    // N_i(X_p^k), G_ip, once per step, reused by every pass
   bin_particles();
   clear_grid();
   if (scheme == Scheme::usf) {
@@ -336,10 +337,14 @@ void Solver<Dim>::evaluate_shape_functions() {
     rethrow_first(shape_errors_, "the shape function failed at step " + std::to_string(step));
 #ifndef NDEBUG  // a plugin's node ids must lie in the grid
     const Index nodes = grid.node_count();
-    for (const NodeId n : stencils.first_node)
-      if (n < 0 || n + stencils.offset[stencils.nodes_per_particle - 1] >= nodes)
+    for (const NodeId n : stencils.first_node) {
+      bool inside = n >= 0 && n < nodes;
+      for (Index rest = n, d = 0; inside && d < Dim; rest /= grid.geometry.nodes[d], ++d)
+        inside = rest % grid.geometry.nodes[d] + stencils.width <= grid.geometry.nodes[d];
+      if (!inside)
         throw RunError("the shape function returned a stencil from node id " + std::to_string(n) +
                        " that leaves the grid");
+    }
 #endif
     if (first_outside == particles.count) return;
     const Index p = first_outside;

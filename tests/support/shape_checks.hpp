@@ -22,13 +22,13 @@ std::unique_ptr<ShapeFunction<Dim>> make_shape(Registry& registry, const std::st
 }
 
 template <int Dim>
-GridGeometry<Dim> test_grid() {  // 8 cells of 0.25 m per direction, origin off zero
-  GridGeometry<Dim> g;
+GridGeometry<Dim> test_grid() {  // 8 x 7 (x 6) cells of 0.25 m, origin off zero
+  GridGeometry<Dim> g;           // (unequal counts: a node-stride mix-up shows)
   g.cell_size = 0.25;
   for (int d = 0; d < Dim; ++d) {
     g.origin[d] = -1.0 + 0.3 * d;
-    g.cells[d] = 8;
-    g.nodes[d] = 9;
+    g.cells[d] = 8 - d;
+    g.nodes[d] = 9 - d;
   }
   return g;
 }
@@ -72,24 +72,28 @@ std::vector<double> sample_positions(const GridGeometry<Dim>& g, double half, in
   std::mt19937 rng(42);
   std::uniform_real_distribution<double> u(0.0, 1.0);
   std::vector<double> x;
-  const double h = g.cell_size, length = g.cells[0] * h;
+  const double h = g.cell_size;
   for (int k = 0; k < random; ++k)
     for (int d = 0; d < Dim; ++d) x.push_back(g.origin[d] + u(rng) * g.cells[d] * h * (1 - 1e-12));
-  std::vector<double> along;
-  for (int face = 0; face <= g.cells[0]; ++face)
-    for (double offset : {0.0, 1e-14, 1e-9, -1e-9, 0.5 * half, -0.5 * half, 0.125 * h, -0.125 * h,
-                          0.5 * h, 0.5 * h + 1e-9, 0.5 * h - 1e-9})  // faces, and i + 1/2
-      along.push_back(face * h + offset);
-  for (double c : {half, 1e-3 * h, length - half, length - 1e-3 * h}) along.push_back(c);
-  // Each sample in turn along x, y (and z), the other coordinates off the faces; and corners.
-  int axis = 0;
-  for (double c : along) {
-    c = std::min(std::max(c, 0.0), length * (1 - 1e-12));
-    for (int d = 0; d < Dim; ++d) x.push_back(g.origin[d] + (d == axis ? c : 0.37 * h * (d + 1)));
-    axis = (axis + 1) % Dim;
+  // Along each axis in turn: every face, just off it, i + 1/2, and the ends; the other
+  // coordinates off the faces.
+  for (int axis = 0; axis < Dim; ++axis) {
+    const double length = g.cells[axis] * h;
+    std::vector<double> along;
+    for (int face = 0; face <= g.cells[axis]; ++face)
+      for (double offset : {0.0, 1e-14, 1e-9, -1e-9, 0.5 * half, -0.5 * half, 0.125 * h, -0.125 * h,
+                            0.5 * h, 0.5 * h + 1e-9, 0.5 * h - 1e-9})
+        along.push_back(face * h + offset);
+    for (double c : {half, 1e-3 * h, length - half, length - 1e-3 * h}) along.push_back(c);
+    for (double c : along) {
+      c = std::min(std::max(c, 0.0), length * (1 - 1e-12));
+      for (int d = 0; d < Dim; ++d) x.push_back(g.origin[d] + (d == axis ? c : 0.37 * h * (d + 1)));
+    }
   }
-  for (double c : {0.0, 1e-3 * h, length * (1 - 1e-12)})
-    for (int d = 0; d < Dim; ++d) x.push_back(g.origin[d] + c);
+  // and the corners
+  for (double c : {0.0, 1e-3 * h, -1.0})
+    for (int d = 0; d < Dim; ++d)
+      x.push_back(g.origin[d] + (c < 0 ? g.cells[d] * h * (1 - 1e-12) : c));
   return x;
 }
 

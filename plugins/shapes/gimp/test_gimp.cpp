@@ -111,8 +111,11 @@ TEST(Gimp, CpGimpHalfWidthsFollowTheDeformedBoundingBox) {
   // uGIMP ignores F: it keeps l0 (the core then holds no current half-widths)
   EXPECT_TRUE(cp->updates_half_width());
   EXPECT_FALSE(u->updates_half_width());
-  const auto ru = test::evaluate(*u, g, x, l0, F);
+  const auto ru = test::evaluate(*u, g, x, l0, F), ru_identity = test::evaluate(*u, g, x, l0);
   ASSERT_EQ(ru.outside, -1);
+  EXPECT_EQ(ru.table.first_node, ru_identity.table.first_node);
+  EXPECT_EQ(ru.table.weight, ru_identity.table.weight);
+  EXPECT_EQ(ru.table.gradient, ru_identity.table.gradient);
   // a stretch beyond a cell is clamped to h/2 (stencil of 3 nodes)
   const std::vector<double> big{3.0, 0.0, 0.0, 3.0, 3.0, 0.0, 0.0, 3.0};
   const auto rb = test::evaluate(*cp, g, x, l0, big);
