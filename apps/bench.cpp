@@ -10,6 +10,7 @@
 #include <chrono>
 #include <cmath>
 #include <iostream>
+#include <memory>
 #include <sstream>
 
 #include "app.hpp"
@@ -170,13 +171,17 @@ int bench(const std::vector<std::string>& args) {
   long reference_particles = 0;
   for (int t : threads) {
     omp_set_num_threads(t);
-    Registry registry;
-    auto sim = load_scenario_text(text, "bench.yaml", registry);
-    auto& solver = dynamic_cast<SimulationOf<2>&>(*sim).solver;
-    solver.initialize();
-    solver.advance(solver.time_step());  // warm-up
     double best = 0.0, best_reference = 0.0, checksum = 0.0, peak_mib = 0.0;
+    std::unique_ptr<Registry> registry;  // declared first: the model goes before its plugins
+    std::unique_ptr<Simulation> sim;
     for (long round = 0; round < repeat; ++round) {
+      // Each round starts the model afresh, as the reference's rounds do: the same steps.
+      sim.reset();
+      registry = std::make_unique<Registry>();
+      sim = load_scenario_text(text, "bench.yaml", *registry);
+      auto& solver = dynamic_cast<SimulationOf<2>&>(*sim).solver;
+      solver.initialize();
+      solver.advance(solver.time_step());  // warm-up
       const auto start = std::chrono::steady_clock::now();
       for (long k = 0; k < steps; ++k) solver.advance(solver.time_step());
       const double seconds =
@@ -193,6 +198,7 @@ int bench(const std::vector<std::string>& args) {
       checksum = r.checksum;
       reference_particles = r.particles;
     }
+    const auto& solver = dynamic_cast<SimulationOf<2>&>(*sim).solver;  // the last round's
     rates.push_back(best);
     reference_rates.push_back(best_reference);
     checksums.push_back(checksum);
@@ -204,7 +210,7 @@ int bench(const std::vector<std::string>& args) {
               << "\n    time per step by phase [ms]:";
     for (int phase = 0; phase < kPhaseCount; ++phase)
       std::cout << "  " << phase_name(phase) << " "
-                << 1e3 * solver.phase_seconds()[phase] / (repeat * steps + 1);
+                << 1e3 * solver.phase_seconds()[phase] / (steps + 1);
     std::cout << "\n";
   }
   if (reference) {
