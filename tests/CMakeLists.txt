@@ -52,7 +52,9 @@ add_test(NAME UmatGuide.CommandsRunAsWritten
                  ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/umat_guide)
 
 # Regression guard for the benchmark (issue 8): the smallest case runs once in every CI build
-# and prints its figures; no timing is asserted.
+# and prints its figures; no timing is asserted. It fails if the reference kernel's result
+# depends on the thread count.
 add_test(NAME Bench.SmallestCaseRuns
-         COMMAND $<TARGET_FILE:tsuchi_app> bench --particles 20000 --steps 5 --threads 1,2)
-set_tests_properties(Bench.SmallestCaseRuns PROPERTIES PASS_REGULAR_EXPRESSION "M particle-steps/s")
+         COMMAND $<TARGET_FILE:tsuchi_app> bench --particles 20000 --steps 5 --repeat 2 --threads 1,2)
+set_tests_properties(Bench.SmallestCaseRuns PROPERTIES PASS_REGULAR_EXPRESSION "M particle-steps/s"
+                     FAIL_REGULAR_EXPRESSION "RESULT DIFFERS")
