@@ -64,8 +64,11 @@ TEST(Conditions, PressureOnTheTopOfAColumn) {
 // grid.leaving_particles: remove. A body thrown out of the grid is removed particle by
 // particle as it leaves, while a second body of another material (with state variables) is
 // untouched: the mass left is exactly the second body's, and its particles keep their state
-// and position. A traction on the leaving body loses the removed particles' share.
-TEST(Conditions, ParticlesLeavingTheGridAreRemoved) {
+// and position. A traction on the leaving body loses the removed particles' share. With
+// `linear` shapes and with cpGIMP (which keeps current half-widths: they are compacted too).
+class Removal : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(Removal, ParticlesLeavingTheGridAreRemoved) {
   YAML::Node s = YAML::Load(R"(
 tsuchi: 1
 dimension: 2
@@ -78,12 +81,14 @@ materials:
 bodies:
   - {name: mover, material: a, particles_per_cell: 2, box: {min: [0.3, 0.06], max: [0.36, 0.12]},
      velocity: [1.0, 0]}
-  - {name: stayer, material: b, particles_per_cell: 2, box: {min: [0.04, 0.06], max: [0.1, 0.12]}}
+  - {name: stayer, material: b, particles_per_cell: 3, box: {min: [0.04, 0.06], max: [0.1, 0.12]}}
 conditions:
   - {name: push, type: traction, traction: [1.0, 0], surface: x_max,
      box_min: [0.35, 0.06], box_max: [0.36, 0.12]}
 time: {duration: 0.1, courant: 0.5}
 )");
+  const bool cp_gimp = std::string(GetParam()) == "cpGIMP";
+  if (cp_gimp) s["shape_function"] = YAML::Load("{type: gimp, variant: cpGIMP}");
   Registry registry;
   auto sim = test::load(s, "verification/test.yaml", registry);
   auto& solver = test::as<2>(*sim).solver;
@@ -100,7 +105,7 @@ time: {duration: 0.1, courant: 0.5}
   EXPECT_EQ(solver.removed_particles(), 36);  // the whole mover, 6 x 6 particles
   EXPECT_GT(removed_at_half, 0);              // a column at a time, not all at once
   EXPECT_LT(removed_at_half, 36);
-  EXPECT_EQ(P.count, 36);
+  EXPECT_EQ(P.count, 81);  // the stayer's 9 x 9
   EXPECT_NEAR(mass, 1000 * 0.06 * 0.06, 1e-12);
   ASSERT_EQ(P.materials[0].end - P.materials[0].begin, 0);
   for (Index q = 0; q < P.count; ++q) {
@@ -109,6 +114,15 @@ time: {duration: 0.1, courant: 0.5}
   }
   EXPECT_EQ(P.state.size(), static_cast<std::size_t>(P.count * P.materials[1].state_count));
   EXPECT_DOUBLE_EQ(solver.conditions[0]->reactions()[0], 0.0);  // its particles are gone
+  if (!cp_gimp) {
+    EXPECT_TRUE(P.half_width.empty());  // linear keeps no current half-widths
+    return;
+  }
+  ASSERT_EQ(P.half_width.size(), static_cast<std::size_t>(2 * P.count));
+  for (Index q = 0; q < P.count; ++q)  // the stayer's own (l0 = h / 6, the mover's h / 4), F ~ I
+    for (int d = 0; d < 2; ++d) EXPECT_NEAR(P.half_width[2 * q + d], 0.02 / 6, 1e-4);
 }
+
+INSTANTIATE_TEST_SUITE_P(Shapes, Removal, ::testing::Values("linear", "cpGIMP"));
 
 }  // namespace

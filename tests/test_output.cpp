@@ -55,10 +55,17 @@ TEST(Output, FieldsSeriesAndXdmf) {
   const auto x = read_dataset(last, "position");
   ASSERT_EQ(static_cast<Index>(sxx.size()), P.count);
   ASSERT_EQ(static_cast<Index>(x.size()), 3 * P.count);
+  // density and half-widths are derived (m / V; l0 where the shape keeps it)
+  const auto density = read_dataset(last, "density"), half = read_dataset(last, "half_width");
+  ASSERT_EQ(static_cast<Index>(density.size()), P.count);
+  ASSERT_EQ(static_cast<Index>(half.size()), 3 * P.count);
   for (Index p = 0; p < P.count; ++p) {
     EXPECT_EQ(sxx[p], P.stress[p * kVoigt + XX]);
     EXPECT_EQ(x[3 * p], P.position[2 * p]);
     EXPECT_EQ(x[3 * p + 2], 0.0);
+    EXPECT_EQ(density[p], P.mass[p] / P.volume[p]);
+    EXPECT_EQ(half[3 * p], P.initial_half_width[2 * p]);
+    EXPECT_EQ(half[3 * p + 2], 0.0);
   }
 
   std::ifstream xdmf(dir + "/fields.xdmf");
