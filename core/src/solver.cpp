@@ -164,6 +164,20 @@ void Solver<Dim>::size_particle_arrays() {
   chunk_message_.assign(chunks_.size(), std::string());
 }
 
+// The shape-function batch of the kShapeBlock particles from `begin`.
+template <int Dim>
+ShapeBatch<Dim> Solver<Dim>::shape_batch(Index begin) {
+  ShapeBatch<Dim> batch;
+  batch.begin = begin;
+  batch.end = std::min(particles.count, begin + kShapeBlock);
+  batch.position = particles.position.data();
+  batch.deformation_gradient = particles.deformation_gradient.data();
+  batch.initial_half_width = particles.initial_half_width.data();
+  batch.half_width = particles.half_width.empty() ? nullptr : particles.half_width.data();
+  batch.table = &stencils;
+  return batch;
+}
+
 // Find every particle whose stencil would leave the grid (the shape function reports the first
 // of a batch; batches are re-run from the particle after it), remove them, and log them.
 template <int Dim>
@@ -172,14 +186,7 @@ void Solver<Dim>::remove_particles_outside() {
   Index removed = 0;
   std::ostringstream where;
   for (Index b = 0; b < particles.count; b += kShapeBlock) {
-    ShapeBatch<Dim> batch;
-    batch.begin = b;
-    batch.end = std::min(particles.count, b + kShapeBlock);
-    batch.position = particles.position.data();
-    batch.deformation_gradient = particles.deformation_gradient.data();
-    batch.initial_half_width = particles.initial_half_width.data();
-    batch.half_width = particles.half_width.empty() ? nullptr : particles.half_width.data();
-    batch.table = &stencils;
+    ShapeBatch<Dim> batch = shape_batch(b);
     while (batch.begin < batch.end) {
       const Index p = shape->evaluate(grid.geometry, batch);
       if (p < 0) break;
@@ -319,14 +326,7 @@ void Solver<Dim>::evaluate_shape_functions() {
     Index first_outside = particles.count;
 #pragma omp parallel for reduction(min : first_outside) schedule(static) if (parallel_)
     for (Index b = 0; b < blocks; ++b) {
-      ShapeBatch<Dim> batch;
-      batch.begin = b * kShapeBlock;
-      batch.end = std::min(particles.count, batch.begin + kShapeBlock);
-      batch.position = particles.position.data();
-      batch.deformation_gradient = particles.deformation_gradient.data();
-      batch.initial_half_width = particles.initial_half_width.data();
-      batch.half_width = particles.half_width.empty() ? nullptr : particles.half_width.data();
-      batch.table = &stencils;
+      const ShapeBatch<Dim> batch = shape_batch(b * kShapeBlock);
       try {
         const Index outside = shape->evaluate(grid.geometry, batch);
         if (outside >= 0) first_outside = std::min(first_outside, outside);

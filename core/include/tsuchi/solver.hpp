@@ -85,11 +85,12 @@ class Solver {
   const std::array<double, kPhaseCount>& phase_seconds() const { return phase_seconds_; }
 
  private:
-  void sort_particles_by_cell();    // memory order = space order
-  void size_particle_arrays();      // stencils, law chunks and scratch for particles.count
-  void remove_particles_outside();  // the leaving_particles: remove option
-  void evaluate_shape_functions();  // N_i(X_p), G_ip
-  void bin_particles();             // strips for the scatter
+  void sort_particles_by_cell();             // memory order = space order
+  void size_particle_arrays();               // stencils, law chunks and scratch for particles.count
+  void remove_particles_outside();           // the leaving_particles: remove option
+  ShapeBatch<Dim> shape_batch(Index begin);  // kShapeBlock particles from begin
+  void evaluate_shape_functions();           // N_i(X_p), G_ip
+  void bin_particles();                      // strips for the scatter
   void clear_grid();
   void map_to_grid(bool mass, bool momentum, bool force);  // eqs. 60, 61a
   void compute_nodal_velocity();                           // v_i = (m v)_i / m_i
