@@ -1,6 +1,8 @@
 // Results do not depend on the number of threads: the colliding disks with 1 and 2 threads
 // give bit-identical particle fields, and the second run really used 2 threads; with the
-// 2-node stencils of `linear` and the 3-node stencils of `gimp` and `bspline`.
+// 2-node stencils of `linear` and the 3-node stencils of `gimp` and `bspline`; and with the
+// disks on two velocity fields and a wall across the diagonal that holds one of them only
+// (held fields, their contact).
 #include <gtest/gtest.h>
 #include <omp.h>
 
@@ -19,6 +21,13 @@ Particles<2> run_with_threads(int threads, int& used, const std::string& shape) 
   if (shape == "linear+cell_average") {  // the volumetric averaging's cell sums too
     s["shape_function"] = "linear";
     s["volumetric_strain"] = "cell_average";
+  } else if (shape == "velocity_fields") {
+    s["shape_function"] = "linear";
+    s["bodies"][0]["velocity_field"] = "a";
+    s["bodies"][1]["velocity_field"] = "b";
+    s["conditions"] = YAML::Load(
+        "[{name: diagonal, type: rigid_wall, corner: [0.1, 0.9], edge: [0.8, -0.8], "
+        "normal: [-1, -1], velocity_field: a}]");
   } else if (shape == "cpGIMP") {
     s["shape_function"] = YAML::Node(YAML::NodeType::Map);
     s["shape_function"]["type"] = "gimp";
@@ -62,6 +71,7 @@ TEST_P(Threads, OneAndTwoThreadsGiveBitIdenticalResults) {
 }
 
 INSTANTIATE_TEST_SUITE_P(ShapeFunctions, Threads,
-                         ::testing::Values("linear", "cpGIMP", "bspline", "linear+cell_average"));
+                         ::testing::Values("linear", "cpGIMP", "bspline", "linear+cell_average",
+                                           "velocity_fields"));
 
 }  // namespace

@@ -69,6 +69,7 @@ struct BodySpec {
   int material = 0;
   Region<Dim> region;
   int particles_per_cell = 2;
+  std::string velocity_field;  // "" = the field of the bodies that name none
   std::array<Expression, Dim> velocity;
   SourceLocation where;
   // Geostatic initial stress (vertical axis y): sigma_yy = -(surcharge + rho g (surface - y)),
@@ -287,11 +288,12 @@ class Builder {
       if (per_cell < 1 || per_cell > 16)
         b.fail("particles_per_cell", "must be 1 to 16 (particles per cell in each direction)");
       body.particles_per_cell = static_cast<int>(per_cell);
+      body.velocity_field = b.string("velocity_field", "");
       read_region<Dim>(b, body.region);
       read_velocity<Dim>(b, body);
       read_initial_stress<Dim>(b, body, materials[body.material]);
-      b.finish({"name", "material", "particles_per_cell", "box", "circle", "sphere", "polygon",
-                "velocity", "initial_stress"});
+      b.finish({"name", "material", "particles_per_cell", "velocity_field", "box", "circle",
+                "sphere", "polygon", "velocity", "initial_stress"});
       resolved.push_back(b.resolved());
       bodies.push_back(std::move(body));
     }
@@ -514,6 +516,27 @@ class Builder {
       P.materials.push_back(range);
     }
     P.state.assign(state_size, 0.0);
+    // Velocity fields, in the order the bodies name them (with one field for all, no
+    // per-particle field is kept).
+    std::vector<std::string> fields;
+    std::vector<std::uint8_t> body_field(bodies.size(), 0);
+    for (std::size_t bi = 0; bi < bodies.size(); ++bi) {
+      auto it = std::find(fields.begin(), fields.end(), bodies[bi].velocity_field);
+      if (it == fields.end()) {
+        if (fields.size() == 32)
+          throw InputError(bodies[bi].where, "body '" + bodies[bi].name +
+                                                 "': at most 32 velocity fields are supported");
+        it = fields.insert(fields.end(), bodies[bi].velocity_field);
+      }
+      body_field[bi] = static_cast<std::uint8_t>(it - fields.begin());
+    }
+    if (fields.size() > 1 || !fields[0].empty()) P.velocity_field_names = fields;
+    if (fields.size() > 1) {
+      P.velocity_field.resize(P.count);
+      Index q = 0;
+      for (std::size_t m = 0; m < materials.size(); ++m)
+        for (const Seed& s : per_material[m]) P.velocity_field[q++] = body_field[s.body];
+    }
     for (std::size_t m = 0; m < materials.size(); ++m) {
       const MaterialRange& r = P.materials[m];
       const auto vars = materials[m].law->state_variables();

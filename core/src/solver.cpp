@@ -109,7 +109,13 @@ void Solver<Dim>::initialize() {
                        " cell(s) in direction " + std::to_string(d) +
                        "; this shape function needs at least " +
                        std::to_string(shape->support_width() - 1));
-  grid.allocate(grid.geometry);
+  const int fields = particles.field_count();
+  if (fields > 32)
+    throw InputError("the model has " + std::to_string(fields) +
+                     " velocity fields; at most 32 are supported");
+  if (fields > 1 && static_cast<Index>(particles.velocity_field.size()) != particles.count)
+    throw InputError("the particles' velocity fields are not set (one per particle)");
+  grid.allocate(grid.geometry, fields);
   stencils.allocate(particles.count, shape->support_width(), grid.geometry);
   // Current half-widths only where the shape function changes them (cpGIMP); else l0 serves.
   if (!shape->updates_half_width())
@@ -439,56 +445,84 @@ void Solver<Dim>::clear_grid() {
       grid.acceleration[i * Dim + d] = 0.0;
     }
   }
+  if (grid.fields == 1) return;
+  std::fill(grid.field_mass.begin(), grid.field_mass.end(), 0.0);
+  std::fill(grid.field_mass_gradient.begin(), grid.field_mass_gradient.end(), 0.0);
+  std::fill(grid.field_velocity.begin(), grid.field_velocity.end(), 0.0);
+  std::fill(grid.field_force.begin(), grid.field_force.end(), 0.0);
+  std::fill(grid.field_acceleration.begin(), grid.field_acceleration.end(), 0.0);
+  std::fill(grid.held.begin(), grid.held.end(), 0u);
 }
 
 // Particle-to-grid scatter. Strips of one colour are processed in parallel (they share no
 // node); within a strip particles go in index order, so every nodal sum is taken in the same
-// order whatever the number of threads.
+// order whatever the number of threads. With several velocity fields each particle also adds
+// to its field's arrays (the node's sums are the same as with one field).
 template <int Dim>
 void Solver<Dim>::map_to_grid(bool mass, bool momentum, bool force) {
   PhaseTimer timer(phase_seconds_[kP2GPhase]);
   const int S = stencils.nodes_per_particle;
   const Index strips = static_cast<Index>(strip_begin_.size()) - 1;
   const Particles<Dim>& P = particles;
-  for (int colour = 0; colour < 2; ++colour) {
-    const Index count = (strips - colour + 1) / 2;
+  const Index nodes = grid.node_count();
+  auto scatter = [&](auto with_fields) {
+    constexpr bool kFields = decltype(with_fields)::value;
+    for (int colour = 0; colour < 2; ++colour) {
+      const Index count = (strips - colour + 1) / 2;
 #pragma omp parallel if (parallel_)
-    {
+      {
 #pragma omp single
-      threads_used_ = omp_get_num_threads();
+        threads_used_ = omp_get_num_threads();
 #pragma omp for schedule(static)
-      for (Index k = 0; k < count; ++k) {
-        const Index s = colour + 2 * k;
-        for (Index q = strip_begin_[s]; q < strip_begin_[s + 1]; ++q) {
-          const Index p = sorted_[q];
-          const double m = P.mass[p];
-          const double V = P.volume[p];
-          const double* v = &P.velocity[p * Dim];
-          const double* sv = &P.stress[p * kVoigt];
-          // sigma as a full 3x3 (only the in-plane block is used in 2-D)
-          const double sigma[3][3] = {
-              {sv[XX], sv[XY], sv[XZ]}, {sv[XY], sv[YY], sv[YZ]}, {sv[XZ], sv[YZ], sv[ZZ]}};
-          const Index first = stencils.first_node[p];
-          for (int j = 0; j < S; ++j) {
-            const Index e = p * S + j;
-            const Index n = first + stencils.offset[j];
-            const double w = stencils.weight[e];
-            const double* g = &stencils.gradient[e * Dim];
-            if (mass) grid.mass[n] += w * m;  // eq. 60
-            if (momentum)
-              for (int d = 0; d < Dim; ++d) grid.velocity[n * Dim + d] += w * m * v[d];
-            if (force) {
-              for (int d = 0; d < Dim; ++d) {  // eq. 61a: f_i = - V_p sigma_p G_ip
-                double f = 0.0;
-                for (int c = 0; c < Dim; ++c) f += sigma[d][c] * g[c];
-                grid.force[n * Dim + d] -= V * f;
+        for (Index k = 0; k < count; ++k) {
+          const Index s = colour + 2 * k;
+          for (Index q = strip_begin_[s]; q < strip_begin_[s + 1]; ++q) {
+            const Index p = sorted_[q];
+            const double m = P.mass[p];
+            const double V = P.volume[p];
+            const double* v = &P.velocity[p * Dim];
+            const double* sv = &P.stress[p * kVoigt];
+            // sigma as a full 3x3 (only the in-plane block is used in 2-D)
+            const double sigma[3][3] = {
+                {sv[XX], sv[XY], sv[XZ]}, {sv[XY], sv[YY], sv[YZ]}, {sv[XZ], sv[YZ], sv[ZZ]}};
+            const Index first = stencils.first_node[p];
+            const Index field_offset = kFields ? P.velocity_field[p] * nodes : 0;
+            for (int j = 0; j < S; ++j) {
+              const Index e = p * S + j;
+              const Index n = first + stencils.offset[j];
+              const Index nf = n + field_offset;
+              const double w = stencils.weight[e];
+              const double* g = &stencils.gradient[e * Dim];
+              if (mass) {
+                grid.mass[n] += w * m;  // eq. 60
+                if constexpr (kFields) {
+                  grid.field_mass[nf] += w * m;
+                  for (int d = 0; d < Dim; ++d) grid.field_mass_gradient[nf * Dim + d] += g[d] * m;
+                }
+              }
+              if (momentum)
+                for (int d = 0; d < Dim; ++d) {
+                  grid.velocity[n * Dim + d] += w * m * v[d];
+                  if constexpr (kFields) grid.field_velocity[nf * Dim + d] += w * m * v[d];
+                }
+              if (force) {
+                for (int d = 0; d < Dim; ++d) {  // eq. 61a: f_i = - V_p sigma_p G_ip
+                  double f = 0.0;
+                  for (int c = 0; c < Dim; ++c) f += sigma[d][c] * g[c];
+                  grid.force[n * Dim + d] -= V * f;
+                  if constexpr (kFields) grid.field_force[nf * Dim + d] -= V * f;
+                }
               }
             }
           }
         }
       }
     }
-  }
+  };
+  if (grid.fields > 1)
+    scatter(std::true_type{});
+  else
+    scatter(std::false_type{});
 }
 
 template <int Dim>
@@ -501,6 +535,13 @@ void Solver<Dim>::compute_nodal_velocity() {
     for (int d = 0; d < Dim; ++d)
       grid.velocity[i * Dim + d] = m > 0.0 ? grid.velocity[i * Dim + d] / m : 0.0;
   }
+  const Index nf = static_cast<Index>(grid.field_mass.size());
+#pragma omp parallel for schedule(static) if (parallel_)
+  for (Index i = 0; i < nf; ++i) {
+    const double m = grid.field_mass[i];
+    for (int d = 0; d < Dim; ++d)
+      grid.field_velocity[i * Dim + d] = m > 0.0 ? grid.field_velocity[i * Dim + d] / m : 0.0;
+  }
 }
 
 template <int Dim>
@@ -511,6 +552,87 @@ void Solver<Dim>::apply_conditions(Hook hook, double dt) {
     if (!(conditions[c]->hooks() & hook) || !condition_active(c)) continue;
     view.context.time = condition_started_.empty() ? time : time - condition_started_[c];
     conditions[c]->apply(hook, view);
+  }
+  if (grid.fields > 1 && hook != kNodalForce)
+    separate_held_fields(hook == kGridVelocity ? dt : 0.0);
+}
+
+// Where a condition held some fields apart, the node's other fields move together with the
+// rest of its momentum: v_free = (m v - sum_held m_f v_f) / (m - sum_held m_f), and the same
+// for the acceleration (the node's velocity is its centre of mass, every impulse included).
+// Then each held field and the node's other fields meet in frictionless contact: where they
+// approach along n, the normal from the held field towards the others (the gradient of their
+// share of the node's mass), both take the centre of mass's normal velocity; momentum is kept. dt >
+// 0 (the grid update): the accelerations change with the velocities.
+template <int Dim>
+void Solver<Dim>::separate_held_fields(double dt) {
+  const Index nodes = grid.node_count();
+  const int F = grid.fields;
+#pragma omp parallel for schedule(static) if (parallel_)
+  for (Index n = 0; n < nodes; ++n) {
+    const std::uint32_t held = grid.held[n];
+    if (held == 0) continue;
+    const double m = grid.mass[n];
+    const double* v = &grid.velocity[n * Dim];
+    auto at = [&](int f) { return grid.field_node(f, static_cast<NodeId>(n)); };
+    auto is_held = [&](int f) { return ((held >> f) & 1u) != 0; };
+    double free_mass = m;
+    double p[Dim], q[Dim];  // momentum and m a of the fields not held
+    for (int d = 0; d < Dim; ++d) {
+      p[d] = m * v[d];
+      q[d] = m * grid.acceleration[n * Dim + d];
+    }
+    for (int f = 0; f < F; ++f) {
+      if (!is_held(f)) continue;
+      const Index k = at(f);
+      free_mass -= grid.field_mass[k];
+      for (int d = 0; d < Dim; ++d) {
+        p[d] -= grid.field_mass[k] * grid.field_velocity[k * Dim + d];
+        q[d] -= grid.field_mass[k] * grid.field_acceleration[k * Dim + d];
+      }
+    }
+    if (free_mass > 1e-12 * m)
+      for (int f = 0; f < F; ++f) {
+        const Index k = at(f);
+        if (is_held(f) || !(grid.field_mass[k] > 0.0)) continue;
+        for (int d = 0; d < Dim; ++d) {
+          grid.field_velocity[k * Dim + d] = p[d] / free_mass;
+          grid.field_acceleration[k * Dim + d] = q[d] / free_mass;
+        }
+      }
+    for (int h = 0; h < F; ++h) {  // contact of each held field with the others
+      const Index kh = at(h);
+      const double mh = grid.field_mass[kh];
+      if (!is_held(h) || !(mh > 0.0) || !(m - mh > 1e-12 * m)) continue;
+      // g_f = sum_p m_p grad N_ip points out of field f's material. n ~ m_others g_h - mh
+      // g_others, the direction in which the others' share of the node's mass grows: an edge
+      // both share (a wall's) adds nothing to it, as it would to g_h - g_others.
+      double normal[Dim] = {}, length = 0.0, approach = 0.0;
+      for (int f = 0; f < F; ++f) {
+        const double weight = f == h ? m - mh : -mh;
+        for (int d = 0; d < Dim; ++d)
+          normal[d] += weight * grid.field_mass_gradient[at(f) * Dim + d];
+      }
+      for (int d = 0; d < Dim; ++d) length += normal[d] * normal[d];
+      if (!(length > 0.0)) continue;
+      length = std::sqrt(length);
+      const double* vh = &grid.field_velocity[kh * Dim];
+      for (int d = 0; d < Dim; ++d) {  // (v_h - v_others) . n, v_others = (m v - mh vh) / (m - mh)
+        const double others = (m * v[d] - mh * vh[d]) / (m - mh);
+        approach += (vh[d] - others) * normal[d] / length;
+      }
+      if (!(approach > 0.0)) continue;  // separating or sliding: free
+      for (int f = 0; f < F; ++f) {
+        const Index k = at(f);
+        if (!(grid.field_mass[k] > 0.0)) continue;
+        const double share = f == h ? -(m - mh) / m : mh / m;
+        for (int d = 0; d < Dim; ++d) {
+          const double dv = share * approach * normal[d] / length;
+          grid.field_velocity[k * Dim + d] += dv;
+          if (dt > 0.0) grid.field_acceleration[k * Dim + d] += dv / dt;
+        }
+      }
+    }
   }
 }
 
@@ -544,6 +666,30 @@ void Solver<Dim>::update_grid(double dt) {
       grid.velocity[i * Dim + d] += a * dt;  // eq. 63
     }
   }
+  if (grid.fields == 1) return;
+  // Each field: its own internal force, and the external forces the conditions added to the
+  // node shared by mass (exact for gravity): a_f = f_f / m_f + (f - sum_f f_f) / m.
+  const int F = grid.fields;
+#pragma omp parallel for schedule(static) if (parallel_)
+  for (Index i = 0; i < n; ++i) {
+    const double m = grid.mass[i];
+    if (!(m > 0.0)) continue;
+    double external[Dim];
+    for (int d = 0; d < Dim; ++d) external[d] = grid.force[i * Dim + d];
+    for (int f = 0; f < F; ++f)
+      for (int d = 0; d < Dim; ++d)
+        external[d] -= grid.field_force[grid.field_node(f, static_cast<NodeId>(i)) * Dim + d];
+    for (int f = 0; f < F; ++f) {
+      const Index k = grid.field_node(f, static_cast<NodeId>(i));
+      const double mf = grid.field_mass[k];
+      if (!(mf > 0.0)) continue;
+      for (int d = 0; d < Dim; ++d) {
+        const double a = grid.field_force[k * Dim + d] / mf + external[d] / m;
+        grid.field_acceleration[k * Dim + d] = a;
+        grid.field_velocity[k * Dim + d] += a * dt;
+      }
+    }
+  }
 }
 
 template <int Dim>
@@ -558,9 +704,11 @@ void Solver<Dim>::update_particles(double dt) {
       const Index e = p * S + j;
       const Index n = first + stencils.offset[j];
       const double w = stencils.weight[e];
+      const double* v = nodal_value(grid.velocity, grid.field_velocity, p, n);
+      const double* a = nodal_value(grid.acceleration, grid.field_acceleration, p, n);
       for (int d = 0; d < Dim; ++d) {
-        dx[d] += w * grid.velocity[n * Dim + d];
-        dv[d] += w * grid.acceleration[n * Dim + d];
+        dx[d] += w * v[d];
+        dv[d] += w * a[d];
       }
     }
     for (int d = 0; d < Dim; ++d) {
@@ -576,6 +724,7 @@ void Solver<Dim>::remap_velocity() {
   const Index n = grid.node_count() * Dim;
 #pragma omp parallel for schedule(static) if (parallel_)
   for (Index i = 0; i < n; ++i) grid.velocity[i] = 0.0;
+  std::fill(grid.field_velocity.begin(), grid.field_velocity.end(), 0.0);
   map_to_grid(false, true, false);
   compute_nodal_velocity();
 }
@@ -598,7 +747,8 @@ void Solver<Dim>::average_volumetric_strain(double dt) {
     double trace = 0.0;
     for (int j = 0; j < S; ++j) {
       const Index k = p * S + j;
-      const double* v = &grid.velocity[static_cast<Index>(stencils.node(p, j)) * Dim];
+      const double* v = nodal_value(grid.velocity, grid.field_velocity, p,
+                                    static_cast<Index>(stencils.node(p, j)));
       const double* grad = &stencils.gradient[k * Dim];
       for (int a = 0; a < Dim; ++a) trace += v[a] * grad[a];
     }
@@ -655,7 +805,8 @@ void Solver<Dim>::update_stress(double dt) {
       const Index first = stencils.first_node[p];
       for (int j = 0; j < S; ++j) {
         const Index e = p * S + j;
-        const double* v = &grid.velocity[(first + stencils.offset[j]) * Dim];
+        const double* v =
+            nodal_value(grid.velocity, grid.field_velocity, p, first + stencils.offset[j]);
         const double* g = &stencils.gradient[e * Dim];
         for (int a = 0; a < Dim; ++a)
           for (int b = 0; b < Dim; ++b) L[a][b] += v[a] * g[b];

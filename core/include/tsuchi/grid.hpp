@@ -2,6 +2,7 @@
 // The dense structured background grid: square (cubic) cells of size h, nodes at the cell
 // corners. Node (i, j[, k]) has the flat index i + n0 * (j + n1 * k).
 #include <cmath>
+#include <cstdint>
 #include <vector>
 
 #include "tsuchi/types.hpp"
@@ -50,6 +51,14 @@ struct GridGeometry {
 // Nodal fields (eqs. 60-66). velocity holds v_i = (m v)_i / m_i after P2G, v^L after the grid
 // update (eq. 63) and the re-mapped v^{k+1} after eq. 66; acceleration holds a_i of eq. 62 as
 // modified by the conditions (the particle velocity update, eq. 65, uses it).
+//
+// Velocity fields (docs/theory.md, "Velocity fields"). With more than one (bodies that name a
+// `velocity_field`), every particle also maps to the arrays of its own field, and a condition
+// may hold one field apart at a node (`hold_field`): that field then moves there with its own
+// momentum and forces, the node's other fields with theirs, and their particles read each
+// their own; the fields there are in frictionless contact (they may slip past each other and
+// separate, not interpenetrate; the normal from their mass gradients). At every other node
+// all fields move together (velocity, acceleration), exactly as with one field.
 template <int Dim>
 struct Grid {
   GridGeometry<Dim> geometry;
@@ -57,16 +66,34 @@ struct Grid {
   std::vector<double> velocity;      // Dim per node
   std::vector<double> force;         // Dim per node: f^int + f^ext
   std::vector<double> acceleration;  // Dim per node
+  // More than one field only (else empty); field f of node n at f * node_count() + n:
+  int fields = 1;
+  std::vector<double> field_mass;           // m_i of the field's particles
+  std::vector<double> field_mass_gradient;  // Dim per field node: sum_p m_p grad N_ip (it
+                                            // points out of the field's material)
+  std::vector<double> field_velocity;       // Dim per field node: as velocity, the field's own
+  std::vector<double> field_force;          // Dim per field node: the field's f^int
+  std::vector<double> field_acceleration;   // Dim per field node: as acceleration
+  std::vector<std::uint32_t> held;          // per node: bit f = field f held apart this step
 
-  void allocate(const GridGeometry<Dim>& g) {
+  void allocate(const GridGeometry<Dim>& g, int field_count = 1) {
     geometry = g;
     const Index n = g.node_count();
     mass.assign(n, 0.0);
     velocity.assign(n * Dim, 0.0);
     force.assign(n * Dim, 0.0);
     acceleration.assign(n * Dim, 0.0);
+    fields = field_count;
+    const Index nf = fields > 1 ? n * fields : 0;
+    field_mass.assign(nf, 0.0);
+    field_mass_gradient.assign(nf * Dim, 0.0);
+    field_velocity.assign(nf * Dim, 0.0);
+    field_force.assign(nf * Dim, 0.0);
+    field_acceleration.assign(nf * Dim, 0.0);
+    held.assign(fields > 1 ? n : 0, 0u);
   }
   Index node_count() const { return geometry.node_count(); }
+  Index field_node(int f, NodeId n) const { return f * node_count() + n; }
 
   // Impose velocity component `d` of node `n` to `value` after the grid update (eq. 63),
   // keeping the acceleration consistent with the velocity the node had after P2G, v_start
@@ -80,6 +107,23 @@ struct Grid {
     a = a_new;
     v = value;
     return reaction;
+  }
+
+  // Field f moves on its own at node n for the rest of the step.
+  void hold_field(NodeId n, int f) { held[n] |= 1u << f; }
+  // Change field f's velocity at node n by dv (and its acceleration by dv / dt where dt > 0),
+  // a constraint on that field alone; the node's centre of mass takes the same impulse.
+  void change_field_velocity(NodeId n, int f, const double* dv, double dt) {
+    const Index k = field_node(f, n);
+    const double share = field_mass[k] / mass[n];
+    for (int d = 0; d < Dim; ++d) {
+      field_velocity[k * Dim + d] += dv[d];
+      velocity[n * Dim + d] += share * dv[d];
+      if (dt > 0.0) {
+        field_acceleration[k * Dim + d] += dv[d] / dt;
+        acceleration[n * Dim + d] += share * dv[d] / dt;
+      }
+    }
   }
 };
 

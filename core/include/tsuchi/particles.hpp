@@ -33,7 +33,11 @@ struct Particles {
                                         // function keeps l0 (read current_half_width())
   std::vector<double> internal_energy;  // work done on the particle by stress [J]
   std::vector<std::int32_t> material;   // material index (scenario order)
-  std::vector<double> state;            // per-material blocks, see MaterialRange
+  // Velocity field of each particle (Grid, docs/theory.md): empty while there is one field;
+  // velocity_field_names[f] is the name bodies gave field f ("" for bodies that named none).
+  std::vector<std::uint8_t> velocity_field;
+  std::vector<std::string> velocity_field_names;
+  std::vector<double> state;  // per-material blocks, see MaterialRange
   std::vector<MaterialRange> materials;
 
   void resize(Index n) {
@@ -52,6 +56,10 @@ struct Particles {
     half_width.clear();  // the solver fills it if the shape function updates it
     internal_energy.assign(n, 0.0);
     material.assign(n, 0);
+    velocity_field.clear();  // the scenario reader fills it where bodies name velocity fields
+  }
+  int field_count() const {
+    return velocity_field_names.size() > 1 ? static_cast<int>(velocity_field_names.size()) : 1;
   }
 
   double density(Index p) const { return mass[p] / volume[p]; }  // [kg/m^3]
@@ -75,6 +83,7 @@ struct Particles {
     if (!half_width.empty()) f(half_width, Dim);
     f(internal_energy, 1);
     f(material, 1);
+    if (!velocity_field.empty()) f(velocity_field, 1);
   }
 
   // Put the particles in a new order: particle q becomes old particle order[q]. The order must
@@ -160,7 +169,7 @@ struct Particles {
                mass.capacity() + volume.capacity() + stress.capacity() + strain.capacity() +
                deformation_gradient.capacity() + initial_half_width.capacity() +
                half_width.capacity() + internal_energy.capacity() + state.capacity()) +
-        4.0 * material.capacity();
+        4.0 * material.capacity() + 1.0 * velocity_field.capacity();
     return bytes / static_cast<double>(count);
   }
 };

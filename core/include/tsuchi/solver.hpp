@@ -95,6 +95,15 @@ class Solver {
   void map_to_grid(bool mass, bool momentum, bool force);  // eqs. 60, 61a
   void compute_nodal_velocity();                           // v_i = (m v)_i / m_i
   void apply_conditions(Hook hook, double dt);
+  void separate_held_fields(double dt);  // held fields: the others together; contact
+  // What particle p reads of a nodal vector at node n: the node's value, or where a field is
+  // held apart there, that of p's own field.
+  const double* nodal_value(const std::vector<double>& node_values,
+                            const std::vector<double>& field_values, Index p, Index n) const {
+    if (grid.fields == 1 || grid.held[n] == 0) return &node_values[n * Dim];
+    return &field_values[grid.field_node(particles.velocity_field[p], static_cast<NodeId>(n)) *
+                         Dim];
+  }
   void update_grid(double dt);                // eqs. 62-63
   void update_particles(double dt);           // eqs. 64-65
   void remap_velocity();                      // eq. 66

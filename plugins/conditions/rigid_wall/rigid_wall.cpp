@@ -40,6 +40,7 @@ template <int Dim>
 struct WallGroup {
   struct Claim {
     NodeId node;
+    int field;           // the velocity field the wall acts on, or -1: the node's centre of mass
     int wall;            // index in walls
     bool acted = false;  // the wall held the node in this step's grid update
   };
@@ -119,6 +120,13 @@ class RigidWall final : public BoundaryCondition<Dim> {
     friction_ = p.real("friction_coefficient");
     ahead_ = p.real("reach_ahead");
     front_only_ = p.string("behind") == "front_material";
+    if (p.has("velocity_field")) {
+      field_name_ = p.string("velocity_field");
+      if (front_only_)
+        p.fail("behind",
+               "front_material weighs the material of every field; a wall on one velocity field "
+               "holds that field's material only already: remove one of the two");
+    }
     place_on_contact_ = p.string("place") == "on_contact";
     if (rule_ == Tangential::coulomb && !(friction_ > 0.0))
       p.fail("friction_coefficient", "give mu > 0 for contact: coulomb");
@@ -135,7 +143,7 @@ class RigidWall final : public BoundaryCondition<Dim> {
 
   unsigned hooks() const override { return kNodalMomentum | kGridVelocity | kRemappedVelocity; }
 
-  void initialize(const GridGeometry<Dim>& grid, const Particles<Dim>&) override {
+  void initialize(const GridGeometry<Dim>& grid, const Particles<Dim>& particles) override {
     if (group_ && grid_key_ != &grid) GroupRegistry<Dim>::leave(grid_key_, this);
     grid_key_ = &grid;
     group_ = GroupRegistry<Dim>::join(grid_key_, this);
@@ -143,6 +151,23 @@ class RigidWall final : public BoundaryCondition<Dim> {
     tag_pending_ = true;
     touched_.clear();
     if (front_only_) front_mass_.assign(grid.node_count(), 0.0);
+    field_ = -1;
+    if (!field_name_.empty()) {
+      const auto& names = particles.velocity_field_names;
+      const auto it = std::find(names.begin(), names.end(), field_name_);
+      if (it == names.end()) {
+        std::string named;
+        for (const auto& n : names)
+          if (!n.empty()) named += (named.empty() ? "" : ", ") + n;
+        throw InputError("velocity_field '" + field_name_ +
+                         "': no body names this velocity field (bodies name: " +
+                         (named.empty() ? std::string("none") : named) +
+                         "); give the bodies it should act on `velocity_field: " + field_name_ +
+                         "`, and the others another field");
+      }
+      // with one field for all bodies (they all name this one) the wall acts on every field
+      field_ = particles.field_count() > 1 ? static_cast<int>(it - names.begin()) : -1;
+    }
     // The wall must meet the grid (a wall outside it would silently do nothing).
     bool meets = true;
     const Vec<Dim> lo = grid.origin, hi = grid.upper();
@@ -348,7 +373,9 @@ class RigidWall final : public BoundaryCondition<Dim> {
     std::array<int, Dim> ijk = lo;
     while (true) {
       const NodeId n = g.flat(ijk);
-      if (view.grid.mass[n] > 0.0) {
+      const double mass =
+          field_ < 0 ? view.grid.mass[n] : view.grid.field_mass[view.grid.field_node(field_, n)];
+      if (mass > 0.0) {
         Vec<Dim> r{};
         for (int d = 0; d < Dim; ++d) r[d] = g.node_coordinate(d, ijk[d]) - position_[d];
         const double distance = dot(r, normal_);  // > 0 on the material's side
@@ -359,7 +386,7 @@ class RigidWall final : public BoundaryCondition<Dim> {
           const double s = dot(r, edge_[e]) / dot(edge_[e], edge_[e]);
           inside = s >= -1e-9 && s <= 1.0 + 1e-9;
         }
-        if (inside) group.claims.push_back({n, index, false});
+        if (inside) group.claims.push_back({n, field_, index, false});
       }
       int d = 0;
       for (; d < Dim && ++ijk[d] > hi[d]; ++d) ijk[d] = lo[d];  // next node of the box
@@ -367,7 +394,7 @@ class RigidWall final : public BoundaryCondition<Dim> {
     }
   }
 
-  static void claim_nodes(WallGroup<Dim>& group, const StepView<Dim>& view) {
+  static void claim_nodes(WallGroup<Dim>& group, StepView<Dim>& view) {
     group.claims.clear();
     for (std::size_t w = 0; w < group.walls.size(); ++w) {
       RigidWall& wall = *group.walls[w];
@@ -378,9 +405,17 @@ class RigidWall final : public BoundaryCondition<Dim> {
     }
     // (node, wall) pairs are unique: sorting on both gives one order, without the buffer a
     // stable sort would allocate every step
-    std::sort(group.claims.begin(), group.claims.end(), [](const auto& a, const auto& b) {
-      return a.node != b.node ? a.node < b.node : a.wall < b.wall;
+    // and per node the fields in order, the centre of mass (walls on no field) last
+    auto target = [](const auto& c) { return c.field < 0 ? INT32_MAX : c.field; };
+    std::sort(group.claims.begin(), group.claims.end(), [&](const auto& a, const auto& b) {
+      if (a.node != b.node) return a.node < b.node;
+      if (a.field != b.field) return target(a) < target(b);
+      return a.wall < b.wall;
     });
+    // A field a wall claims moves on its own at that node for the whole step (held apart from
+    // the node's other fields, whether or not it touches the wall).
+    for (const auto& c : group.claims)
+      if (c.field >= 0) view.grid.hold_field(c.node, c.field);
     group.claims_step = view.context.step;
   }
 
@@ -470,6 +505,24 @@ class RigidWall final : public BoundaryCondition<Dim> {
     }
   }
 
+  // The velocity a claim acts on: its field's at the node, or the node's centre of mass.
+  static double* claimed_velocity(Grid<Dim>& grid, const typename WallGroup<Dim>::Claim& c) {
+    return c.field < 0 ? &grid.velocity[static_cast<Index>(c.node) * Dim]
+                       : &grid.field_velocity[grid.field_node(c.field, c.node) * Dim];
+  }
+  // Set that velocity to v, a change of dv (and the acceleration by dv / dt where dt > 0).
+  static void change_velocity(Grid<Dim>& grid, const typename WallGroup<Dim>::Claim& c,
+                              const double* v, const double* dv, double dt) {
+    if (c.field >= 0) {
+      grid.change_field_velocity(c.node, c.field, dv, dt);
+      return;
+    }
+    for (int d = 0; d < Dim; ++d) {
+      grid.velocity[static_cast<Index>(c.node) * Dim + d] = v[d];
+      if (dt > 0.0) grid.acceleration[static_cast<Index>(c.node) * Dim + d] += dv[d] / dt;
+    }
+  }
+
   // Enforce every wall of the group on the nodal velocities; in the grid update also keep the
   // accelerations consistent (eq. 65 uses them) and record the forces.
   static void resolve(WallGroup<Dim>& group, StepView<Dim>& view, bool record) {
@@ -481,9 +534,14 @@ class RigidWall final : public BoundaryCondition<Dim> {
     auto& claims = group.claims;
     for (std::size_t begin = 0; begin < claims.size();) {
       std::size_t end = begin;
-      while (end < claims.size() && claims[end].node == claims[begin].node) ++end;
-      const Index n = claims[begin].node;
-      double* v = &grid.velocity[n * Dim];
+      while (end < claims.size() && claims[end].node == claims[begin].node &&
+             claims[end].field == claims[begin].field)
+        ++end;
+      const auto& first = claims[begin];
+      const double m = first.field < 0 ? grid.mass[first.node]
+                                       : grid.field_mass[grid.field_node(first.field, first.node)];
+      double v[Dim];
+      std::copy_n(claimed_velocity(grid, first), Dim, v);
       // Repeatedly let the wall the node approaches fastest act, until it approaches none
       // (a later projection can make it approach an earlier wall again: walls at an acute
       // angle, or friction). Walls at right angles or parallel settle in one pass each.
@@ -502,13 +560,10 @@ class RigidWall final : public BoundaryCondition<Dim> {
         RigidWall& wall = *group.walls[claims[best].wall];
         double change[Dim];
         wall.project(v, best_u, change);
+        change_velocity(grid, first, v, change, record ? dt : 0.0);
         if (!record) continue;
         claims[best].acted = true;
-        const double m = grid.mass[n];
-        for (int d = 0; d < Dim; ++d) {
-          grid.acceleration[n * Dim + d] += change[d] / dt;
-          wall.force_[d] += m * change[d] / dt;
-        }
+        for (int d = 0; d < Dim; ++d) wall.force_[d] += m * change[d] / dt;
       }
       begin = end;
     }
@@ -532,12 +587,16 @@ class RigidWall final : public BoundaryCondition<Dim> {
     for (const auto& claim : group.claims) {
       if (!claim.acted) continue;
       const RigidWall& wall = *group.walls[claim.wall];
-      double* v = &view.grid.velocity[static_cast<Index>(claim.node) * Dim];
+      const double* v = claimed_velocity(view.grid, claim);
       const double u = wall.approach(v);
-      double rel[Dim];
-      for (int d = 0; d < Dim; ++d) rel[d] = v[d] - wall.velocity_[d] - u * wall.normal_[d];
       const double keep = wall.rule_ == Tangential::no_slip ? 0.0 : 1.0;
-      for (int d = 0; d < Dim; ++d) v[d] = wall.velocity_[d] + keep * rel[d];
+      double target[Dim], change[Dim];
+      for (int d = 0; d < Dim; ++d) {
+        const double rel = v[d] - wall.velocity_[d] - u * wall.normal_[d];
+        target[d] = wall.velocity_[d] + keep * rel;
+        change[d] = target[d] - v[d];
+      }
+      change_velocity(view.grid, claim, target, change, 0.0);
     }
   }
 
@@ -559,6 +618,8 @@ class RigidWall final : public BoundaryCondition<Dim> {
   bool place_on_contact_ = false, placed_ = false;
   Vec<Dim> placement_{};            // shift of the corner by place: on_contact [m]
   bool front_only_ = false;         // behind: front_material
+  std::string field_name_;          // velocity_field (empty: every field, the centre of mass)
+  int field_ = -1;                  // its index in the particles' fields
   bool tag_pending_ = true;         // tag the wall's own material at the next claim
   std::vector<char> front_;         // per particle: the wall's own material
   std::vector<double> front_mass_;  // per node: mass of the wall's own material [kg]
@@ -599,6 +660,10 @@ Schema schema() {
            "started acting and not wholly behind it since; docs/theory.md)")
       .one_of({"every_node", "front_material"})
       .fallback(std::string("every_node"));
+  s.string("velocity_field",
+           "act only on the material of the bodies that name this velocity field (the "
+           "field is then held apart at the wall's nodes; docs/theory.md); default: on all")
+      .optional();
   s.real_list("velocity", "m/s", "constant wall velocity (default 0: a fixed wall)")
       .length(-1)
       .optional();

@@ -648,3 +648,252 @@ TEST(RigidWall, BehindFrontMaterialTagsWhenTheStageStarts) {
 }
 
 }  // namespace
+
+// Velocity fields (docs/theory.md, "Velocity fields").
+// A column of two bodies, each on a velocity field of its own, with a wall at their interface
+// that acts on the upper field only. The upper body rests on the wall; the lower one falls
+// freely through the node row they share, as if the wall were not there: with symplectic
+// Euler and no stress, its centre drops by sum_k v_k dt_k, v_k = v_{k-1} + g dt_k. The upper
+// body's momentum changes by the wall's impulse less its weight's. A wall on every field (the
+// same wall without velocity_field) holds the lower body's top too: the control.
+// A 2-D model with linear shapes, 0.02 m cells and one elastic soil: the grid's extent, then
+// the rest of the scenario (bodies, conditions, time) as YAML text.
+std::string elastic_soil_model(const std::string& extent, const std::string& rest) {
+  return "tsuchi: 1\ndimension: 2\ngrid: {origin: [0, 0], extent: " + extent +
+         ", cell_size: 0.02}\nshape_function: linear\nmaterials:\n  - {name: soil, law: "
+         "linear_elastic, density: 1800, youngs_modulus: 2.0e6, poisson_ratio: 0.3}\n" +
+         rest;
+}
+
+YAML::Node two_field_column(const std::string& wall_field) {
+  return YAML::Load(elastic_soil_model("[0.2, 0.4]", R"(bodies:
+  - {name: lower, material: soil, velocity_field: lower, box: {min: [0.06, 0.14], max: [0.14, 0.2]}}
+  - {name: upper, material: soil, velocity_field: upper, box: {min: [0.06, 0.2], max: [0.14, 0.26]}}
+conditions:
+  - {name: ledge, type: rigid_wall, corner: [0.02, 0.2], edge: [0.16, 0], normal: [0, 1])" +
+                                                         wall_field + R"(}
+  - {name: gravity, type: gravity, acceleration: [0, -9.81]}
+time: {duration: 0.05, dt: 1.0e-4}
+)"));
+}
+
+TEST(RigidWall, WallOnOneVelocityFieldLetsTheOtherPass) {
+  Registry registry;
+  for (const bool one_field : {true, false}) {
+    std::unique_ptr<Simulation> sim;
+    double upper_m = 0.0, impulse = 0.0, worst_balance = 0.0, t_prev = 0.0;
+    double fall_v = 0.0, free_fall = 0.0;  // symplectic Euler under g alone
+    Solver<2>& solver = run(two_field_column(one_field ? ", velocity_field: upper" : ""), registry,
+                            sim, [&](const Solver<2>& sv) {
+                              const auto& P = sv.particles;
+                              double p_upper = 0.0, m_upper = 0.0;
+                              for (Index q = 0; q < P.count; ++q)
+                                if (P.reference_position[2 * q + 1] > 0.2) {
+                                  p_upper += P.mass[q] * P.velocity[2 * q + 1];
+                                  m_upper += P.mass[q];
+                                }
+                              upper_m = m_upper;
+                              const double dt = sv.time - t_prev;
+                              t_prev = sv.time;
+                              fall_v += kG * dt;
+                              free_fall += fall_v * dt;
+                              impulse += sv.conditions[0]->reactions()[1] * dt;
+                              const double balance = p_upper - (impulse - upper_m * kG * sv.time);
+                              worst_balance = std::max(worst_balance, std::fabs(balance));
+                            });
+    const auto& P = solver.particles;
+    double lower_y0 = 0.0, y = 0.0, lower_m = 0.0;
+    for (Index q = 0; q < P.count; ++q)
+      if (P.reference_position[2 * q + 1] < 0.2) {
+        lower_y0 += P.mass[q] * P.reference_position[2 * q + 1];
+        y += P.mass[q] * P.position[2 * q + 1];
+        lower_m += P.mass[q];
+      }
+    lower_y0 /= lower_m;
+    y /= lower_m;
+    const double drop = lower_y0 - y;
+    std::printf(
+        "%s: lower body dropped %.6f mm (free fall %.6f mm); upper body momentum balance "
+        "%.3g N s/m of its weight's impulse %.3g\n",
+        one_field ? "wall on the upper field" : "wall on every field", 1e3 * drop, 1e3 * free_fall,
+        worst_balance, upper_m * kG * solver.time);
+    if (one_field) {
+      EXPECT_NEAR(drop, free_fall, 1e-9 * free_fall);
+      EXPECT_LE(worst_balance, 1e-9 * upper_m * kG * solver.time);
+      EXPECT_EQ(solver.particles.velocity_field_names.size(), 2u);
+    } else {
+      EXPECT_LT(drop, 0.9 * free_fall);  // held at its top: it only stretches
+    }
+  }
+}
+
+// Two bodies on two velocity fields that no wall holds apart move exactly as one body: the
+// same model with one field gives the same particles to the bit.
+TEST(RigidWall, VelocityFieldsNotHeldApartMoveAsOne) {
+  auto model = [](const std::string& lower_field, const std::string& upper_field) {
+    return YAML::Load(R"(
+tsuchi: 1
+dimension: 2
+grid: {origin: [0, 0], extent: [0.3, 0.3], cell_size: 0.02}
+shape_function: {type: gimp, variant: uGIMP}
+materials:
+  - {name: soil, law: drucker_prager, density: 1600, youngs_modulus: 1.0e6, poisson_ratio: 0.3,
+     friction_angle: 30, dilatancy_angle: 0, cohesion: 100}
+bodies:
+  - {name: lower, material: soil, particles_per_cell: 2, )" +
+                      lower_field + R"(box: {min: [0.06, 0.04], max: [0.2, 0.1]}}
+  - {name: upper, material: soil, particles_per_cell: 2, )" +
+                      upper_field +
+                      R"(box: {min: [0.06, 0.1], max: [0.2, 0.16]}, velocity: [0.3, 0]}
+conditions:
+  - {name: floor, type: rigid_wall, corner: [0, 0.04], edge: [0.3, 0], normal: [0, 1], contact: no_slip}
+  - {name: gravity, type: gravity, acceleration: [0, -9.81]}
+time: {duration: 0.03, courant: 0.5}
+)");
+  };
+  Registry registry;
+  std::unique_ptr<Simulation> one, two;
+  const Solver<2>& a = run(model("", ""), registry, one);
+  const Solver<2>& b =
+      run(model("velocity_field: bottom, ", "velocity_field: top, "), registry, two);
+  ASSERT_EQ(a.particles.count, b.particles.count);
+  ASSERT_EQ(b.particles.velocity_field_names.size(), 2u);
+  EXPECT_GT(a.step, 50);
+  EXPECT_EQ(a.step, b.step);
+  EXPECT_EQ(a.particles.position, b.particles.position);
+  EXPECT_EQ(a.particles.velocity, b.particles.velocity);
+  EXPECT_EQ(a.particles.stress, b.particles.stress);
+}
+
+TEST(RigidWall, VelocityFieldErrorsSayWhatToDo) {
+  Registry registry;
+  auto load = [&](const std::string& wall) -> std::string {
+    try {
+      test::load(YAML::Load(elastic_soil_model("[0.2, 0.2]", R"(bodies:
+  - {name: a, material: soil, velocity_field: left, box: {min: [0.04, 0.04], max: [0.1, 0.1]}}
+  - {name: b, material: soil, box: {min: [0.1, 0.04], max: [0.16, 0.1]}}
+conditions:
+  - {name: floor, type: rigid_wall, corner: [0, 0.04], edge: [0.2, 0], normal: [0, 1], )" +
+                                                                 wall + R"(}
+time: {duration: 0.01}
+)")),
+                 "fields.yaml", registry);
+    } catch (const InputError& e) {
+      return e.what();
+    }
+    return "";
+  };
+  const std::string unknown = load("velocity_field: right");
+  EXPECT_NE(unknown.find("velocity_field 'right': no body names this velocity field (bodies "
+                         "name: left)"),
+            std::string::npos)
+      << unknown;
+  EXPECT_NE(unknown.find("fields.yaml:"), std::string::npos) << unknown;
+  const std::string both = load("velocity_field: left, behind: front_material");
+  EXPECT_NE(both.find("remove one of the two"), std::string::npos) << both;
+  EXPECT_EQ(load("velocity_field: left"), "");
+}
+
+// Bodies that all name one velocity field share one field: a wall on it acts on every body.
+TEST(RigidWall, OneNamedVelocityFieldIsTheOnlyField) {
+  Registry registry;
+  std::unique_ptr<Simulation> sim;
+  YAML::Node s = two_field_column(", velocity_field: upper");
+  s["bodies"][0]["velocity_field"] = "upper";
+  const Solver<2>& solver = run(s, registry, sim);
+  EXPECT_EQ(solver.particles.field_count(), 1);
+  EXPECT_TRUE(solver.particles.velocity_field.empty());
+  double drop = 0.0, mass = 0.0;  // the lower body hangs from the wall: it barely moves
+  for (Index q = 0; q < solver.particles.count; ++q)
+    if (solver.particles.reference_position[2 * q + 1] < 0.2) {
+      drop += solver.particles.mass[q] * (solver.particles.reference_position[2 * q + 1] -
+                                          solver.particles.position[2 * q + 1]);
+      mass += solver.particles.mass[q];
+    }
+  EXPECT_LT(drop / mass, 0.1 * 0.5 * kG * 0.05 * 0.05);
+}
+
+// The frictionless box under a top pressure and gravity (above), its soil in two halves on two
+// velocity fields, each held by walls of its own that reach a cell past the interface: at the
+// walls' nodes the halves are held apart and meet in frictionless contact, elsewhere they
+// move as one. More than two cells from the side walls the stresses meet the one-dimensional
+// theory to the one-field test's tolerance (1 % of p + rho g H). At the walls' nodes on the
+// interface the halves may slip past each other (the contact is frictionless), which the one
+// field cannot: there the error is 1.9 % against the one field's 0.8 %, bounded here by 2 %.
+// The floor carries the load. (With the contact normal pointing the wrong way the upper
+// half's corners sank into the lower half: particle volumes fell by 30 %.)
+TEST(RigidWall, HalvesOnTwoFieldsInAFrictionlessBox) {
+  const double p = 10e3, rho = 2000, H = 0.16, w = 0.16;
+  auto model = [](bool two) {
+    const std::string upper = two ? ", velocity_field: upper" : "";
+    const std::string lower = two ? ", velocity_field: lower" : "";
+    return YAML::Load(R"(
+tsuchi: 1
+dimension: 2
+grid: {origin: [0, 0], extent: [0.24, 0.24], cell_size: 0.02}
+shape_function: {type: gimp, variant: uGIMP}
+materials:
+  - {name: soil, law: linear_elastic, density: 2000, youngs_modulus: 1.0e7, poisson_ratio: 0.3}
+bodies:
+  - {name: lower, material: soil, particles_per_cell: 2, box: {min: [0.04, 0.04], max: [0.2, 0.12]})" +
+                      lower + R"(}
+  - {name: upper, material: soil, particles_per_cell: 2, box: {min: [0.04, 0.12], max: [0.2, 0.2]})" +
+                      upper + R"(}
+conditions:
+  - {name: floor, type: rigid_wall, corner: [0, 0.04], edge: [0.24, 0], normal: [0, 1])" +
+                      lower + R"(}
+  - {name: lower_left, type: rigid_wall, corner: [0.04, 0], edge: [0, 0.14], normal: [1, 0])" +
+                      lower + R"(}
+  - {name: lower_right, type: rigid_wall, corner: [0.2, 0], edge: [0, 0.14], normal: [-1, 0])" +
+                      lower + R"(}
+  - {name: upper_left, type: rigid_wall, corner: [0.04, 0.1], edge: [0, 0.14], normal: [1, 0])" +
+                      upper + R"(}
+  - {name: upper_right, type: rigid_wall, corner: [0.2, 0.1], edge: [0, 0.14], normal: [-1, 0])" +
+                      upper + R"(}
+  - {name: gravity, type: gravity, acceleration: [0, -9.81], ramp_time: 0.02}
+  - {name: pressure, type: traction, traction: [0, -10.0e3], surface: y_max,
+     box_min: [0.04, 0.195], box_max: [0.20, 0.20], ramp_time: 0.02}
+  - {name: damping, type: local_damping, coefficient: 0.8, end_time: 0.2}
+time: {duration: 0.22, courant: 0.5}
+)");
+  };
+  Registry registry;
+  std::unique_ptr<Simulation> one, two;
+  const Solver<2>& a = run(model(false), registry, one);
+  const Solver<2>& b = run(model(true), registry, two);
+  ASSERT_EQ(b.particles.velocity_field_names.size(), 2u);
+  const double nu = 0.3, top = 0.2, h = 0.02, scale = p + rho * kG * H;
+  auto worst_error = [&](const Solver<2>& solver, double& smallest_volume_ratio, double margin) {
+    const auto& P = solver.particles;
+    double worst = 0.0;
+    smallest_volume_ratio = 1.0;
+    for (Index q = 0; q < P.count; ++q) {
+      smallest_volume_ratio = std::min(smallest_volume_ratio, P.volume[q] / (P.mass[q] / rho));
+      const double x = P.reference_position[2 * q], y = P.reference_position[2 * q + 1];
+      if (y > top - h) continue;  // the loaded top cell
+      if (x < 0.04 + margin || x > 0.2 - margin) continue;
+      const double syy = -(p + rho * kG * (top - y));
+      worst = std::max(worst, std::fabs(P.stress[q * kVoigt + YY] - syy));
+      worst = std::max(worst, std::fabs(P.stress[q * kVoigt + XX] - nu / (1 - nu) * syy));
+    }
+    return worst;
+  };
+  double ratio_one = 0.0, ratio_two = 0.0;
+  const double error_one = worst_error(a, ratio_one, 0.0),
+               error_two = worst_error(b, ratio_two, 0.0);
+  const double interior_two = worst_error(b, ratio_two, 2 * h);
+  double floor = 0.0;
+  for (std::size_t c = 0; c < b.conditions.size(); ++c)
+    if (b.condition_names[c] == "floor") floor = b.conditions[c]->reactions()[1];
+  const double load = p * w + rho * kG * w * H;
+  std::printf(
+      "max stress error against theory: one field %.3f %%, two fields %.3f %% (%.3f %% "
+      "beyond two cells from the walls) of p + rho g H; smallest volume ratio %.5f / "
+      "%.5f; floor %.2f N/m (load %.2f)\n",
+      100 * error_one / scale, 100 * error_two / scale, 100 * interior_two / scale, ratio_one,
+      ratio_two, floor, load);
+  EXPECT_LE(interior_two, 0.01 * scale);
+  EXPECT_LE(error_two, 0.02 * scale);
+  EXPECT_GT(ratio_two, 0.99);  // elastic: |eps_v| ~ 2e-3 at the floor
+  EXPECT_NEAR(floor, load, 0.005 * load);
+}
