@@ -209,3 +209,37 @@ TEST(DirectShear, ResidualOnThePlaneIsDavis) {
 }
 
 }  // namespace
+
+// With each half on a velocity field of its own (generate.py --fields two) and each half's
+// walls acting on its own soil only, no upper soil leaves the upper half under its right wall
+// (with one field 10 particles do by the end at h = 0.02 m: docs/validation/direct-shear.md),
+// and no lower soil is left behind the lower half's left wall.
+TEST(DirectShear, TwoVelocityFieldsKeepEachHalfsSoilInItsHalf) {
+  for (const std::string fields : {"one", "two"}) {
+    const std::string dir =
+        generate("direct_shear_fields_" + fields, "--model 30x20 --fields " + fields);
+    Registry registry;
+    auto sim = test::load(YAML::LoadFile(dir + "/model_30x20.yaml"),
+                          "direct_shear/model_30x20.yaml", registry);
+    const auto& solver = test::as<2>(*sim).solver;
+    test::as<2>(*sim).run(test::quiet_run());
+    const double plane = 0.14, x_left = 0.04, x_right = 0.34;
+    const double delta = std::fabs(solver.conditions[condition(solver, "probe")]->reactions()[8]);
+    int upper_out = 0, lower_out = 0;
+    const auto& P = solver.particles;
+    for (Index q = 0; q < P.count; ++q) {
+      const double x = P.position[2 * q], y0 = P.reference_position[2 * q + 1];
+      if (y0 > plane && x > x_right) ++upper_out;                // past the upper right wall
+      if (y0 < plane && x < x_left + delta - 0.01) ++lower_out;  // behind the lower left wall
+    }
+    std::printf(
+        "%s field(s): travel %.1f mm; upper soil past the upper right wall: %d "
+        "particles; lower soil behind the lower left wall: %d\n",
+        fields.c_str(), 1e3 * delta, upper_out, lower_out);
+    EXPECT_GT(delta, 0.09);
+    if (fields == "two") {
+      EXPECT_EQ(upper_out, 0);
+      EXPECT_EQ(lower_out, 0);
+    }
+  }
+}

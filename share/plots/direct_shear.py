@@ -10,9 +10,10 @@
                                            plots each, writes summary.md / summary.csv and a
                                            comparison of tau / sigma_n against displacement
   direct_shear.py variants [--tsuchi PATH] [--out DIR] [--jobs 2]
-                                           runs the report's variants of Model 30x20 and the
-                                           other 30 cm models on finer grids (from generate.py);
-                                           writes variants.md and two comparison plots
+                                           runs the report's variants of Model 30x20, the
+                                           other 30 cm models on finer grids, and Model 30x20
+                                           on one and two velocity fields (from generate.py);
+                                           writes variants.md and four comparison plots
 
 Shear stress: tau from the box = the x reaction of the held (upper) half's walls divided by
 the contact length, nominal (L) or area-corrected (L - delta). sigma_n = the load plus the
@@ -51,7 +52,9 @@ def geometry(scenario):
     probe = conds["probe"]
     L = probe["x_max"] - probe["x_min"]
     sand = next(m for m in s["materials"] if m["name"] == "sand")
-    box = next(b for b in s["bodies"] if b["name"] == "specimen")["box"]
+    soil = [b["box"] for b in s["bodies"] if b["material"] == "sand"]  # one body, or two halves
+    box = {"min": [min(b["min"][d] for b in soil) for d in range(2)],
+           "max": [max(b["max"][d] for b in soil) for d in range(2)]}
     height = box["max"][1] - box["min"][1]
     g = -conds["gravity"]["acceleration"][1]
     if "pressure" in conds:
@@ -288,13 +291,57 @@ VARIANTS = [
 ]
 GRID = [(f"{m}, h = {c} m", f"--model {m} --cell {c}") for m in ("30x10", "30x30")
         for c in ("0.02", "0.01", "0.005")]
+# Model 30x20 with each half on a velocity field of its own (generate.py --fields two), under
+# constant pressure and constant volume, on three grids; and the one-field constant volume.
+FIELDS = [(f"{'two fields' if f == 'two' else 'one field'}, {mode.replace('_', ' ')}, h = {c} m",
+           f"--model 30x20 --cell {c} --fields {f} --mode {mode}")
+          for f, mode in (("two", "constant_pressure"), ("two", "constant_volume"),
+                          ("one", "constant_volume"))
+          for c in ("0.02", "0.01", "0.005")]
+
+
+def mean_stress_at_start(run, scenario):
+    """-(sigma_xx + sigma_yy + sigma_zz) / 3 of the particles within a cell of the plane, in
+    the middle of the specimen, in the field file nearest the start of shearing [Pa]."""
+    import h5py
+
+    with open(scenario) as f:
+        s = yaml.safe_load(f)
+    probe = next(c for c in s["conditions"] if c["name"] == "probe")
+    h = s["grid"]["cell_size"]
+    series = {k: np.array(v) for k, v in read_csv(os.path.join(run, "series.csv")).items()}
+    start = series["time"][np.argmax(series["stage"] >= 1)]
+    files = sorted(glob.glob(os.path.join(run, "fields_*.h5")))
+    times = [h5py.File(f, "r").attrs["time"] for f in files]
+    with h5py.File(files[int(np.argmin(np.abs(np.array(times) - start)))], "r") as h5:
+        x = h5["position"][:]
+        L = probe["x_max"] - probe["x_min"]
+        near = ((np.abs(x[:, 1] - probe["plane_y"]) < h) & (x[:, 0] > probe["x_min"] + L / 4) &
+                (x[:, 0] < probe["x_max"] - L / 4))
+        return -float(np.mean(h5["stress_xx"][:][near] + h5["stress_yy"][:][near] +
+                              h5["stress_zz"][:][near])) / 3
+
+
+def normal_stress_plot(out, runs):
+    """sigma_n against displacement of [(label, run, scenario)] (the constant-volume runs), with
+    the mean stress on the plane when shearing starts: where sigma_n of a psi = 0 soil that
+    keeps its volume tends (sigma_xx = sigma_yy = sigma_zz in steady plastic flow)."""
+    fig, ax = plt.subplots(figsize=(8, 4.5))
+    for label, run, scenario in runs:
+        geo, r, s = analyse(run, scenario)
+        ax.plot(np.abs(r["probe.displacement"]) * 1e3, r["sigma_n"] / 1e3, lw=1, label=label)
+    p0 = mean_stress_at_start(runs[0][1], runs[0][2])
+    ax.axhline(p0 / 1e3, color="k", ls="--", lw=0.8,
+               label=f"mean stress on the plane at the start, {p0 / 1e3:.1f} kPa (ψ = 0 target)")
+    ax.set_yscale("log")
+    finish(fig, ax, out, "horizontal displacement δ [mm]", "σn on the contact [kPa]")
 
 
 def variants(args):
     tsuchi = os.path.abspath(args.tsuchi)
     out = os.path.abspath(args.out)
     runs = []
-    for k, (label, options) in enumerate(VARIANTS + GRID):
+    for k, (label, options) in enumerate(VARIANTS + GRID + FIELDS):
         folder = os.path.join(out, f"run_{k}")
         subprocess.run([sys.executable, os.path.join(ROOT, "share", "scenarios", "direct_shear", "generate.py"),
                         *options.split(), "--out", folder], check=True, stdout=subprocess.DEVNULL)
@@ -304,7 +351,20 @@ def variants(args):
     done = [(label, run, scenario) for label, scenario, run in runs]
     lines = compare(os.path.join(out, "variants_30x20.png"), done[:len(VARIANTS)], walls)
     lines += ["", "30 cm models on finer grids (30x20 above):", ""]
-    lines += compare(os.path.join(out, "grid_30cm.png"), done[len(VARIANTS):], walls)
+    lines += compare(os.path.join(out, "grid_30cm.png"),
+                     done[len(VARIANTS):len(VARIANTS) + len(GRID)], walls)
+    fields = done[len(VARIANTS) + len(GRID):]
+    lines += ["", "Model 30x20 on one and on two velocity fields:", ""]
+    lines += compare(os.path.join(out, "fields_30x20.png"), fields, walls)
+    volume = [f for f in fields if "constant volume" in f[0]]
+    normal_stress_plot(os.path.join(out, "constant_volume_30x20.png"), volume)
+    lines += ["", "σn on the contact under constant volume (16.5 kPa when shearing starts):", ""]
+    for label, run, scenario in volume:
+        geo, r, _ = analyse(run, scenario)
+        d = np.abs(r["probe.displacement"])
+        at = [float(r["sigma_n"][np.argmin(np.abs(d - x))]) / 1e3 for x in (0.01, 0.05)]
+        lines.append(f"- {label}: {at[0]:.1f} kPa at δ = 10 mm, {at[1]:.1f} kPa at 50 mm, "
+                     f"{float(r['sigma_n'][-1]) / 1e3:.1f} kPa at the end")
     with open(os.path.join(out, "variants.md"), "w") as f:
         f.write("\n".join(lines) + f"\n\n({args.jobs} runs at a time, {env_threads(args.jobs)} thread(s) each.)\n")
     print("\n".join(lines))

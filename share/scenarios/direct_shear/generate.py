@@ -13,14 +13,18 @@ travel. The shear plane lies on a grid line. At the plane, the walls the soil mo
 (the upper half's left wall, the lower half's right wall) reach it and keep the soil in; the
 two that would drag the other half's soil through the shared row of nodes (the lower half's
 left wall, the upper half's right wall) end half the gap short of it (the gap between the
-halves, --gap, a quarter cell by default; the lips lie half the gap off the plane). The normal
-load sigma_n = rho g x 1.0 m is a pressure on the top (default) or the seed's loading plate
-(5 cm thick, density 20 rho).
+halves, --gap, a quarter cell by default; the lips lie half the gap off the plane). With
+--fields two the specimen is two bodies, each half on a velocity field of its own, and each
+half's walls act on its own soil only (the lips on the other half's): they all reach a cell
+past the plane, and the two fields are held apart, in frictionless contact, at the walls'
+nodes only (docs/theory.md, "Velocity fields"). The normal load sigma_n = rho g x 1.0 m is a
+pressure on the top (default) or the seed's loading plate (5 cm thick, density 20 rho).
 
 Usage: generate.py [--model 30x20] [--cell 0.02] [--ppc 2] [--load pressure|plate]
                    [--cone plane_strain|compression] [--softening] [--geostatic]
                    [--mode constant_pressure|constant_volume] [--drive-ramp 0.01]
-                   [--volumetric-strain particle|cell_average] [--gap 0.005] [--out DIR]
+                   [--volumetric-strain particle|cell_average] [--gap 0.005]
+                   [--fields one|two] [--out DIR]
 """
 import argparse
 import math
@@ -55,7 +59,7 @@ def wall(name, corner, edge, normal, extra=""):
 
 
 def scenario(model, cell, ppc, load, cone, softening, geostatic=False, mode="constant_pressure",
-             drive_ramp=0.01, volumetric_strain="particle", gap=None):
+             drive_ramp=0.01, volumetric_strain="particle", gap=None, fields="one"):
     w_cm, h_cm = (int(v) for v in model.split("x"))
     W, H = w_cm / 100.0, h_cm / 100.0
     h = cell
@@ -63,7 +67,9 @@ def scenario(model, cell, ppc, load, cone, softening, geostatic=False, mode="con
     shear_time = 0.5
     travel = speed * shear_time
     gap = 0.25 * h if gap is None else gap  # between the halves' walls at the plane [m]
-    if not 0.0 < gap < h:  # the walls claim whole node rows: any gap in (0, h) gives one row
+    if fields == "two" and not 0.0 <= gap < h:
+        raise SystemExit(f"--gap {gap} m: must lie between 0 and the cell size {h} m")
+    if fields == "one" and not 0.0 < gap < h:  # the walls claim whole node rows
         raise SystemExit(f"--gap {gap} m: must lie between 0 and the cell size {h} m (with 0 the "
                          "walls of both halves hold the plane's node row and the box's force "
                          "doubles; every gap below a cell gives the same result)")
@@ -110,7 +116,15 @@ shape_function: {{type: gimp, variant: uGIMP}}
     if geostatic:  # K0 = 1 - sin(phi), the default of initial_stress
         initial = (f",\n     initial_stress: {{type: geostatic, surface: {fmt(y_t)}, "
                    f"surcharge: {fmt(NORMAL_STRESS)}, gravity: {fmt(G)}}}")
-    s += f"""bodies:
+    lower_box = f"box: {{min: [{fmt(x_l)}, {fmt(y_b)}], max: [{fmt(x_r)}, {fmt(y_s)}]}}"
+    upper_box = f"box: {{min: [{fmt(x_l)}, {fmt(y_s)}], max: [{fmt(x_r)}, {fmt(y_t)}]}}"
+    if fields == "two":  # each half of the specimen on a velocity field of its own
+        s += f"""bodies:
+  - {{name: lower_soil, material: sand, particles_per_cell: {ppc}, velocity_field: lower, {lower_box}{initial}}}
+  - {{name: upper_soil, material: sand, particles_per_cell: {ppc}, velocity_field: upper, {upper_box}{initial}}}
+"""
+    else:
+        s += f"""bodies:
   - {{name: specimen, material: sand, particles_per_cell: {ppc}, box: {{min: [{fmt(x_l)}, {fmt(y_b)}], max: [{fmt(x_r)}, {fmt(y_t)}]}}{initial}}}
 """
     if load == "plate" and mode == "constant_volume":
@@ -119,18 +133,29 @@ shape_function: {{type: gimp, variant: uGIMP}}
         raise SystemExit("--geostatic is for --load pressure (the plate has no initial stress)")
     if load == "plate":
         s += (f"  - {{name: plate, material: plate, particles_per_cell: {ppc}, "
-              f"box: {{min: [{fmt(x_l)}, {fmt(y_t)}], max: [{fmt(x_r)}, {fmt(top)}]}}}}\n")
+              + ("velocity_field: upper, " if fields == "two" else "")
+              + f"box: {{min: [{fmt(x_l)}, {fmt(y_t)}], max: [{fmt(x_r)}, {fmt(top)}]}}}}\n")
+    upper = ", velocity_field: upper" if fields == "two" else ""
+    lower = ", velocity_field: lower" if fields == "two" else ""
     s += "conditions:  # in both stages: the upper half, the load, the probe\n"
-    # Where the soil moves away from a wall at the plane, that wall reaches the plane and
-    # keeps the soil in; where it would drag the other half's soil, it ends gap / 2 short. The
-    # upper right one holds only its own half's soil: not the band material the lower half
-    # drags past its end (the lower left one has none: the upper soil does not move).
-    s += wall("upper_left", [x_l, y_s], [0, extent_y - y_s], [1, 0])[4:]
-    s += wall("upper_right", [x_r, y_s + gap / 2], [0, extent_y - y_s - gap / 2], [-1, 0],
-              OWN)[4:]
+    if fields == "two":
+        # Each half's walls act on its own half's soil and reach a cell past the plane (its
+        # soil maps to the node row beyond the plane too); each lip holds the other half's soil
+        # (the upper soil over the lower half's lip on the left, the lower soil under the upper
+        # half's lip on the right), half the gap off the plane.
+        s += wall("upper_left", [x_l, y_s - h], [0, extent_y - y_s + h], [1, 0], upper)[4:]
+        s += wall("upper_right", [x_r, y_s - h], [0, extent_y - y_s + h], [-1, 0], upper)[4:]
+    else:
+        # Where the soil moves away from a wall at the plane, that wall reaches the plane and
+        # keeps the soil in; where it would drag the other half's soil, it ends gap / 2 short.
+        # The upper right one holds only its own half's soil: not the band material the lower
+        # half drags past its end (the lower left one has none: the upper soil does not move).
+        s += wall("upper_left", [x_l, y_s], [0, extent_y - y_s], [1, 0])[4:]
+        s += wall("upper_right", [x_r, y_s + gap / 2], [0, extent_y - y_s - gap / 2], [-1, 0],
+                  OWN)[4:]
     # The lips start half a cell beyond the specimen's ends, so that at rest they hold no node
     # of the specimen's corners (the soil there rests on soil, not on the box).
-    s += wall("upper_lip", [x_r + h / 2, y_s + gap / 2], [travel + 2 * h, 0], [0, -1])[4:]
+    s += wall("upper_lip", [x_r + h / 2, y_s + gap / 2], [travel + 2 * h, 0], [0, -1], lower)[4:]
     s += f"  - {{name: gravity, type: gravity, acceleration: [0, {fmt(-G)}], ramp_time: {fmt(ramp)}}}\n"
     pressure = ""
     if load == "pressure":
@@ -140,7 +165,7 @@ shape_function: {{type: gimp, variant: uGIMP}}
         s += pressure
     s += (f"  - {{name: probe, type: shear_plane, plane_y: {fmt(y_s)}, x_min: {fmt(x_l)}, "
           f"x_max: {fmt(x_r)}}}\n")
-    lower = H / 2 - gap / 2
+    lower_wall = H / 2 + h if fields == "two" else H / 2 - gap / 2
     floor_corner = [x_l - 2 * h, y_b]
     floor_edge = [W + travel + 4 * h, 0]
     lip_corner = [x_l - travel - 2 * h, y_s - gap / 2]
@@ -152,10 +177,10 @@ shape_function: {{type: gimp, variant: uGIMP}}
     energy_ratio: 1.0e-4
     conditions:
 """
-    s += wall("held_floor", floor_corner, floor_edge, [0, 1], ", contact: no_slip")
-    s += wall("held_left", [x_l, y_b], [0, lower], [1, 0])
-    s += wall("held_right", [x_r, y_b], [0, H / 2], [-1, 0])
-    s += wall("held_lip", lip_corner, lip_edge, [0, 1])
+    s += wall("held_floor", floor_corner, floor_edge, [0, 1], ", contact: no_slip" + lower)
+    s += wall("held_left", [x_l, y_b], [0, lower_wall], [1, 0], lower)
+    s += wall("held_right", [x_r, y_b], [0, lower_wall if fields == "two" else H / 2], [-1, 0], lower)
+    s += wall("held_lip", lip_corner, lip_edge, [0, 1], upper)
     s += "      - {name: damping, type: local_damping, coefficient: 0.7}\n"
     if mode == "constant_volume":  # the load acts while consolidating only
         s += "".join("    " + line + "\n" for line in pressure.splitlines())
@@ -163,12 +188,13 @@ shape_function: {{type: gimp, variant: uGIMP}}
     duration: {fmt(shear_time)}
     conditions:
 """
-    s += wall("lower_floor", floor_corner, floor_edge, [0, 1], ", contact: no_slip" + drive)
-    s += wall("lower_left", [x_l, y_b], [0, lower], [1, 0], drive)
-    s += wall("lower_right", [x_r, y_b], [0, H / 2], [-1, 0], drive)
-    s += wall("lower_lip", lip_corner, lip_edge, [0, 1], drive)
+    s += wall("lower_floor", floor_corner, floor_edge, [0, 1], ", contact: no_slip" + lower + drive)
+    s += wall("lower_left", [x_l, y_b], [0, lower_wall], [1, 0], lower + drive)
+    s += wall("lower_right", [x_r, y_b], [0, lower_wall if fields == "two" else H / 2], [-1, 0],
+              lower + drive)
+    s += wall("lower_lip", lip_corner, lip_edge, [0, 1], upper + drive)
     if mode == "constant_volume":  # JGS 0561: the top held at its consolidated height
-        s += wall("top", [x_l, y_t + h], [W, 0], [0, -1], ", place: on_contact")
+        s += wall("top", [x_l, y_t + h], [W, 0], [0, -1], ", place: on_contact" + upper)
     s += f"""time: {{courant: 0.5}}
 output: {{field_interval: 0.05, series_interval: 0.002}}
 """
@@ -194,6 +220,11 @@ def main():
                     help="cell_average: the core's anti-locking option")
     ap.add_argument("--gap", type=float, default=None,
                     help="gap between the halves at the plane [m] (default: a quarter cell)")
+    ap.add_argument("--fields", choices=["one", "two"], default="one",
+                    help="one: one velocity field, the walls that would drag the other half's "
+                         "soil ending short of the plane (default); two: each half of the "
+                         "specimen on a velocity field of its own, each half's walls acting on "
+                         "its own soil only and reaching past the plane")
     ap.add_argument("--out", default=HERE, help="folder to write into")
     a = ap.parse_args()
     os.makedirs(a.out, exist_ok=True)
@@ -201,7 +232,8 @@ def main():
         path = os.path.join(a.out, f"model_{model}.yaml")
         with open(path, "w") as f:
             f.write(scenario(model, a.cell, a.ppc, a.load, a.cone, a.softening, a.geostatic,
-                             a.mode, a.drive_ramp, a.volumetric_strain, a.gap))
+                             a.mode, a.drive_ramp, a.volumetric_strain, a.gap,
+                              a.fields))
         print(path)
 
 
