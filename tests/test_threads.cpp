@@ -1,11 +1,13 @@
 // Results do not depend on the number of threads: the colliding disks with 1 and 2 threads
 // give bit-identical particle fields, and the second run really used 2 threads; with the
 // 2-node stencils of `linear` and the 3-node stencils of `gimp` and `bspline`; and with the
-// disks on two velocity fields and a wall across the diagonal that holds one of them only
-// (held fields, their contact).
+// disks on two velocity fields and a wall across the diagonal that holds disk a only (held
+// fields), disk b at rest beyond it.
 #include <gtest/gtest.h>
 #include <omp.h>
 
+#include <cmath>
+#include <cstdio>
 #include <cstring>
 
 #include "support.hpp"
@@ -25,6 +27,7 @@ Particles<2> run_with_threads(int threads, int& used, const std::string& shape) 
     s["shape_function"] = "linear";
     s["bodies"][0]["velocity_field"] = "a";
     s["bodies"][1]["velocity_field"] = "b";
+    s["bodies"][1]["velocity"] = YAML::Load("[0, 0]");  // disk b waits; a meets the wall
     s["conditions"] = YAML::Load(
         "[{name: diagonal, type: rigid_wall, corner: [0.1, 0.9], edge: [0.8, -0.8], "
         "normal: [-1, -1], velocity_field: a}]");
@@ -68,6 +71,16 @@ TEST_P(Threads, OneAndTwoThreadsGiveBitIdenticalResults) {
   EXPECT_TRUE(same_bits(one.half_width, two.half_width));
   // and the run did something: particles moved
   EXPECT_FALSE(same_bits(one.position, one.reference_position));
+  if (std::string(GetParam()) == "velocity_fields") {  // the wall held disk a (field 0) back
+    double reach = -1.0;  // furthest a particle of disk a got past the diagonal x + y = 1 [m]
+    for (Index q = 0; q < one.count; ++q)
+      if (one.velocity_field[q] == 0)
+        reach = std::max(reach, one.position[2 * q] + one.position[2 * q + 1] - 1.0);
+    const double free_flight = 0.25 + 0.25 + 2 * 0.1 * 2.0 + 0.2 * std::sqrt(2.0) - 1.0;
+    std::printf("disk a reaches %.4f m past the diagonal (unheld it would reach %.3f m)\n",
+                reach / std::sqrt(2.0), free_flight / std::sqrt(2.0));
+    EXPECT_LT(reach / std::sqrt(2.0), 0.05);  // a cell at most
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(ShapeFunctions, Threads,

@@ -288,7 +288,7 @@ class Builder {
       if (per_cell < 1 || per_cell > 16)
         b.fail("particles_per_cell", "must be 1 to 16 (particles per cell in each direction)");
       body.particles_per_cell = static_cast<int>(per_cell);
-      body.velocity_field = b.string("velocity_field", "");
+      if (b.has("velocity_field")) body.velocity_field = b.string("velocity_field");
       read_region<Dim>(b, body.region);
       read_velocity<Dim>(b, body);
       read_initial_stress<Dim>(b, body, materials[body.material]);

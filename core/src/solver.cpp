@@ -115,6 +115,10 @@ void Solver<Dim>::initialize() {
                      " velocity fields; at most 32 are supported");
   if (fields > 1 && static_cast<Index>(particles.velocity_field.size()) != particles.count)
     throw InputError("the particles' velocity fields are not set (one per particle)");
+  for (const std::uint8_t f : particles.velocity_field)
+    if (f >= fields)
+      throw InputError("a particle's velocity field is " + std::to_string(f) + "; the model has " +
+                       std::to_string(fields));
   grid.allocate(grid.geometry, fields);
   stencils.allocate(particles.count, shape->support_width(), grid.geometry);
   // Current half-widths only where the shape function changes them (cpGIMP); else l0 serves.

@@ -99,6 +99,9 @@ struct Grid {
   // keeping the acceleration consistent with the velocity the node had after P2G, v_start
   // (eq. 65 uses it): a = (value - v_start) / dt. Returns the force the constraint applied to
   // the node, m_i (a_new - a_old) [N].
+  // With several fields every field's component is prescribed too, with the node's
+  // acceleration (so that the fields' impulses sum to the reaction), so that the constraint
+  // holds where a field is held apart.
   double prescribe_velocity(NodeId n, int d, double value, double v_start, double dt) {
     double& v = velocity[static_cast<Index>(n) * Dim + d];
     double& a = acceleration[static_cast<Index>(n) * Dim + d];
@@ -106,7 +109,21 @@ struct Grid {
     const double reaction = mass[n] * (a_new - a);
     a = a_new;
     v = value;
+    if (fields > 1)
+      for (int f = 0; f < fields; ++f) {
+        const Index k = field_node(f, n) * Dim + d;
+        field_acceleration[k] = a_new;
+        field_velocity[k] = value;
+      }
     return reaction;
+  }
+
+  // Set velocity component d of node n (and of every field there) without a reaction: the
+  // MUSL re-map's and USF's v^k constraints.
+  void set_velocity(NodeId n, int d, double value) {
+    velocity[static_cast<Index>(n) * Dim + d] = value;
+    if (fields > 1)
+      for (int f = 0; f < fields; ++f) field_velocity[field_node(f, n) * Dim + d] = value;
   }
 
   // Field f moves on its own at node n for the rest of the step.

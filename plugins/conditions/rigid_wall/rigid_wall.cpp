@@ -329,6 +329,7 @@ class RigidWall final : public BoundaryCondition<Dim> {
         const double t = dot(r, edge_[e]) / dot(edge_[e], edge_[e]);
         inside = t >= 0.0 && t <= 1.0;
       }
+      if (inside && field_ >= 0 && P.velocity_field[q] != field_) inside = false;  // not its own
       if (inside) nearest = std::min(nearest, dot(r, normal_) - reach);
     }
     if (!std::isfinite(nearest))
@@ -505,21 +506,34 @@ class RigidWall final : public BoundaryCondition<Dim> {
     }
   }
 
-  // The velocity a claim acts on: its field's at the node, or the node's centre of mass.
-  static double* claimed_velocity(Grid<Dim>& grid, const typename WallGroup<Dim>::Claim& c) {
-    return c.field < 0 ? &grid.velocity[static_cast<Index>(c.node) * Dim]
-                       : &grid.field_velocity[grid.field_node(c.field, c.node) * Dim];
-  }
-  // Set that velocity to v, a change of dv (and the acceleration by dv / dt where dt > 0).
-  static void change_velocity(Grid<Dim>& grid, const typename WallGroup<Dim>::Claim& c,
-                              const double* v, const double* dv, double dt) {
+  // The velocities a claim group acts on: its field's at the node; for walls on every field
+  // the node's centre of mass, or, where a field is held apart there, each field's own.
+  template <class F>
+  static void for_each_target(Grid<Dim>& grid, const typename WallGroup<Dim>::Claim& c, F&& f) {
+    const Index n = c.node;
     if (c.field >= 0) {
-      grid.change_field_velocity(c.node, c.field, dv, dt);
+      const Index k = grid.field_node(c.field, c.node);
+      f(c.field, &grid.field_velocity[k * Dim], grid.field_mass[k]);
+    } else if (grid.fields > 1 && grid.held[n] != 0) {
+      for (int field = 0; field < grid.fields; ++field) {
+        const Index k = grid.field_node(field, c.node);
+        if (grid.field_mass[k] > 0.0) f(field, &grid.field_velocity[k * Dim], grid.field_mass[k]);
+      }
+    } else {
+      f(-1, &grid.velocity[n * Dim], grid.mass[n]);
+    }
+  }
+  // Set the velocity v_old of `field` (-1: the centre of mass) at node n to v, a change of dv
+  // (and the acceleration by dv / dt where dt > 0).
+  static void change_velocity(Grid<Dim>& grid, NodeId n, int field, const double* v,
+                              const double* dv, double dt) {
+    if (field >= 0) {
+      grid.change_field_velocity(n, field, dv, dt);
       return;
     }
     for (int d = 0; d < Dim; ++d) {
-      grid.velocity[static_cast<Index>(c.node) * Dim + d] = v[d];
-      if (dt > 0.0) grid.acceleration[static_cast<Index>(c.node) * Dim + d] += dv[d] / dt;
+      grid.velocity[static_cast<Index>(n) * Dim + d] = v[d];
+      if (dt > 0.0) grid.acceleration[static_cast<Index>(n) * Dim + d] += dv[d] / dt;
     }
   }
 
@@ -537,34 +551,33 @@ class RigidWall final : public BoundaryCondition<Dim> {
       while (end < claims.size() && claims[end].node == claims[begin].node &&
              claims[end].field == claims[begin].field)
         ++end;
-      const auto& first = claims[begin];
-      const double m = first.field < 0 ? grid.mass[first.node]
-                                       : grid.field_mass[grid.field_node(first.field, first.node)];
-      double v[Dim];
-      std::copy_n(claimed_velocity(grid, first), Dim, v);
-      // Repeatedly let the wall the node approaches fastest act, until it approaches none
-      // (a later projection can make it approach an earlier wall again: walls at an acute
-      // angle, or friction). Walls at right angles or parallel settle in one pass each.
-      const std::size_t rounds = 4 * (end - begin);
-      for (std::size_t round = 0; round < rounds; ++round) {
-        int best = -1;
-        double best_u = -1e-14;  // [m/s]: a round-off approach left by a projection is none
-        for (std::size_t k = begin; k < end; ++k) {
-          const double u = group.walls[claims[k].wall]->approach(v);
-          if (u < best_u) {
-            best_u = u;
-            best = static_cast<int>(k);
+      for_each_target(grid, claims[begin], [&](int field, const double* target, double m) {
+        double v[Dim];
+        std::copy_n(target, Dim, v);
+        // Repeatedly let the wall the node approaches fastest act, until it approaches none
+        // (a later projection can make it approach an earlier wall again: walls at an acute
+        // angle, or friction). Walls at right angles or parallel settle in one pass each.
+        const std::size_t rounds = 4 * (end - begin);
+        for (std::size_t round = 0; round < rounds; ++round) {
+          int best = -1;
+          double best_u = -1e-14;  // [m/s]: a round-off approach left by a projection is none
+          for (std::size_t k = begin; k < end; ++k) {
+            const double u = group.walls[claims[k].wall]->approach(v);
+            if (u < best_u) {
+              best_u = u;
+              best = static_cast<int>(k);
+            }
           }
+          if (best < 0) break;
+          RigidWall& wall = *group.walls[claims[best].wall];
+          double change[Dim];
+          wall.project(v, best_u, change);
+          change_velocity(grid, claims[begin].node, field, v, change, record ? dt : 0.0);
+          if (!record) continue;
+          claims[best].acted = true;
+          for (int d = 0; d < Dim; ++d) wall.force_[d] += m * change[d] / dt;
         }
-        if (best < 0) break;
-        RigidWall& wall = *group.walls[claims[best].wall];
-        double change[Dim];
-        wall.project(v, best_u, change);
-        change_velocity(grid, first, v, change, record ? dt : 0.0);
-        if (!record) continue;
-        claims[best].acted = true;
-        for (int d = 0; d < Dim; ++d) wall.force_[d] += m * change[d] / dt;
-      }
+      });
       begin = end;
     }
     if (!record) return;
@@ -587,16 +600,17 @@ class RigidWall final : public BoundaryCondition<Dim> {
     for (const auto& claim : group.claims) {
       if (!claim.acted) continue;
       const RigidWall& wall = *group.walls[claim.wall];
-      const double* v = claimed_velocity(view.grid, claim);
-      const double u = wall.approach(v);
-      const double keep = wall.rule_ == Tangential::no_slip ? 0.0 : 1.0;
-      double target[Dim], change[Dim];
-      for (int d = 0; d < Dim; ++d) {
-        const double rel = v[d] - wall.velocity_[d] - u * wall.normal_[d];
-        target[d] = wall.velocity_[d] + keep * rel;
-        change[d] = target[d] - v[d];
-      }
-      change_velocity(view.grid, claim, target, change, 0.0);
+      for_each_target(view.grid, claim, [&](int field, const double* v, double) {
+        const double u = wall.approach(v);
+        const double keep = wall.rule_ == Tangential::no_slip ? 0.0 : 1.0;
+        double target[Dim], change[Dim];
+        for (int d = 0; d < Dim; ++d) {
+          const double rel = v[d] - wall.velocity_[d] - u * wall.normal_[d];
+          target[d] = wall.velocity_[d] + keep * rel;
+          change[d] = target[d] - v[d];
+        }
+        change_velocity(view.grid, claim.node, field, target, change, 0.0);
+      });
     }
   }
 

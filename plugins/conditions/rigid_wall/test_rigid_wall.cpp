@@ -54,6 +54,25 @@ Vec<2> applied_force(const Solver<2>& solver) {
   return f;
 }
 
+// Each step, the particles' momentum change against the conditions' impulses: the worst
+// difference and the largest impulse of a step [N s/m].
+struct MomentumBalance {
+  Vec<2> previous{};
+  double last_time = 0.0, worst = 0.0, scale = 0.0;
+  void observe(const Solver<2>& sv) {
+    const Totals<2> t = totals(sv.particles);
+    const Vec<2> f = applied_force(sv);
+    const double dt = sv.time - last_time;
+    if (sv.step > 1)
+      for (int d = 0; d < 2; ++d) {
+        worst = std::max(worst, std::fabs(t.momentum[d] - previous[d] - f[d] * dt));
+        scale = std::max(scale, std::fabs(f[d] * dt));
+      }
+    previous = t.momentum;
+    last_time = sv.time;
+  }
+};
+
 // A 2-D model of one elastic body on a grid of 0.02 m cells with linear shape functions:
 // the grid's extent, the material's {density, E, nu}, the body's box (and any further body
 // keys), then the scenario's other blocks (conditions, time) as YAML text.
@@ -244,21 +263,14 @@ time: {duration: 0.2, courant: 0.5}
 )");
   Registry registry;
   std::unique_ptr<Simulation> sim;
-  Vec<2> previous{};
-  double last_time = 0.0, worst = 0.0, scale = 0.0, wall_impulse = 0.0;
+  MomentumBalance balance;
+  double wall_impulse = 0.0;
   run(s, registry, sim, [&](const Solver<2>& sv) {
-    const Totals<2> t = totals(sv.particles);
-    const Vec<2> f = applied_force(sv);
-    const double dt = sv.time - last_time;
-    if (sv.step > 1)
-      for (int d = 0; d < 2; ++d) {
-        worst = std::max(worst, std::fabs(t.momentum[d] - previous[d] - f[d] * dt));
-        scale = std::max(scale, std::fabs(f[d] * dt));
-      }
+    const double dt = sv.time - balance.last_time;
+    balance.observe(sv);
     for (int c = 0; c < 3; ++c) wall_impulse += std::fabs(sv.conditions[c]->reactions()[0]) * dt;
-    previous = t.momentum;
-    last_time = sv.time;
   });
+  const double worst = balance.worst, scale = balance.scale;
   std::printf("worst momentum-balance error %.3e; largest step impulse %.3e; wall x impulse %.3f\n",
               worst, scale, wall_impulse);
   EXPECT_GT(wall_impulse, 0.5);  // the walls did act
@@ -656,12 +668,14 @@ TEST(RigidWall, BehindFrontMaterialTagsWhenTheStageStarts) {
 // Euler and no stress, its centre drops by sum_k v_k dt_k, v_k = v_{k-1} + g dt_k. The upper
 // body's momentum changes by the wall's impulse less its weight's. A wall on every field (the
 // same wall without velocity_field) holds the lower body's top too: the control.
-// A 2-D model with linear shapes, 0.02 m cells and one elastic soil: the grid's extent, then
-// the rest of the scenario (bodies, conditions, time) as YAML text.
-std::string elastic_soil_model(const std::string& extent, const std::string& rest) {
+// A 2-D model with 0.02 m cells and one elastic soil: the grid's extent, then the rest of the
+// scenario (bodies, conditions, time) as YAML text, and the shape function.
+std::string elastic_soil_model(const std::string& extent, const std::string& rest,
+                               const std::string& shape = "linear") {
   return "tsuchi: 1\ndimension: 2\ngrid: {origin: [0, 0], extent: " + extent +
-         ", cell_size: 0.02}\nshape_function: linear\nmaterials:\n  - {name: soil, law: "
-         "linear_elastic, density: 1800, youngs_modulus: 2.0e6, poisson_ratio: 0.3}\n" +
+         ", cell_size: 0.02}\nshape_function: " + shape +
+         "\nmaterials:\n  - {name: soil, law: linear_elastic, density: 1800, youngs_modulus: "
+         "2.0e6, poisson_ratio: 0.3}\n" +
          rest;
 }
 
@@ -681,26 +695,32 @@ TEST(RigidWall, WallOnOneVelocityFieldLetsTheOtherPass) {
   Registry registry;
   for (const bool one_field : {true, false}) {
     std::unique_ptr<Simulation> sim;
-    double upper_m = 0.0, impulse = 0.0, worst_balance = 0.0, t_prev = 0.0;
+    double upper_m = 0.0, impulse = 0.0, worst_balance = 0.0, t_prev = 0.0, upper_drop = 0.0;
     double fall_v = 0.0, free_fall = 0.0;  // symplectic Euler under g alone
-    Solver<2>& solver = run(two_field_column(one_field ? ", velocity_field: upper" : ""), registry,
-                            sim, [&](const Solver<2>& sv) {
-                              const auto& P = sv.particles;
-                              double p_upper = 0.0, m_upper = 0.0;
-                              for (Index q = 0; q < P.count; ++q)
-                                if (P.reference_position[2 * q + 1] > 0.2) {
-                                  p_upper += P.mass[q] * P.velocity[2 * q + 1];
-                                  m_upper += P.mass[q];
-                                }
-                              upper_m = m_upper;
-                              const double dt = sv.time - t_prev;
-                              t_prev = sv.time;
-                              fall_v += kG * dt;
-                              free_fall += fall_v * dt;
-                              impulse += sv.conditions[0]->reactions()[1] * dt;
-                              const double balance = p_upper - (impulse - upper_m * kG * sv.time);
-                              worst_balance = std::max(worst_balance, std::fabs(balance));
-                            });
+    Solver<2>& solver =
+        run(two_field_column(one_field ? ", velocity_field: upper" : ""), registry, sim,
+            [&](const Solver<2>& sv) {
+              const auto& P = sv.particles;
+              double p_upper = 0.0, m_upper = 0.0;
+              for (Index q = 0; q < P.count; ++q)
+                if (P.reference_position[2 * q + 1] > 0.2) {
+                  p_upper += P.mass[q] * P.velocity[2 * q + 1];
+                  m_upper += P.mass[q];
+                }
+              upper_m = m_upper;
+              double drop = 0.0;
+              for (Index q = 0; q < P.count; ++q)
+                if (P.reference_position[2 * q + 1] > 0.2)
+                  drop += P.mass[q] * (P.reference_position[2 * q + 1] - P.position[2 * q + 1]);
+              upper_drop = drop / m_upper;
+              const double dt = sv.time - t_prev;
+              t_prev = sv.time;
+              fall_v += kG * dt;
+              free_fall += fall_v * dt;
+              impulse += sv.conditions[0]->reactions()[1] * dt;
+              const double balance = p_upper - (impulse - upper_m * kG * sv.time);
+              worst_balance = std::max(worst_balance, std::fabs(balance));
+            });
     const auto& P = solver.particles;
     double lower_y0 = 0.0, y = 0.0, lower_m = 0.0;
     for (Index q = 0; q < P.count; ++q)
@@ -717,9 +737,15 @@ TEST(RigidWall, WallOnOneVelocityFieldLetsTheOtherPass) {
         "%.3g N s/m of its weight's impulse %.3g\n",
         one_field ? "wall on the upper field" : "wall on every field", 1e3 * drop, 1e3 * free_fall,
         worst_balance, upper_m * kG * solver.time);
+    std::printf("  upper body dropped %.6f mm; the wall's impulse %.4f N s/m\n", 1e3 * upper_drop,
+                impulse);
     if (one_field) {
       EXPECT_NEAR(drop, free_fall, 1e-9 * free_fall);
       EXPECT_LE(worst_balance, 1e-9 * upper_m * kG * solver.time);
+      // and the upper body rests on the wall, which carries its weight (its elastic start
+      // rings: the impulse is m g t within a few per cent)
+      EXPECT_LT(upper_drop, 1e-2 * free_fall);
+      EXPECT_NEAR(impulse, upper_m * kG * solver.time, 0.03 * upper_m * kG * solver.time);
       EXPECT_EQ(solver.particles.velocity_field_names.size(), 2u);
     } else {
       EXPECT_LT(drop, 0.9 * free_fall);  // held at its top: it only stretches
@@ -792,6 +818,58 @@ time: {duration: 0.01}
   const std::string both = load("velocity_field: left, behind: front_material");
   EXPECT_NE(both.find("remove one of the two"), std::string::npos) << both;
   EXPECT_EQ(load("velocity_field: left"), "");
+}
+
+// A block on field a, held by side walls on field a (so that field a is held apart at their
+// nodes), stands on a floor that acts on every field: a rigid wall, or a `velocity` condition.
+// A second body, on field b, slides into the block's right wall column. Where a field is held
+// apart, the floor acts on each field there: every step the particles' momentum changes by
+// the conditions' impulses, and nothing blows up. (Before, a floor on every field acted on the
+// node's centre of mass only, which went to the fields not held: its impulse was lost where
+// field a was alone, 4 % of the momentum, and a small mass of field b there was thrown at
+// several m/s.) The balance is asserted to 1e-6 of a step's impulse: the lost impulse was
+// 1e5 times that. Measured: 7e-10 (one field, the same model: 2e-12 with the rigid floor,
+// 2e-11 with the velocity floor); what puts the two-field balance above round-off is not
+// traced (contact with slivers of field b, 1e-4 of a node's mass, is involved: without it the
+// balance is 1e-12).
+TEST(RigidWall, ConstraintsOnEveryFieldHoldEachFieldWhereOneIsHeldApart) {
+  const std::string floors[2] = {
+      "  - {name: floor, type: rigid_wall, corner: [0, 0.04], edge: [0.4, 0], normal: [0, 1]}\n",
+      "  - {name: floor, type: velocity, box_min: [0, 0], box_max: [0.4, 0.041], velocity_y: 0}\n"};
+  for (const std::string& floor : floors) {
+    YAML::Node s = YAML::Load(elastic_soil_model(
+        "[0.4, 0.24]",
+        R"(bodies:
+  - {name: a, material: soil, particles_per_cell: 2, velocity_field: a, box: {min: [0.04, 0.04], max: [0.2, 0.12]}}
+  - {name: b, material: soil, particles_per_cell: 2, velocity_field: b, box: {min: [0.22, 0.04], max: [0.3, 0.08]},
+     velocity: [-0.05, 0]}
+conditions:
+)" + floor +
+            R"(  - {name: left, type: rigid_wall, corner: [0.04, 0], edge: [0, 0.24], normal: [1, 0], velocity_field: a}
+  - {name: right, type: rigid_wall, corner: [0.2, 0], edge: [0, 0.24], normal: [-1, 0], velocity_field: a}
+  - {name: gravity, type: gravity, acceleration: [0, -9.81]}
+time: {duration: 0.2, courant: 0.5}
+)",
+        "{type: gimp, variant: uGIMP}"));
+    Registry registry;
+    std::unique_ptr<Simulation> sim;
+    MomentumBalance balance;
+    double fastest = 0.0;
+    run(s, registry, sim, [&](const Solver<2>& sv) {
+      balance.observe(sv);
+      for (Index q = 0; q < sv.particles.count; ++q)
+        fastest = std::max(
+            fastest, std::hypot(sv.particles.velocity[2 * q], sv.particles.velocity[2 * q + 1]));
+    });
+    const double worst = balance.worst, scale = balance.scale;
+    std::printf(
+        "floor %s: worst momentum balance %.3g of the step's largest impulse %.3g; "
+        "fastest particle %.3f m/s\n",
+        floor.find("velocity") != std::string::npos ? "velocity" : "rigid_wall", worst, scale,
+        fastest);
+    EXPECT_LE(worst, 1e-6 * scale);
+    EXPECT_LT(fastest, 0.5);  // b slides in at 0.05 m/s; blow-ups reached 3 m/s
+  }
 }
 
 // Bodies that all name one velocity field share one field: a wall on it acts on every body.

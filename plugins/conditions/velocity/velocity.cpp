@@ -48,9 +48,9 @@ class VelocityCondition final : public BoundaryCondition<Dim> {
       case kNodalMomentum:  // keep v^k; USF updates the stress with the constrained v^k
         for (std::size_t k = 0; k < nodes_.size(); ++k)
           for (std::size_t c = 0; c < nc; ++c) {
-            double& v = grid.velocity[static_cast<Index>(nodes_[k]) * Dim + components_[c]];
-            mapped_velocity_[k * nc + c] = v;
-            if (view.context.scheme == Scheme::usf) v = value_[components_[c]];
+            const int d = components_[c];
+            mapped_velocity_[k * nc + c] = grid.velocity[static_cast<Index>(nodes_[k]) * Dim + d];
+            if (view.context.scheme == Scheme::usf) grid.set_velocity(nodes_[k], d, value_[d]);
           }
         break;
       case kGridVelocity:
@@ -64,8 +64,7 @@ class VelocityCondition final : public BoundaryCondition<Dim> {
         break;
       default:  // kRemappedVelocity (MUSL)
         for (const NodeId n : nodes_)
-          for (const int d : components_)
-            grid.velocity[static_cast<Index>(n) * Dim + d] = value_[d];
+          for (const int d : components_) grid.set_velocity(n, d, value_[d]);
     }
   }
 
