@@ -73,18 +73,25 @@ struct MomentumBalance {
   }
 };
 
+// The opening of a test scenario: dimension, a grid from the origin with this extent and
+// cell size [m], the shape function, and one linear elastic material `name` with `elastic`
+// ({density, E, nu}).
+std::string model_opening(int dimension, const std::string& extent, const std::string& cell,
+                          const std::string& shape, const std::string& name,
+                          const std::string& elastic) {
+  return "tsuchi: 1\ndimension: " + std::to_string(dimension) + "\ngrid: {origin: [0, 0" +
+         (dimension == 3 ? ", 0" : "") + "], extent: " + extent + ", cell_size: " + cell +
+         "}\nshape_function: " + shape + "\nmaterials:\n  - {name: " + name +
+         ", law: linear_elastic, " + elastic + "}\n";
+}
+
 // A 2-D model of one elastic body on a grid of 0.02 m cells with linear shape functions:
 // the grid's extent, the material's {density, E, nu}, the body's box (and any further body
 // keys), then the scenario's other blocks (conditions, time) as YAML text.
 YAML::Node one_body(const std::string& extent, const std::string& material, const std::string& body,
                     const std::string& rest) {
-  return YAML::Load("tsuchi: 1\ndimension: 2\ngrid: {origin: [0, 0], extent: " + extent +
-                    ", cell_size: 0.02}\nshape_function: linear\nmaterials:\n"
-                    "  - {name: soil, law: linear_elastic, " +
-                    material +
-                    "}\nbodies:\n"
-                    "  - {name: block, material: soil, " +
-                    body + "}\n" + rest);
+  return YAML::Load(model_opening(2, extent, "0.02", "linear", "soil", material) +
+                    "bodies:\n  - {name: block, material: soil, " + body + "}\n" + rest);
 }
 
 // A block launched at v0 on a floor with friction mu decelerates at mu g and stops after
@@ -431,20 +438,25 @@ time: {duration: 0.45, courant: 0.5}
 
 namespace {
 
+// A 3-D model on 0.04 m cells with linear shapes: one elastic cube (density 2000, nu 0.25) of
+// Young's modulus E [Pa] in the box `cube` ("min: [..], max: [..]") launched at `velocity`,
+// then the conditions and the time as YAML text.
+YAML::Node cube_model(const std::string& extent, const std::string& youngs_modulus,
+                      const std::string& cube, const std::string& velocity,
+                      const std::string& rest) {
+  return YAML::Load(
+      model_opening(3, extent, "0.04", "linear", "block",
+                    "density: 2000, youngs_modulus: " + youngs_modulus + ", poisson_ratio: 0.25") +
+      "bodies:\n  - {name: cube, material: block, particles_per_cell: 2, box: {" + cube +
+      "}, velocity: " + velocity + "}\n" + rest);
+}
+
 // In 3-D the wall is a rectangle: a cube launched diagonally on a Coulomb floor decelerates
 // at mu g along its direction of travel, and the floor carries its weight.
 TEST(RigidWall, CubeSlidingOnARectangularFloor) {
-  YAML::Node s = YAML::Load(R"(
-tsuchi: 1
-dimension: 3
-grid: {origin: [0, 0, 0], extent: [0.4, 0.16, 0.4], cell_size: 0.04}
-shape_function: linear
-materials:
-  - {name: block, law: linear_elastic, density: 2000, youngs_modulus: 5.0e7, poisson_ratio: 0.25}
-bodies:
-  - {name: cube, material: block, particles_per_cell: 2, box: {min: [0.04, 0.04, 0.04], max: [0.12, 0.12, 0.12]},
-     velocity: [0.6, 0, 0.8]}
-conditions:
+  YAML::Node s = cube_model("[0.4, 0.16, 0.4]", "5.0e7",
+                            "min: [0.04, 0.04, 0.04], max: [0.12, 0.12, 0.12]", "[0.6, 0, 0.8]",
+                            R"(conditions:
   - {name: floor, type: rigid_wall, corner: [0, 0.04, 0], edge: [0.4, 0, 0], edge_2: [0, 0, 0.4],
      normal: [0, 1, 0], contact: coulomb, friction_coefficient: 0.3}
   - {name: gravity, type: gravity, acceleration: [0, -9.81, 0]}
@@ -598,17 +610,9 @@ namespace {
 TEST(RigidWall, BehindFrontMaterialIn3D) {
   std::map<std::string, double> kept;
   for (const std::string behind : {"every_node", "front_material"}) {
-    YAML::Node s = YAML::Load(R"(
-tsuchi: 1
-dimension: 3
-grid: {origin: [0, 0, 0], extent: [0.4, 0.16, 0.16], cell_size: 0.04}
-shape_function: linear
-materials:
-  - {name: block, law: linear_elastic, density: 2000, youngs_modulus: 5.0e6, poisson_ratio: 0.25}
-bodies:
-  - {name: cube, material: block, particles_per_cell: 2, box: {min: [0.102, 0.04, 0.04], max: [0.182, 0.12, 0.12]},
-     velocity: [1, 0, 0]}
-conditions:
+    YAML::Node s = cube_model("[0.4, 0.16, 0.16]", "5.0e6",
+                              "min: [0.102, 0.04, 0.04], max: [0.182, 0.12, 0.12]", "[1, 0, 0]",
+                              R"(conditions:
   - {name: wall, type: rigid_wall, corner: [0.1, 0, 0], edge: [0, 0.16, 0], edge_2: [0, 0, 0.16],
      normal: [-1, 0, 0]}
 time: {duration: 0.03, courant: 0.5}
@@ -672,10 +676,8 @@ TEST(RigidWall, BehindFrontMaterialTagsWhenTheStageStarts) {
 // scenario (bodies, conditions, time) as YAML text, and the shape function.
 std::string elastic_soil_model(const std::string& extent, const std::string& rest,
                                const std::string& shape = "linear") {
-  return "tsuchi: 1\ndimension: 2\ngrid: {origin: [0, 0], extent: " + extent +
-         ", cell_size: 0.02}\nshape_function: " + shape +
-         "\nmaterials:\n  - {name: soil, law: linear_elastic, density: 1800, youngs_modulus: "
-         "2.0e6, poisson_ratio: 0.3}\n" +
+  return model_opening(2, extent, "0.02", shape, "soil",
+                       "density: 1800, youngs_modulus: 2.0e6, poisson_ratio: 0.3") +
          rest;
 }
 
