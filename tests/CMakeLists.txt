@@ -6,6 +6,7 @@ target_compile_definitions(tsuchi_test_bad_abi PRIVATE TSUCHI_PLUGIN_ABI_VERSION
 set(TSUCHI_TESTS
   test_schema
   test_scenario
+  test_graded_grid
   test_plugin_loading
   test_vibrating_bar
   test_elastic_column

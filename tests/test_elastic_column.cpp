@@ -23,8 +23,9 @@ struct ColumnResult {
 };
 
 // shape: "linear", "uGIMP", "cpGIMP" or "bspline".
+// refine > 0: the cells between Y = 3/8 and 5/8 of the height are h / refine (graded).
 ColumnResult run_column(int cells, double load_ratio, const std::string& shape = "linear",
-                        const std::string& volumetric_strain = "particle") {
+                        const std::string& volumetric_strain = "particle", int refine = 0) {
   YAML::Node s = test::read_yaml("share/scenarios/verification/elastic_column.yaml");
   s["volumetric_strain"] = volumetric_strain;
   const double h = kHeight / cells;
@@ -33,6 +34,14 @@ ColumnResult run_column(int cells, double load_ratio, const std::string& shape =
   s["grid"]["extent"][0] = 2 * h;  // two cells wide
   s["grid"]["extent"][1] = kHeight + 4 * h;
   s["bodies"][0]["box"]["max"][0] = 2 * h;
+  if (refine > 0) {
+    YAML::Node band;
+    band["axis"] = "y";
+    band["from"] = 0.375 * kHeight;
+    band["to"] = 0.625 * kHeight;
+    band["cell_size"] = h / refine;
+    s["grid"]["refine"].push_back(band);
+  }
   if (shape == "uGIMP" || shape == "cpGIMP") {
     s["shape_function"] = YAML::Node(YAML::NodeType::Map);
     s["shape_function"]["type"] = "gimp";
@@ -46,7 +55,8 @@ ColumnResult run_column(int cells, double load_ratio, const std::string& shape =
   const double period = 4.0 * kHeight / std::sqrt(youngs / kDensity);
   s["conditions"][3]["ramp_time"] = 30.0 * period;
   s["time"]["duration"] = 31.0 * period;
-  s["output"]["directory"] = test::temporary_directory("column_" + shape + std::to_string(cells));
+  s["output"]["directory"] = test::temporary_directory("column_" + shape + std::to_string(cells) +
+                                                       "_" + std::to_string(refine));
   s["output"]["field_interval"] = 0;
   Registry registry;
   auto sim = test::load(s, "verification/elastic_column.yaml", registry);
@@ -132,6 +142,23 @@ TEST(ElasticColumn, LargerLoadsRecorded) {
     if (ratio < 0.1) {
       EXPECT_NEAR(r.base_reaction, 1.0, 0.01) << "rho0 g H0 / E = " << ratio;
     }
+  }
+}
+
+// On a graded grid (16 coarse cells, those over the middle quarter of the height split in
+// four, graded by one halving per coarse cell outside it) the column is as exact as on the
+// uniform coarse grid at least, and at rest on its base, for linear shapes and uGIMP.
+TEST(ElasticColumn, GradedGrid) {
+  for (const char* shape : {"linear", "uGIMP"}) {
+    const double load = std::string(shape) == "linear" ? 0.001 : 0.01;
+    const ColumnResult uniform = run_column(16, load, shape);
+    const ColumnResult graded = run_column(16, load, shape, "particle", 4);
+    std::printf(
+        "column %s on a graded grid, rho0gH0/E = %g: L2 error / rho0gH0 = %.4e (%.4e uniform), "
+        "base / weight %.6f\n",
+        shape, load, graded.l2_error, uniform.l2_error, graded.base_reaction);
+    EXPECT_LE(graded.l2_error, uniform.l2_error) << shape;
+    EXPECT_NEAR(graded.base_reaction, 1.0, 0.01) << shape;
   }
 }
 

@@ -8,33 +8,13 @@
 namespace {
 
 using namespace tsuchi;
+using test::error_of;
+using test::replace;
 
-const char* kGood = R"(tsuchi: 1
-grid: {origin: [0, 0], extent: [1, 1], cell_size: 0.1}
-materials:
-  - {name: soil, law: linear_elastic, density: 1800, youngs_modulus: 1.0e7, poisson_ratio: 0.3}
-bodies:
-  - {material: soil, box: {min: [0.2, 0.2], max: [0.8, 0.6]}}
-conditions:
-  - {type: velocity, face: y_min, velocity_y: 0}
-time: {duration: 0.01}
-)";
-
-std::string error_of(const std::string& text) {
-  Registry registry;
-  try {
-    load_scenario_text(text, "case.yaml", registry);
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "(no error)";
-}
-
-std::string replace(std::string text, const std::string& from, const std::string& to) {
-  const auto at = text.find(from);
-  EXPECT_NE(at, std::string::npos) << from;
-  return text.replace(at, from.size(), to);
-}
+const std::string kGood = std::string(
+                              "tsuchi: 1\n"
+                              "grid: {origin: [0, 0], extent: [1, 1], cell_size: 0.1}\n") +
+                          test::kBlockOnFloor;
 
 TEST(Scenario, GoodScenarioResolvesDefaults) {
   Registry registry;

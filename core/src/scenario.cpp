@@ -194,13 +194,62 @@ class Builder {
       g.cells[d] = static_cast<int>(rounded);
       g.nodes[d] = g.cells[d] + 1;
     }
+    read_refinement(grid, g);
     double nodes = 1.0;
     for (int d = 0; d < Dim; ++d) nodes *= g.nodes[d];
     if (nodes > 2.0e9) grid.fail("cell_size", "the grid would have more than 2e9 nodes");
     // Node ids are 32-bit (NodeId); 2e9 < 2^31 - 1.
     remove_leaving = grid.choice("leaving_particles", {"stop", "remove"}, "stop") == "remove";
-    grid.finish({"origin", "extent", "cell_size", "leaving_particles"});
+    grid.finish({"origin", "extent", "cell_size", "refine", "leaving_particles"});
     top.resolved()["grid"] = grid.resolved();
+  }
+
+  // grid.refine: bands across an axis where the cells are cell_size / 2^k, graded by one
+  // halving per coarse cell outside them (docs/theory.md, "Graded grids").
+  template <int Dim>
+  void read_refinement(MapReader& grid, GridGeometry<Dim>& g) {
+    const YAML::Node list = grid.optional_node("refine");
+    if (!list) return;
+    if (!list.IsSequence() || list.size() == 0)
+      grid.fail("refine", "expected a list of bands, each with axis, from, to and cell_size");
+    std::array<std::vector<int>, Dim> level;
+    for (int d = 0; d < Dim; ++d) level[d].assign(g.cells[d], 0);
+    std::vector<std::string> axes;
+    for (int d = 0; d < Dim; ++d) axes.push_back(axis_name(d));
+    YAML::Node resolved(YAML::NodeType::Sequence);
+    for (std::size_t i = 0; i < list.size(); ++i) {
+      MapReader band(list[i], file_, "grid.refine[" + std::to_string(i) + "]");
+      if (!band.has("axis")) band.fail("axis", "missing: give the axis the band lies across");
+      const std::string axis = band.choice("axis", axes, axes[0]);
+      const int d = static_cast<int>(std::find(axes.begin(), axes.end(), axis) - axes.begin());
+      const double from = band.real("from"), to = band.real("to");
+      const double lo = g.origin[d], hi = g.origin[d] + g.cells[d] * g.cell_size;
+      if (!(from >= lo - 1e-9 * g.cell_size && to <= hi + 1e-9 * g.cell_size && from < to))
+        band.fail("from", "the band [from, to] must lie within the grid, from " +
+                              std::to_string(lo) + " to " + std::to_string(hi) + " m along " +
+                              axis + ", with from < to");
+      const double fine = band.real("cell_size");
+      const double ratio = g.cell_size / fine;
+      const int k = static_cast<int>(std::lround(std::log2(std::max(ratio, 1.0))));
+      if (!(fine > 0.0) || k < 1 || k > 20 || std::fabs(std::ldexp(1.0, k) - ratio) > 1e-6 * ratio)
+        band.fail("cell_size", "must be the grid's cell_size (" + std::to_string(g.cell_size) +
+                                   " m) halved a whole number of times, 1 to 20: " +
+                                   std::to_string(g.cell_size / 2) + ", " +
+                                   std::to_string(g.cell_size / 4) + ", " +
+                                   std::to_string(g.cell_size / 8) + " m, ...");
+      // the coarse cells the band covers, widened outwards to whole cells
+      const int first = std::max(0, static_cast<int>(std::floor((from - lo) / g.cell_size + 1e-9)));
+      const int last =
+          std::min(g.cells[d], static_cast<int>(std::ceil((to - lo) / g.cell_size - 1e-9)));
+      for (int c = 0; c < g.cells[d]; ++c) {
+        const int away = std::max({0, first - c, c - (last - 1)});
+        level[d][c] = std::max(level[d][c], k - away);
+      }
+      band.finish({"axis", "from", "to", "cell_size"});
+      resolved.push_back(band.resolved());
+    }
+    for (int d = 0; d < Dim; ++d) g.grade(d, level[d]);
+    grid.resolved()["refine"] = resolved;
   }
 
   // A plugin block: a mapping with `type`, or just the plugin name.
@@ -224,6 +273,11 @@ class Builder {
     const ParameterSet params =
         read_parameters(*block, e.schema, Dim, "shape function '" + e.name + "'");
     solver.shape = e.template shape_factory<Dim>()(params);
+    if (solver.grid.geometry.graded() && !solver.shape->supports_graded_grid())
+      throw InputError(given ? location_of(given, file_) : top.where(),
+                       "shape function '" + e.name +
+                           "' does not support a graded grid (grid.refine); use `linear` or "
+                           "`gimp`, or a uniform grid");
     top.resolved()["shape_function"] = block->resolved();
   }
 
@@ -423,49 +477,64 @@ class Builder {
                       const std::vector<BodySpec<Dim>>& bodies) {
     const GridGeometry<Dim>& g = solver.grid.geometry;
     struct Seed {
-      Vec<Dim> x;
-      double volume, half;
+      Vec<Dim> x, half;
+      double volume;
       int body;
     };
     std::vector<std::vector<Seed>> per_material(materials.size());
     for (std::size_t bi = 0; bi < bodies.size(); ++bi) {
       const BodySpec<Dim>& body = bodies[bi];
       const int n = body.particles_per_cell;
-      const double sub = g.cell_size / n;
-      std::array<int, Dim> lo{}, hi{};
+      // Along each axis, the candidate coordinates: n per cell of the cells covering the
+      // region, each cell's own width / n apart (on a graded axis the cells differ).
+      std::array<std::vector<double>, Dim> at, spacing;
+      Index total = 1;
       for (int d = 0; d < Dim; ++d) {
         // clamped to the grid in floating point, before any conversion to int
         const double first = std::floor((body.region.lo[d] - g.origin[d]) / g.cell_size);
         const double last = std::ceil((body.region.hi[d] - g.origin[d]) / g.cell_size);
-        lo[d] = static_cast<int>(std::clamp(first, 0.0, static_cast<double>(g.cells[d])));
-        hi[d] = static_cast<int>(std::clamp(last, 0.0, static_cast<double>(g.cells[d])));
+        const int coarse = g.coarse_cells(d);
+        const int lo = static_cast<int>(std::clamp(first, 0.0, static_cast<double>(coarse)));
+        const int hi = static_cast<int>(std::clamp(last, 0.0, static_cast<double>(coarse)));
+        if (g.graded(d)) {
+          for (int cc = lo; cc < hi; ++cc)
+            for (int c = g.coarse_first[d][cc];
+                 c < g.coarse_first[d][cc] + (1 << g.coarse_level[d][cc]); ++c) {
+              const double sub = g.cell_width(d, c) / n;
+              for (int i = 0; i < n; ++i) {
+                at[d].push_back(g.coordinate[d][c] + (i + 0.5) * sub);
+                spacing[d].push_back(sub);
+              }
+            }
+        } else {
+          const double sub = g.cell_size / n;
+          for (int i = 0; i < std::max(0, hi - lo) * n; ++i) {
+            at[d].push_back(g.origin[d] + lo * g.cell_size + (i + 0.5) * sub);
+            spacing[d].push_back(sub);
+          }
+        }
+        total *= static_cast<Index>(at[d].size());
+        if (total > 2000000000)
+          throw InputError(body.where, "body '" + body.name +
+                                           "' would need more than 2e9 candidate particles; use "
+                                           "a coarser grid or fewer particles per cell");
       }
-      // Walk the sub-cells of the cells covering the region; keep the centres inside it.
-      std::array<int, Dim> idx{};
-      std::array<Index, Dim> count{};
-      Index total = 1;
-      for (int d = 0; d < Dim; ++d) {
-        count[d] = static_cast<Index>(std::max(0, hi[d] - lo[d])) * n;
-        total *= count[d];
-      }
-      if (total > 2000000000)
-        throw InputError(body.where, "body '" + body.name + "' would need " +
-                                         std::to_string(total) +
-                                         " candidate particles; use a coarser grid or fewer "
-                                         "particles per cell");
+      // Walk the candidates; keep the centres inside the region.
       std::size_t before = per_material[body.material].size();
       for (Index k = 0; k < total; ++k) {
         Index rest = k;
-        for (int d = 0; d < Dim; ++d) {
-          idx[d] = static_cast<int>(rest % count[d]);
-          rest /= count[d];
-        }
         Seed s;
-        for (int d = 0; d < Dim; ++d)
-          s.x[d] = g.origin[d] + lo[d] * g.cell_size + (idx[d] + 0.5) * sub;
+        s.volume = 1.0;
+        for (int d = 0; d < Dim; ++d) {
+          const Index i = rest % static_cast<Index>(at[d].size());
+          rest /= static_cast<Index>(at[d].size());
+          s.x[d] = at[d][i];
+          s.half[d] = 0.5 * spacing[d][i];
+          s.volume *= spacing[d][i];
+        }
         if (!body.region.contains(s.x)) continue;
-        s.volume = std::pow(sub, Dim);
-        s.half = 0.5 * sub;
+        if (!g.graded())
+          s.volume = std::pow(g.cell_size / n, Dim);  // uniform: as before, to the bit
         s.body = static_cast<int>(bi);
         per_material[body.material].push_back(s);
       }
@@ -492,7 +561,7 @@ class Builder {
           P.position[p * Dim + d] = s.x[d];
           P.reference_position[p * Dim + d] = s.x[d];
           P.velocity[p * Dim + d] = body.velocity[d](s.x[0], s.x[1], z);
-          P.initial_half_width[p * Dim + d] = s.half;
+          P.initial_half_width[p * Dim + d] = s.half[d];
         }
         for (int d = 0; d < Dim; ++d)
           if (!std::isfinite(P.velocity[p * Dim + d]))

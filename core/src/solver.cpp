@@ -44,6 +44,17 @@ const char* phase_name(int phase) {
 }
 
 namespace {
+// The cell along axis d that holds x, clamped to [0, cells] (cells: beyond the upper face).
+template <int Dim>
+Index clamped_cell(const GridGeometry<Dim>& g, int d, double x) {
+  if (!g.graded(d)) {
+    const double xi = (x - g.origin[d]) / g.cell_size;
+    return std::clamp<Index>(static_cast<Index>(std::floor(xi)), 0, g.cells[d]);
+  }
+  const int c = g.cell_of(d, x);
+  return c >= 0 ? c : (x >= g.upper(d) ? g.cells[d] : 0);
+}
+
 // Adds the wall time of its scope to one phase's total.
 class PhaseTimer {
  public:
@@ -109,6 +120,10 @@ void Solver<Dim>::initialize() {
                        " cell(s) in direction " + std::to_string(d) +
                        "; this shape function needs at least " +
                        std::to_string(shape->support_width() - 1));
+  if (grid.geometry.graded() && !shape->supports_graded_grid())
+    throw InputError(
+        "this shape function does not support a graded grid (grid.refine); use `linear` or "
+        "`gimp`, or a uniform grid");
   const int fields = particles.field_count();
   if (fields > 32)
     throw InputError("the model has " + std::to_string(fields) +
@@ -120,6 +135,7 @@ void Solver<Dim>::initialize() {
       throw InputError("a particle's velocity field is " + std::to_string(f) + "; the model has " +
                        std::to_string(fields));
   grid.allocate(grid.geometry, fields);
+  smallest_cell_ = grid.geometry.smallest_cell_size();
   stencils.allocate(particles.count, shape->support_width(), grid.geometry);
   // Current half-widths only where the shape function changes them (cpGIMP); else l0 serves.
   if (!shape->updates_half_width())
@@ -239,9 +255,7 @@ void Solver<Dim>::sort_particles_by_cell() {
     Index k = 0;
     for (int d = Dim - 1; d >= 0; --d) {
       const int axis = d == Dim - 1 ? strip_axis_ : (d == strip_axis_ ? Dim - 1 : d);
-      const double xi = (particles.position[p * Dim + axis] - g.origin[axis]) / g.cell_size;
-      const Index c = std::clamp<Index>(static_cast<Index>(std::floor(xi)), 0, g.cells[axis]);
-      k = k * (g.cells[axis] + 1) + c;
+      k = k * (g.cells[axis] + 1) + clamped_cell(g, axis, particles.position[p * Dim + axis]);
     }
     key[p] = k;
     order[p] = p;
@@ -270,7 +284,7 @@ double Solver<Dim>::time_step() const {
   if (!(max_speed > 0.0) || !std::isfinite(max_speed))
     throw RunError("cannot choose a time step: the wave speed is " + std::to_string(max_speed) +
                    " m/s (set time.dt, or check the materials' stiffness and density)");
-  return courant * grid.geometry.cell_size / max_speed;
+  return courant * smallest_cell_ / max_speed;
 }
 
 // Max over the particles of law batch c of c_p + |v_p| (NaN gives infinity: it stops the run).
@@ -760,10 +774,9 @@ void Solver<Dim>::average_volumetric_strain(double dt) {
   }
   auto cell_of = [&](Index p) {
     Index c = 0;
-    for (int d = Dim - 1; d >= 0; --d) {
-      const double xi = (particles.position[p * Dim + d] - g.origin[d]) / g.cell_size;
-      c = c * g.cells[d] + std::clamp<Index>(static_cast<Index>(std::floor(xi)), 0, g.cells[d] - 1);
-    }
+    for (int d = Dim - 1; d >= 0; --d)
+      c = c * g.cells[d] +
+          std::min<Index>(clamped_cell(g, d, particles.position[p * Dim + d]), g.cells[d] - 1);
     return c;
   };
   for (Index p = 0; p < particles.count; ++p) {
@@ -849,7 +862,7 @@ void Solver<Dim>::update_stress(double dt) {
                   (chunk.begin - range.begin) * range.state_count;
     batch.density = density;
     batch.dt = dt;
-    batch.cell_size = grid.geometry.cell_size;
+    batch.cell_size = smallest_cell_;
     batch.strain = &particles.strain[chunk.begin * kVoigt];
     batch.position = &particles.position[chunk.begin * Dim];
     if (copy_F) {

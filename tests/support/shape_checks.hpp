@@ -33,6 +33,23 @@ GridGeometry<Dim> test_grid() {  // 8 x 7 (x 6) cells of 0.25 m, origin off zero
   return g;
 }
 
+// The same grid graded along every axis (coarse cells split into 1, 2 or 4: neighbouring cells
+// differ by a factor of two at most), with its finest cells at the grid's lower boundary.
+template <int Dim>
+GridGeometry<Dim> graded_test_grid() {
+  GridGeometry<Dim> g = test_grid<Dim>();
+  for (int d = 0; d < Dim; ++d) {
+    std::vector<int> level(g.cells[d], 0);
+    level[0] = 2;
+    level[1] = 1;
+    level[3] = 1;
+    level[4] = 2;
+    level[5] = 1;
+    g.grade(d, level);
+  }
+  return g;
+}
+
 // Stencils of particles at `x` (Dim per particle) with half-widths `half` and deformation
 // gradient F (identity when empty).
 template <int Dim>
@@ -72,18 +89,23 @@ std::vector<double> sample_positions(const GridGeometry<Dim>& g, double half, in
   std::mt19937 rng(42);
   std::uniform_real_distribution<double> u(0.0, 1.0);
   std::vector<double> x;
-  const double h = g.cell_size;
   for (int k = 0; k < random; ++k)
-    for (int d = 0; d < Dim; ++d) x.push_back(g.origin[d] + u(rng) * g.cells[d] * h * (1 - 1e-12));
-  // Along each axis in turn: every face, just off it, i + 1/2, and the ends; the other
-  // coordinates off the faces.
+    for (int d = 0; d < Dim; ++d)
+      x.push_back(g.origin[d] + u(rng) * (g.upper(d) - g.origin[d]) * (1 - 1e-12));
+  // Along each axis in turn: every face, just off it, i + 1/2, and the ends (offsets in the
+  // width h of the narrower cell beside the face); the other coordinates off the faces.
   for (int axis = 0; axis < Dim; ++axis) {
-    const double length = g.cells[axis] * h;
+    const double length = g.upper(axis) - g.origin[axis];
     std::vector<double> along;
-    for (int face = 0; face <= g.cells[axis]; ++face)
+    for (int face = 0; face <= g.cells[axis]; ++face) {
+      double h = g.cell_size;
+      if (face > 0) h = std::min(h, g.cell_width(axis, face - 1));
+      if (face < g.cells[axis]) h = std::min(h, g.cell_width(axis, face));
       for (double offset : {0.0, 1e-14, 1e-9, -1e-9, 0.5 * half, -0.5 * half, 0.125 * h, -0.125 * h,
                             0.5 * h, 0.5 * h + 1e-9, 0.5 * h - 1e-9})
-        along.push_back(face * h + offset);
+        along.push_back(g.node_coordinate(axis, face) - g.origin[axis] + offset);
+    }
+    const double h = g.cell_size;
     for (double c : {half, 1e-3 * h, length - half, length - 1e-3 * h}) along.push_back(c);
     for (double c : along) {
       c = std::min(std::max(c, 0.0), length * (1 - 1e-12));
@@ -91,9 +113,9 @@ std::vector<double> sample_positions(const GridGeometry<Dim>& g, double half, in
     }
   }
   // and the corners
-  for (double c : {0.0, 1e-3 * h, -1.0})
+  for (double c : {0.0, 1e-3 * g.cell_size, -1.0})
     for (int d = 0; d < Dim; ++d)
-      x.push_back(g.origin[d] + (c < 0 ? g.cells[d] * h * (1 - 1e-12) : c));
+      x.push_back(c < 0 ? g.origin[d] + (g.upper(d) - g.origin[d]) * (1 - 1e-12) : g.origin[d] + c);
   return x;
 }
 
@@ -154,8 +176,11 @@ void check_properties(const ShapeFunction<Dim>& shape, const GridGeometry<Dim>& 
   // Gradients against central differences at the first positions (random ones). Where the
   // stencil changes between x - eps and x + eps the weights of both are compared node by node.
   // eps = 1e-7: where the second derivative jumps (GIMP and B-splines are only C1) the
-  // central difference is off by O(eps), which 1e-7 keeps below the 2e-6 tolerance.
-  const double eps = 1e-7;
+  // central difference is off by O(eps), which 1e-7 keeps below the 2e-6 tolerance. That
+  // error scales with the jump of the second derivative, 1 / (h l): on a graded grid, whose
+  // finest cells are h_min, eps is smaller by (h_min / h)^2 and a margin of four.
+  const double fine = g.smallest_cell_size() / g.cell_size;
+  const double eps = g.graded() ? 0.25e-7 * fine * fine : 1e-7;
   for (Index p = 0; p < std::min<Index>(n, finite_difference_count); ++p) {
     if (!complete(&x[p * Dim])) continue;
     bool near_edge = false;  // x +- eps must stay in the grid

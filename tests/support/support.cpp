@@ -1,5 +1,6 @@
 #include "support.hpp"
 
+#include <gtest/gtest.h>
 #include <sys/wait.h>
 
 #include <array>
@@ -23,6 +24,22 @@ std::string temporary_directory(const std::string& name) {
   fs::remove_all(dir);
   fs::create_directories(dir);
   return dir.string();
+}
+
+std::string error_of(const std::string& text) {
+  Registry registry;
+  try {
+    load_scenario_text(text, "case.yaml", registry);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "(no error)";
+}
+
+std::string replace(std::string text, const std::string& from, const std::string& to) {
+  const auto at = text.find(from);
+  EXPECT_NE(at, std::string::npos) << from;
+  return at == std::string::npos ? text : text.replace(at, from.size(), to);
 }
 
 RunOptions quiet_run(const std::string& directory) {

@@ -19,6 +19,22 @@ YAML::Node read_yaml(const std::string& relative);
 std::unique_ptr<Simulation> load(const YAML::Node& scenario, const std::string& name,
                                  Registry& registry);
 
+// The rest of a small 2-D scenario after its grid: an elastic block on a floor, 0.01 s.
+inline constexpr const char* kBlockOnFloor = R"(materials:
+  - {name: soil, law: linear_elastic, density: 1800, youngs_modulus: 1.0e7, poisson_ratio: 0.3}
+bodies:
+  - {material: soil, box: {min: [0.2, 0.2], max: [0.8, 0.6]}}
+conditions:
+  - {type: velocity, face: y_min, velocity_y: 0}
+time: {duration: 0.01}
+)";
+
+// The message of the InputError that loading scenario `text` (as "case.yaml") raises, or
+// "(no error)".
+std::string error_of(const std::string& text);
+// `text` with the first `from` replaced by `to` (a test failure where there is none).
+std::string replace(std::string text, const std::string& from, const std::string& to);
+
 // Run options for tests: no progress line; output into `directory`, or none when empty.
 RunOptions quiet_run(const std::string& directory = "");
 

@@ -1,6 +1,10 @@
 #pragma once
-// The dense structured background grid: square (cubic) cells of size h, nodes at the cell
-// corners. Node (i, j[, k]) has the flat index i + n0 * (j + n1 * k).
+// The structured background grid: cells of size h (cell_size), nodes at the cell corners, or
+// graded along an axis (grid.refine in a scenario): there each coarse cell of size h is split
+// into 2^level equal cells, and adjacent coarse cells differ by at most one level, so that
+// neighbouring cells differ in size by at most a factor of two (docs/theory.md, "Graded
+// grids"). Node (i, j[, k]) has the flat index i + n0 * (j + n1 * k).
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <vector>
@@ -12,10 +16,23 @@ namespace tsuchi {
 template <int Dim>
 struct GridGeometry {
   Vec<Dim> origin{};             // position of node 0 [m]
-  double cell_size = 1.0;        // h [m]
+  double cell_size = 1.0;        // h [m]: the coarse cell size (every cell's, where uniform)
   std::array<int, Dim> cells{};  // cells per direction
   std::array<int, Dim> nodes{};  // cells + 1 per direction
+  // Graded axes only (empty where the axis is uniform):
+  std::array<std::vector<double>, Dim> coordinate{};  // the nodes' coordinates [m]
+  std::array<std::vector<int>, Dim> coarse_first{};   // per coarse cell: its first cell
+  std::array<std::vector<int>, Dim> coarse_level{};   // per coarse cell: split into 2^level
 
+  bool graded(int d) const { return !coordinate[d].empty(); }
+  bool graded() const {
+    for (int d = 0; d < Dim; ++d)
+      if (graded(d)) return true;
+    return false;
+  }
+  int coarse_cells(int d) const {
+    return graded(d) ? static_cast<int>(coarse_first[d].size()) : cells[d];
+  }
   Index node_count() const {
     Index n = 1;
     for (int d = 0; d < Dim; ++d) n *= nodes[d];
@@ -34,7 +51,55 @@ struct GridGeometry {
     }
     return ijk;
   }
-  double node_coordinate(int d, int i) const { return origin[d] + i * cell_size; }
+  double node_coordinate(int d, int i) const {
+    return graded(d) ? coordinate[d][i] : origin[d] + i * cell_size;
+  }
+  // The width of cell c along axis d [m].
+  double cell_width(int d, int c) const {
+    return graded(d) ? coordinate[d][c + 1] - coordinate[d][c] : cell_size;
+  }
+  double smallest_cell_size() const {
+    double h = cell_size;
+    for (int d = 0; d < Dim; ++d)
+      for (int c = 0; graded(d) && c < cells[d]; ++c) h = std::min(h, cell_width(d, c));
+    return h;
+  }
+  // The cell along axis d that holds coordinate x (cell c spans [x_c, x_c+1)), or -1 where x
+  // is outside [origin, upper) or NaN.
+  int cell_of(int d, double x) const {
+    const double u = (x - origin[d]) / cell_size;  // in coarse cells
+    const int coarse = coarse_cells(d);
+    if (!(u >= 0.0 && u < coarse)) return -1;
+    const int cc = std::min(static_cast<int>(u), coarse - 1);
+    if (!graded(d)) return cc;
+    const int split = 1 << coarse_level[d][cc];
+    int c = coarse_first[d][cc] + std::min(static_cast<int>((u - cc) * split), split - 1);
+    const std::vector<double>& X = coordinate[d];  // round-off at a node: the exact test
+    while (c > 0 && x < X[c]) --c;
+    while (c + 1 < cells[d] && x >= X[c + 1]) ++c;
+    return c;
+  }
+  // The lowest node along axis d at or above x - tol, and the highest at or below x + tol, in
+  // [0, cells]; tol in coarse cells.
+  int node_at_or_above(int d, double x, double tol) const {
+    if (!graded(d))
+      return std::max(0, static_cast<int>(std::ceil((x - origin[d]) / cell_size - tol)));
+    const double y = x - tol * cell_size;
+    const int c = cell_of(d, y);
+    if (c < 0) return y < origin[d] ? 0 : cells[d];
+    return coordinate[d][c] >= y ? c : c + 1;
+  }
+  int node_at_or_below(int d, double x, double tol) const {
+    if (!graded(d))
+      return std::min(cells[d], static_cast<int>(std::floor((x - origin[d]) / cell_size + tol)));
+    const double y = x + tol * cell_size;
+    const int c = cell_of(d, y);
+    if (c < 0) return y < origin[d] ? -1 : cells[d];
+    return c;
+  }
+  double upper(int d) const {
+    return graded(d) ? coordinate[d].back() : origin[d] + cells[d] * cell_size;
+  }
   Vec<Dim> node_position(NodeId id) const {
     const auto ijk = multi(id);
     Vec<Dim> x{};
@@ -43,8 +108,27 @@ struct GridGeometry {
   }
   Vec<Dim> upper() const {
     Vec<Dim> x{};
-    for (int d = 0; d < Dim; ++d) x[d] = origin[d] + cells[d] * cell_size;
+    for (int d = 0; d < Dim; ++d) x[d] = upper(d);
     return x;
+  }
+
+  // Grade axis d: coarse cell c split into 2^level[c] cells (level[c] and level[c + 1] differ
+  // by at most one). A level of all zeros leaves the axis uniform.
+  void grade(int d, const std::vector<int>& level) {
+    coordinate[d].clear();
+    coarse_first[d].clear();
+    coarse_level[d].clear();
+    if (std::all_of(level.begin(), level.end(), [](int l) { return l == 0; })) return;
+    coarse_level[d] = level;
+    for (int cc = 0; cc < static_cast<int>(level.size()); ++cc) {
+      coarse_first[d].push_back(static_cast<int>(coordinate[d].size()));
+      const int split = 1 << level[cc];
+      for (int k = 0; k < split; ++k)
+        coordinate[d].push_back(origin[d] + (cc + static_cast<double>(k) / split) * cell_size);
+    }
+    coordinate[d].push_back(origin[d] + static_cast<double>(level.size()) * cell_size);
+    cells[d] = static_cast<int>(coordinate[d].size()) - 1;
+    nodes[d] = cells[d] + 1;
   }
 };
 

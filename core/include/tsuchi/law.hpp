@@ -26,7 +26,8 @@ struct MaterialPointBatch {
   double* state = nullptr;                     // state_variables().size() per point; in/out
   const double* density = nullptr;             // current density [kg/m^3]
   double dt = 0.0;                             // [s]
-  double cell_size = 0.0;  // grid cell size h [m] (regularised softening); 0 = no grid
+  double cell_size = 0.0;  // grid cell size h [m] (regularised softening), the smallest cell on
+                           // a graded grid; 0 = no grid
   // Where and when (for laws that need them, such as the UMAT adapter, and for messages):
   const double* strain = nullptr;    // 6 per point: accumulated strain before this increment
   const double* position = nullptr;  // `dimension` per point [m]

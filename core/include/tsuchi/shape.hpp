@@ -74,6 +74,9 @@ class ShapeFunction {
   // cpGIMP). Where it does not, the core keeps only the initial ones, and batch.half_width is
   // null.
   virtual bool updates_half_width() const { return false; }
+  // Whether evaluate() handles graded axes (GridGeometry::graded). The core refuses a graded
+  // grid for a shape function that does not.
+  virtual bool supports_graded_grid() const { return false; }
 };
 
 // For tensor-product shape functions: write particle p's stencil from its lowest node `base`

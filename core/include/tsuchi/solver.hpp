@@ -115,6 +115,7 @@ class Solver {
     Index begin, end;
   };
   std::vector<Chunk> chunks_;
+  double smallest_cell_ = 0.0;  // the grid's smallest cell [m]: time step, laws' cell size
   int strip_axis_ = 0;
   int strip_width_ = 1;                        // cells per strip
   std::vector<Index> strip_begin_;             // particles of strip s: sorted_[strip_begin_[s] ..)

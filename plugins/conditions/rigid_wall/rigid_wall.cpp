@@ -358,17 +358,17 @@ class RigidWall final : public BoundaryCondition<Dim> {
   // nearly empty cell between the wall and the next node). Appends (node, wall) claims.
   void collect_claims(int index, const StepView<Dim>& view, WallGroup<Dim>& group) const {
     const GridGeometry<Dim>& g = view.grid.geometry;
-    const double h = g.cell_size;
-    const double reach = 0.5 * view.stencils.width * h;  // h (linear), 1.5 h (3-node)
-    const double tol = 1e-9 * h;
+    // Reach and lead in cells of the node's own size (on a graded grid the widest cell beside
+    // it); the box of candidate nodes is found with the coarse size, the largest.
+    const double coarse_reach = 0.5 * view.stencils.width * g.cell_size;
     std::array<int, Dim> lo{}, hi{};
     for (int d = 0; d < Dim; ++d) {
       double a = position_[d], b = position_[d];
       for (int e = 0; e < Dim - 1; ++e) (edge_[e][d] < 0 ? a : b) += edge_[e][d];
-      a -= reach * std::fabs(normal_[d]);
-      b += reach * std::fabs(normal_[d]);
-      lo[d] = std::max(0, static_cast<int>(std::ceil((a - g.origin[d]) / h - 1e-9)));
-      hi[d] = std::min(g.cells[d], static_cast<int>(std::floor((b - g.origin[d]) / h + 1e-9)));
+      a -= coarse_reach * std::fabs(normal_[d]);
+      b += coarse_reach * std::fabs(normal_[d]);
+      lo[d] = g.node_at_or_above(d, a, 1e-9);
+      hi[d] = g.node_at_or_below(d, b, 1e-9);
       if (lo[d] > hi[d]) return;
     }
     std::array<int, Dim> ijk = lo;
@@ -377,6 +377,16 @@ class RigidWall final : public BoundaryCondition<Dim> {
       const double mass =
           field_ < 0 ? view.grid.mass[n] : view.grid.field_mass[view.grid.field_node(field_, n)];
       if (mass > 0.0) {
+        double h = g.cell_size;
+        if (g.graded()) {
+          h = 0.0;
+          for (int d = 0; d < Dim; ++d) {
+            if (ijk[d] > 0) h = std::max(h, g.cell_width(d, ijk[d] - 1));
+            if (ijk[d] < g.cells[d]) h = std::max(h, g.cell_width(d, ijk[d]));
+          }
+        }
+        const double reach = 0.5 * view.stencils.width * h;  // h (linear), 1.5 h (3-node)
+        const double tol = 1e-9 * h;
         Vec<Dim> r{};
         for (int d = 0; d < Dim; ++d) r[d] = g.node_coordinate(d, ijk[d]) - position_[d];
         const double distance = dot(r, normal_);  // > 0 on the material's side

@@ -56,9 +56,15 @@ class ShearPlane final : public BoundaryCondition<Dim> {
   unsigned hooks() const override { return kNodalMomentum; }
 
   void initialize(const GridGeometry<Dim>& grid, const Particles<Dim>& P) override {
-    h_ = grid.cell_size;
+    // cells of the grid's size at the plane and at the top (they differ on a graded grid)
+    const int plane_cell = grid.cell_of(1, plane_y_);
+    if (plane_cell < 0)
+      throw InputError("the shear plane at y = " + std::to_string(plane_y_) +
+                       " m lies outside the grid");
+    h_ = grid.cell_width(1, plane_cell);
     top_ = -INFINITY;
     for (Index q = 0; q < P.count; ++q) top_ = std::max(top_, P.reference_position[q * Dim + 1]);
+    top_cell_ = grid.cell_width(1, std::max(0, grid.cell_of(1, top_)));
     bool below = false, above = false;
     for (Index q = 0; q < P.count; ++q) {
       const double y = P.reference_position[q * Dim + 1];
@@ -80,7 +86,7 @@ class ShearPlane final : public BoundaryCondition<Dim> {
       const double ux = P.position[q * Dim] - P.reference_position[q * Dim];
       if (Y < plane_y_ - half_band()) lower_u += m * ux, lower_m += m;
       if (Y > plane_y_ + half_band()) upper_u += m * ux, upper_m += m;
-      if (Y > top_ - h_) top_v += m * (P.position[q * Dim + 1] - Y), top_m += m;
+      if (Y > top_ - top_cell_) top_v += m * (P.position[q * Dim + 1] - Y), top_m += m;
       const int half = Y < plane_y_;
       half_m[half] += m;
       for (int d = 0; d < Dim; ++d) half_p[half][d] += m * P.velocity[q * Dim + d];
@@ -138,7 +144,7 @@ class ShearPlane final : public BoundaryCondition<Dim> {
  private:
   double half_band() const { return 0.5 * band_cells_ * h_; }
   double plane_y_, x_min_, x_max_, band_cells_, zone_fraction_, drive_;
-  double h_ = 1.0, top_ = 0.0;
+  double h_ = 1.0, top_cell_ = 1.0, top_ = 0.0;  // h_: the cell height at the plane [m]
   std::array<double, kColumns> values_{};
 };
 

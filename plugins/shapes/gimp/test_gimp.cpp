@@ -1,6 +1,7 @@
 // The `gimp` plugin, loaded from its .so: the shared property checks for uGIMP and cpGIMP in
 // 2-D and 3-D at 1, 2 and 3 particles per cell; the weights against the piecewise 1-D formulas
-// of Bardenhagen & Kober (2004); cpGIMP's half-widths from F; clipping at the grid boundary.
+// of Bardenhagen & Kober (2004); cpGIMP's half-widths from F; clipping at the grid boundary;
+// the same checks on a graded grid.
 #include <cmath>
 
 #include "shape_checks.hpp"
@@ -56,17 +57,78 @@ void check_gimp(const std::string& name) {
   }
 }
 
-TEST(Gimp, UGimpTwoDimensional) {
+// On a graded grid: particles small enough never to be clamped (a quarter of the finest
+// cell), so that the weights are smooth everywhere, and particles of half a coarse cell, which
+// are clamped to half their own cell (their weights jump where the cell size does: the
+// finite-difference check then takes the random positions only).
+template <int Dim>
+void check_gimp_graded(const std::string& name) {
+  Registry registry;
+  auto shape = test::make_shape<Dim>(registry, "gimp", variant(name));
+  EXPECT_TRUE(shape->supports_graded_grid());
+  const GridGeometry<Dim> g = test::graded_test_grid<Dim>();
+  for (double half : {g.smallest_cell_size() / 4, g.cell_size / 2}) {
+    auto inside = [&](const double* x) {
+      for (int d = 0; d < Dim; ++d)
+        if (x[d] - half < g.origin[d] + 1e-5 || x[d] + half > g.upper(d) - 1e-5) return false;
+      return true;
+    };
+    const auto x = test::sample_positions(g, half, 150);
+    const bool clamped = half > g.smallest_cell_size() / 2;
+    test::check_properties(*shape, g, x, half, inside,
+                           clamped ? 150 : static_cast<int>(x.size() / Dim));
+  }
+}
+
+// Where the grid is graded but the cells a particle's domain covers are of the coarse size,
+// its weights and gradients are the uniform grid's, node by node, to round-off (a stencil node
+// the domain does not reach, at another position, has weight and gradient zero); and a
+// particle clamped in a fine cell keeps half that cell's width (cpGIMP reports it).
+TEST(Gimp, GradedMatchesUniformWhereTheCellsAreEqual) {
+  Registry registry;
+  auto shape = test::make_shape<2>(registry, "gimp", variant("cpGIMP"));
+  const GridGeometry<2> u = test::test_grid<2>(), g = test::graded_test_grid<2>();
+  const double L = u.cell_size, half = L / 4;
+  // coarse cells 6 and 7 along x and 6 along y are unsplit
+  const std::vector<double> x{u.origin[0] + 6.6 * L, u.origin[1] + 6.3 * L};
+  const auto ru = test::evaluate(*shape, u, x, half), rg = test::evaluate(*shape, g, x, half);
+  ASSERT_EQ(ru.outside, -1);
+  ASSERT_EQ(rg.outside, -1);
+  int matched = 0;
+  for (int s = 0; s < 9; ++s) {
+    const auto xg = g.node_position(rg.table.node(0, s));
+    int same = -1;
+    for (int t = 0; t < 9; ++t) {
+      const auto xu = u.node_position(ru.table.node(0, t));
+      if (std::fabs(xu[0] - xg[0]) < 1e-12 && std::fabs(xu[1] - xg[1]) < 1e-12) same = t;
+    }
+    const double w = same >= 0 ? ru.table.weight[same] : 0.0;
+    const double gx = same >= 0 ? ru.table.gradient[2 * same] : 0.0;
+    const double gy = same >= 0 ? ru.table.gradient[2 * same + 1] : 0.0;
+    EXPECT_NEAR(rg.table.weight[s], w, 1e-14) << s;
+    EXPECT_NEAR(rg.table.gradient[2 * s], gx, 1e-12) << s;
+    EXPECT_NEAR(rg.table.gradient[2 * s + 1], gy, 1e-12) << s;
+    matched += same >= 0 && w > 0.0;
+  }
+  EXPECT_EQ(matched, 4);                   // the domain covers two nodes along each axis
+  const double fine = g.cell_width(0, 0);  // L / 4
+  const auto rc =
+      test::evaluate(*shape, g, {g.origin[0] + 0.6 * fine, g.origin[1] + 0.6 * fine}, half);
+  EXPECT_EQ(rc.half_width[0], 0.5 * fine);
+}
+
+// Each variant in 2-D and 3-D, on the uniform and on the graded grid.
+TEST(Gimp, UGimp) {
   check_gimp<2>("uGIMP");
-}
-TEST(Gimp, UGimpThreeDimensional) {
   check_gimp<3>("uGIMP");
+  check_gimp_graded<2>("uGIMP");
+  check_gimp_graded<3>("uGIMP");
 }
-TEST(Gimp, CpGimpTwoDimensional) {
+TEST(Gimp, CpGimp) {
   check_gimp<2>("cpGIMP");
-}
-TEST(Gimp, CpGimpThreeDimensional) {
   check_gimp<3>("cpGIMP");
+  check_gimp_graded<2>("cpGIMP");
+  check_gimp_graded<3>("cpGIMP");
 }
 
 TEST(Gimp, MatchesThePiecewiseFormulas) {

@@ -1,0 +1,138 @@
+// Graded grids (grid.refine, docs/theory.md "Graded grids"): the node coordinates a band
+// gives, cell look-up at and next to nodes, the particles filled into cells of different
+// sizes (their count, half-widths and total volume), the time step from the smallest cell,
+// and the errors for a band that cannot be built. The physics on graded grids is checked in
+// test_elastic_column and test_vibrating_bar, and in test_direct_shear.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "support.hpp"
+
+namespace {
+
+using namespace tsuchi;
+using test::error_of;
+using test::replace;
+
+// A 1 m square of 0.1 m cells, the band 0.4 <= y <= 0.5 refined to 0.025 m (two halvings).
+const std::string kGraded = std::string(R"(tsuchi: 1
+grid:
+  origin: [0, 0]
+  extent: [1, 1]
+  cell_size: 0.1
+  refine:
+    - {axis: y, from: 0.4, to: 0.5, cell_size: 0.025}
+)") + test::kBlockOnFloor;
+
+TEST(GradedGrid, BandGivesHalvingCells) {
+  Registry registry;
+  auto sim = load_scenario_text(kGraded, "case.yaml", registry);
+  const GridGeometry<2>& g = test::as<2>(*sim).solver.grid.geometry;
+  EXPECT_FALSE(g.graded(0));
+  EXPECT_TRUE(g.graded(1));
+  EXPECT_EQ(g.cells[0], 10);
+  // y: 0.1 m cells, 0.05 m in the coarse cells beside the band, 0.025 m in it
+  const std::vector<double> y{0,     0.1, 0.2,  0.3, 0.35, 0.4, 0.425, 0.45,
+                              0.475, 0.5, 0.55, 0.6, 0.7,  0.8, 0.9,   1.0};
+  ASSERT_EQ(g.nodes[1], static_cast<int>(y.size()));
+  for (int i = 0; i < g.nodes[1]; ++i) EXPECT_NEAR(g.node_coordinate(1, i), y[i], 1e-15) << i;
+  EXPECT_NEAR(g.smallest_cell_size(), 0.025, 1e-15);
+  EXPECT_DOUBLE_EQ(g.upper(1), 1.0);
+  // cell look-up: inside cells, on nodes (the cell above), just below nodes, outside
+  for (int c = 0; c < g.cells[1]; ++c) {
+    const double lo = g.node_coordinate(1, c), hi = g.node_coordinate(1, c + 1);
+    EXPECT_EQ(g.cell_of(1, lo), c);
+    EXPECT_EQ(g.cell_of(1, 0.5 * (lo + hi)), c);
+    EXPECT_EQ(g.cell_of(1, std::nextafter(hi, lo)), c);
+  }
+  EXPECT_EQ(g.cell_of(1, -1e-12), -1);
+  EXPECT_EQ(g.cell_of(1, 1.0), -1);
+  EXPECT_EQ(g.cell_of(1, std::nan("")), -1);
+  EXPECT_EQ(g.node_at_or_above(1, 0.44, 1e-9), 7);  // 0.45
+  EXPECT_EQ(g.node_at_or_below(1, 0.44, 1e-9), 6);  // 0.425
+  EXPECT_EQ(g.node_at_or_above(1, 0.45, 1e-9), 7);
+  EXPECT_EQ(g.node_at_or_below(1, 0.45, 1e-9), 7);
+  EXPECT_EQ(g.node_at_or_above(1, -0.3, 1e-9), 0);
+  EXPECT_EQ(g.node_at_or_below(1, 1.7, 1e-9), g.cells[1]);
+  // The resolved scenario keeps the band and loads again to the same grid.
+  EXPECT_NE(sim->resolved_yaml.find("refine"), std::string::npos);
+  Registry again;
+  auto reloaded = load_scenario_text(sim->resolved_yaml, "resolved.yaml", again);
+  EXPECT_EQ(test::as<2>(*reloaded).solver.grid.geometry.coordinate[1], g.coordinate[1]);
+}
+
+TEST(GradedGrid, ParticlesFillEachCellAtItsOwnSpacing) {
+  Registry registry;
+  auto sim = load_scenario_text(kGraded, "case.yaml", registry);
+  const Particles<2>& P = test::as<2>(*sim).solver.particles;
+  // x: 6 cells x 2; y from 0.2 to 0.6: 2 + 2 x 2 + 4 x 2 + 2 x 2 rows
+  ASSERT_EQ(P.count, 12 * 18);
+  double volume = 0.0;
+  int fine = 0;
+  for (Index p = 0; p < P.count; ++p) {
+    volume += P.volume[p];
+    const double y = P.position[p * 2 + 1];
+    const double cell = y > 0.4 && y < 0.5 ? 0.025 : (y > 0.3 && y < 0.6 ? 0.05 : 0.1);
+    EXPECT_NEAR(P.initial_half_width[p * 2], 0.025, 1e-15);
+    EXPECT_NEAR(P.initial_half_width[p * 2 + 1], cell / 4, 1e-15) << y;
+    EXPECT_NEAR(P.volume[p], 0.05 * cell / 2, 1e-15);
+    fine += cell == 0.025;
+  }
+  EXPECT_EQ(fine, 12 * 8);
+  EXPECT_NEAR(volume, 0.6 * 0.4, 1e-14);  // the body's area, exactly
+}
+
+TEST(GradedGrid, TimeStepFromTheSmallestCell) {
+  Registry uniform_registry, graded_registry;
+  const std::string uniform_text =
+      replace(kGraded, "  refine:\n    - {axis: y, from: 0.4, to: 0.5, cell_size: 0.025}\n", "");
+  auto uniform = load_scenario_text(uniform_text, "case.yaml", uniform_registry);
+  auto graded = load_scenario_text(kGraded, "case.yaml", graded_registry);
+  test::as<2>(*uniform).solver.initialize();
+  test::as<2>(*graded).solver.initialize();
+  // the particles are at rest: dt = C h / c, the same c
+  EXPECT_NEAR(test::as<2>(*graded).solver.time_step() / test::as<2>(*uniform).solver.time_step(),
+              0.25, 1e-12);
+}
+
+TEST(GradedGrid, OverlappingBandsTakeTheFinerLevel) {
+  Registry registry;
+  const std::string text =
+      replace(kGraded, "    - {axis: y, from: 0.4, to: 0.5, cell_size: 0.025}\n",
+              "    - {axis: y, from: 0.4, to: 0.5, cell_size: 0.025}\n"
+              "    - {axis: y, from: 0.35, to: 0.45, cell_size: 0.05}\n"
+              "    - {axis: x, from: 0.0, to: 0.1, cell_size: 0.05}\n");
+  auto sim = load_scenario_text(text, "case.yaml", registry);
+  const GridGeometry<2>& g = test::as<2>(*sim).solver.grid.geometry;
+  EXPECT_EQ(g.cells[1], 15);  // the second band adds nothing finer
+  EXPECT_EQ(g.cells[0], 11);  // x: the first coarse cell split in two
+  EXPECT_NEAR(g.node_coordinate(0, 1), 0.05, 1e-15);
+}
+
+TEST(GradedGrid, ErrorsNameTheBandAndTheFix) {
+  const std::string band = "    - {axis: y, from: 0.4, to: 0.5, cell_size: 0.025}";
+  std::string e =
+      error_of(replace(kGraded, band, "    - {axis: y, from: 0.4, to: 0.5, cell_size: 0.03}"));
+  EXPECT_NE(e.find("case.yaml:7:"), std::string::npos) << e;
+  EXPECT_NE(e.find("halved a whole number of times"), std::string::npos) << e;
+  e = error_of(replace(kGraded, band, "    - {axis: y, from: 0.4, to: 1.5, cell_size: 0.025}"));
+  EXPECT_NE(e.find("must lie within the grid"), std::string::npos) << e;
+  e = error_of(replace(kGraded, band, "    - {axis: y, from: 0.5, to: 0.4, cell_size: 0.025}"));
+  EXPECT_NE(e.find("from < to"), std::string::npos) << e;
+  e = error_of(replace(kGraded, band, "    - {axis: z, from: 0.4, to: 0.5, cell_size: 0.025}"));
+  EXPECT_NE(e.find("expected one of: x, y"), std::string::npos) << e;
+  e = error_of(replace(kGraded, band, "    - {from: 0.4, to: 0.5, cell_size: 0.025}"));
+  EXPECT_NE(e.find("axis"), std::string::npos) << e;
+  e = error_of(replace(kGraded, band, "    - {axis: y, from: 0.4, to: 0.5, cell: 0.025}"));
+  EXPECT_NE(e.find("cell_size"), std::string::npos) << e;
+  e = error_of(replace(kGraded, band, "    {axis: y}"));
+  EXPECT_NE(e.find("expected a list of bands"), std::string::npos) << e;
+  // a shape function without graded support is refused, naming those with it
+  e = error_of(replace(kGraded, "materials:", "shape_function: bspline\nmaterials:"));
+  EXPECT_NE(e.find("case.yaml:8:"), std::string::npos) << e;
+  EXPECT_NE(e.find("does not support a graded grid"), std::string::npos) << e;
+  EXPECT_NE(e.find("gimp"), std::string::npos) << e;
+}
+
+}  // namespace
