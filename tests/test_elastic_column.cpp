@@ -191,9 +191,11 @@ INSTANTIATE_TEST_SUITE_P(ShapeFunctions, SmoothShapes,
 
 // Local damping (the `local_damping` condition): gravity applied at once, the column is
 // brought to rest by damping within ten periods, while without damping it still oscillates
-// about the static state with an amplitude of the order of the static stress itself.
+// about the static state with an amplitude of the order of the static stress itself; and the
+// same to the bit when the damping is listed before gravity.
 TEST(ElasticColumn, LocalDampingBringsTheColumnToRest) {
-  auto run = [](bool damped) {
+  // damped: 0 none, 1 listed after gravity, 2 listed before every other condition
+  auto run = [](int damped) {
     YAML::Node s = test::read_yaml("share/scenarios/verification/elastic_column.yaml");
     const double h = kHeight / 16, youngs = kDensity * kGravity * kHeight / 0.001;
     const double period = 4.0 * kHeight / std::sqrt(youngs / kDensity);
@@ -207,7 +209,11 @@ TEST(ElasticColumn, LocalDampingBringsTheColumnToRest) {
       YAML::Node d(YAML::NodeType::Map);
       d["type"] = "local_damping";
       d["coefficient"] = 0.8;
-      s["conditions"].push_back(d);  // after gravity: it damps the whole unbalanced force
+      YAML::Node list(YAML::NodeType::Sequence);
+      if (damped == 2) list.push_back(d);
+      for (const auto& c : s["conditions"]) list.push_back(c);
+      if (damped == 1) list.push_back(d);
+      s["conditions"] = list;
     }
     // For a load applied at once, u(t) = u_static (1 - cos(w t)): at 10.5 periods the first
     // mode is at its largest deviation from the static state (2 u_static).
@@ -223,14 +229,21 @@ TEST(ElasticColumn, LocalDampingBringsTheColumnToRest) {
       sum += P.mass[p] * e * e;
       weight += P.mass[p];
     }
-    return std::sqrt(sum / weight) / (kDensity * kGravity * kHeight);
+    return std::make_pair(std::sqrt(sum / weight) / (kDensity * kGravity * kHeight), P.stress);
   };
-  const double damped = run(true), undamped = run(false);
+  const auto [damped, stress] = run(1);
+  const auto [first, stress_first] = run(2);
+  const double undamped = run(0).first;
   std::printf(
       "gravity at once, 16 cells, after 10.5 periods: L2 error %.4e damped, %.4e undamped\n",
       damped, undamped);
   EXPECT_LE(damped, 0.03);   // at rest: the static error of the discretisation
   EXPECT_GT(undamped, 0.1);  // still vibrating without damping
+  // The damping acts on the whole unbalanced force wherever it is listed: listed before
+  // gravity it gives the same column to the bit (it once saw only the forces listed before it,
+  // and then held the column up by friction against its own weight).
+  EXPECT_EQ(stress_first, stress);
+  EXPECT_EQ(first, damped);
 }
 
 }  // namespace

@@ -100,6 +100,8 @@ const char* hook_name(Hook hook) {
       return "grid_velocity";
     case kRemappedVelocity:
       return "remapped_velocity";
+    case kUnbalancedForce:
+      return "unbalanced_force";
   }
   return "?";
 }
@@ -328,8 +330,9 @@ void Solver<Dim>::advance(double dt) {
     compute_nodal_velocity();
     apply_conditions(kNodalMomentum, dt);
   }
-  apply_conditions(kNodalForce, dt);  // eq. 61b: body forces, tractions
-  update_grid(dt);                    // eqs. 62-63
+  apply_conditions(kNodalForce, dt);       // eq. 61b: body forces, tractions
+  apply_conditions(kUnbalancedForce, dt);  // on the whole force (local damping)
+  update_grid(dt);                         // eqs. 62-63
   apply_conditions(kGridVelocity, dt);
   update_particles(dt);  // eqs. 64-65
   if (scheme == Scheme::musl) {
@@ -571,7 +574,7 @@ void Solver<Dim>::apply_conditions(Hook hook, double dt) {
     view.context.time = condition_started_.empty() ? time : time - condition_started_[c];
     conditions[c]->apply(hook, view);
   }
-  if (grid.fields > 1 && hook != kNodalForce)
+  if (grid.fields > 1 && hook != kNodalForce && hook != kUnbalancedForce)
     separate_held_fields(hook == kGridVelocity ? dt : 0.0);
 }
 

@@ -17,6 +17,8 @@ enum Hook : unsigned {
   kNodalForce = 1u << 1,        // after eq. 61a: add external nodal forces (eq. 61b)
   kGridVelocity = 1u << 2,      // after eqs. 62-63: constrain v^L and a
   kRemappedVelocity = 1u << 3,  // after eq. 66 (MUSL): constrain v^{k+1}
+  kUnbalancedForce = 1u << 4,   // after every condition's kNodalForce: the nodal force is
+                                // complete (internal + external); local damping acts here
 };
 const char* hook_name(Hook hook);
 

@@ -1,9 +1,10 @@
 // `local_damping`: Cundall's local non-viscous damping on the grid, for quasi-static stages:
 // at each node and component, f <- f - alpha |f| sign(v), with f the unbalanced nodal force
-// (internal plus the external forces of the conditions listed before this one) and v the
-// nodal velocity after P2G. Acts only between start_time and end_time, so that a driven stage
-// can run undamped (a steady drive never flips sign(v), and the damping would then act as a
-// drag inside the measured reactions). Reaction: the total damping force [N; N/m in 2-D].
+// (internal plus every condition's external force, in whatever order they are listed: it acts
+// at the kUnbalancedForce hook, after them all) and v the nodal velocity after P2G. Acts only
+// between start_time and end_time, so that a driven stage can run undamped (a steady drive never
+// flips sign(v), and the damping would then act as a drag inside the measured reactions). Reaction:
+// the total damping force [N; N/m in 2-D].
 #include <array>
 #include <cmath>
 
@@ -21,7 +22,7 @@ class LocalDamping final : public BoundaryCondition<Dim> {
       : alpha_(p.real("coefficient")), start_(p.real("start_time")), end_(p.real("end_time")) {
     if (!(end_ > start_)) p.fail("end_time", "must exceed start_time");
   }
-  unsigned hooks() const override { return kNodalForce; }
+  unsigned hooks() const override { return kUnbalancedForce; }
 
   void apply(Hook, StepView<Dim>& view) override {
     reaction_.fill(0.0);
