@@ -61,6 +61,30 @@ TEST(Conditions, PressureOnTheTopOfAColumn) {
   }
 }
 
+// A traction box that holds two rows of particles would load the surface twice (each loaded
+// particle carries t A_p): refused with the positions of two particles one behind the other.
+// A box around the top row alone, on a graded grid whose top cells are split, is accepted.
+TEST(Conditions, TractionBoxMustHoldOneRowOfParticles) {
+  const std::string head = std::string(R"(tsuchi: 1
+grid:
+  origin: [0, 0]
+  extent: [1, 1]
+  cell_size: 0.1
+  refine: [{axis: y, from: 0.5, to: 0.6, cell_size: 0.05}]
+)") + test::kBlockOnFloor;
+  const std::string load =
+      "  - {type: traction, traction: [0, -1000], surface: y_max, box_min: [0.2, 0.55], "
+      "box_max: [0.8, 0.6]}\n";
+  const std::string two_rows = test::replace(head, "time:", load + "time:");
+  const std::string e = test::error_of(two_rows);
+  EXPECT_NE(e.find("one behind the other"), std::string::npos) << e;
+  EXPECT_NE(e.find("surface row"), std::string::npos) << e;
+  // the block's top cell [0.5, 0.6] is split in two: its top row of particles is at 0.5875
+  EXPECT_EQ(
+      test::error_of(test::replace(two_rows, "box_min: [0.2, 0.55]", "box_min: [0.2, 0.575]")),
+      "(no error)");
+}
+
 // grid.leaving_particles: remove. A body thrown out of the grid is removed particle by
 // particle as it leaves, while a second body of another material (with state variables) is
 // untouched: the mass left is exactly the second body's, and its particles keep their state

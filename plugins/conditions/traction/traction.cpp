@@ -4,8 +4,11 @@
 // thickness, from the current half-widths: 2 l_p), spread to the nodes with the particle's
 // shape functions at its face, f_i += N_i(x_p + l_p n) t A_p. Constant, or ramped from zero
 // with a half-cosine over ramp_time. Reaction: the total force applied [N; N/m in 2-D].
+#include <algorithm>
 #include <array>
 #include <cmath>
+#include <string>
+#include <vector>
 
 #include "tsuchi/abi.hpp"
 #include "tsuchi/registry.hpp"
@@ -46,6 +49,46 @@ class Traction final : public BoundaryCondition<Dim> {
       throw InputError(
           "the traction condition's box holds no particle: put it around the "
           "particles of the loaded surface");
+    check_one_layer(particles);
+  }
+
+  // Every loaded particle carries t A_p: two of them one behind the other along the normal
+  // (their faces across it overlapping) would load the surface twice. A sweep along the first
+  // axis across the normal, in order of position, compares each particle with those whose
+  // footprints can reach it.
+  void check_one_layer(const Particles<Dim>& P) const {
+    const double* l = P.current_half_width().data();
+    const int a = normal_axis_ == 0 ? 1 : 0;  // the sweep's axis
+    std::vector<Index> order(loaded_);
+    std::sort(order.begin(), order.end(),
+              [&](Index p, Index q) { return P.position[p * Dim + a] < P.position[q * Dim + a]; });
+    double widest = 0.0;
+    for (const Index q : order) widest = std::max(widest, l[q * Dim + a]);
+    for (std::size_t i = 0; i < order.size(); ++i) {
+      const Index p = order[i];
+      for (std::size_t j = i + 1; j < order.size(); ++j) {
+        const Index q = order[j];
+        const double gap = P.position[q * Dim + a] - P.position[p * Dim + a];
+        if (gap >= l[p * Dim + a] + widest) break;
+        bool overlap = true;  // footprints overlap by more than a thousandth of a particle
+        for (int d = 0; d < Dim && overlap; ++d)
+          if (d != normal_axis_)
+            overlap = std::fabs(P.position[q * Dim + d] - P.position[p * Dim + d]) <
+                      (l[p * Dim + d] + l[q * Dim + d]) * (1.0 - 1e-3);
+        if (!overlap) continue;
+        auto at = [&](Index r) {
+          std::string s = "(";
+          for (int d = 0; d < Dim; ++d)
+            s += (d ? ", " : "") + std::to_string(P.position[r * Dim + d]);
+          return s + ")";
+        };
+        throw InputError("the traction condition's box holds particles one behind the other, at " +
+                         at(p) + " and " + at(q) +
+                         " m: each loaded particle carries the traction, so the surface would "
+                         "be loaded more than once; make the box hold the surface row of "
+                         "particles only");
+      }
+    }
   }
 
   void apply(Hook, StepView<Dim>& view) override {
