@@ -5,8 +5,8 @@
 // zero; the lower half's lip at the corner node it shares with the plane), within 2 %; the box's
 // shear force over the contact length equals the mean shear stress of the particles on the
 // plane (5 %) early in shearing, and at residual in a wide model and, on a fine grid, in the
-// tallest narrow one; and near-uniform shearing
-// reaches Davis's ratio.
+// tallest narrow one; near-uniform shearing reaches Davis's ratio; and under constant volume
+// the held top's force is the normal stress on the contact.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -206,6 +206,42 @@ TEST(DirectShear, ResidualOnThePlaneIsDavis) {
               tau / sigma, davis, 100 * (tau / sigma / davis - 1), samples);
   ASSERT_GT(samples, 100);
   EXPECT_NEAR(tau / sigma, davis, 0.05 * davis);
+}
+
+// Constant volume (JGS 0561, generate.py --mode constant_volume): the top held at its
+// consolidated height, the normal stress measured as the held top's force plus the weight of
+// the soil above the plane. By the upper half's vertical equilibrium (frictionless side
+// walls) that is what the contact carries, less what the lower half's lip holds up: over
+// 10-50 mm of travel the particles' mean sigma_n on the contact agrees with it within 5 %.
+TEST(DirectShear, ConstantVolumeTopForceIsTheNormalStressOnTheContact) {
+  const std::string dir =
+      generate("direct_shear_constant_volume", "--model 30x20 --mode constant_volume");
+  Registry registry;
+  auto sim = test::load(YAML::LoadFile(dir + "/model_30x20.yaml"), "direct_shear/model_30x20.yaml",
+                        registry);
+  const auto& solver = test::as<2>(*sim).solver;
+  const std::size_t probe = condition(solver, "probe"), top = condition(solver, "top"),
+                    lip = condition(solver, "lower_lip");
+  const double L = 0.3, above = 1600 * 9.81 * 0.1 * L;  // the soil above the plane [N/m]
+  double from_top = 0.0, on_contact = 0.0;
+  int samples = 0;
+  test::as<2>(*sim).run(test::quiet_run(), [&](const Solver<2>& sv) {
+    if (sv.stage() != 1) return;
+    const double* r = sv.conditions[probe]->reactions();
+    const double delta = std::fabs(r[8]);
+    if (delta < 0.01 || delta > 0.05) return;
+    from_top += (sv.conditions[top]->reactions()[2] + above - sv.conditions[lip]->reactions()[1]) /
+                (L - delta);
+    on_contact += r[7];  // sigma_n_plane
+    ++samples;
+  });
+  std::printf(
+      "constant volume, 10-50 mm: sigma_n from the top %.1f Pa, on the contact %.1f Pa "
+      "(%+.2f %%)\n",
+      from_top / samples, on_contact / samples, 100 * (on_contact / from_top - 1));
+  EXPECT_GT(samples, 100);
+  EXPECT_GT(from_top, 0.0);
+  EXPECT_NEAR(on_contact, from_top, 0.05 * from_top);
 }
 
 }  // namespace

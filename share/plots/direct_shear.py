@@ -299,40 +299,30 @@ FIELDS = [(f"{'two fields' if f == 'two' else 'one field'}, {mode.replace('_', '
                           ("one", "constant_volume"))
           for c in ("0.02", "0.01", "0.005")]
 
-
-def mean_stress_at_start(run, scenario):
-    """-(sigma_xx + sigma_yy + sigma_zz) / 3 of the particles within a cell of the plane, in
-    the middle of the specimen, in the field file nearest the start of shearing [Pa]."""
-    import h5py
-
-    with open(scenario) as f:
-        s = yaml.safe_load(f)
-    probe = next(c for c in s["conditions"] if c["name"] == "probe")
-    h = s["grid"]["cell_size"]
-    series = {k: np.array(v) for k, v in read_csv(os.path.join(run, "series.csv")).items()}
-    start = series["time"][np.argmax(series["stage"] >= 1)]
-    files = sorted(glob.glob(os.path.join(run, "fields_*.h5")))
-    times = [h5py.File(f, "r").attrs["time"] for f in files]
-    with h5py.File(files[int(np.argmin(np.abs(np.array(times) - start)))], "r") as h5:
-        x = h5["position"][:]
-        L = probe["x_max"] - probe["x_min"]
-        near = ((np.abs(x[:, 1] - probe["plane_y"]) < h) & (x[:, 0] > probe["x_min"] + L / 4) &
-                (x[:, 0] < probe["x_max"] - L / 4))
-        return -float(np.mean(h5["stress_xx"][:][near] + h5["stress_yy"][:][near] +
-                              h5["stress_zz"][:][near])) / 3
+# Model 30x20 on a graded grid: 0.02 m cells, and cells of h_p (generate.py --refine-plane) in
+# the coarse cells either side of the plane: one field under constant pressure and constant
+# volume at two and three h_p, two fields under constant volume at one.
+REFINED = [(f"{'two fields' if f == 'two' else 'one field'}, {mode.replace('_', ' ')}, "
+            f"{float(c) * 1e3:g} mm cells at the plane",
+            f"--model 30x20 --refine-plane {c} --fields {f} --mode {mode}")
+           for f, mode, cells in (("one", "constant_pressure", ("0.0025", "0.00125")),
+                                  ("one", "constant_volume", ("0.0025", "0.00125", "0.000625")),
+                                  ("two", "constant_volume", ("0.00125",)))
+           for c in cells]
 
 
 def normal_stress_plot(out, runs):
     """sigma_n against displacement of [(label, run, scenario)] (the constant-volume runs), with
-    the mean stress on the plane when shearing starts: where sigma_n of a psi = 0 soil that
-    keeps its volume tends (sigma_xx = sigma_yy = sigma_zz in steady plastic flow)."""
+    sigma_n when shearing starts: a psi = 0 band has no plastic volume change, so a band thin
+    against the specimen cannot change the held specimen's volume, and sigma_n stays (after
+    the box's own elastic response at its ends; docs/validation/direct-shear.md)."""
     fig, ax = plt.subplots(figsize=(8, 4.5))
     for label, run, scenario in runs:
         geo, r, s = analyse(run, scenario)
         ax.plot(np.abs(r["probe.displacement"]) * 1e3, r["sigma_n"] / 1e3, lw=1, label=label)
-    p0 = mean_stress_at_start(runs[0][1], runs[0][2])
-    ax.axhline(p0 / 1e3, color="k", ls="--", lw=0.8,
-               label=f"mean stress on the plane at the start, {p0 / 1e3:.1f} kPa (ψ = 0 target)")
+    start = float(analyse(runs[0][1], runs[0][2])[1]["sigma_n"][0])
+    ax.axhline(start / 1e3, color="k", ls="--", lw=0.8,
+               label=f"σn when shearing starts, {start / 1e3:.1f} kPa")
     ax.set_yscale("log")
     finish(fig, ax, out, "horizontal displacement δ [mm]", "σn on the contact [kPa]")
 
@@ -341,29 +331,37 @@ def variants(args):
     tsuchi = os.path.abspath(args.tsuchi)
     out = os.path.abspath(args.out)
     runs = []
-    for k, (label, options) in enumerate(VARIANTS + GRID + FIELDS):
+    for k, (label, options) in enumerate(VARIANTS + GRID + FIELDS + REFINED):
         folder = os.path.join(out, f"run_{k}")
         subprocess.run([sys.executable, os.path.join(ROOT, "share", "scenarios", "direct_shear", "generate.py"),
                         *options.split(), "--out", folder], check=True, stdout=subprocess.DEVNULL)
         model = options.split()[1]
         runs.append((label, os.path.join(folder, f"model_{model}.yaml"), os.path.join(folder, "out")))
-    walls = run_all(tsuchi, runs, args.jobs)
+    first = len(VARIANTS) + len(GRID) + len(FIELDS)  # the graded grids' runs are the longest:
+    walls = run_all(tsuchi, runs[first:] + runs[:first], args.jobs)  # start them first
     done = [(label, run, scenario) for label, scenario, run in runs]
     lines = compare(os.path.join(out, "variants_30x20.png"), done[:len(VARIANTS)], walls)
     lines += ["", "30 cm models on finer grids (30x20 above):", ""]
     lines += compare(os.path.join(out, "grid_30cm.png"),
                      done[len(VARIANTS):len(VARIANTS) + len(GRID)], walls)
-    fields = done[len(VARIANTS) + len(GRID):]
+    start = len(VARIANTS) + len(GRID)
+    fields = done[start:start + len(FIELDS)]
+    refined = done[start + len(FIELDS):]
     lines += ["", "Model 30x20 on one and on two velocity fields:", ""]
     lines += compare(os.path.join(out, "fields_30x20.png"), fields, walls)
+    lines += ["", "Model 30x20 on graded grids (finer cells at the plane):", ""]
+    lines += compare(os.path.join(out, "refined_30x20.png"), refined, walls)
     volume = [f for f in fields if "constant volume" in f[0]]
     normal_stress_plot(os.path.join(out, "constant_volume_30x20.png"), volume)
-    lines += ["", "σn on the contact under constant volume (16.5 kPa when shearing starts):", ""]
-    for label, run, scenario in volume:
+    volume_refined = [f for f in refined if "constant volume" in f[0]]
+    normal_stress_plot(os.path.join(out, "constant_volume_refined_30x20.png"), volume_refined)
+    lines += ["", "σn on the contact under constant volume:", ""]
+    for label, run, scenario in volume + volume_refined:
         geo, r, _ = analyse(run, scenario)
         d = np.abs(r["probe.displacement"])
-        at = [float(r["sigma_n"][np.argmin(np.abs(d - x))]) / 1e3 for x in (0.01, 0.05)]
-        lines.append(f"- {label}: {at[0]:.1f} kPa at δ = 10 mm, {at[1]:.1f} kPa at 50 mm, "
+        at = [float(r["sigma_n"][np.argmin(np.abs(d - x))]) / 1e3 for x in (0.002, 0.01, 0.05)]
+        lines.append(f"- {label}: {float(r['sigma_n'][0]) / 1e3:.1f} kPa at the start, "
+                     f"{at[0]:.1f} at δ = 2 mm, {at[1]:.1f} at 10 mm, {at[2]:.1f} at 50 mm, "
                      f"{float(r['sigma_n'][-1]) / 1e3:.1f} kPa at the end")
     with open(os.path.join(out, "variants.md"), "w") as f:
         f.write("\n".join(lines) + f"\n\n({args.jobs} runs at a time, {env_threads(args.jobs)} thread(s) each.)\n")

@@ -18,13 +18,16 @@ halves, --gap, a quarter cell by default; the lips lie half the gap off the plan
 half's walls act on its own soil only (the lips on the other half's): they all reach a cell
 past the plane, and the two fields are held apart, in frictionless contact, at the walls'
 nodes only (docs/theory.md, "Velocity fields"). The normal load sigma_n = rho g x 1.0 m is a
-pressure on the top (default) or the seed's loading plate (5 cm thick, density 20 rho).
+pressure on the top (default) or the seed's loading plate (5 cm thick, density 20 rho). With
+--refine-plane h_p the grid is graded (grid.refine): cells h_p high in the coarse cells either
+side of the plane, doubling per coarse cell outside them; what is measured in cells at the
+plane (the default gap, the two-field walls' reach past it) is then measured in h_p.
 
 Usage: generate.py [--model 30x20] [--cell 0.02] [--ppc 2] [--load pressure|plate]
                    [--cone plane_strain|compression] [--softening] [--geostatic]
                    [--mode constant_pressure|constant_volume] [--drive-ramp 0.01]
                    [--volumetric-strain particle|cell_average] [--gap 0.005]
-                   [--fields one|two] [--out DIR]
+                   [--fields one|two] [--refine-plane 0.00125] [--out DIR]
 """
 import argparse
 import math
@@ -59,20 +62,30 @@ def wall(name, corner, edge, normal, extra=""):
 
 
 def scenario(model, cell, ppc, load, cone, softening, geostatic=False, mode="constant_pressure",
-             drive_ramp=0.01, volumetric_strain="particle", gap=None, fields="one"):
+             drive_ramp=0.01, volumetric_strain="particle", gap=None, fields="one",
+             refine_plane=None):
     w_cm, h_cm = (int(v) for v in model.split("x"))
     W, H = w_cm / 100.0, h_cm / 100.0
     h = cell
+    # the cell height at the plane: h, or the finer cells of a graded grid around it
+    h_p = h if refine_plane is None else refine_plane
+    if refine_plane is not None:
+        k = round(math.log2(h / refine_plane)) if refine_plane > 0 else 0
+        if k < 1 or abs(h / 2 ** k - refine_plane) > 1e-9 * h:
+            raise SystemExit(f"--refine-plane {refine_plane} m: must be the cell size {h} m "
+                             "halved a whole number of times")
     speed = 0.2 * W / 0.30
     shear_time = 0.5
     travel = speed * shear_time
-    gap = 0.25 * h if gap is None else gap  # between the halves' walls at the plane [m]
-    if fields == "two" and not 0.0 <= gap < h:
-        raise SystemExit(f"--gap {gap} m: must lie between 0 and the cell size {h} m")
-    if fields == "one" and not 0.0 < gap < h:  # the walls claim whole node rows
-        raise SystemExit(f"--gap {gap} m: must lie between 0 and the cell size {h} m (with 0 the "
-                         "walls of both halves hold the plane's node row and the box's force "
-                         "doubles; every gap below a cell gives the same result)")
+    gap = 0.25 * h_p if gap is None else gap  # between the halves' walls at the plane [m]
+    if fields == "two" and not 0.0 <= gap < h_p:
+        raise SystemExit(f"--gap {gap} m: must lie between 0 and the cell height at the plane "
+                         f"{h_p} m")
+    if fields == "one" and not 0.0 < gap < h_p:  # the walls claim whole node rows
+        raise SystemExit(f"--gap {gap} m: must lie between 0 and the cell height at the plane "
+                         f"{h_p} m (with 0 the walls of both halves hold the plane's node row "
+                         "and the box's force doubles; every gap below a cell gives the same "
+                         "result)")
     x_l = 2 * h  # left wall of both halves at t = 0
     x_r = x_l + W
     # The shear plane lies on a grid line (the walls of the two halves end just short of it,
@@ -86,6 +99,14 @@ def scenario(model, cell, ppc, load, cone, softening, geostatic=False, mode="con
     extent_y = top + 4 * h
     n_cells = round(extent_x / h), round(extent_y / h)
     extent_x, extent_y = n_cells[0] * h, n_cells[1] * h
+    refine = ""
+    top_cell = h  # the height of the cells in the soil's top row
+    if refine_plane is not None:  # the coarse cells either side of the plane, graded outside
+        refine = (f"  refine:\n    - {{axis: y, from: {fmt(y_s - h)}, to: {fmt(y_s + h)}, "
+                  f"cell_size: {fmt(refine_plane)}}}\n")
+        # the grid's rule: k halvings in the band, one fewer per coarse cell beyond it
+        away = math.floor((y_t - 1e-9) / h) - round((y_s + h) / h) + 1
+        top_cell = h / 2 ** max(0, k - away)
     ramp = 0.0 if geostatic else 0.05  # with geostatic stresses the loads act at once
     drive = f", table_time: [0, {fmt(drive_ramp)}], table_velocity_x: [0, {fmt(speed)}]"
     law = (f"    law: drucker_prager\n    density: {fmt(DENSITY)}\n"
@@ -105,7 +126,7 @@ grid:
   origin: [0, 0]
   extent: [{fmt(extent_x)}, {fmt(extent_y)}]
   cell_size: {fmt(h)}
-shape_function: {{type: gimp, variant: uGIMP}}
+{refine}shape_function: {{type: gimp, variant: uGIMP}}
 {"volumetric_strain: cell_average" + chr(10) if volumetric_strain == "cell_average" else ""}materials:
   - name: sand
 {law}"""
@@ -143,8 +164,8 @@ shape_function: {{type: gimp, variant: uGIMP}}
         # soil maps to the node row beyond the plane too); each lip holds the other half's soil
         # (the upper soil over the lower half's lip on the left, the lower soil under the upper
         # half's lip on the right), half the gap off the plane.
-        s += wall("upper_left", [x_l, y_s - h], [0, extent_y - y_s + h], [1, 0], upper)[4:]
-        s += wall("upper_right", [x_r, y_s - h], [0, extent_y - y_s + h], [-1, 0], upper)[4:]
+        s += wall("upper_left", [x_l, y_s - h_p], [0, extent_y - y_s + h_p], [1, 0], upper)[4:]
+        s += wall("upper_right", [x_r, y_s - h_p], [0, extent_y - y_s + h_p], [-1, 0], upper)[4:]
     else:
         # Where the soil moves away from a wall at the plane, that wall reaches the plane and
         # keeps the soil in; where it would drag the other half's soil, it ends gap / 2 short.
@@ -160,12 +181,12 @@ shape_function: {{type: gimp, variant: uGIMP}}
     pressure = ""
     if load == "pressure":
         pressure = (f"  - {{name: pressure, type: traction, traction: [0, {fmt(-NORMAL_STRESS)}], surface: y_max,\n"
-                    f"     box_min: [{fmt(x_l)}, {fmt(y_t - h / 2)}], box_max: [{fmt(x_r)}, {fmt(y_t)}], ramp_time: {fmt(ramp)}}}\n")
+                    f"     box_min: [{fmt(x_l)}, {fmt(y_t - top_cell / ppc)}], box_max: [{fmt(x_r)}, {fmt(y_t)}], ramp_time: {fmt(ramp)}}}\n")
     if mode == "constant_pressure":
         s += pressure
     s += (f"  - {{name: probe, type: shear_plane, plane_y: {fmt(y_s)}, x_min: {fmt(x_l)}, "
           f"x_max: {fmt(x_r)}}}\n")
-    lower_wall = H / 2 + h if fields == "two" else H / 2 - gap / 2
+    lower_wall = H / 2 + h_p if fields == "two" else H / 2 - gap / 2
     floor_corner = [x_l - 2 * h, y_b]
     floor_edge = [W + travel + 4 * h, 0]
     lip_corner = [x_l - travel - 2 * h, y_s - gap / 2]
@@ -225,6 +246,10 @@ def main():
                          "soil ending short of the plane (default); two: each half of the "
                          "specimen on a velocity field of its own, each half's walls acting on "
                          "its own soil only and reaching past the plane")
+    ap.add_argument("--refine-plane", type=float, default=None,
+                    help="cells of this height [m] (the cell size halved a whole number of "
+                         "times) in the coarse cells either side of the shear plane, graded "
+                         "outside them (grid.refine); the default gap is a quarter of it")
     ap.add_argument("--out", default=HERE, help="folder to write into")
     a = ap.parse_args()
     os.makedirs(a.out, exist_ok=True)
@@ -233,7 +258,7 @@ def main():
         with open(path, "w") as f:
             f.write(scenario(model, a.cell, a.ppc, a.load, a.cone, a.softening, a.geostatic,
                              a.mode, a.drive_ramp, a.volumetric_strain, a.gap,
-                              a.fields))
+                             a.fields, a.refine_plane))
         print(path)
 
 
