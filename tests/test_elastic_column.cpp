@@ -20,6 +20,7 @@ struct ColumnResult {
   double l2_error;  // relative to rho0 g H0
   double max_error;
   double base_reaction;  // vertical force of the base's velocity condition / weight
+  int cells_y = 0;       // the grid's cells over its height
 };
 
 // shape: "linear", "uGIMP", "cpGIMP" or "bspline".
@@ -79,7 +80,8 @@ ColumnResult run_column(int cells, double load_ratio, const std::string& shape =
   double total_weight = 0.0;
   for (Index p = 0; p < P.count; ++p) total_weight += P.mass[p] * kGravity;
   const double base = solver.conditions[0]->reactions()[1];  // conditions[0] is the base
-  return {std::sqrt(sum / weight) / scale, worst / scale, base / total_weight};
+  return {std::sqrt(sum / weight) / scale, worst / scale, base / total_weight,
+          solver.grid.geometry.cells[1]};
 }
 
 // Least-squares slope of log(error) against log(h) over 16, 32 and 64 cells.
@@ -157,7 +159,10 @@ TEST(ElasticColumn, GradedGrid) {
         "column %s on a graded grid, rho0gH0/E = %g: L2 error / rho0gH0 = %.4e (%.4e uniform), "
         "base / weight %.6f\n",
         shape, load, graded.l2_error, uniform.l2_error, graded.base_reaction);
-    EXPECT_LE(graded.l2_error, uniform.l2_error) << shape;
+    EXPECT_EQ(uniform.cells_y, 20);  // 16 + 4 of head room
+    EXPECT_EQ(graded.cells_y,
+              20 + 4 * 3 + 2 * 1);  // the band's 4 coarse cells in 4, the 2 beside it in 2
+    EXPECT_LT(graded.l2_error, uniform.l2_error) << shape;
     EXPECT_NEAR(graded.base_reaction, 1.0, 0.01) << shape;
   }
 }

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <stdexcept>
 
 #include "support.hpp"
 
@@ -110,6 +111,25 @@ TEST(GradedGrid, OverlappingBandsTakeTheFinerLevel) {
   EXPECT_NEAR(g.node_coordinate(0, 1), 0.05, 1e-15);
 }
 
+// GridGeometry::grade refuses levels whose neighbours differ by more than one (the GIMP
+// stencil's three nodes rely on it), and grading an axis back to all zeros makes it uniform.
+TEST(GradedGrid, GradeChecksItsLevelsAndCanUndoThem) {
+  GridGeometry<2> g;
+  g.cell_size = 0.5;
+  g.cells = {4, 2};
+  g.nodes = {5, 3};
+  EXPECT_THROW(g.grade(0, {0, 2, 1, 0}), std::invalid_argument);
+  EXPECT_THROW(g.grade(0, {0, -1, 0, 0}), std::invalid_argument);
+  g.grade(1, {1, 1});
+  EXPECT_TRUE(g.graded(1));
+  EXPECT_EQ(g.cells[1], 4);
+  g.grade(1, {0, 0});
+  EXPECT_FALSE(g.graded(1));
+  EXPECT_EQ(g.cells[1], 2);
+  EXPECT_EQ(g.nodes[1], 3);
+  EXPECT_DOUBLE_EQ(g.upper(1), 1.0);
+}
+
 TEST(GradedGrid, ErrorsNameTheBandAndTheFix) {
   const std::string band = "    - {axis: y, from: 0.4, to: 0.5, cell_size: 0.025}";
   std::string e =
@@ -128,6 +148,11 @@ TEST(GradedGrid, ErrorsNameTheBandAndTheFix) {
   EXPECT_NE(e.find("cell_size"), std::string::npos) << e;
   e = error_of(replace(kGraded, band, "    {axis: y}"));
   EXPECT_NE(e.find("expected a list of bands"), std::string::npos) << e;
+  // bands so fine that the grid would be too large are refused before it is built
+  e = error_of(replace(kGraded, band,
+                       "    - {axis: x, from: 0, to: 1, cell_size: 9.5367431640625e-08}\n"
+                       "    - {axis: y, from: 0, to: 1, cell_size: 9.5367431640625e-08}"));
+  EXPECT_NE(e.find("more than 2e9 nodes"), std::string::npos) << e;
   // a shape function without graded support is refused, naming those with it
   e = error_of(replace(kGraded, "materials:", "shape_function: bspline\nmaterials:"));
   EXPECT_NE(e.find("case.yaml:8:"), std::string::npos) << e;

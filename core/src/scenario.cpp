@@ -248,6 +248,15 @@ class Builder {
       band.finish({"axis", "from", "to", "cell_size"});
       resolved.push_back(band.resolved());
     }
+    double nodes = 1.0;  // before the node rows are built
+    for (int d = 0; d < Dim; ++d) {
+      double along = 1.0;
+      for (const int l : level[d]) along += std::ldexp(1.0, l);
+      nodes *= along;
+    }
+    if (nodes > 2.0e9)
+      grid.fail("refine", "the graded grid would have more than 2e9 nodes; use fewer or "
+                          "narrower bands, or coarser cells in them");
     for (int d = 0; d < Dim; ++d) g.grade(d, level[d]);
     grid.resolved()["refine"] = resolved;
   }

@@ -51,8 +51,8 @@ Index clamped_cell(const GridGeometry<Dim>& g, int d, double x) {
     const double xi = (x - g.origin[d]) / g.cell_size;
     return std::clamp<Index>(static_cast<Index>(std::floor(xi)), 0, g.cells[d]);
   }
-  const int c = g.cell_of(d, x);
-  return c >= 0 ? c : (x >= g.upper(d) ? g.cells[d] : 0);
+  const int c = g.cell_of(d, x);  // -1 below the grid, at or above its upper face, or NaN
+  return c >= 0 ? c : (x > g.origin[d] ? g.cells[d] : 0);
 }
 
 // Adds the wall time of its scope to one phase's total.

@@ -34,7 +34,8 @@ GridGeometry<Dim> test_grid() {  // 8 x 7 (x 6) cells of 0.25 m, origin off zero
 }
 
 // The same grid graded along every axis (coarse cells split into 1, 2 or 4: neighbouring cells
-// differ by a factor of two at most), with its finest cells at the grid's lower boundary.
+// differ by a factor of two at most), with split cells at both of its boundaries:
+// levels 2 1 0 1 2 1 0 1 (8 coarse cells), 2 1 0 1 2 1 1 (7), 2 1 0 1 2 1 (6).
 template <int Dim>
 GridGeometry<Dim> graded_test_grid() {
   GridGeometry<Dim> g = test_grid<Dim>();
@@ -45,6 +46,7 @@ GridGeometry<Dim> graded_test_grid() {
     level[3] = 1;
     level[4] = 2;
     level[5] = 1;
+    level.back() = std::max(level.back(), 1);
     g.grade(d, level);
   }
   return g;

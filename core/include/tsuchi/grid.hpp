@@ -7,6 +7,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstdlib>
+#include <stdexcept>
 #include <vector>
 
 #include "tsuchi/types.hpp"
@@ -86,7 +88,7 @@ struct GridGeometry {
       return std::max(0, static_cast<int>(std::ceil((x - origin[d]) / cell_size - tol)));
     const double y = x - tol * cell_size;
     const int c = cell_of(d, y);
-    if (c < 0) return y < origin[d] ? 0 : cells[d];
+    if (c < 0) return y < origin[d] ? 0 : (y <= upper(d) ? cells[d] : cells[d] + 1);  // + 1: none
     return coordinate[d][c] >= y ? c : c + 1;
   }
   int node_at_or_below(int d, double x, double tol) const {
@@ -112,12 +114,18 @@ struct GridGeometry {
     return x;
   }
 
-  // Grade axis d: coarse cell c split into 2^level[c] cells (level[c] and level[c + 1] differ
-  // by at most one). A level of all zeros leaves the axis uniform.
+  // Grade axis d: coarse cell c (of level.size()) split into 2^level[c] cells; neighbouring
+  // levels must differ by at most one (the GIMP stencil relies on it). All zeros: uniform.
   void grade(int d, const std::vector<int>& level) {
+    for (std::size_t c = 0; c < level.size(); ++c)
+      if (level[c] < 0 || level[c] > 20 || (c > 0 && std::abs(level[c] - level[c - 1]) > 1))
+        throw std::invalid_argument("GridGeometry::grade: levels must lie in [0, 20] and differ "
+                                    "by at most one between neighbouring coarse cells");
     coordinate[d].clear();
     coarse_first[d].clear();
     coarse_level[d].clear();
+    cells[d] = static_cast<int>(level.size());
+    nodes[d] = cells[d] + 1;
     if (std::all_of(level.begin(), level.end(), [](int l) { return l == 0; })) return;
     coarse_level[d] = level;
     for (int cc = 0; cc < static_cast<int>(level.size()); ++cc) {

@@ -358,8 +358,10 @@ class RigidWall final : public BoundaryCondition<Dim> {
   // nearly empty cell between the wall and the next node). Appends (node, wall) claims.
   void collect_claims(int index, const StepView<Dim>& view, WallGroup<Dim>& group) const {
     const GridGeometry<Dim>& g = view.grid.geometry;
-    // Reach and lead in cells of the node's own size (on a graded grid the widest cell beside
-    // it); the box of candidate nodes is found with the coarse size, the largest.
+    // Reach and lead in cells of the grid's size along the normal there (on a graded grid: the
+    // lead in the node's own cells, the reach behind in the widest cell within two of it,
+    // where the particles in front that map to it sit); the box of candidate nodes is found
+    // with the coarse size, the largest.
     const double coarse_reach = 0.5 * view.stencils.width * g.cell_size;
     std::array<int, Dim> lo{}, hi{};
     for (int d = 0; d < Dim; ++d) {
@@ -377,20 +379,24 @@ class RigidWall final : public BoundaryCondition<Dim> {
       const double mass =
           field_ < 0 ? view.grid.mass[n] : view.grid.field_mass[view.grid.field_node(field_, n)];
       if (mass > 0.0) {
-        double h = g.cell_size;
+        double own = g.cell_size, near = g.cell_size;
         if (g.graded()) {
-          h = 0.0;
+          own = near = 0.0;
           for (int d = 0; d < Dim; ++d) {
-            if (ijk[d] > 0) h = std::max(h, g.cell_width(d, ijk[d] - 1));
-            if (ijk[d] < g.cells[d]) h = std::max(h, g.cell_width(d, ijk[d]));
+            if (std::fabs(normal_[d]) < 1e-12) continue;
+            for (int c = std::max(0, ijk[d] - 2); c <= std::min(g.cells[d] - 1, ijk[d] + 1); ++c) {
+              near = std::max(near, g.cell_width(d, c));
+              if (c >= ijk[d] - 1 && c <= ijk[d]) own = std::max(own, g.cell_width(d, c));
+            }
           }
         }
-        const double reach = 0.5 * view.stencils.width * h;  // h (linear), 1.5 h (3-node)
-        const double tol = 1e-9 * h;
+        const double reach = 0.5 * view.stencils.width * near;  // h (linear), 1.5 h (3-node)
+        const double tol_own = 1e-9 * own, tol_near = 1e-9 * near;
         Vec<Dim> r{};
         for (int d = 0; d < Dim; ++d) r[d] = g.node_coordinate(d, ijk[d]) - position_[d];
         const double distance = dot(r, normal_);  // > 0 on the material's side
-        bool inside = distance < std::max(ahead_ * h - tol, tol) && distance > -reach + tol;
+        bool inside = distance < std::max(ahead_ * own - tol_own, tol_own) &&
+                      distance > -reach + tol_near;
         // behind: front_material: only a node whose mass is mostly the wall's material
         if (inside && front_only_) inside = front_mass_[n] >= 0.5 * view.grid.mass[n];
         for (int e = 0; e < Dim - 1 && inside; ++e) {

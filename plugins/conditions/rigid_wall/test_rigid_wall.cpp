@@ -441,6 +441,43 @@ namespace {
 // A 3-D model on 0.04 m cells with linear shapes: one elastic cube (density 2000, nu 0.25) of
 // Young's modulus E [Pa] in the box `cube` ("min: [..], max: [..]") launched at `velocity`,
 // then the conditions and the time as YAML text.
+// On a graded grid a wall's lead and reach are in the local cells (along its normal): a block
+// dropped onto a floor that lies in a band of cells a quarter of the coarse size comes to
+// rest where it does on a uniform grid of those fine cells (its lowest faces 0.9 fine cells
+// above the wall), within a tenth of a fine cell; on the coarse grid alone the wall holds it
+// half a coarse cell (two fine cells) above.
+TEST(RigidWall, OnAGradedGridTheWallActsInTheLocalCells) {
+  auto rest_height = [](const std::string& cell) {
+    YAML::Node s = YAML::Load(
+        model_opening(2, "[0.6, 0.8]", cell, "{type: gimp, variant: uGIMP}", "block",
+                      "density: 2000, youngs_modulus: 5.0e6, poisson_ratio: 0.3") +
+        "bodies:\n  - {name: block, material: block, particles_per_cell: 2, box: {min: [0.2, "
+        "0.25], max: [0.4, 0.45]}}\n"
+        "conditions:\n"
+        "  - {name: floor, type: rigid_wall, corner: [0, 0.2], edge: [0.6, 0], normal: [0, 1]}\n"
+        "  - {name: gravity, type: gravity, acceleration: [0, -9.81]}\n"
+        "  - {name: damping, type: local_damping, coefficient: 0.7}\n"
+        "time: {duration: 0.4}\n");
+    Registry registry;
+    auto sim = test::load(s, "graded_floor.yaml", registry);
+    test::as<2>(*sim).run(test::quiet_run());
+    const auto& P = test::as<2>(*sim).solver.particles;
+    double bottom = 1e9;
+    for (Index q = 0; q < P.count; ++q)
+      bottom = std::min(bottom, P.position[2 * q + 1] - P.current_half_width()[2 * q + 1]);
+    return bottom - 0.2;  // above the wall [m]
+  };
+  const double fine = rest_height("0.025"), coarse = rest_height("0.1");
+  const double graded =
+      rest_height("0.1, refine: [{axis: y, from: 0.1, to: 0.3, cell_size: 0.025}]");
+  std::printf(
+      "block at rest on a floor: lowest faces %.5f m above it (graded), %.5f (uniform "
+      "fine), %.5f (coarse)\n",
+      graded, fine, coarse);
+  EXPECT_NEAR(graded, fine, 0.1 * 0.025);
+  EXPECT_GT(coarse, fine + 0.5 * 0.025);  // the control: the coarse cells hold it higher
+}
+
 YAML::Node cube_model(const std::string& extent, const std::string& youngs_modulus,
                       const std::string& cube, const std::string& velocity,
                       const std::string& rest) {

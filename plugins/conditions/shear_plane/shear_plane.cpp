@@ -16,6 +16,7 @@
 // reactions.csv (the walls' force_x); the study script divides it by the contact length.
 // Why a condition plugin: it needs only the particles, it is named in the scenario like the
 // walls, and its values land in reactions.csv beside theirs, row for row.
+#include <algorithm>
 #include <array>
 #include <cmath>
 
@@ -61,7 +62,9 @@ class ShearPlane final : public BoundaryCondition<Dim> {
     if (plane_cell < 0)
       throw InputError("the shear plane at y = " + std::to_string(plane_y_) +
                        " m lies outside the grid");
-    h_ = grid.cell_width(1, plane_cell);
+    h_ = grid.cell_width(1, plane_cell);  // on a node: the finer of the cells either side
+    if (plane_cell > 0 && std::fabs(grid.node_coordinate(1, plane_cell) - plane_y_) < 1e-9 * h_)
+      h_ = std::min(h_, grid.cell_width(1, plane_cell - 1));
     top_ = -INFINITY;
     for (Index q = 0; q < P.count; ++q) top_ = std::max(top_, P.reference_position[q * Dim + 1]);
     top_cell_ = grid.cell_width(1, std::max(0, grid.cell_of(1, top_)));

@@ -2,7 +2,10 @@
 // 2-D and 3-D at 1, 2 and 3 particles per cell; the weights against the piecewise 1-D formulas
 // of Bardenhagen & Kober (2004); cpGIMP's half-widths from F; clipping at the grid boundary;
 // the same checks on a graded grid.
+#include <algorithm>
 #include <cmath>
+#include <map>
+#include <random>
 
 #include "shape_checks.hpp"
 
@@ -89,8 +92,8 @@ TEST(Gimp, GradedMatchesUniformWhereTheCellsAreEqual) {
   auto shape = test::make_shape<2>(registry, "gimp", variant("cpGIMP"));
   const GridGeometry<2> u = test::test_grid<2>(), g = test::graded_test_grid<2>();
   const double L = u.cell_size, half = L / 4;
-  // coarse cells 6 and 7 along x and 6 along y are unsplit
-  const std::vector<double> x{u.origin[0] + 6.6 * L, u.origin[1] + 6.3 * L};
+  // coarse cell 6 along x and 2 along y are unsplit, and the domain lies within them
+  const std::vector<double> x{u.origin[0] + 6.4 * L, u.origin[1] + 2.4 * L};
   const auto ru = test::evaluate(*shape, u, x, half), rg = test::evaluate(*shape, g, x, half);
   ASSERT_EQ(ru.outside, -1);
   ASSERT_EQ(rg.outside, -1);
@@ -110,11 +113,49 @@ TEST(Gimp, GradedMatchesUniformWhereTheCellsAreEqual) {
     EXPECT_NEAR(rg.table.gradient[2 * s + 1], gy, 1e-12) << s;
     matched += same >= 0 && w > 0.0;
   }
-  EXPECT_EQ(matched, 4);                   // the domain covers two nodes along each axis
+  EXPECT_EQ(matched, 4);                   // the domain covers one cell, two nodes, along each axis
   const double fine = g.cell_width(0, 0);  // L / 4
   const auto rc =
       test::evaluate(*shape, g, {g.origin[0] + 0.6 * fine, g.origin[1] + 0.6 * fine}, half);
   EXPECT_EQ(rc.half_width[0], 0.5 * fine);
+}
+
+// Across cells of different sizes the weights are the hats' averages over the particle's
+// domain: against a midpoint rule of 20000 points over the domain (its half-width clamped to
+// half the cell that holds x_p, clipped to the grid) along x, at random positions over the
+// graded grid, for particles of a quarter of the finest cell and of half a coarse cell. Were
+// the domain to reach a node outside the stencil, the stencil's integrals would fall short of
+// its weights, which sum to one.
+TEST(Gimp, GradedWeightsAreTheHatsAveragesOverTheDomain) {
+  Registry registry;
+  auto shape = test::make_shape<2>(registry, "gimp", variant("uGIMP"));
+  const GridGeometry<2> g = test::graded_test_grid<2>();
+  auto X = [&](int i) { return g.node_coordinate(0, i); };
+  auto hat = [&](int i, double x) {  // node i's piecewise-linear hat along x
+    if (i > 0 && x >= X(i - 1) && x <= X(i)) return (x - X(i - 1)) / (X(i) - X(i - 1));
+    if (i < g.cells[0] && x >= X(i) && x <= X(i + 1)) return (X(i + 1) - x) / (X(i + 1) - X(i));
+    return 0.0;
+  };
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  const double y = g.origin[1] + 2.5 * g.cell_size;  // inside an unsplit coarse cell
+  for (double half : {g.smallest_cell_size() / 4, g.cell_size / 2}) {
+    for (int k = 0; k < 200; ++k) {
+      const double x = g.origin[0] + u(rng) * (g.upper(0) - g.origin[0]) * (1 - 1e-12);
+      const auto r = test::evaluate(*shape, g, {x, y}, half);
+      ASSERT_EQ(r.outside, -1);
+      const double l = std::min(half, 0.5 * g.cell_width(0, g.cell_of(0, x)));
+      const double lo = std::max(x - l, g.origin[0]), hi = std::min(x + l, g.upper(0));
+      std::map<int, double> weight;  // x node: its weight, summed over the y nodes
+      for (int s = 0; s < 9; ++s) weight[g.multi(r.table.node(0, s))[0]] += r.table.weight[s];
+      for (const auto& [i, w] : weight) {
+        const int n = 20000;
+        double sum = 0.0;
+        for (int q = 0; q < n; ++q) sum += hat(i, lo + (q + 0.5) * (hi - lo) / n);
+        EXPECT_NEAR(w, sum / n, 1e-7) << "x = " << x << ", node " << i << ", half " << half;
+      }
+    }
+  }
 }
 
 // Each variant in 2-D and 3-D, on the uniform and on the graded grid.
