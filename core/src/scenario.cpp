@@ -255,8 +255,9 @@ class Builder {
       nodes *= along;
     }
     if (nodes > 2.0e9)
-      grid.fail("refine", "the graded grid would have more than 2e9 nodes; use fewer or "
-                          "narrower bands, or coarser cells in them");
+      grid.fail("refine",
+                "the graded grid would have more than 2e9 nodes; use fewer or "
+                "narrower bands, or coarser cells in them");
     for (int d = 0; d < Dim; ++d) g.grade(d, level[d]);
     grid.resolved()["refine"] = resolved;
   }

@@ -119,8 +119,9 @@ struct GridGeometry {
   void grade(int d, const std::vector<int>& level) {
     for (std::size_t c = 0; c < level.size(); ++c)
       if (level[c] < 0 || level[c] > 20 || (c > 0 && std::abs(level[c] - level[c - 1]) > 1))
-        throw std::invalid_argument("GridGeometry::grade: levels must lie in [0, 20] and differ "
-                                    "by at most one between neighbouring coarse cells");
+        throw std::invalid_argument(
+            "GridGeometry::grade: levels must lie in [0, 20] and differ "
+            "by at most one between neighbouring coarse cells");
     coordinate[d].clear();
     coarse_first[d].clear();
     coarse_level[d].clear();

@@ -395,8 +395,8 @@ class RigidWall final : public BoundaryCondition<Dim> {
         Vec<Dim> r{};
         for (int d = 0; d < Dim; ++d) r[d] = g.node_coordinate(d, ijk[d]) - position_[d];
         const double distance = dot(r, normal_);  // > 0 on the material's side
-        bool inside = distance < std::max(ahead_ * own - tol_own, tol_own) &&
-                      distance > -reach + tol_near;
+        bool inside =
+            distance < std::max(ahead_ * own - tol_own, tol_own) && distance > -reach + tol_near;
         // behind: front_material: only a node whose mass is mostly the wall's material
         if (inside && front_only_) inside = front_mass_[n] >= 0.5 * view.grid.mass[n];
         for (int e = 0; e < Dim - 1 && inside; ++e) {
