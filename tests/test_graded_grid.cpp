@@ -7,6 +7,8 @@
 
 #include <cmath>
 #include <stdexcept>
+#include <utility>
+#include <vector>
 
 #include "support.hpp"
 
@@ -132,29 +134,29 @@ TEST(GradedGrid, GradeChecksItsLevelsAndCanUndoThem) {
 
 TEST(GradedGrid, ErrorsNameTheBandAndTheFix) {
   const std::string band = "    - {axis: y, from: 0.4, to: 0.5, cell_size: 0.025}";
-  std::string e =
-      error_of(replace(kGraded, band, "    - {axis: y, from: 0.4, to: 0.5, cell_size: 0.03}"));
-  EXPECT_NE(e.find("case.yaml:7:"), std::string::npos) << e;
-  EXPECT_NE(e.find("halved a whole number of times"), std::string::npos) << e;
-  e = error_of(replace(kGraded, band, "    - {axis: y, from: 0.4, to: 1.5, cell_size: 0.025}"));
-  EXPECT_NE(e.find("must lie within the grid"), std::string::npos) << e;
-  e = error_of(replace(kGraded, band, "    - {axis: y, from: 0.5, to: 0.4, cell_size: 0.025}"));
-  EXPECT_NE(e.find("from < to"), std::string::npos) << e;
-  e = error_of(replace(kGraded, band, "    - {axis: z, from: 0.4, to: 0.5, cell_size: 0.025}"));
-  EXPECT_NE(e.find("expected one of: x, y"), std::string::npos) << e;
-  e = error_of(replace(kGraded, band, "    - {from: 0.4, to: 0.5, cell_size: 0.025}"));
-  EXPECT_NE(e.find("axis"), std::string::npos) << e;
-  e = error_of(replace(kGraded, band, "    - {axis: y, from: 0.4, to: 0.5, cell: 0.025}"));
-  EXPECT_NE(e.find("cell_size"), std::string::npos) << e;
-  e = error_of(replace(kGraded, band, "    {axis: y}"));
-  EXPECT_NE(e.find("expected a list of bands"), std::string::npos) << e;
-  // bands so fine that the grid would be too large are refused before it is built
-  e = error_of(replace(kGraded, band,
-                       "    - {axis: x, from: 0, to: 1, cell_size: 9.5367431640625e-08}\n"
-                       "    - {axis: y, from: 0, to: 1, cell_size: 9.5367431640625e-08}"));
-  EXPECT_NE(e.find("more than 2e9 nodes"), std::string::npos) << e;
+  // each wrong band and a piece of the message it must give (the first also its place)
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"    - {axis: y, from: 0.4, to: 0.5, cell_size: 0.03}", "halved a whole number of times"},
+      {"    - {axis: y, from: 0.4, to: 1.5, cell_size: 0.025}", "must lie within the grid"},
+      {"    - {axis: y, from: 0.5, to: 0.4, cell_size: 0.025}", "from < to"},
+      {"    - {axis: z, from: 0.4, to: 0.5, cell_size: 0.025}", "expected one of: x, y"},
+      {"    - {from: 0.4, to: 0.5, cell_size: 0.025}", "axis"},
+      {"    - {axis: y, from: 0.4, to: 0.5, cell: 0.025}", "cell_size"},
+      {"    {axis: y}", "expected a list of bands"},
+      // bands so fine that the grid would be too large are refused before it is built
+      {"    - {axis: x, from: 0, to: 1, cell_size: 9.5367431640625e-08}\n"
+       "    - {axis: y, from: 0, to: 1, cell_size: 9.5367431640625e-08}",
+       "more than 2e9 nodes"},
+  };
+  for (const auto& [wrong, message] : cases) {
+    const std::string e = error_of(replace(kGraded, band, wrong));
+    EXPECT_NE(e.find(message), std::string::npos) << e;
+  }
+  EXPECT_NE(error_of(replace(kGraded, band, cases[0].first)).find("case.yaml:7:"),
+            std::string::npos);
   // a shape function without graded support is refused, naming those with it
-  e = error_of(replace(kGraded, "materials:", "shape_function: bspline\nmaterials:"));
+  const std::string e =
+      error_of(replace(kGraded, "materials:", "shape_function: bspline\nmaterials:"));
   EXPECT_NE(e.find("case.yaml:8:"), std::string::npos) << e;
   EXPECT_NE(e.find("does not support a graded grid"), std::string::npos) << e;
   EXPECT_NE(e.find("gimp"), std::string::npos) << e;

@@ -245,14 +245,10 @@ output: {series_interval: 0.01}
 // Walls of every tangential kind, one of them moving, gravity and (for a while) damping: the
 // sum of their impulses is the bodies' momentum change in every step.
 TEST(RigidWall, ImpulsesSumToTheMomentumChange) {
-  YAML::Node s = YAML::Load(R"(
-tsuchi: 1
-dimension: 2
-grid: {origin: [0, 0], extent: [0.4, 0.3], cell_size: 0.02}
-shape_function: {type: gimp, variant: uGIMP}
-materials:
-  - {name: soil, law: linear_elastic, density: 1800, youngs_modulus: 2.0e6, poisson_ratio: 0.3}
-bodies:
+  YAML::Node s =
+      YAML::Load(model_opening(2, "[0.4, 0.3]", "0.02", "{type: gimp, variant: uGIMP}", "soil",
+                               "density: 1800, youngs_modulus: 2.0e6, poisson_ratio: 0.3") +
+                 R"(bodies:
   - {name: a, material: soil, particles_per_cell: 2, box: {min: [0.08, 0.06], max: [0.2, 0.16]},
      velocity: [-0.5, -0.3]}
   - {name: b, material: soil, particles_per_cell: 2, box: {min: [0.24, 0.1], max: [0.3, 0.2]},
@@ -944,14 +940,10 @@ TEST(RigidWall, HalvesOnTwoFieldsInAFrictionlessBox) {
   auto model = [](bool two) {
     const std::string upper = two ? ", velocity_field: upper" : "";
     const std::string lower = two ? ", velocity_field: lower" : "";
-    return YAML::Load(R"(
-tsuchi: 1
-dimension: 2
-grid: {origin: [0, 0], extent: [0.24, 0.24], cell_size: 0.02}
-shape_function: {type: gimp, variant: uGIMP}
-materials:
-  - {name: soil, law: linear_elastic, density: 2000, youngs_modulus: 1.0e7, poisson_ratio: 0.3}
-bodies:
+    return YAML::Load(model_opening(2, "[0.24, 0.24]", "0.02", "{type: gimp, variant: uGIMP}",
+                                    "soil",
+                                    "density: 2000, youngs_modulus: 1.0e7, poisson_ratio: 0.3") +
+                      R"(bodies:
   - {name: lower, material: soil, particles_per_cell: 2, box: {min: [0.04, 0.04], max: [0.2, 0.12]})" +
                       lower + R"(}
   - {name: upper, material: soil, particles_per_cell: 2, box: {min: [0.04, 0.12], max: [0.2, 0.2]})" +
