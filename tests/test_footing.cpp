@@ -5,6 +5,8 @@
 // (B-splines) the kinetic energy grew to 4 and 12 times that of the whole soil moving at the
 // footing's speed. The nodally averaged volumetric strain must stay quasi-static with every
 // shape function, and must relieve the locking of the plain run (Prandtl: q_u = (2 + pi) c_u).
+// Without a share of each particle's own volume change the average let particle-level
+// volumetric modes drift: at 20 cells with uGIMP a particle left the grid at s/B = 0.086.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -65,7 +67,8 @@ TEST(Footing, NodallyAveragedVolumetricStrainStaysQuasiStaticWithEveryShape) {
   };
   for (const Case& c :
        {Case{"linear", 10}, Case{"linear", 5}, Case{"{type: gimp, variant: uGIMP}", 5},
-        Case{"{type: gimp, variant: cpGIMP}", 5}, Case{"bspline", 5}}) {
+        Case{"{type: gimp, variant: cpGIMP}", 5}, Case{"bspline", 5},
+        Case{"{type: gimp, variant: uGIMP}", 20}}) {
     const FootingRun r = run_footing(c.shape, c.cells, "nodal_average");
     const double bound = 0.5 * r.soil_mass * kSpeed * kSpeed;
     std::printf("%s, %d cells: max kinetic energy %.2f J/m (M v^2 / 2 = %.2f), q / c_u %.3f\n",

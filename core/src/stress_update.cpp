@@ -34,12 +34,17 @@ void Solver<Dim>::own_volumetric_strain(double dt) {
 }
 
 // nodal_average (against volumetric locking): the volumetric strain increment mapped to the
-// nodes with the particles'
-// volumes, de_i = sum_p N_ip V_p de_p / sum_p N_ip V_p, and back, de_bar_p = sum_i N_ip de_i
-// (the volume averaging through the particle-grid transfers of Zhao, Jiang & Choo 2023, in
-// rate form); volumetric_correction_[p] = de_bar_p - de_p. Smooth in the particles'
-// positions, so that a particle crossing a cell changes nothing abruptly. The nodal sums are
-// taken strip by strip as P2G's: the same whatever the number of threads.
+// nodes with the particles' volumes, de_i = sum_p N_ip V_p de_p / sum_p N_ip V_p, and back,
+// de_bar_p = sum_i N_ip de_i (the volume averaging through the particle-grid transfers of
+// Zhao, Jiang & Choo 2023, in rate form). The law sees de_bar_p + beta (de_p - de_bar_p):
+// the share beta of each particle's own volume change gives the particle-level volumetric
+// modes that the average does not see a stiffness (without it they drift unresisted until a
+// particle leaves the grid; docs/theory.md). volumetric_correction_[p] = (1 - beta)
+// (de_bar_p - de_p). Smooth in the particles' positions, so that a particle crossing a cell
+// changes nothing abruptly. The nodal sums are taken strip by strip as P2G's: the same
+// whatever the number of threads.
+constexpr double kOwnVolumetricShare = 0.05;  // beta
+
 template <int Dim>
 void Solver<Dim>::average_volumetric_strain_at_nodes(double dt) {
   own_volumetric_strain(dt);
@@ -67,7 +72,7 @@ void Solver<Dim>::average_volumetric_strain_at_nodes(double dt) {
     const Index first = stencils.first_node[p];
     for (int j = 0; j < S; ++j)
       mean += stencils.weight[p * S + j] * node_volumetric_[first + stencils.offset[j]];
-    e[p] = mean - e[p];
+    e[p] = (1.0 - kOwnVolumetricShare) * (mean - e[p]);
   }
 }
 
