@@ -25,7 +25,9 @@ using namespace tsuchi;
 
 constexpr const char* kUsage =
     "usage: tsuchi <command> [options]\n"
-    "  run FILE [--out DIR] [--quiet]   run a scenario, writing HDF5/XDMF fields and CSV series\n"
+    "  run FILE [--out DIR] [--overwrite] [--quiet]\n"
+    "                                   run a scenario, writing HDF5/XDMF fields and CSV series\n"
+    "                                   (--overwrite: replace an earlier run's files in DIR)\n"
     "  check FILE                       validate a scenario and print it with every default\n"
     "  plugins [--json | --markdown]    list the plugins found, their files and parameters\n"
     "  element-test FILE [--out DIR] [--no-plot]\n"
@@ -41,12 +43,14 @@ struct UsageError : InputError {
 
 int run(const std::vector<std::string>& args) {
   std::string file, out;
-  bool quiet = false;
+  bool quiet = false, overwrite = false;
   for (std::size_t i = 0; i < args.size(); ++i) {
     if (args[i] == "--out" && i + 1 < args.size())
       out = args[++i];
     else if (args[i] == "--quiet")
       quiet = true;
+    else if (args[i] == "--overwrite")
+      overwrite = true;
     else if (!args[i].empty() && args[i][0] == '-')
       throw UsageError("unknown option " + args[i] + " for run");
     else if (file.empty())
@@ -60,6 +64,7 @@ int run(const std::vector<std::string>& args) {
   auto sim = load_scenario(file, registry);
   RunOptions options;
   options.output_directory = out;
+  options.overwrite = overwrite;
   spdlog::info("running '{}' ({}-D, {} s) into {}", sim->title, sim->dimension(),
                sim->time.duration, out.empty() ? sim->output.directory : out);
   const RunSummary s = sim->run(options);

@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "support.hpp"
+#include "tsuchi/output.hpp"
 
 namespace {
 
@@ -138,6 +139,91 @@ TEST(Output, ReactionsAreIntervalMeans) {
               impulse.back());
   EXPECT_GE(rows, 10);
   EXPECT_LE(worst, 1e-8 * impulse.back());  // the CSV's 10 significant digits
+}
+
+// Issue 17: a reused output folder kept the snapshots of the earlier run silently (61 after a
+// second run, which the plot scripts then read). A second run into it is refused; with
+// overwrite the earlier run's files go first, and nothing else in the folder is touched.
+TEST(Output, ASecondRunIntoAUsedFolderIsRefusedUnlessOverwrite) {
+  const std::string dir = test::temporary_directory("output_reused");
+  auto run = [&](bool overwrite) {
+    YAML::Node s = test::read_yaml("share/scenarios/verification/vibrating_bar.yaml");
+    s["time"]["duration"] = 0.2;
+    s["output"]["field_interval"] = 0.1;
+    Registry registry;
+    auto sim = test::load(s, "verification/vibrating_bar.yaml", registry);
+    RunOptions options = test::quiet_run(dir);
+    options.overwrite = overwrite;
+    test::as<2>(*sim).run(options);
+  };
+  run(false);
+  ASSERT_TRUE(fs::exists(dir + "/fields_000002.h5"));
+  std::ofstream(dir + "/fields_000061.h5") << "stale";      // an earlier, longer run's
+  std::ofstream(dir + "/series.csv.tmp") << "half";         // and a killed one's
+  std::ofstream(dir + "/notes.txt") << "the user's notes";  // not a run's file
+  try {
+    run(false);
+    ADD_FAILURE() << "a second run into a used folder was not refused";
+  } catch (const InputError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("already holds a run's output"), std::string::npos) << m;
+    EXPECT_NE(m.find("--overwrite"), std::string::npos) << m;
+  }
+  EXPECT_TRUE(fs::exists(dir + "/fields_000061.h5"));  // refused: nothing removed
+  run(true);
+  EXPECT_FALSE(fs::exists(dir + "/fields_000061.h5"));
+  EXPECT_FALSE(fs::exists(dir + "/series.csv.tmp"));
+  EXPECT_TRUE(fs::exists(dir + "/fields_000002.h5"));
+  EXPECT_TRUE(fs::exists(dir + "/notes.txt"));
+}
+
+std::string contents(const std::string& path) {
+  std::ifstream in(path);
+  return std::string(std::istreambuf_iterator<char>(in), {});
+}
+
+// Issue 17: a link planted at a temporary name (series.csv.tmp, fields_000000.h5.tmp) made
+// the run overwrite its target. Temporary files are created anew (O_EXCL | O_NOFOLLOW, HDF5
+// with H5F_ACC_EXCL): the link is replaced, its target untouched.
+TEST(Output, ALinkPlantedAtATemporaryNameIsNotFollowed) {
+  const std::string dir = test::temporary_directory("output_planted_links");
+  const std::string victim = dir + "/../output_planted_links_victim";
+  std::ofstream(victim) << "precious";
+  fs::create_symlink(victim, dir + "/series.csv.tmp");
+  write_file_atomically(dir + "/series.csv", "time,step\n");
+  EXPECT_EQ(contents(victim), "precious");
+  EXPECT_EQ(contents(dir + "/series.csv"), "time,step\n");
+  EXPECT_FALSE(fs::exists(fs::symlink_status(dir + "/series.csv.tmp")));
+
+  YAML::Node s = test::read_yaml("share/scenarios/verification/vibrating_bar.yaml");
+  Registry registry;
+  auto sim = test::load(s, "verification/vibrating_bar.yaml", registry);
+  const std::string out = test::temporary_directory("output_planted_h5");
+  OutputWriter<2> writer(out, test::as<2>(*sim).solver);
+  fs::create_symlink(victim, out + "/fields_000000.h5.tmp");
+  writer.write_fields(test::as<2>(*sim).solver);
+  EXPECT_EQ(contents(victim), "precious");
+  EXPECT_GT(H5Fis_hdf5((out + "/fields_000000.h5").c_str()), 0);
+  EXPECT_FALSE(fs::exists(fs::symlink_status(out + "/fields_000000.h5.tmp")));
+  fs::remove(victim);
+}
+
+// The app: a second `tsuchi run` into the same --out exits 2 saying what to do; --overwrite
+// runs.
+TEST(Output, TheAppRefusesAUsedFolderAndOverwriteReplacesIt) {
+  const std::string dir = test::temporary_directory("output_app_reused");
+  std::ofstream(dir + "/case.yaml") << "tsuchi: 1\ndimension: 2\n"
+                                       "grid: {origin: [0, 0], extent: [1, 1], cell_size: 0.25}\n"
+                                       "shape_function: linear\n"
+                                    << test::kBlockOnFloor;
+  const std::string run = "run " + dir + "/case.yaml --quiet --out " + dir + "/out";
+  EXPECT_EQ(test::run_app(run).exit_code, 0);
+  const auto again = test::run_app(run);
+  EXPECT_EQ(again.exit_code, 2) << again.output;
+  EXPECT_NE(again.output.find("give --overwrite to replace them"), std::string::npos)
+      << again.output;
+  const auto replaced = test::run_app(run + " --overwrite");
+  EXPECT_EQ(replaced.exit_code, 0) << replaced.output;
 }
 
 }  // namespace

@@ -1,13 +1,17 @@
 #include "tsuchi/output.hpp"
 
+#include <fcntl.h>
 #include <hdf5.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <iomanip>
 #include <sstream>
 
@@ -17,18 +21,91 @@ namespace tsuchi {
 
 namespace fs = std::filesystem;
 
-void write_file_atomically(const std::string& path, const std::string& text) {
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) throw RunError("cannot write " + tmp);
-    out << text;
-    out.flush();
-    if (!out) throw RunError("writing " + tmp + " failed (disk full?)");
-  }
+namespace {
+
+// Create `tmp` anew (O_CREAT | O_EXCL | O_NOFOLLOW): whatever is at that name already, a
+// leftover of a killed run or a planted link, is unlinked (the link itself, never its target)
+// and the file made fresh; `create` returns a handle or a negative value with errno set.
+template <class Create>
+auto create_exclusive(const std::string& tmp, Create create) {
+  auto handle = create();
+  if (handle < 0 && errno == EEXIST && ::unlink(tmp.c_str()) == 0) handle = create();
+  if (handle < 0)
+    throw RunError("cannot create " + tmp + ": " + std::strerror(errno) +
+                   " (check the output folder's permissions and free space)");
+  return handle;
+}
+
+void rename_into_place(const std::string& tmp, const std::string& path) {
   std::error_code ec;
   fs::rename(tmp, path, ec);
   if (ec) throw RunError("cannot rename " + tmp + " to " + path + ": " + ec.message());
+}
+
+// The files a run writes into its output folder, and their temporary names.
+bool is_run_output(std::string name) {
+  if (name.size() > 4 && name.compare(name.size() - 4, 4, ".tmp") == 0)
+    name.resize(name.size() - 4);
+  if (name == "series.csv" || name == "reactions.csv" || name == "fields.xdmf") return true;
+  return name.size() > 10 && name.compare(0, 7, "fields_") == 0 &&
+         name.compare(name.size() - 3, 3, ".h5") == 0;
+}
+
+}  // namespace
+
+void write_file_atomically(const std::string& path, const std::string& text) {
+  const std::string tmp = path + ".tmp";
+  const int fd = create_exclusive(tmp, [&] {
+    return ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_NOFOLLOW | O_CLOEXEC, 0644);
+  });
+  const char* data = text.data();
+  std::size_t left = text.size();
+  while (left > 0) {
+    const ssize_t n = ::write(fd, data, left);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) {
+      const std::string why = std::strerror(errno);
+      ::close(fd);
+      throw RunError("writing " + tmp + " failed: " + why + " (disk full?)");
+    }
+    data += n;
+    left -= static_cast<std::size_t>(n);
+  }
+  if (::close(fd) != 0)
+    throw RunError("writing " + tmp + " failed: " + std::strerror(errno) + " (disk full?)");
+  rename_into_place(tmp, path);
+}
+
+void prepare_output_directory(const std::string& directory, bool overwrite) {
+  std::error_code ec;
+  fs::create_directories(directory, ec);
+  if (ec) throw InputError("cannot create output directory " + directory + ": " + ec.message());
+  if (!fs::is_directory(directory, ec))
+    throw InputError("the output directory " + directory +
+                     " is a file, not a folder; give another --out DIR");
+  std::vector<fs::path> found;
+  std::size_t fields = 0, temporary = 0;
+  for (const fs::directory_entry& e : fs::directory_iterator(directory, ec)) {
+    const std::string name = e.path().filename().string();
+    if (!is_run_output(name)) continue;
+    found.push_back(e.path());
+    fields += name.compare(0, 7, "fields_") == 0;
+    temporary += name.size() > 4 && name.compare(name.size() - 4, 4, ".tmp") == 0;
+  }
+  if (ec) throw InputError("cannot list the output directory " + directory + ": " + ec.message());
+  if (found.empty()) return;
+  if (!overwrite)
+    throw InputError("the output directory " + directory + " already holds a run's output (" +
+                     std::to_string(found.size()) + " files: " + std::to_string(fields) +
+                     " fields_*.h5, " + std::to_string(temporary) +
+                     " *.tmp of a stopped run); give --overwrite to replace them, or another "
+                     "--out DIR");
+  for (const fs::path& p : found) {
+    fs::remove(p, ec);  // a link is removed itself, never what it points to
+    if (ec)
+      throw InputError("cannot remove " + p.string() +
+                       " from the output directory: " + ec.message());
+  }
 }
 
 template <int Dim>
@@ -53,9 +130,14 @@ const char* const kVoigtNames[kVoigt] = {"xx", "yy", "zz", "yz", "xz", "xy"};
 
 class H5File {
  public:
+  // A new file (H5F_ACC_EXCL: never through a link or over a file already there).
   explicit H5File(const std::string& path) {
-    id_ = H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
-    if (id_ < 0) throw RunError("cannot create HDF5 file " + path);
+    id_ = create_exclusive(path, [&] {
+      errno = 0;
+      const hid_t id = H5Fcreate(path.c_str(), H5F_ACC_EXCL, H5P_DEFAULT, H5P_DEFAULT);
+      if (id < 0 && errno == 0) errno = EEXIST;  // HDF5 may not leave open()'s errno
+      return id;
+    });
   }
   ~H5File() {
     if (id_ >= 0) H5Fclose(id_);
@@ -111,12 +193,9 @@ void append_csv_row(std::string& text, const std::vector<double>& row) {
 }  // namespace
 
 template <int Dim>
-OutputWriter<Dim>::OutputWriter(std::string directory, const Solver<Dim>& solver)
+OutputWriter<Dim>::OutputWriter(std::string directory, const Solver<Dim>& solver, bool overwrite)
     : directory_(std::move(directory)) {
-  std::error_code ec;
-  fs::create_directories(directory_, ec);
-  if (ec) throw InputError("cannot create output directory " + directory_ + ": " + ec.message());
-  (void)solver;
+  prepare_output_directory(directory_, overwrite);
   for (std::size_t m = 0; m < solver.materials.size(); ++m)
     for (const auto& v : solver.materials[m].law->state_variables())
       if (std::find(state_names_.begin(), state_names_.end(), v.name) == state_names_.end())
@@ -186,9 +265,7 @@ void OutputWriter<Dim>::write_fields(const Solver<Dim>& solver) {
     }
     file.close();
   }
-  std::error_code ec;
-  fs::rename(path + ".tmp", path, ec);
-  if (ec) throw RunError("cannot rename " + path + ".tmp: " + ec.message());
+  rename_into_place(path + ".tmp", path);
   snapshots_.push_back({name, solver.time, solver.step, n});
 
   // XDMF index over every snapshot written so far: this one's entry formatted and kept.

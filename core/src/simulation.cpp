@@ -29,7 +29,8 @@ RunSummary SimulationOf<Dim>::run(const RunOptions& options,
   solver.initialize();
   std::unique_ptr<OutputWriter<Dim>> writer;
   if (options.write_output)
-    writer = std::make_unique<OutputWriter<Dim>>(summary.output_directory, solver);
+    writer =
+        std::make_unique<OutputWriter<Dim>>(summary.output_directory, solver, options.overwrite);
 
   // Events are compared with a tolerance of a millionth of a step so that round-off in the
   // accumulated time never skips or doubles one.

@@ -195,7 +195,7 @@ def run_all(tsuchi, runs, jobs):
         while pending and len(running) < jobs:
             name, scenario, out = pending.pop(0)
             log = open(out.rstrip("/") + ".log", "w")
-            p = subprocess.Popen([tsuchi, "run", scenario, "--out", out, "--quiet"], stdout=log,
+            p = subprocess.Popen([tsuchi, "run", scenario, "--out", out, "--quiet", "--overwrite"], stdout=log,
                                  stderr=subprocess.STDOUT, env=env)
             running.append((name, out, p, time.time()))
         time.sleep(0.2)

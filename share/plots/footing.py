@@ -50,7 +50,7 @@ def run(tsuchi, out, cells, shape, volumetric):
     with open(scenario, "w") as f:
         yaml.safe_dump(s, f)
     folder = os.path.join(out, name)
-    done = subprocess.run([tsuchi, "run", scenario, "--out", folder, "--quiet"],
+    done = subprocess.run([tsuchi, "run", scenario, "--out", folder, "--quiet", "--overwrite"],
                           capture_output=True, text=True)
     r = {k: np.array(v) for k, v in read_csv(os.path.join(folder, "reactions.csv")).items()}
     series = read_csv(os.path.join(folder, "series.csv"))

@@ -31,7 +31,7 @@ def run_variant(tsuchi, work, name, base, edit):
     with open(path, "w") as f:
         yaml.safe_dump(s, f, sort_keys=False)
     out = os.path.join(work, name)
-    r = subprocess.run([tsuchi, "run", path, "--out", out, "--quiet"], capture_output=True, text=True)
+    r = subprocess.run([tsuchi, "run", path, "--out", out, "--quiet", "--overwrite"], capture_output=True, text=True)
     return out, r.returncode, r.stderr.strip()
 
 

@@ -9,7 +9,7 @@ cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DTSUCHI_WERROR=ON -DTSUCHI_BUILD
 cmake --build build -j "$(nproc)"
 out=results/direct_shear_30x20
 scenario=share/scenarios/direct_shear/model_30x20.yaml
-build/bin/tsuchi run "$scenario" --out "$out"
+build/bin/tsuchi run "$scenario" --out "$out" --overwrite  # a rerun replaces the last
 /usr/bin/python3 share/plots/direct_shear.py model "$out" "$scenario"
 /usr/bin/python3 share/plots/plot_run.py "$out"
 echo "main job done: $out/shear_stress_time.png (seed fig. 2.2.1-5), $out/shear_stress_displacement.png"

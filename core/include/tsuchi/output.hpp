@@ -24,8 +24,9 @@ GlobalQuantities<Dim> global_quantities(const Particles<Dim>& particles);
 template <int Dim>
 class OutputWriter {
  public:
-  // Creates the directory. Nothing is written until the first call below.
-  OutputWriter(std::string directory, const Solver<Dim>& solver);
+  // Prepares the directory (prepare_output_directory). Nothing is written until the first
+  // call below.
+  OutputWriter(std::string directory, const Solver<Dim>& solver, bool overwrite = false);
   void write_fields(const Solver<Dim>& solver);              // fields_NNNNNN.h5 and fields.xdmf
   void record_series(const Solver<Dim>& solver, double dt);  // one row, kept in memory
   // Add the last step's reaction forces times dt (call after every step): the rows of
@@ -56,7 +57,13 @@ class OutputWriter {
   double seconds_writing_ = 0.0;
 };
 
-// Write `text` to `path` through a temporary file and a rename.
+// Write `text` to `path` through a temporary file (path.tmp, created with O_EXCL | O_NOFOLLOW:
+// never through a link) and a rename.
 void write_file_atomically(const std::string& path, const std::string& text);
+
+// Create the output directory, or find in it the files of an earlier run (series.csv,
+// reactions.csv, fields.xdmf, fields_*.h5, and their *.tmp left by a stopped run): an
+// InputError saying so unless `overwrite`, which removes them (and nothing else) first.
+void prepare_output_directory(const std::string& directory, bool overwrite);
 
 }  // namespace tsuchi

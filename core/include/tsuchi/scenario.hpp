@@ -36,6 +36,7 @@ struct OutputSettings {
 
 struct RunOptions {
   std::string output_directory;  // overrides output.directory when not empty
+  bool overwrite = false;        // replace an earlier run's files there (else refused)
   bool progress = true;          // a progress line on long runs
   bool write_output = true;
 };
