@@ -56,6 +56,28 @@ TEST(Scenario, OutOfRangeParameterNamesTheRange) {
   EXPECT_NE(e.find("[-0.999, 0.5)"), std::string::npos) << e;
 }
 
+// Issue 17: a condition named with a comma or a newline broke the header of reactions.csv,
+// and a 1 MB plugin name was echoed whole. Names are refused where they are given, briefly.
+TEST(Scenario, NamesThatWouldBreakTheCsvColumnsAreRefused) {
+  const std::string comma = error_of(replace(kGood, "{type: velocity, face: y_min",
+                                             "{name: \"floor,left\", type: velocity, face: y_min"));
+  EXPECT_NE(comma.find("case.yaml:8:"), std::string::npos) << comma;
+  EXPECT_NE(comma.find("comma"), std::string::npos) << comma;
+  const std::string newline = error_of(replace(kGood, "{type: velocity, face: y_min",
+                                               "{name: \"a\\nb\", type: velocity, face: y_min"));
+  EXPECT_NE(newline.find("control character"), std::string::npos) << newline;
+  const std::string quote = error_of(replace(kGood, "{name: soil,", "{name: 'so\"il',"));
+  EXPECT_NE(quote.find("double quote"), std::string::npos) << quote;
+  const std::string long_name =
+      error_of(replace(kGood, "{type: velocity, face: y_min",
+                       "{name: " + std::string(1000000, 'x') + ", type: velocity, face: y_min"));
+  EXPECT_NE(long_name.find("1000000 characters"), std::string::npos) << long_name.substr(0, 300);
+  EXPECT_LT(long_name.size(), 400u);
+  EXPECT_EQ(error_of(replace(kGood, "{type: velocity, face: y_min",
+                             "{name: floor_1.left-side, type: velocity, face: y_min")),
+            "(no error)");
+}
+
 // Issue 17: integers beyond an int were cut to their low 32 bits before their range check
 // (state_variables: 4294967297 became 1, an element test's steps: 4294967346 ran 50 steps).
 TEST(Scenario, IntegersBeyondAnIntAreRefusedNotTruncated) {

@@ -306,7 +306,7 @@ class Builder {
     for (std::size_t i = 0; i < list.size(); ++i) {
       MapReader m(list[i], file_, "materials[" + std::to_string(i) + "]");
       MaterialSpec spec;
-      spec.name = m.string("name");
+      spec.name = m.name("name");
       for (const auto& other : materials)
         if (other.name == spec.name)
           m.fail("name", "material '" + spec.name + "' is defined twice");
@@ -339,7 +339,7 @@ class Builder {
       MapReader b(list[i], file_, context);
       BodySpec<Dim> body;
       body.where = b.where();
-      body.name = b.string("name", "body" + std::to_string(i));
+      body.name = b.name("name", "body" + std::to_string(i));
       const std::string material = b.string("material");
       std::vector<std::string> names;
       for (const auto& m : materials) names.push_back(m.name);
@@ -357,7 +357,7 @@ class Builder {
       if (per_cell < 1 || per_cell > 16)
         b.fail("particles_per_cell", "must be 1 to 16 (particles per cell in each direction)");
       body.particles_per_cell = static_cast<int>(per_cell);
-      if (b.has("velocity_field")) body.velocity_field = b.string("velocity_field");
+      if (b.has("velocity_field")) body.velocity_field = b.name("velocity_field");
       read_region<Dim>(b, body.region);
       read_velocity<Dim>(b, body);
       read_initial_stress<Dim>(b, body, materials[body.material]);
@@ -644,7 +644,7 @@ class Builder {
         const std::string context = prefix + "conditions[" + std::to_string(i) + "]";
         std::unique_ptr<MapReader> block;
         const PluginEntry& e = plugin_block(list[i], PluginKind::condition, context, block);
-        const std::string name = block->string("name", e.name + std::to_string(i));
+        const std::string name = block->name("name", e.name + std::to_string(i));
         for (const auto& other : solver.conditions)
           if (other.name == name)
             block->fail("name", "condition name '" + name + "' is used twice");
@@ -698,7 +698,7 @@ class Builder {
       const std::string context = "stages[" + std::to_string(i) + "]";
       MapReader stage(list[i], file_, context);
       StageSettings st;
-      st.name = stage.string("name", "stage" + std::to_string(i));
+      st.name = stage.name("name", "stage" + std::to_string(i));
       for (const auto& other : stages)
         if (other.name == st.name) stage.fail("name", "stage name '" + st.name + "' is used twice");
       st.duration = stage.real("duration");

@@ -179,6 +179,41 @@ std::string MapReader::string(const std::string& key, const std::string& fallbac
   return has(key) ? string(key) : (used_.insert(key), resolved_[key] = fallback, fallback);
 }
 
+namespace {
+// What is wrong with `name` as a name, or "".
+std::string name_problem(const std::string& name) {
+  constexpr std::size_t kLongest = 100;
+  if (name.empty()) return "a name must not be empty";
+  if (name.size() > kLongest)
+    return "a name of " + std::to_string(name.size()) + " characters ('" + name.substr(0, 20) +
+           "...'); give at most " + std::to_string(kLongest);
+  for (const char c : name) {
+    const auto u = static_cast<unsigned char>(c);
+    if (c == ',' || c == '"' || u < 0x20 || u == 0x7f)
+      return "the name '" + (u < 0x20 || u == 0x7f ? std::string("...") : name) + "' has a " +
+             (c == ','   ? std::string("comma")
+              : c == '"' ? "double quote"
+                         : "control character") +
+             ", which would break the column names of reactions.csv; use letters, digits, "
+             "'_', '-' or '.'";
+  }
+  if (name.front() == ' ' || name.back() == ' ')
+    return "the name '" + name + "' starts or ends with a space; remove it";
+  return "";
+}
+}  // namespace
+
+std::string MapReader::name(const std::string& key) {
+  const std::string v = string(key);
+  const std::string problem = name_problem(v);
+  if (!problem.empty()) fail(key, problem);
+  return v;
+}
+
+std::string MapReader::name(const std::string& key, const std::string& fallback) {
+  return has(key) ? name(key) : string(key, fallback);
+}
+
 std::string MapReader::choice(const std::string& key, const std::vector<std::string>& allowed,
                               const std::string& fallback) {
   const std::string v = string(key, fallback);

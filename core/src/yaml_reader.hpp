@@ -36,6 +36,11 @@ class MapReader {
   std::string string(const std::string& key, const std::string& fallback);
   std::string choice(const std::string& key, const std::vector<std::string>& allowed,
                      const std::string& fallback);
+  // A name (of a material, body, condition, stage or velocity field): 1 to 100 characters,
+  // none of them a comma, a double quote or a control character (names head the columns of
+  // reactions.csv and appear in messages), no space at either end.
+  std::string name(const std::string& key);
+  std::string name(const std::string& key, const std::string& fallback);
   std::vector<double> reals(const std::string& key, std::size_t length);  // 0 = any
   std::vector<std::string> strings(const std::string& key);               // optional, [] default
   YAML::Node node(const std::string& key);                                // required
