@@ -5,6 +5,8 @@
 #include <sys/wait.h>
 
 #include <cerrno>
+#include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <iostream>
@@ -25,9 +27,10 @@ using namespace tsuchi;
 
 constexpr const char* kUsage =
     "usage: tsuchi <command> [options]\n"
-    "  run FILE [--out DIR] [--overwrite] [--quiet]\n"
+    "  run FILE [--out DIR] [--overwrite] [--max-steps N] [--quiet]\n"
     "                                   run a scenario, writing HDF5/XDMF fields and CSV series\n"
-    "                                   (--overwrite: replace an earlier run's files in DIR)\n"
+    "                                   (--overwrite: replace an earlier run's files in DIR;\n"
+    "                                   --max-steps: default 1e8)\n"
     "  check FILE                       validate a scenario and print it with every default\n"
     "  plugins [--json | --markdown]    list the plugins found, their files and parameters\n"
     "  element-test FILE [--out DIR] [--no-plot]\n"
@@ -41,9 +44,25 @@ struct UsageError : InputError {
   using InputError::InputError;
 };
 
+// A positive whole number of at most 1e15 given for `option` (100000 or 1e5).
+Index parse_count(const std::string& text, const std::string& option) {
+  std::size_t used = 0;
+  double n = 0.0;
+  try {
+    n = std::stod(text, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used != text.size() || !(n >= 1.0 && n <= 1e15) || n != std::floor(n))
+    throw UsageError(option + " takes a whole number from 1 to 1e15, not '" + text.substr(0, 40) +
+                     "'");
+  return static_cast<Index>(n);
+}
+
 int run(const std::vector<std::string>& args) {
   std::string file, out;
   bool quiet = false, overwrite = false;
+  Index max_steps = kDefaultMaxSteps;
   for (std::size_t i = 0; i < args.size(); ++i) {
     if (args[i] == "--out" && i + 1 < args.size())
       out = args[++i];
@@ -51,6 +70,8 @@ int run(const std::vector<std::string>& args) {
       quiet = true;
     else if (args[i] == "--overwrite")
       overwrite = true;
+    else if (args[i] == "--max-steps" && i + 1 < args.size())
+      max_steps = parse_count(args[++i], "--max-steps");
     else if (!args[i].empty() && args[i][0] == '-')
       throw UsageError("unknown option " + args[i] + " for run");
     else if (file.empty())
@@ -65,6 +86,7 @@ int run(const std::vector<std::string>& args) {
   RunOptions options;
   options.output_directory = out;
   options.overwrite = overwrite;
+  options.max_steps = max_steps;
   spdlog::info("running '{}' ({}-D, {} s) into {}", sim->title, sim->dimension(),
                sim->time.duration, out.empty() ? sim->output.directory : out);
   const RunSummary s = sim->run(options);
@@ -135,6 +157,14 @@ int check(const std::vector<std::string>& args) {
   auto sim = load_scenario(args[0], registry);
   std::cout << "# " << args[0] << ": valid. The scenario with every default filled in:\n"
             << sim->resolved_yaml;
+  const double steps = sim->estimated_steps();
+  if (std::isfinite(steps)) {
+    std::printf("# about %.3g steps (first time step %.3g s over %.6g s)\n", steps,
+                sim->estimated_dt, sim->time.duration);
+    if (steps > static_cast<double>(kDefaultMaxSteps))
+      std::printf("# warning: %s\n",
+                  step_limit_text(sim->time.duration, sim->estimated_dt, kDefaultMaxSteps).c_str());
+  }
   return 0;
 }
 

@@ -78,6 +78,51 @@ TEST(Scenario, NamesThatWouldBreakTheCsvColumnsAreRefused) {
             "(no error)");
 }
 
+// Issue 17: `time: {dt: 1e-300}` passed `check` and the run never ended (its ETA a 300-digit
+// number). The run is refused before it starts when its first time step says it would take
+// more than the limit of steps, and stopped when it reaches the limit anyway.
+TEST(Scenario, ARunThatWouldNeverEndIsRefusedBeforeItStarts) {
+  Registry registry;
+  auto sim = load_scenario_text(
+      replace(kGood, "time: {duration: 0.01}", "time: {duration: 1, dt: 1.0e-300}"), "case.yaml",
+      registry);
+  EXPECT_DOUBLE_EQ(sim->estimated_steps(), 1e300);
+  try {
+    sim->run(test::quiet_run());
+    ADD_FAILURE() << "no error";
+  } catch (const InputError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("about 1e+300 steps"), std::string::npos) << m;
+    EXPECT_NE(m.find("--max-steps"), std::string::npos) << m;
+  }
+  // the estimate of a Courant run: C h / sqrt(M / rho), M = E (1 - nu) / ((1 + nu)(1 - 2 nu))
+  Registry again;
+  auto courant = load_scenario_text(kGood, "case.yaml", again);
+  const double c = std::sqrt(1.0e7 * 0.7 / (1.3 * 0.4) / 1800.0);
+  EXPECT_NEAR(courant->estimated_dt, 0.5 * 0.1 / c, 1e-12 * courant->estimated_dt);
+}
+
+TEST(Scenario, ARunIsStoppedAtTheMostStepsAllowed) {
+  // two stages of 1.5 steps each: 3 steps estimated, 4 taken (each stage's last one cut short)
+  const std::string staged = replace(kGood, "time: {duration: 0.01}",
+                                     "time: {dt: 0.001}\nstages:\n  - {name: a, duration: 0.0015}\n"
+                                     "  - {name: b, duration: 0.0015}");
+  auto run = [&](Index max_steps) {
+    Registry registry;
+    auto sim = load_scenario_text(staged, "case.yaml", registry);
+    RunOptions options = test::quiet_run();
+    options.max_steps = max_steps;
+    return sim->run(options).steps;
+  };
+  try {
+    run(3);
+    ADD_FAILURE() << "no error";
+  } catch (const RunError& e) {
+    EXPECT_NE(std::string(e.what()).find("stopped after 3 steps"), std::string::npos) << e.what();
+  }
+  EXPECT_EQ(run(4), 4);
+}
+
 // Issue 17: integers beyond an int were cut to their low 32 bits before their range check
 // (state_variables: 4294967297 became 1, an element test's steps: 4294967346 ran 50 steps).
 TEST(Scenario, IntegersBeyondAnIntAreRefusedNotTruncated) {

@@ -163,6 +163,7 @@ class Builder {
     read_time(top, sim->time);
     solver.courant = sim->time.courant;
     solver.fixed_dt = sim->time.dt;
+    sim->estimated_dt = estimated_time_step(solver, materials);
     read_output(top, sim->output, sim->time);
     top.finish({"tsuchi", "title", "dimension", "plugin_path", "scheme", "volumetric_strain",
                 "grid", "shape_function", "materials", "bodies", "conditions", "stages", "time",
@@ -171,6 +172,20 @@ class Builder {
     out << top.resolved();
     sim->resolved_yaml = std::string(out.c_str()) + "\n";
     return sim;
+  }
+
+  // The run's first time step, estimated without building its arrays: time.dt, or
+  // C h_min / max over the materials of sqrt(M0 / rho) (the particles' initial speeds, which
+  // the run adds to the wave speed, left out).
+  template <int Dim>
+  static double estimated_time_step(const Solver<Dim>& solver,
+                                    const std::vector<MaterialSpec>& materials) {
+    if (solver.fixed_dt > 0.0) return solver.fixed_dt;
+    double speed = 0.0;
+    for (std::size_t m = 0; m < materials.size() && m < solver.materials.size(); ++m)
+      speed = std::max(
+          speed, std::sqrt(solver.materials[m].law->initial_wave_modulus() / materials[m].density));
+    return speed > 0.0 ? solver.courant * solver.grid.geometry.smallest_cell_size() / speed : NAN;
   }
 
   Scheme read_scheme(MapReader& top) {

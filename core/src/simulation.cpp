@@ -4,6 +4,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <memory>
 
 #include "tsuchi/error.hpp"
@@ -11,6 +12,16 @@
 #include "tsuchi/scenario.hpp"
 
 namespace tsuchi {
+
+std::string step_limit_text(double duration, double dt, Index max_steps) {
+  char text[400];
+  std::snprintf(text, sizeof text,
+                "the run would take about %.3g steps (dt = %.3g s over %.6g s), more than the "
+                "limit of %lld: check time.dt (or time.courant) and grid.cell_size, or give "
+                "--max-steps N to allow more",
+                duration / dt, dt, duration, static_cast<long long>(max_steps));
+  return text;
+}
 
 template <int Dim>
 RunSummary SimulationOf<Dim>::run(const RunOptions& options) {
@@ -27,6 +38,9 @@ RunSummary SimulationOf<Dim>::run(const RunOptions& options,
   summary.output_directory =
       options.output_directory.empty() ? output.directory : options.output_directory;
   solver.initialize();
+  const double first_dt = solver.time_step();
+  if (time.duration / first_dt > static_cast<double>(options.max_steps))
+    throw InputError(step_limit_text(time.duration, first_dt, options.max_steps));
   std::unique_ptr<OutputWriter<Dim>> writer;
   if (options.write_output)
     writer =
@@ -70,6 +84,13 @@ RunSummary SimulationOf<Dim>::run(const RunOptions& options,
         if (solver.time + dt == solver.time)
           throw RunError("the time step " + std::to_string(dt) +
                          " s is too small to advance t = " + std::to_string(solver.time) + " s");
+        if (solver.step >= options.max_steps)
+          throw RunError(
+              "stopped after " + std::to_string(solver.step) +
+              " steps, the most allowed (--max-steps), at t = " + std::to_string(solver.time) +
+              " s of " + std::to_string(planned_end) + " s with dt = " + std::to_string(dt) +
+              " s; the time step fell as the run went (a stiffening law or fast "
+              "particles): check the model, or raise --max-steps");
         fields_current = false;  // the state changes from here on, even if the step fails
         series_current = false;
         solver.advance(dt);

@@ -34,10 +34,15 @@ struct OutputSettings {
   double series_interval = 0.0;  // [s] between rows of the CSV time series; 0 = every step
 };
 
+inline constexpr Index kDefaultMaxSteps = 100000000;  // 1e8
+
 struct RunOptions {
   std::string output_directory;  // overrides output.directory when not empty
   bool overwrite = false;        // replace an earlier run's files there (else refused)
-  bool progress = true;          // a progress line on long runs
+  // The most steps a run may take: refused before it starts when its first time step says it
+  // would take more, stopped (a RunError, output written) when it reaches them.
+  Index max_steps = kDefaultMaxSteps;
+  bool progress = true;  // a progress line on long runs
   bool write_output = true;
 };
 
@@ -62,6 +67,10 @@ class Simulation {
   std::string resolved_yaml;  // the scenario with every default filled in
   TimeSettings time;
   OutputSettings output;
+  double estimated_dt = 0.0;  // the first time step, estimated at load [s] (NaN: unknown)
+  // duration / estimated_dt: about how many steps the run takes (a courant run's time step
+  // changes as the stiffness and the speeds do).
+  double estimated_steps() const { return time.duration / estimated_dt; }
 };
 
 template <int Dim>
@@ -75,6 +84,9 @@ class SimulationOf : public Simulation {
 
   Solver<Dim> solver;
 };
+
+// What `run` says when a run would take more than `max_steps` steps of `dt` over `duration`.
+std::string step_limit_text(double duration, double dt, Index max_steps);
 
 // Read, validate and build. Plugins are loaded from the scenario's plugin_path, then
 // TSUCHI_PLUGIN_PATH, then the build/install plugin directory. Throws InputError.
