@@ -123,6 +123,34 @@ TEST(Scenario, ARunIsStoppedAtTheMostStepsAllowed) {
   EXPECT_EQ(run(4), 4);
 }
 
+// Issue 17: `check` passed what `run` refused. B-splines on a one-cell grid: run exited 2
+// without file:line:col; a body velocity of 1e300: run exited 3 ("wave speed is inf"); a body
+// partly outside the grid: clipped silently, then it left the grid.
+TEST(Scenario, WhatARunWouldRefuseIsRefusedAtLoad) {
+  const std::string one_cell = error_of(
+      replace(replace(kGood, "extent: [1, 1], cell_size: 0.1", "extent: [0.1, 1], cell_size: 0.1"),
+              "tsuchi: 1\n", "tsuchi: 1\nshape_function: bspline\n"));
+  EXPECT_NE(one_cell.find("case.yaml:2:17"), std::string::npos) << one_cell;
+  EXPECT_NE(one_cell.find("needs at least 2 cells"), std::string::npos) << one_cell;
+
+  const std::string outside = error_of(replace(kGood, "max: [0.8, 0.6]", "max: [0.8, 1.3]"));
+  EXPECT_NE(outside.find("case.yaml:6:5"), std::string::npos) << outside;
+  EXPECT_NE(outside.find("reaches beyond the grid in y"), std::string::npos) << outside;
+
+  Registry registry;
+  auto fast =
+      load_scenario_text(replace(kGood, "box: {min: [0.2, 0.2], max: [0.8, 0.6]}",
+                                 "box: {min: [0.2, 0.2], max: [0.8, 0.6]}, velocity: [1.0e300, 0]"),
+                         "case.yaml", registry);
+  EXPECT_GT(fast->estimated_steps(), 1e290);  // check says so
+  try {
+    fast->run(test::quiet_run());
+    ADD_FAILURE() << "no error";
+  } catch (const InputError& e) {  // bad input (exit 2), before any step
+    EXPECT_NE(std::string(e.what()).find("--max-steps"), std::string::npos) << e.what();
+  }
+}
+
 // Issue 17: integers beyond an int were cut to their low 32 bits before their range check
 // (state_variables: 4294967297 became 1, an element test's steps: 4294967346 ran 50 steps).
 TEST(Scenario, IntegersBeyondAnIntAreRefusedNotTruncated) {
@@ -189,6 +217,10 @@ TEST(Scenario, OtherMistakes) {
   EXPECT_NE(error_of(replace(kGood, "face: y_min, ", "")).find("either face"), std::string::npos);
   EXPECT_NE(error_of(replace(kGood, "box: {min: [0.2, 0.2], max: [0.8, 0.6]}",
                              "box: {min: [2, 2], max: [3, 3]}"))
+                .find("reaches beyond the grid in x"),
+            std::string::npos);
+  EXPECT_NE(error_of(replace(kGood, "box: {min: [0.2, 0.2], max: [0.8, 0.6]}",
+                             "box: {min: [0.21, 0.21], max: [0.22, 0.22]}"))
                 .find("has no particles"),
             std::string::npos);
   EXPECT_NE(error_of("tsuchi: 1\ngrid: [1, 2\n").find("case.yaml:"), std::string::npos);

@@ -174,17 +174,25 @@ class Builder {
     return sim;
   }
 
-  // The run's first time step, estimated without building its arrays: time.dt, or
-  // C h_min / max over the materials of sqrt(M0 / rho) (the particles' initial speeds, which
-  // the run adds to the wave speed, left out).
+  // The run's first time step, estimated without the solver's arrays: time.dt, or
+  // C h_min / (max over the materials of sqrt(M0 / rho) + the fastest particle's speed).
   template <int Dim>
   static double estimated_time_step(const Solver<Dim>& solver,
                                     const std::vector<MaterialSpec>& materials) {
     if (solver.fixed_dt > 0.0) return solver.fixed_dt;
-    double speed = 0.0;
+    double wave = 0.0, fastest = 0.0;
     for (std::size_t m = 0; m < materials.size() && m < solver.materials.size(); ++m)
-      speed = std::max(
-          speed, std::sqrt(solver.materials[m].law->initial_wave_modulus() / materials[m].density));
+      wave = std::max(
+          wave, std::sqrt(solver.materials[m].law->initial_wave_modulus() / materials[m].density));
+    const Particles<Dim>& P = solver.particles;
+    for (Index p = 0; p < P.count; ++p) {
+      double largest = 0.0, sum = 0.0;  // |v| without overflow for any finite v
+      for (int d = 0; d < Dim; ++d) largest = std::max(largest, std::fabs(P.velocity[p * Dim + d]));
+      for (int d = 0; d < Dim && largest > 0.0; ++d)
+        sum += (P.velocity[p * Dim + d] / largest) * (P.velocity[p * Dim + d] / largest);
+      fastest = std::max(fastest, largest * std::sqrt(sum));
+    }
+    const double speed = wave + fastest;
     return speed > 0.0 ? solver.courant * solver.grid.geometry.smallest_cell_size() / speed : NAN;
   }
 
@@ -304,6 +312,14 @@ class Builder {
     const ParameterSet params =
         read_parameters(*block, e.schema, Dim, "shape function '" + e.name + "'");
     solver.shape = e.template shape_factory<Dim>()(params);
+    for (int d = 0; d < Dim; ++d)
+      if (solver.grid.geometry.cells[d] < solver.shape->support_width() - 1)
+        throw InputError(given ? location_of(given, file_) : top.where(),
+                         "shape function '" + e.name + "' needs at least " +
+                             std::to_string(solver.shape->support_width() - 1) +
+                             " cells in each direction; the grid has " +
+                             std::to_string(solver.grid.geometry.cells[d]) + " in " + axis_name(d) +
+                             ": refine grid.cell_size or use `linear`");
     if (solver.grid.geometry.graded() && !solver.shape->supports_graded_grid())
       throw InputError(given ? location_of(given, file_) : top.where(),
                        "shape function '" + e.name +
@@ -520,7 +536,17 @@ class Builder {
       // region, each cell's own width / n apart (on a graded axis the cells differ).
       std::array<std::vector<double>, Dim> at, spacing;
       Index total = 1;
+      const Vec<Dim> upper = g.upper();
       for (int d = 0; d < Dim; ++d) {
+        const double tol = 1e-9 * g.cell_size;
+        if (body.region.lo[d] < g.origin[d] - tol || body.region.hi[d] > upper[d] + tol)
+          throw InputError(body.where,
+                           "body '" + body.name + "' reaches beyond the grid in " + axis_name(d) +
+                               " (it spans " + std::to_string(body.region.lo[d]) + " to " +
+                               std::to_string(body.region.hi[d]) + " m, the grid " +
+                               std::to_string(g.origin[d]) + " to " + std::to_string(upper[d]) +
+                               " m) and would be cut at its edge; enlarge grid.extent or move "
+                               "the body");
         // clamped to the grid in floating point, before any conversion to int
         const double first = std::floor((body.region.lo[d] - g.origin[d]) / g.cell_size);
         const double last = std::ceil((body.region.hi[d] - g.origin[d]) / g.cell_size);

@@ -37,6 +37,8 @@ RunSummary SimulationOf<Dim>::run(const RunOptions& options,
   RunSummary summary;
   summary.output_directory =
       options.output_directory.empty() ? output.directory : options.output_directory;
+  if (estimated_dt > 0.0 && time.duration / estimated_dt > static_cast<double>(options.max_steps))
+    throw InputError(step_limit_text(time.duration, estimated_dt, options.max_steps));
   solver.initialize();
   const double first_dt = solver.time_step();
   if (time.duration / first_dt > static_cast<double>(options.max_steps))

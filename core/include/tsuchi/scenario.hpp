@@ -67,7 +67,7 @@ class Simulation {
   std::string resolved_yaml;  // the scenario with every default filled in
   TimeSettings time;
   OutputSettings output;
-  double estimated_dt = 0.0;  // the first time step, estimated at load [s] (NaN: unknown)
+  double estimated_dt = 0.0;  // the first time step, estimated at load [s] (0, NaN: unknown)
   // duration / estimated_dt: about how many steps the run takes (a courant run's time step
   // changes as the stiffness and the speeds do).
   double estimated_steps() const { return time.duration / estimated_dt; }
