@@ -197,7 +197,7 @@ TEST(PluginLoading, CheckPrintsTheResolvedScenario) {
   EXPECT_NE(r.output.find("particles_per_cell: 2"), std::string::npos) << r.output;
   r = test::run_app("check " + test::source_path("share/scenarios/no_such_file.yaml"));
   EXPECT_EQ(r.exit_code, 2) << r.output;
-  EXPECT_NE(r.output.find("cannot open scenario file"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("no such file: "), std::string::npos) << r.output;
   r = test::run_app("frobnicate");
   EXPECT_EQ(r.exit_code, 2) << r.output;
 }

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
+#include <functional>
 
 #include "support.hpp"
 #include "tsuchi/element_test.hpp"
@@ -149,6 +150,41 @@ TEST(Scenario, WhatARunWouldRefuseIsRefusedAtLoad) {
   } catch (const InputError& e) {  // bad input (exit 2), before any step
     EXPECT_NE(std::string(e.what()).find("--max-steps"), std::string::npos) << e.what();
   }
+}
+
+// Issue 17: misleading messages. A folder given as the scenario ("must be a YAML mapping") or
+// as an element-test file (exit 3, a libstdc++ message); 10^5-deep nesting ("bad file"); a
+// 10 MB key ("illegal map value"); a 1 MB plugin name echoed whole.
+TEST(Scenario, MessagesSayWhatIsWrong) {
+  const std::string dir = test::temporary_directory("folder_as_file");
+  std::ofstream(dir + "/model.yaml") << kGood;
+  Registry registry;
+  auto error = [](const std::function<void()>& f) {
+    try {
+      f();
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("(no error)");
+  };
+  const std::string folder = error([&] { load_scenario(dir, registry); });
+  EXPECT_NE(folder.find("is a folder, not a scenario file"), std::string::npos) << folder;
+  EXPECT_NE(folder.find("holds model.yaml"), std::string::npos) << folder;
+  const std::string tests = error([&] { run_element_test_file(dir, dir + "/out", registry); });
+  EXPECT_NE(tests.find("is a folder, not an element-test file"), std::string::npos) << tests;
+  const std::string missing = error([&] { load_scenario(dir + "/nothing.yaml", registry); });
+  EXPECT_NE(missing.find("no such file"), std::string::npos) << missing;
+
+  const std::string deep =
+      error_of("tsuchi: 1\ntitle: " + std::string(100000, '[') + std::string(100000, ']') + "\n");
+  EXPECT_NE(deep.find("levels deep"), std::string::npos) << deep.substr(0, 300);
+  const std::string key = error_of("tsuchi: 1\n" + std::string(10000000, 'k') + ": 1\n");
+  EXPECT_NE(key.find("longer than 1024 characters"), std::string::npos) << key.substr(0, 300);
+  const std::string plugin =
+      error_of(replace(kGood, "law: linear_elastic", "law: " + std::string(1000000, 'q')));
+  EXPECT_NE(plugin.find("unknown constitutive law"), std::string::npos) << plugin.substr(0, 300);
+  EXPECT_NE(plugin.find("(1000000 characters)"), std::string::npos) << plugin.substr(0, 300);
+  EXPECT_LT(plugin.size(), 1000u);
 }
 
 // Issue 17: integers beyond an int were cut to their low 32 bits before their range check

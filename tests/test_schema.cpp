@@ -45,4 +45,25 @@ TEST(Expression, EvaluatesAndReportsErrors) {
   EXPECT_THROW(Expression::parse("1 +"), std::invalid_argument);
 }
 
+// Issue 17: a flat sum of 101 terms was "nested too deeply" (the depth counted every term);
+// the depth is how deeply the parser is nested now, bounded for parentheses, signs and powers.
+TEST(Expression, DepthIsNestingNotLength) {
+  std::string flat = "x";
+  for (int k = 0; k < 200; ++k) flat += " + 1";
+  EXPECT_DOUBLE_EQ(Expression::parse(flat)(0.5, 0, 0), 200.5);
+  const std::string nested = std::string(150, '(') + "x" + std::string(150, ')');
+  for (const std::string& deep : {nested, std::string(150, '-') + "x"}) {
+    try {
+      Expression::parse(deep);
+      ADD_FAILURE() << "no error for " << deep;
+    } catch (const std::invalid_argument& err) {
+      const std::string m = err.what();
+      EXPECT_NE(m.find("nested more than 100 deep"), std::string::npos) << m;
+      EXPECT_LT(m.size(), 200u) << m;  // the expression is not echoed whole
+    }
+  }
+  EXPECT_DOUBLE_EQ(Expression::parse(std::string(90, '(') + "x" + std::string(90, ')'))(2, 0, 0),
+                   2.0);
+}
+
 }  // namespace

@@ -254,15 +254,7 @@ std::string number(double v) {
 
 std::vector<std::string> run_element_test_file(const std::string& file, const std::string& out,
                                                Registry& registry) {
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(file);
-  } catch (const YAML::BadFile&) {
-    throw InputError("cannot open element-test file " + file);
-  } catch (const YAML::Exception& e) {
-    throw InputError(SourceLocation{file, e.mark.line + 1, e.mark.column + 1},
-                     "this is not valid YAML: " + e.msg);
-  }
+  const YAML::Node root = parse_yaml(read_input_file(file, "an element-test"), file);
   MapReader top(root, file, "element test");
   if (top.integer("tsuchi") != 1) top.fail("tsuchi", "this Tsuchi reads version 1");
   top.string("title", fs::path(file).stem().string());

@@ -5,6 +5,8 @@
 #include <stdexcept>
 #include <vector>
 
+#include "tsuchi/error.hpp"
+
 namespace tsuchi {
 
 struct Expression::Node {
@@ -67,7 +69,7 @@ class Parser {
 
  private:
   [[noreturn]] void fail(const std::string& what) const {
-    throw std::invalid_argument("column " + std::to_string(i_) + " of expression '" + s_ +
+    throw std::invalid_argument("column " + std::to_string(i_) + " of expression '" + excerpt(s_) +
                                 "': " + what);
   }
   void skip() {
@@ -103,7 +105,20 @@ class Parser {
         return n;
     }
   }
+  // Counts how deeply the parser is nested now (parentheses, signs, powers, arguments): a
+  // flat sum of any length stays at depth 2, and no input recurses without bound.
+  struct Nesting {
+    explicit Nesting(Parser& p) : parser(p) {
+      if (++parser.depth_ > kDeepest)
+        parser.fail("nested more than " + std::to_string(kDeepest) + " deep");
+    }
+    ~Nesting() { --parser.depth_; }
+    Parser& parser;
+  };
+  static constexpr int kDeepest = 100;
+
   NodePtr unary() {
+    const Nesting nesting(*this);
     if (accept('-')) return make(Expression::Node::neg, unary());
     if (accept('+')) return unary();
     return power();
@@ -114,7 +129,6 @@ class Parser {
     return n;
   }
   NodePtr primary() {
-    if (++depth_ > 100) fail("nested too deeply");
     skip();
     if (i_ >= s_.size()) fail("expression ends too early");
     if (accept('(')) {
@@ -177,7 +191,7 @@ class Parser {
 
   const std::string& s_;
   std::size_t i_ = 0;
-  int depth_ = 0;  // primaries entered (bounds the recursion)
+  int depth_ = 0;  // how deeply unary() is nested now (bounds the recursion)
 };
 }  // namespace
 

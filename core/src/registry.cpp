@@ -169,7 +169,7 @@ const PluginEntry& Registry::find(PluginKind kind, const std::string& name,
     names.push_back(e->name);
   }
   std::ostringstream msg;
-  msg << "unknown " << to_string(kind) << " '" << name << "'";
+  msg << "unknown " << to_string(kind) << " '" << excerpt(name) << "'";
   const std::string nearest = nearest_name(name, names);
   if (!nearest.empty()) msg << "; did you mean '" << nearest << "'?";
   msg << " Registered " << to_string(kind) << "s: ";

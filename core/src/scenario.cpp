@@ -809,24 +809,14 @@ class Builder {
 
 std::unique_ptr<Simulation> load_scenario_text(const std::string& text, const std::string& file,
                                                Registry& registry) {
-  YAML::Node root;
-  try {
-    root = YAML::Load(text);
-  } catch (const YAML::Exception& e) {
-    SourceLocation loc{file, e.mark.line + 1, e.mark.column + 1};
-    throw InputError(loc, "this is not valid YAML: " + e.msg);
-  }
+  const YAML::Node root = parse_yaml(text, file);
   if (!root || !root.IsMap())
     throw InputError(file + ": the scenario must be a YAML mapping that starts with 'tsuchi: 1'");
   return Builder(root, file, registry).build();
 }
 
 std::unique_ptr<Simulation> load_scenario(const std::string& file, Registry& registry) {
-  std::ifstream in(file);
-  if (!in) throw InputError("cannot open scenario file " + file);
-  std::stringstream text;
-  text << in.rdbuf();
-  return load_scenario_text(text.str(), file, registry);
+  return load_scenario_text(read_input_file(file, "a scenario"), file, registry);
 }
 
 }  // namespace tsuchi

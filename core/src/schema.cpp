@@ -269,6 +269,7 @@ std::size_t edit_distance(const std::string& a, const std::string& b) {
 }
 
 std::string nearest_name(const std::string& name, const std::vector<std::string>& names) {
+  if (name.size() > 200) return "";  // no name is that long: nothing near (and no long search)
   std::string best;
   std::size_t best_distance = std::string::npos;
   for (const auto& n : names) {

@@ -1,9 +1,14 @@
 #include "yaml_reader.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <limits>
 #include <sstream>
 #include <string>
+
+#include <yaml-cpp/depthguard.h>
 
 namespace tsuchi {
 
@@ -203,6 +208,54 @@ std::string name_problem(const std::string& name) {
 }
 }  // namespace
 
+std::string read_input_file(const std::string& file, const std::string& what) {
+  namespace fs = std::filesystem;
+  constexpr std::uintmax_t kLargest = 16u << 20;  // 16 MB
+  std::error_code ec;
+  if (fs::is_directory(file, ec)) {
+    std::vector<std::string> yaml;
+    for (const auto& e : fs::directory_iterator(file, ec))
+      if (e.path().extension() == ".yaml" || e.path().extension() == ".yml")
+        yaml.push_back(e.path().filename().string());
+    std::sort(yaml.begin(), yaml.end());
+    std::string listed;
+    for (std::size_t i = 0; i < yaml.size() && i < 5; ++i) listed += (i ? ", " : "") + yaml[i];
+    if (yaml.size() > 5) listed += ", ...";
+    throw InputError(file + " is a folder, not " + what + " file; give the YAML file itself" +
+                     (yaml.empty() ? std::string(" (this folder holds none)")
+                                   : " (this folder holds " + listed + ")"));
+  }
+  if (!fs::exists(file, ec))
+    throw InputError("no such file: " + file + " (" + what + " file was expected); check the path");
+  const std::uintmax_t size = fs::file_size(file, ec);
+  if (!ec && size > kLargest)
+    throw InputError(file + " has " + std::to_string(size) + " bytes; " + what +
+                     " files are at most 16 MB (is it the right file?)");
+  std::ifstream in(file, std::ios::binary);
+  if (!in) throw InputError("cannot open " + what + " file " + file + " (check its permissions)");
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+YAML::Node parse_yaml(const std::string& text, const std::string& file) {
+  try {
+    return YAML::Load(text);
+  } catch (const YAML::DeepRecursion& e) {  // yaml-cpp says only "bad file"
+    throw InputError(SourceLocation{file, e.mark.line + 1, e.mark.column + 1},
+                     "this YAML is nested more than " + std::to_string(e.depth()) +
+                         " levels deep; a scenario needs a few");
+  } catch (const YAML::Exception& e) {
+    std::string hint;
+    if (e.msg.find("illegal map value") != std::string::npos)
+      hint =
+          " (a ':' where no value may start, or a key longer than 1024 characters, which YAML "
+          "does not allow)";
+    throw InputError(SourceLocation{file, e.mark.line + 1, e.mark.column + 1},
+                     "this is not valid YAML: " + e.msg + hint);
+  }
+}
+
 std::string MapReader::name(const std::string& key) {
   const std::string v = string(key);
   const std::string problem = name_problem(v);
@@ -222,7 +275,7 @@ std::string MapReader::choice(const std::string& key, const std::vector<std::str
   std::string list;
   for (std::size_t i = 0; i < allowed.size(); ++i) list += (i ? ", " : "") + allowed[i];
   const std::string nearest = nearest_name(v, allowed);
-  fail(key, "'" + v + "' is not allowed; expected one of: " + list +
+  fail(key, "'" + excerpt(v) + "' is not allowed; expected one of: " + list +
                 (nearest.empty() ? "" : " (did you mean '" + nearest + "'?)"));
 }
 
@@ -291,7 +344,7 @@ void MapReader::finish(const std::vector<std::string>& allowed_in) const {
     for (std::size_t i = 0; i < allowed.size(); ++i) list += (i ? ", " : "") + allowed[i];
     const std::string nearest = nearest_name(key, allowed);
     throw InputError(location_of(kv.first, file_),
-                     context_ + ": unknown key '" + key + "'" +
+                     context_ + ": unknown key '" + excerpt(key) + "'" +
                          (nearest.empty() ? "" : "; did you mean '" + nearest + "'?") +
                          " Allowed keys: " + list);
   }

@@ -69,6 +69,15 @@ class MapReader {
 ParameterSet read_parameters(MapReader& block, const Schema& schema, int dimension,
                              const std::string& plugin_description);
 
+// The text of a scenario or element-test file (`what` names which in messages): an InputError
+// that says what is wrong where the path is a folder (and which YAML files it holds), is
+// missing or unreadable, or is larger than 16 MB.
+std::string read_input_file(const std::string& file, const std::string& what);
+
+// `text` parsed as YAML; its errors as an InputError at file:line:column, with a hint for
+// yaml-cpp's terser messages.
+YAML::Node parse_yaml(const std::string& text, const std::string& file);
+
 // Scalar conversion with a clear message.
 double as_real(const YAML::Node& node, const std::string& file, const std::string& what);
 

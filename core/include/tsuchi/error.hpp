@@ -18,6 +18,13 @@ struct SourceLocation {
   std::string str() const;  // "file:line:column" (or just "file" when unknown)
 };
 
+// `text` as a message shows it: whole up to `most` characters, else its start and its length
+// (a name or key of megabytes is never echoed whole).
+inline std::string excerpt(const std::string& text, std::size_t most = 60) {
+  if (text.size() <= most) return text;
+  return text.substr(0, most) + "... (" + std::to_string(text.size()) + " characters)";
+}
+
 // Bad input: a scenario key, a parameter value, a plugin file or name.
 class TSUCHI_API InputError : public std::runtime_error {
  public:
