@@ -27,11 +27,14 @@ using namespace tsuchi;
 
 constexpr const char* kUsage =
     "usage: tsuchi <command> [options]\n"
-    "  run FILE [--out DIR] [--overwrite] [--max-steps N] [--quiet]\n"
+    "  run FILE [--out DIR] [--overwrite] [--max-steps N] [--no-scenario-plugins] [--quiet]\n"
     "                                   run a scenario, writing HDF5/XDMF fields and CSV series\n"
     "                                   (--overwrite: replace an earlier run's files in DIR;\n"
     "                                   --max-steps: default 1e8)\n"
-    "  check FILE                       validate a scenario and print it with every default\n"
+    "  check FILE [--no-scenario-plugins]\n"
+    "                                   validate a scenario and print it with every default\n"
+    "  --no-scenario-plugins: refuse a plugin_path or a UMAT library the file names (no code\n"
+    "                                   from the file is loaded or run)\n"
     "  plugins [--json | --markdown]    list the plugins found, their files and parameters\n"
     "  element-test FILE [--out DIR] [--no-plot]\n"
     "                                   drive one material point through laboratory paths\n"
@@ -63,6 +66,7 @@ int run(const std::vector<std::string>& args) {
   std::string file, out;
   bool quiet = false, overwrite = false;
   Index max_steps = kDefaultMaxSteps;
+  LoadOptions load;
   for (std::size_t i = 0; i < args.size(); ++i) {
     if (args[i] == "--out" && i + 1 < args.size())
       out = args[++i];
@@ -70,6 +74,8 @@ int run(const std::vector<std::string>& args) {
       quiet = true;
     else if (args[i] == "--overwrite")
       overwrite = true;
+    else if (args[i] == "--no-scenario-plugins")
+      load.scenario_plugins = false;
     else if (args[i] == "--max-steps" && i + 1 < args.size())
       max_steps = parse_count(args[++i], "--max-steps");
     else if (!args[i].empty() && args[i][0] == '-')
@@ -82,7 +88,7 @@ int run(const std::vector<std::string>& args) {
   if (file.empty()) throw UsageError("run needs a scenario file: tsuchi run FILE");
   if (quiet) spdlog::set_level(spdlog::level::warn);
   Registry registry;
-  auto sim = load_scenario(file, registry);
+  auto sim = load_scenario(file, registry, load);
   RunOptions options;
   options.output_directory = out;
   options.overwrite = overwrite;
@@ -152,10 +158,22 @@ int element_test(const std::vector<std::string>& args) {
 }
 
 int check(const std::vector<std::string>& args) {
-  if (args.size() != 1) throw UsageError("check takes one scenario file: tsuchi check FILE");
+  std::string file;
+  LoadOptions load;
+  for (const std::string& a : args) {
+    if (a == "--no-scenario-plugins")
+      load.scenario_plugins = false;
+    else if (!a.empty() && a[0] == '-')
+      throw UsageError("unknown option " + a + " for check");
+    else if (file.empty())
+      file = a;
+    else
+      throw UsageError("check takes one scenario file: tsuchi check FILE");
+  }
+  if (file.empty()) throw UsageError("check needs a scenario file: tsuchi check FILE");
   Registry registry;
-  auto sim = load_scenario(args[0], registry);
-  std::cout << "# " << args[0] << ": valid. The scenario with every default filled in:\n"
+  auto sim = load_scenario(file, registry, load);
+  std::cout << "# " << file << ": valid. The scenario with every default filled in:\n"
             << sim->resolved_yaml;
   const double steps = sim->estimated_steps();
   if (std::isfinite(steps)) {

@@ -187,6 +187,34 @@ TEST(Scenario, MessagesSayWhatIsWrong) {
   EXPECT_LT(plugin.size(), 1000u);
 }
 
+// Issue 17: a scenario from someone else may bring code: a plugin_path whose libraries run
+// their constructors when loaded, a UMAT `library` whose symbol is called (`library:
+// libc.so.6, symbol: abort` ended `tsuchi check` with SIGABRT). --no-scenario-plugins refuses
+// both where they are written; nothing is loaded or called (this test would abort otherwise).
+TEST(Scenario, NoScenarioPluginsRefusesTheCodeAFileBrings) {
+  LoadOptions safe;
+  safe.scenario_plugins = false;
+  auto error = [&](const std::string& text) {
+    Registry registry;
+    try {
+      load_scenario_text(text, "case.yaml", registry, safe);
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("(no error)");
+  };
+  const std::string paths = error(replace(kGood, "tsuchi: 1\n", "tsuchi: 1\nplugin_path: [.]\n"));
+  EXPECT_NE(paths.find("case.yaml:2:"), std::string::npos) << paths;
+  EXPECT_NE(paths.find("--no-scenario-plugins"), std::string::npos) << paths;
+  const std::string umat = error(replace(
+      kGood, "law: linear_elastic, density: 1800, youngs_modulus: 1.0e7, poisson_ratio: 0.3",
+      "law: umat, density: 1800, library: libc.so.6, symbol: abort, wave_modulus: 1.0e7"));
+  EXPECT_NE(umat.find("case.yaml:4:"), std::string::npos) << umat;
+  EXPECT_NE(umat.find("would load and run the library that 'library' names"), std::string::npos)
+      << umat;
+  EXPECT_EQ(error(kGood), "(no error)");  // a file that brings no code loads as before
+}
+
 // Issue 17: integers beyond an int were cut to their low 32 bits before their range check
 // (state_variables: 4294967297 became 1, an element test's steps: 4294967346 ran 50 steps).
 TEST(Scenario, IntegersBeyondAnIntAreRefusedNotTruncated) {

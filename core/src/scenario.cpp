@@ -90,8 +90,8 @@ const char* axis_name(int d) {
 
 class Builder {
  public:
-  Builder(const YAML::Node& root, std::string file, Registry& registry)
-      : root_(root), file_(std::move(file)), registry_(registry) {}
+  Builder(const YAML::Node& root, std::string file, Registry& registry, LoadOptions options)
+      : root_(root), file_(std::move(file)), registry_(registry), options_(options) {}
 
   std::unique_ptr<Simulation> build() {
     MapReader top(root_, file_, "scenario");
@@ -116,6 +116,11 @@ class Builder {
     if (paths) {
       if (!paths.IsSequence())
         top.fail("plugin_path", "expected a list of directories, such as [../my_plugins]");
+      if (!options_.scenario_plugins && paths.size() > 0)
+        top.fail("plugin_path",
+                 "this scenario loads plugins from its own directories, which runs their code; "
+                 "--no-scenario-plugins refuses them (install the plugins or name them in "
+                 "TSUCHI_PLUGIN_PATH, or leave the option out once you trust them)");
       for (const auto& item : paths) {
         if (!item.IsScalar())
           throw InputError(location_of(item, file_),
@@ -309,8 +314,8 @@ class Builder {
     const YAML::Node node = given ? given : YAML::Node("linear");
     std::unique_ptr<MapReader> block;
     const PluginEntry& e = plugin_block(node, PluginKind::shape, "shape_function", block);
-    const ParameterSet params =
-        read_parameters(*block, e.schema, Dim, "shape function '" + e.name + "'");
+    const ParameterSet params = read_parameters(
+        *block, e.schema, Dim, "shape function '" + e.name + "'", options_.scenario_plugins);
     solver.shape = e.template shape_factory<Dim>()(params);
     for (int d = 0; d < Dim; ++d)
       if (solver.grid.geometry.cells[d] < solver.shape->support_width() - 1)
@@ -345,8 +350,8 @@ class Builder {
       const PluginEntry& e = registry_.find(PluginKind::law, law, m.where("law"));
       spec.density = m.real("density");
       if (!(spec.density > 0.0)) m.fail("density", "must be positive [kg/m^3]");
-      ParameterSet params =
-          read_parameters(m, e.schema, dimension_, "constitutive law '" + e.name + "'");
+      ParameterSet params = read_parameters(
+          m, e.schema, dimension_, "constitutive law '" + e.name + "'", options_.scenario_plugins);
       params.owner = spec.name;
       spec.law = e.make_law(params);
       resolved.push_back(m.resolved());
@@ -690,7 +695,8 @@ class Builder {
           if (other.name == name)
             block->fail("name", "condition name '" + name + "' is used twice");
         const ParameterSet params =
-            read_parameters(*block, e.schema, Dim, "boundary condition '" + e.name + "'");
+            read_parameters(*block, e.schema, Dim, "boundary condition '" + e.name + "'",
+                            options_.scenario_plugins);
         auto condition = e.template condition_factory<Dim>()(params);
         try {  // select node sets now, so that `tsuchi check` reports empty ones with a location
           condition->initialize(solver.grid.geometry, solver.particles);
@@ -801,6 +807,7 @@ class Builder {
   std::string file_;
   std::vector<SourceLocation> condition_where_;  // per condition of the solver: its block
   Registry& registry_;
+  LoadOptions options_;
   std::string title_;
   int dimension_ = 2;
 };
@@ -808,15 +815,16 @@ class Builder {
 }  // namespace
 
 std::unique_ptr<Simulation> load_scenario_text(const std::string& text, const std::string& file,
-                                               Registry& registry) {
+                                               Registry& registry, const LoadOptions& options) {
   const YAML::Node root = parse_yaml(text, file);
   if (!root || !root.IsMap())
     throw InputError(file + ": the scenario must be a YAML mapping that starts with 'tsuchi: 1'");
-  return Builder(root, file, registry).build();
+  return Builder(root, file, registry, options).build();
 }
 
-std::unique_ptr<Simulation> load_scenario(const std::string& file, Registry& registry) {
-  return load_scenario_text(read_input_file(file, "a scenario"), file, registry);
+std::unique_ptr<Simulation> load_scenario(const std::string& file, Registry& registry,
+                                          const LoadOptions& options) {
+  return load_scenario_text(read_input_file(file, "a scenario"), file, registry, options);
 }
 
 }  // namespace tsuchi

@@ -91,6 +91,11 @@ Schema::Entry& Schema::Entry::optional() {
   return *this;
 }
 
+Schema::Entry& Schema::Entry::loads_code() {
+  spec().loads_code = true;
+  return *this;
+}
+
 Schema::Entry Schema::add(ParameterSpec spec) {
   for (const auto& s : specs_)
     if (s.name == spec.name) throw InputError("parameter '" + spec.name + "' is declared twice");

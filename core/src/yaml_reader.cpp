@@ -351,7 +351,7 @@ void MapReader::finish(const std::vector<std::string>& allowed_in) const {
 }
 
 ParameterSet read_parameters(MapReader& block, const Schema& schema, int dimension,
-                             const std::string& plugin) {
+                             const std::string& plugin, bool allow_code) {
   ParameterSet set;
   set.block_location = block.where();
   set.dimension = dimension;
@@ -371,6 +371,12 @@ ParameterSet read_parameters(MapReader& block, const Schema& schema, int dimensi
   }
   for (const ParameterSpec& spec : schema.specs()) {
     const std::string unit = spec.unit.empty() || spec.unit == "1" ? "" : " [" + spec.unit + "]";
+    if (spec.loads_code && !allow_code && block.has(spec.name))
+      throw InputError(block.where(spec.name),
+                       block.context() + ": " + plugin + " would load and run the library that '" +
+                           spec.name +
+                           "' names; --no-scenario-plugins refuses the code a scenario brings "
+                           "(leave the option out to run it, once you trust the library)");
     if (!block.has(spec.name)) {
       if (spec.optional) continue;
       if (!spec.default_value)

@@ -66,8 +66,9 @@ class MapReader {
 
 // Validate the unread keys of `block` against a plugin's schema; fill in defaults. Records
 // the resolved values in block.resolved(). `dimension` resolves lists of length "dimension".
+// `allow_code` false: a parameter that names a library to run (loads_code) is refused.
 ParameterSet read_parameters(MapReader& block, const Schema& schema, int dimension,
-                             const std::string& plugin_description);
+                             const std::string& plugin_description, bool allow_code = true);
 
 // The text of a scenario or element-test file (`what` names which in messages): an InputError
 // that says what is wrong where the path is a folder (and which YAML files it holds), is

@@ -88,11 +88,19 @@ class SimulationOf : public Simulation {
 // What `run` says when a run would take more than `max_steps` steps of `dt` over `duration`.
 std::string step_limit_text(double duration, double dt, Index max_steps);
 
+// How a scenario is loaded. scenario_plugins false (--no-scenario-plugins): a plugin_path or a
+// parameter naming a library to run (a UMAT's `library`) is refused where it is written, so that
+// nothing the file brings is loaded or run.
+struct LoadOptions {
+  bool scenario_plugins = true;
+};
+
 // Read, validate and build. Plugins are loaded from the scenario's plugin_path, then
 // TSUCHI_PLUGIN_PATH, then the build/install plugin directory. Throws InputError.
-std::unique_ptr<Simulation> load_scenario(const std::string& file, Registry& registry);
+std::unique_ptr<Simulation> load_scenario(const std::string& file, Registry& registry,
+                                          const LoadOptions& options = {});
 // Same, from text (`file` is used in messages and to resolve relative paths).
 std::unique_ptr<Simulation> load_scenario_text(const std::string& text, const std::string& file,
-                                               Registry& registry);
+                                               Registry& registry, const LoadOptions& options = {});
 
 }  // namespace tsuchi

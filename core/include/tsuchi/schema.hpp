@@ -31,6 +31,8 @@ struct ParameterSpec {
   bool max_inclusive = true;
   std::vector<std::string> choices;  // allowed strings (empty = any)
   int list_length = 0;               // required length of a real_list (0 = any, -1 = dimension)
+  bool loads_code = false;  // a library the plugin loads and runs (a UMAT's): refused where the
+                            // scenario's own libraries are (--no-scenario-plugins)
 
   std::string range_str() const;  // "[0, inf)", "one of: a, b", ...
 };
@@ -49,6 +51,7 @@ class Schema {
     Entry& one_of(std::vector<std::string> choices);
     Entry& length(int n);  // for real_list; -1 = the problem's dimension
     Entry& optional();     // may be left out, with no default
+    Entry& loads_code();   // names a library whose code the plugin runs (see ParameterSpec)
 
    private:
     ParameterSpec& spec() { return specs_[index_]; }

@@ -307,7 +307,8 @@ class Umat final : public ConstitutiveLaw {
 
 Schema schema() {
   Schema s;
-  s.string("library", "the UMAT's shared library (.so), absolute or relative to the scenario file");
+  s.string("library", "the UMAT's shared library (.so), absolute or relative to the scenario file")
+      .loads_code();
   s.string("symbol", "the UMAT's symbol in the library").fallback(std::string("umat_"));
   s.real_list("props", "", "PROPS(1..NPROPS), as the UMAT documents them")
       .fallback(std::vector<double>{});
