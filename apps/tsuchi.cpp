@@ -10,6 +10,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <iostream>
+#include <new>
 #include <string>
 #include <vector>
 
@@ -280,6 +281,11 @@ int main(int argc, char** argv) {
     return 2;
   } catch (const tsuchi::RunError& e) {
     std::cerr << "tsuchi: run failed: " << e.what() << "\n";
+    return 3;
+  } catch (const std::bad_alloc&) {  // while reading and building the model
+    std::cerr << "tsuchi: run failed: out of memory while building the model: it needs more "
+                 "memory than is free; check grid.cell_size, the bodies' particles_per_cell and "
+                 "the laws' state_variables\n";
     return 3;
   } catch (const std::exception& e) {
     std::cerr << "tsuchi: run failed: " << e.what() << "\n";

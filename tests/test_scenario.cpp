@@ -215,6 +215,21 @@ TEST(Scenario, NoScenarioPluginsRefusesTheCodeAFileBrings) {
   EXPECT_EQ(error(kGood), "(no error)");  // a file that brings no code loads as before
 }
 
+// Issue 17: out of memory was reported as "run failed" with std::bad_alloc's "std::bad_alloc".
+// A model of 10^8 particles under a 1 GB address-space limit: the app says it ran out of
+// memory, and what to change.
+TEST(Scenario, OutOfMemoryIsReportedAsSuch) {
+  const std::string dir = test::temporary_directory("out_of_memory");
+  std::ofstream(dir + "/big.yaml")
+      << replace(replace(kGood, "cell_size: 0.1", "cell_size: 0.0002"), "max: [0.8, 0.6]}",
+                 "max: [0.8, 0.6]}, particles_per_cell: 16");
+  const auto r = test::run_app("check " + dir + "/big.yaml",
+                               "ulimit -v 1000000 && " + test::binary_path("bin/tsuchi"));
+  EXPECT_EQ(r.exit_code, 3) << r.output;
+  EXPECT_NE(r.output.find("out of memory"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("grid.cell_size"), std::string::npos) << r.output;
+}
+
 // Issue 17: integers beyond an int were cut to their low 32 bits before their range check
 // (state_variables: 4294967297 became 1, an element test's steps: 4294967346 ran 50 steps).
 TEST(Scenario, IntegersBeyondAnIntAreRefusedNotTruncated) {

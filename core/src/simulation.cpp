@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 #include <memory>
+#include <new>
 
 #include "tsuchi/error.hpp"
 #include "tsuchi/output.hpp"
@@ -137,7 +138,9 @@ RunSummary SimulationOf<Dim>::run(const RunOptions& options,
               stage.name, solver.time, stage.energy_ratio);
       }
     }
-  } catch (const RunError&) {
+  } catch (const std::exception& failure) {
+    const bool out_of_memory = dynamic_cast<const std::bad_alloc*>(&failure) != nullptr;
+    if (!out_of_memory && !dynamic_cast<const RunError*>(&failure)) throw;
     if (writer) {  // keep what was computed
       try {
         if (!series_current) writer->record_series(solver, last_dt);
@@ -146,6 +149,11 @@ RunSummary SimulationOf<Dim>::run(const RunOptions& options,
         spdlog::error("writing the last output after the failure also failed: {}", e.what());
       }
     }
+    if (out_of_memory)
+      throw RunError("out of memory at step " + std::to_string(solver.step) + ", t = " +
+                     std::to_string(solver.time) + " s (" + std::to_string(solver.particles.count) +
+                     " particles, " + std::to_string(solver.grid.node_count()) +
+                     " nodes): free memory or use a coarser grid or fewer particles per cell");
     throw;
   }
   if (writer) {
