@@ -122,17 +122,20 @@ class Builder {
                  "--no-scenario-plugins refuses them (install the plugins or name them in "
                  "TSUCHI_PLUGIN_PATH, or leave the option out once you trust them)");
       for (const auto& item : paths) {
-        if (!item.IsScalar())
+        if (!item.IsScalar() || item.Scalar().empty())
           throw InputError(location_of(item, file_),
-                           "scenario.plugin_path: expected a directory name");
+                           "scenario.plugin_path: an empty or non-text entry; expected a "
+                           "directory name (\".\" for the scenario's own folder)");
         fs::path dir(item.Scalar());
         if (dir.is_relative()) dir = fs::absolute(fs::path(file_).parent_path() / dir);
         dir = dir.lexically_normal();
         std::error_code ec;
         if (!fs::is_directory(dir, ec))
           throw InputError(location_of(item, file_),
-                           "scenario.plugin_path: directory " + dir.string() +
-                               " does not exist (paths are relative to the scenario file)");
+                           "scenario.plugin_path: " + dir.string() +
+                               (fs::exists(dir, ec) ? " is a file, not a directory of plugins"
+                                                    : " does not exist") +
+                               " (paths are relative to the scenario file)");
         dirs.push_back(dir.string());
         resolved.push_back(dir.string());
       }
@@ -253,7 +256,7 @@ class Builder {
     YAML::Node resolved(YAML::NodeType::Sequence);
     for (std::size_t i = 0; i < list.size(); ++i) {
       MapReader band(list[i], file_, "grid.refine[" + std::to_string(i) + "]");
-      if (!band.has("axis")) band.fail("axis", "missing: give the axis the band lies across");
+      if (!band.has("axis")) band.missing("axis", "give the axis the band lies across");
       const std::string axis = band.choice("axis", axes, axes[0]);
       const int d = static_cast<int>(std::find(axes.begin(), axes.end(), axis) - axes.begin());
       const double from = band.real("from"), to = band.real("to");
@@ -376,6 +379,8 @@ class Builder {
       BodySpec<Dim> body;
       body.where = b.where();
       body.name = b.name("name", "body" + std::to_string(i));
+      for (const auto& other : bodies)
+        if (other.name == body.name) b.fail("name", "body name '" + body.name + "' is used twice");
       const std::string material = b.string("material");
       std::vector<std::string> names;
       for (const auto& m : materials) names.push_back(m.name);

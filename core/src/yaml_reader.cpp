@@ -123,9 +123,23 @@ YAML::Node MapReader::value(const std::string& key) {
   return map[key];
 }
 
+void MapReader::missing(const std::string& key, const std::string& hint) const {
+  // A key near the missing one, not read as anything else, is its misspelling: say so there.
+  if (node_.IsMap())
+    for (const auto& kv : node_) {
+      const std::string given = kv.first.IsScalar() ? kv.first.Scalar() : std::string();
+      if (given.empty() || used_.count(given) || nearest_name(given, {key}).empty()) continue;
+      throw InputError(location_of(kv.first, file_), context_ + ": unknown key '" + excerpt(given) +
+                                                         "'; did you mean '" + key +
+                                                         "'? (it is required)");
+    }
+  throw InputError(where(), context_ + ": missing required key '" + key + "'" +
+                                (hint.empty() ? "" : ": " + hint));
+}
+
 YAML::Node MapReader::node(const std::string& key) {
   YAML::Node v = value(key);
-  if (!v) throw InputError(where(), context_ + ": missing required key '" + key + "'");
+  if (!v) missing(key);
   return v;
 }
 

@@ -54,6 +54,9 @@ class MapReader {
 
   YAML::Node& resolved() { return resolved_; }
   [[noreturn]] void fail(const std::string& key, const std::string& message) const;
+  // A required key is not given: its misspelling where there is one (a key near it not read
+  // as anything else), else "missing required key" with `hint`.
+  [[noreturn]] void missing(const std::string& key, const std::string& hint = "") const;
 
  private:
   YAML::Node value(const std::string& key);
