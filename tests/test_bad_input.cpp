@@ -63,7 +63,8 @@ std::vector<std::string> case_files() {
   for (const auto& e :
        fs::recursive_directory_iterator(tsuchi::test::source_path("tests/bad_input")))
     if (e.is_regular_file() && e.path().extension() == ".yaml" &&
-        e.path().parent_path().filename() != "data")
+        e.path().parent_path().filename() != "data" &&
+        e.path().parent_path().filename() != "pending")
       files.push_back(e.path().string());
   std::sort(files.begin(), files.end());
   return files;

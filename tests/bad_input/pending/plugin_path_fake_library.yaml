@@ -1,0 +1,12 @@
+# bad input: a plugin_path directory holding libtsuchi_fake.so, a text file
+# exit: 2
+# message: {file}:6:15:
+# message: libtsuchi_fake.so
+tsuchi: 1
+plugin_path: [../data/fake_plugins]
+grid: {origin: [0, 0], extent: [1, 1], cell_size: 0.1}
+materials:
+  - {name: soil, law: linear_elastic, density: 1800, youngs_modulus: 1.0e7, poisson_ratio: 0.3}
+bodies:
+  - {material: soil, box: {min: [0.2, 0.2], max: [0.8, 0.6]}}
+time: {duration: 0.01}

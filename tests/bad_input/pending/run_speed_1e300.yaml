@@ -1,0 +1,12 @@
+# bad input: a body velocity of 1e300 m/s (the time step would underflow)
+# command: run
+# exit: 2
+# message: {file}:11:
+# message: bodies[0].velocity
+tsuchi: 1
+grid: {origin: [0, 0], extent: [1, 1], cell_size: 0.1}
+materials:
+  - {name: soil, law: linear_elastic, density: 1800, youngs_modulus: 1.0e7, poisson_ratio: 0.3}
+bodies:
+  - {material: soil, velocity: [1.0e300, 0], box: {min: [0.2, 0.2], max: [0.8, 0.6]}}
+time: {duration: 0.01}

@@ -1,0 +1,10 @@
+# bad input: a body wholly outside the grid
+# exit: 2
+# message: {file}:9:5: body 'body0' reaches beyond the grid in x (it spans 2.000000 to 3.000000 m, the grid 0.000000 to
+tsuchi: 1
+grid: {origin: [0, 0], extent: [1, 1], cell_size: 0.1}
+materials:
+  - {name: soil, law: linear_elastic, density: 1800, youngs_modulus: 1.0e7, poisson_ratio: 0.3}
+bodies:
+  - {material: soil, box: {min: [2, 2], max: [3, 3]}}
+time: {duration: 0.01}

@@ -1,0 +1,13 @@
+# bad input: a condition type 'velocities' (misspelt)
+# exit: 2
+# message: {file}:13:12: unknown boundary condition 'velocities'
+# message: did you mean 'velocity'?
+tsuchi: 1
+grid: {origin: [0, 0], extent: [1, 1], cell_size: 0.1}
+materials:
+  - {name: soil, law: linear_elastic, density: 1800, youngs_modulus: 1.0e7, poisson_ratio: 0.3}
+bodies:
+  - {material: soil, box: {min: [0.2, 0.2], max: [0.8, 0.6]}}
+time: {duration: 0.01}
+conditions:
+  - {type: velocities, face: y_min, velocity_y: 0}

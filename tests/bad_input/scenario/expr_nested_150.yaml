@@ -1,0 +1,12 @@
+# bad input: a body velocity expression nested 150 parentheses deep (the limit is 100)
+# exit: 2
+# message: {file}:10:16: bodies[0].velocity: column 100 of expression
+tsuchi: 1
+grid: {origin: [0, 0], extent: [1, 1], cell_size: 0.1}
+materials:
+  - {name: soil, law: linear_elastic, density: 1800, youngs_modulus: 1.0e7, poisson_ratio: 0.3}
+bodies:
+  - material: soil
+    velocity: ["((((((((((((((((((((((((((((((((((((((((((((((((((((((((((((((((((((((((((((((((((((((((((((((((((((((((((((((((((((((((((((((((((((((((((((((((((((((x))))))))))))))))))))))))))))))))))))))))))))))))))))))))))))))))))))))))))))))))))))))))))))))))))))))))))))))))))))))))))))))))))))))))))))))))))))))", 0]
+    box: {min: [0.2, 0.2], max: [0.8, 0.6]}
+time: {duration: 0.01}

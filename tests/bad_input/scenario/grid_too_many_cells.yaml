@@ -1,0 +1,10 @@
+# bad input: 1e6 x 1e6 cells (a 1 um cell on a 1 m grid)
+# exit: 2
+# message: {file}:5:51: grid.cell_size: the grid would have more than 2e9 nodes
+tsuchi: 1
+grid: {origin: [0, 0], extent: [1, 1], cell_size: 1.0e-6}
+materials:
+  - {name: soil, law: linear_elastic, density: 1800, youngs_modulus: 1.0e7, poisson_ratio: 0.3}
+bodies:
+  - {material: soil, box: {min: [0.2, 0.2], max: [0.8, 0.6]}}
+time: {duration: 0.01}

@@ -1,0 +1,12 @@
+# bad input: two stages named 'settle'
+# exit: 2
+# message: {file}:12:12: stages[1].name: stage name 'settle' is used twice
+tsuchi: 1
+grid: {origin: [0, 0], extent: [1, 1], cell_size: 0.1}
+materials:
+  - {name: soil, law: linear_elastic, density: 1800, youngs_modulus: 1.0e7, poisson_ratio: 0.3}
+bodies:
+  - {material: soil, box: {min: [0.2, 0.2], max: [0.8, 0.6]}}
+stages:
+  - {name: settle, duration: 0.01}
+  - {name: settle, duration: 0.01}

@@ -1,0 +1,15 @@
+# bad input: a stage condition with the name of a top-level condition
+# exit: 2
+# message: {file}:15:25: stages[0].conditions[0].name: condition name 'floor' is used twice
+tsuchi: 1
+grid: {origin: [0, 0], extent: [1, 1], cell_size: 0.1}
+materials:
+  - {name: soil, law: linear_elastic, density: 1800, youngs_modulus: 1.0e7, poisson_ratio: 0.3}
+bodies:
+  - {material: soil, box: {min: [0.2, 0.2], max: [0.8, 0.6]}}
+conditions:
+  - {name: floor, type: velocity, face: y_min, velocity_y: 0}
+stages:
+  - name: settle
+    duration: 0.01
+    conditions: [{name: floor, type: local_damping, coefficient: 0.7}]

@@ -1,0 +1,12 @@
+# bad input: a condition name holding a newline (a control character)
+# exit: 2
+# message: {file}:12:12: conditions[0].name: the name '...' has a control character, which would break the column names
+tsuchi: 1
+grid: {origin: [0, 0], extent: [1, 1], cell_size: 0.1}
+materials:
+  - {name: soil, law: linear_elastic, density: 1800, youngs_modulus: 1.0e7, poisson_ratio: 0.3}
+bodies:
+  - {material: soil, box: {min: [0.2, 0.2], max: [0.8, 0.6]}}
+time: {duration: 0.01}
+conditions:
+  - {name: "floor\nwall", type: velocity, face: y_min, velocity_y: 0}

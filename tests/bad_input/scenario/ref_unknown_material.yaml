@@ -1,0 +1,11 @@
+# bad input: a body naming material 'sand' when only 'soil' exists
+# exit: 2
+# message: {file}:10:16: bodies[0].material: no material named 'sand' Materials: soil
+# message: Materials: soil
+tsuchi: 1
+grid: {origin: [0, 0], extent: [1, 1], cell_size: 0.1}
+materials:
+  - {name: soil, law: linear_elastic, density: 1800, youngs_modulus: 1.0e7, poisson_ratio: 0.3}
+bodies:
+  - {material: sand, box: {min: [0.2, 0.2], max: [0.8, 0.6]}}
+time: {duration: 0.01}

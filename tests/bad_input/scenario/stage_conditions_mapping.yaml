@@ -1,0 +1,13 @@
+# bad input: stage conditions as a single mapping, not a list
+# exit: 2
+# message: {file}:13:17: stages[0].conditions: expected a list of conditions, each with a type
+tsuchi: 1
+grid: {origin: [0, 0], extent: [1, 1], cell_size: 0.1}
+materials:
+  - {name: soil, law: linear_elastic, density: 1800, youngs_modulus: 1.0e7, poisson_ratio: 0.3}
+bodies:
+  - {material: soil, box: {min: [0.2, 0.2], max: [0.8, 0.6]}}
+stages:
+  - name: settle
+    duration: 0.01
+    conditions: {type: local_damping, coefficient: 0.7}

@@ -1,0 +1,11 @@
+# bad input: a stage energy_ratio of -1e-4
+# exit: 2
+# message: {file}:11:50: stages[0].energy_ratio: must be zero (off) or positive: the stage ends once the kinetic energy
+tsuchi: 1
+grid: {origin: [0, 0], extent: [1, 1], cell_size: 0.1}
+materials:
+  - {name: soil, law: linear_elastic, density: 1800, youngs_modulus: 1.0e7, poisson_ratio: 0.3}
+bodies:
+  - {material: soil, box: {min: [0.2, 0.2], max: [0.8, 0.6]}}
+stages:
+  - {name: settle, duration: 0.01, energy_ratio: -1.0e-4}

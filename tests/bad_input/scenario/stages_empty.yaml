@@ -1,0 +1,10 @@
+# bad input: an empty stages list (and no time.duration)
+# exit: 2
+# message: {file}:10:9: scenario.stages: expected a list of stages, each with a name and a duration
+tsuchi: 1
+grid: {origin: [0, 0], extent: [1, 1], cell_size: 0.1}
+materials:
+  - {name: soil, law: linear_elastic, density: 1800, youngs_modulus: 1.0e7, poisson_ratio: 0.3}
+bodies:
+  - {material: soil, box: {min: [0.2, 0.2], max: [0.8, 0.6]}}
+stages: []

@@ -1,0 +1,9 @@
+# bad input: no bodies at all: nothing to simulate
+# exit: 2
+# message: {file}:8:9: scenario.bodies: expected a list of bodies, each with a material and a box, circle or polygon
+tsuchi: 1
+grid: {origin: [0, 0], extent: [1, 1], cell_size: 0.1}
+materials:
+  - {name: soil, law: linear_elastic, density: 1800, youngs_modulus: 1.0e7, poisson_ratio: 0.3}
+bodies: []
+time: {duration: 0.01}

@@ -1,0 +1,11 @@
+# bad input: bodies as one mapping, the '- ' of the list forgotten
+# exit: 2
+# message: {file}:9:3: scenario.bodies: expected a list of bodies, each with a material and a box, circle or polygon
+tsuchi: 1
+grid: {origin: [0, 0], extent: [1, 1], cell_size: 0.1}
+materials:
+  - {name: soil, law: linear_elastic, density: 1800, youngs_modulus: 1.0e7, poisson_ratio: 0.3}
+bodies:
+  material: soil
+  box: {min: [0.2, 0.2], max: [0.8, 0.6]}
+time: {duration: 0.01}

@@ -1,0 +1,10 @@
+# bad input: a cell size written with its unit ("0.1 m")
+# exit: 2
+# message: {file}:5:51: grid.cell_size: expected a finite real number, got '0.1 m'
+tsuchi: 1
+grid: {origin: [0, 0], extent: [1, 1], cell_size: 0.1 m}
+materials:
+  - {name: soil, law: linear_elastic, density: 1800, youngs_modulus: 1.0e7, poisson_ratio: 0.3}
+bodies:
+  - {material: soil, box: {min: [0.2, 0.2], max: [0.8, 0.6]}}
+time: {duration: 0.01}

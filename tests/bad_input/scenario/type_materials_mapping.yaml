@@ -1,0 +1,10 @@
+# bad input: materials as a mapping (name: parameters) instead of a list
+# exit: 2
+# message: {file}:7:3: scenario.materials: expected a list of materials, each with name, law and density
+tsuchi: 1
+grid: {origin: [0, 0], extent: [1, 1], cell_size: 0.1}
+materials:
+  soil: {law: linear_elastic, density: 1800, youngs_modulus: 1.0e7, poisson_ratio: 0.3}
+bodies:
+  - {material: soil, box: {min: [0.2, 0.2], max: [0.8, 0.6]}}
+time: {duration: 0.01}

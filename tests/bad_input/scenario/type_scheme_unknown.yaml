@@ -1,0 +1,12 @@
+# bad input: scheme 'MUSL' in capitals (the names are lower case)
+# exit: 2
+# message: {file}:6:9: scenario.scheme: 'MUSL' is not allowed; expected one of: musl, usl, usf
+# message: expected one of: musl, usl, usf
+tsuchi: 1
+scheme: MUSL
+grid: {origin: [0, 0], extent: [1, 1], cell_size: 0.1}
+materials:
+  - {name: soil, law: linear_elastic, density: 1800, youngs_modulus: 1.0e7, poisson_ratio: 0.3}
+bodies:
+  - {material: soil, box: {min: [0.2, 0.2], max: [0.8, 0.6]}}
+time: {duration: 0.01}

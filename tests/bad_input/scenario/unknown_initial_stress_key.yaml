@@ -1,0 +1,13 @@
+# bad input: 'ko' for 'k0' in a geostatic initial stress
+# exit: 2
+# message: {file}:12:53: bodies[0].initial_stress: unknown key 'ko'
+# message: did you mean 'k0'?
+tsuchi: 1
+grid: {origin: [0, 0], extent: [1, 1], cell_size: 0.1}
+materials:
+  - {name: soil, law: linear_elastic, density: 1800, youngs_modulus: 1.0e7, poisson_ratio: 0.3}
+bodies:
+  - material: soil
+    box: {min: [0.2, 0.2], max: [0.8, 0.6]}
+    initial_stress: {type: geostatic, surface: 0.6, ko: 0.5}
+time: {duration: 0.01}

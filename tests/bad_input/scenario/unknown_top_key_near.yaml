@@ -1,0 +1,13 @@
+# bad input: a misspelt top-level key ('condtions' for 'conditions')
+# exit: 2
+# message: {file}:12:1: scenario: unknown key 'condtions'
+# message: did you mean 'conditions'?
+tsuchi: 1
+grid: {origin: [0, 0], extent: [1, 1], cell_size: 0.1}
+materials:
+  - {name: soil, law: linear_elastic, density: 1800, youngs_modulus: 1.0e7, poisson_ratio: 0.3}
+bodies:
+  - {material: soil, box: {min: [0.2, 0.2], max: [0.8, 0.6]}}
+time: {duration: 0.01}
+condtions:
+  - {type: gravity, acceleration: [0, -9.81]}

@@ -1,0 +1,12 @@
+# bad input: reach_ahead 2 cells (the range is [0, 1])
+# exit: 2
+# message: {file}:12:85: conditions[0].reach_ahead: value 2 is out of range; reach_ahead [cells] must be in [0, 1]
+tsuchi: 1
+grid: {origin: [0, 0], extent: [1, 1], cell_size: 0.1}
+materials:
+  - {name: soil, law: linear_elastic, density: 1800, youngs_modulus: 1.0e7, poisson_ratio: 0.3}
+bodies:
+  - {material: soil, box: {min: [0.2, 0.2], max: [0.8, 0.6]}}
+time: {duration: 0.01}
+conditions:
+  - {type: rigid_wall, corner: [0, 0.1], edge: [1, 0], normal: [0, 1], reach_ahead: 2}

@@ -1,0 +1,12 @@
+# bad input: table_velocity_x without table_time
+# exit: 2
+# message: {file}:12:90: parameter 'table_velocity_x' needs table_time
+tsuchi: 1
+grid: {origin: [0, 0], extent: [1, 1], cell_size: 0.1}
+materials:
+  - {name: soil, law: linear_elastic, density: 1800, youngs_modulus: 1.0e7, poisson_ratio: 0.3}
+bodies:
+  - {material: soil, box: {min: [0.2, 0.2], max: [0.8, 0.6]}}
+time: {duration: 0.01}
+conditions:
+  - {type: rigid_wall, corner: [0, 0.1], edge: [1, 0], normal: [0, 1], table_velocity_x: [0, 0.1]}

@@ -1,0 +1,13 @@
+# bad input: a rigid_wall naming a velocity field no body has
+# exit: 2
+# message: {file}:13:5: conditions[0]: velocity_field 'uper': no body names this velocity field (bodies name: upper)
+# message: (bodies name: upper)
+tsuchi: 1
+grid: {origin: [0, 0], extent: [1, 1], cell_size: 0.1}
+materials:
+  - {name: soil, law: linear_elastic, density: 1800, youngs_modulus: 1.0e7, poisson_ratio: 0.3}
+bodies:
+  - {material: soil, velocity_field: upper, box: {min: [0.2, 0.2], max: [0.8, 0.6]}}
+time: {duration: 0.01}
+conditions:
+  - {type: rigid_wall, corner: [0, 0.1], edge: [1, 0], normal: [0, 1], velocity_field: uper}

@@ -1,0 +1,10 @@
+# bad input: a scenario for format version 2
+# exit: 2
+# message: {file}:4:9: scenario.tsuchi: this Tsuchi reads scenario version 1, the file says 2
+tsuchi: 2
+grid: {origin: [0, 0], extent: [1, 1], cell_size: 0.1}
+materials:
+  - {name: soil, law: linear_elastic, density: 1800, youngs_modulus: 1.0e7, poisson_ratio: 0.3}
+bodies:
+  - {material: soil, box: {min: [0.2, 0.2], max: [0.8, 0.6]}}
+time: {duration: 0.01}

@@ -1,0 +1,11 @@
+# bad input: youngs_modulus given twice in one material (which one is meant?)
+# exit: 2
+# message: {file}:8:6: materials[0]: key 'youngs_modulus' is given twice
+tsuchi: 1
+grid: {origin: [0, 0], extent: [1, 1], cell_size: 0.1}
+materials:
+  - {name: soil, law: linear_elastic, density: 1800, youngs_modulus: 1.0e7, poisson_ratio: 0.3,
+     youngs_modulus: 2.0e7}
+bodies:
+  - {material: soil, box: {min: [0.2, 0.2], max: [0.8, 0.6]}}
+time: {duration: 0.01}
