@@ -37,6 +37,11 @@ ElasticModuli read_elastic_moduli(const ParameterSet& p, const std::string& law)
   const bool moduli = p.has("bulk_modulus") && p.has("shear_modulus");
   const int given = int(p.has("youngs_modulus")) + int(p.has("poisson_ratio")) +
                     int(p.has("bulk_modulus")) + int(p.has("shear_modulus"));
+  if (given > 2)
+    throw InputError(p.block_location, law +
+                                           ": give one pair of elastic constants, not both: "
+                                           "youngs_modulus and poisson_ratio, or bulk_modulus "
+                                           "and shear_modulus");
   if (given != 2 || !(young || moduli))
     throw InputError(p.block_location, law +
                                            ": give youngs_modulus and poisson_ratio, or "

@@ -698,7 +698,11 @@ class Builder {
         const std::string name = block->name("name", e.name + std::to_string(i));
         for (const auto& other : solver.conditions)
           if (other.name == name)
-            block->fail("name", "condition name '" + name + "' is used twice");
+            block->fail("name", "condition name '" + name + "' is used twice" +
+                                    (block->has("name")
+                                         ? std::string()
+                                         : " (it is this condition's default name, <type><index>: "
+                                           "give it a name of its own)"));
         const ParameterSet params =
             read_parameters(*block, e.schema, Dim, "boundary condition '" + e.name + "'",
                             options_.scenario_plugins);

@@ -254,7 +254,14 @@ std::string read_input_file(const std::string& file, const std::string& what) {
 
 YAML::Node parse_yaml(const std::string& text, const std::string& file) {
   try {
-    return YAML::Load(text);
+    const std::vector<YAML::Node> documents = YAML::LoadAll(text);
+    if (documents.size() > 1) {
+      const YAML::Mark m = documents[1].Mark();
+      throw InputError(SourceLocation{file, m.line + 1, 1},
+                       "a second YAML document (after '---') begins here; a file holds one "
+                       "document: remove the '---' line or put the second in a file of its own");
+    }
+    return documents.empty() ? YAML::Node() : documents.front();
   } catch (const YAML::DeepRecursion& e) {  // yaml-cpp says only "bad file"
     throw InputError(SourceLocation{file, e.mark.line + 1, e.mark.column + 1},
                      "this YAML is nested more than " + std::to_string(e.depth()) +

@@ -55,6 +55,7 @@ class Umat final : public ConstitutiveLaw {
  public:
   explicit Umat(const ParameterSet& p)
       : material_(p.owner.empty() ? "?" : p.owner), symbol_(p.string("symbol")) {
+    if (p.string("library").empty()) p.fail("library", "is empty: give the UMAT's .so file");
     library_ = resolve_library(p);
     // p.fail writes "parameter 'name' " before this
     const std::string context = "of material '" + material_ + "' (UMAT " + library_ + "): ";
