@@ -181,8 +181,9 @@ int check(const std::vector<std::string>& args) {
     std::printf("# about %.3g steps (first time step %.3g s over %.6g s)\n", steps,
                 sim->estimated_dt, sim->time.duration);
     if (steps > static_cast<double>(kDefaultMaxSteps))
-      std::printf("# warning: %s\n",
-                  step_limit_text(sim->time.duration, sim->estimated_dt, kDefaultMaxSteps).c_str());
+      std::printf("# warning: %s\n", step_limit_text(sim->time.duration, sim->estimated_dt,
+                                                     kDefaultMaxSteps, sim->time_step_note)
+                                         .c_str());
   }
   return 0;
 }

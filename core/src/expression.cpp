@@ -213,4 +213,17 @@ double Expression::operator()(double x, double y, double z) const {
   return root_->eval(x, y, z);
 }
 
+bool Expression::uses_z() const {
+  std::vector<const Node*> open{root_.get()};  // no recursion: the depth is bounded anyway
+  while (!open.empty()) {
+    const Node* n = open.back();
+    open.pop_back();
+    if (!n) continue;
+    if (n->kind == Node::var_z) return true;
+    open.push_back(n->a.get());
+    open.push_back(n->b.get());
+  }
+  return false;
+}
+
 }  // namespace tsuchi

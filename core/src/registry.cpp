@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
 #include <set>
 #include <sstream>
 
@@ -61,6 +62,15 @@ void Registry::load_library(const std::string& file) {
   std::error_code ec;
   const std::string canonical = fs::weakly_canonical(fs::path(file), ec).string();
   if (!loaded_files_.insert(ec ? file : canonical).second) return;  // already loaded
+  {  // not a shared library at all (a text file, a download page saved as .so)
+    char magic[4] = {};
+    std::ifstream in(file, std::ios::binary);
+    in.read(magic, 4);
+    if (!in || magic[0] != 0x7f || magic[1] != 'E' || magic[2] != 'L' || magic[3] != 'F')
+      throw InputError("plugin file " + file +
+                       " is not a shared library (no ELF header): remove it from the plugin "
+                       "directory, or build the plugin there again");
+  }
   // RTLD_LOCAL: a plugin's own symbols never satisfy another plugin's references. Loading runs
   // the library's static initialisers before the descriptor can be read: a limit of dlopen.
   void* handle = dlopen(file.c_str(), RTLD_NOW | RTLD_LOCAL);

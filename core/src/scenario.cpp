@@ -70,7 +70,7 @@ struct BodySpec {
   int particles_per_cell = 2;
   std::string velocity_field;  // "" = the field of the bodies that name none
   std::array<Expression, Dim> velocity;
-  SourceLocation where;
+  SourceLocation where, velocity_where;  // the body's mapping; its velocity (if given)
   // Geostatic initial stress (vertical axis y): sigma_yy = -(surcharge + rho g (surface - y)),
   // the horizontal normal stresses k0 times that.
   bool geostatic = false;
@@ -141,8 +141,17 @@ class Builder {
       }
     }
     top.resolved()["plugin_path"] = resolved;
+    const std::size_t own = dirs.size();  // the scenario's, each at its entry in plugin_path
     for (const auto& d : Registry::default_search_path()) dirs.push_back(d);
-    registry_.load_directories(dirs);
+    try {
+      registry_.load_directories(dirs);
+    } catch (const InputError& e) {  // a library of the scenario's directories: say where named
+      const std::string what = e.what();
+      for (std::size_t k = 0; k < own; ++k)
+        if (what.find(dirs[k] + "/") != std::string::npos)
+          throw InputError(location_of(paths[k], file_), "scenario.plugin_path: " + what);
+      throw;
+    }
   }
 
   template <int Dim>
@@ -171,7 +180,7 @@ class Builder {
     read_time(top, sim->time);
     solver.courant = sim->time.courant;
     solver.fixed_dt = sim->time.dt;
-    sim->estimated_dt = estimated_time_step(solver, materials);
+    sim->estimated_dt = estimated_time_step(solver, materials, bodies, sim->time_step_note);
     read_output(top, sim->output, sim->time);
     top.finish({"tsuchi", "title", "dimension", "plugin_path", "scheme", "volumetric_strain",
                 "grid", "shape_function", "materials", "bodies", "conditions", "stages", "time",
@@ -182,25 +191,37 @@ class Builder {
     return sim;
   }
 
-  // The run's first time step, estimated without the solver's arrays: time.dt, or
-  // C h_min / (max over the materials of sqrt(M0 / rho) + the fastest particle's speed).
+  // |v| without overflow for any finite v.
   template <int Dim>
-  static double estimated_time_step(const Solver<Dim>& solver,
-                                    const std::vector<MaterialSpec>& materials) {
+  static double magnitude(const double* v) {
+    double largest = 0.0, sum = 0.0;
+    for (int d = 0; d < Dim; ++d) largest = std::max(largest, std::fabs(v[d]));
+    for (int d = 0; d < Dim && largest > 0.0; ++d) sum += (v[d] / largest) * (v[d] / largest);
+    return largest * std::sqrt(sum);
+  }
+
+  // The run's first time step, estimated without the solver's arrays: time.dt, or
+  // C h_min / (max over the materials of sqrt(M0 / rho) + the fastest particle's speed); `note`
+  // says which body's velocity sets it where that speed exceeds the wave speed.
+  template <int Dim>
+  double estimated_time_step(const Solver<Dim>& solver, const std::vector<MaterialSpec>& materials,
+                             const std::vector<BodySpec<Dim>>& bodies, std::string& note) const {
     if (solver.fixed_dt > 0.0) return solver.fixed_dt;
-    double wave = 0.0, fastest = 0.0;
+    double wave = 0.0;
     for (std::size_t m = 0; m < materials.size() && m < solver.materials.size(); ++m)
       wave = std::max(
           wave, std::sqrt(solver.materials[m].law->initial_wave_modulus() / materials[m].density));
-    const Particles<Dim>& P = solver.particles;
-    for (Index p = 0; p < P.count; ++p) {
-      double largest = 0.0, sum = 0.0;  // |v| without overflow for any finite v
-      for (int d = 0; d < Dim; ++d) largest = std::max(largest, std::fabs(P.velocity[p * Dim + d]));
-      for (int d = 0; d < Dim && largest > 0.0; ++d)
-        sum += (P.velocity[p * Dim + d] / largest) * (P.velocity[p * Dim + d] / largest);
-      fastest = std::max(fastest, largest * std::sqrt(sum));
+    if (fastest_speed_ > wave && fastest_body_ >= 0) {
+      char speeds[120];
+      std::snprintf(speeds, sizeof speeds,
+                    " moves its fastest particle at %.3g m/s, above the "
+                    "wave speed %.3g m/s",
+                    fastest_speed_, wave);
+      const BodySpec<Dim>& b = bodies[fastest_body_];
+      note = "bodies[" + std::to_string(fastest_body_) + "].velocity (" + b.velocity_where.str() +
+             ", body '" + b.name + "')" + speeds;
     }
-    const double speed = wave + fastest;
+    const double speed = wave + fastest_speed_;
     return speed > 0.0 ? solver.courant * solver.grid.geometry.smallest_cell_size() / speed : NAN;
   }
 
@@ -493,6 +514,12 @@ class Builder {
     if (!(body.k0 >= 0.0))
       g.fail("k0", "must be zero or positive (the horizontal stresses are k0 times the vertical)");
     body.surface = g.real("surface");  // the top of the body (or of the soil above it) [m]
+    if (!(body.surface > body.region.lo[1]))
+      g.fail("surface", "y = " + std::to_string(body.surface) +
+                            " m lies at or below the whole body (its lowest point is at y = " +
+                            std::to_string(body.region.lo[1]) +
+                            " m): every particle would start unstressed; give the height of the "
+                            "ground surface above it");
     body.surcharge = g.real("surcharge", 0.0);
     if (body.surcharge < 0.0) g.fail("surcharge", "must be zero or positive: a pressure [Pa]");
     body.gravity = g.real("gravity", 9.81);
@@ -508,6 +535,7 @@ class Builder {
     YAML::Node resolved(YAML::NodeType::Sequence);
     resolved.SetStyle(YAML::EmitterStyle::Flow);
     if (v) {
+      body.velocity_where = location_of(v, file_);
       if (!v.IsSequence() || v.size() != static_cast<std::size_t>(Dim))
         b.fail("velocity", "expected " + std::to_string(Dim) +
                                " components, numbers or expressions of x, y, z [m/s]");
@@ -518,6 +546,8 @@ class Builder {
                            b.context() + ".velocity: expected a number or an expression");
         try {
           body.velocity[d] = Expression::parse(c.Scalar());
+          if (Dim == 2 && body.velocity[d].uses_z())
+            throw std::invalid_argument("'z' is the third coordinate, which a 2-D model has not");
         } catch (const std::exception& e) {
           throw InputError(location_of(c, file_), b.context() + ".velocity: " + e.what());
         }
@@ -635,6 +665,11 @@ class Builder {
             throw InputError(body.where,
                              "body '" + body.name + "': the initial velocity is not finite at (" +
                                  std::to_string(s.x[0]) + ", " + std::to_string(s.x[1]) + ")");
+        const double speed = magnitude<Dim>(&P.velocity[p * Dim]);
+        if (speed > fastest_speed_) {
+          fastest_speed_ = speed;
+          fastest_body_ = s.body;
+        }
         if (body.geostatic) {  // tension positive: compression is negative
           const double vertical =
               -(body.surcharge + materials[m].density * body.gravity * (body.surface - s.x[1]));
@@ -817,6 +852,8 @@ class Builder {
   std::vector<SourceLocation> condition_where_;  // per condition of the solver: its block
   Registry& registry_;
   LoadOptions options_;
+  double fastest_speed_ = 0.0;  // of the particles at load [m/s], and its body
+  int fastest_body_ = -1;
   std::string title_;
   int dimension_ = 2;
 };

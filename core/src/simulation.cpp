@@ -14,14 +14,15 @@
 
 namespace tsuchi {
 
-std::string step_limit_text(double duration, double dt, Index max_steps) {
+std::string step_limit_text(double duration, double dt, Index max_steps, const std::string& note) {
   char text[400];
   std::snprintf(text, sizeof text,
                 "the run would take about %.3g steps (dt = %.3g s over %.6g s), more than the "
-                "limit of %lld: check time.dt (or time.courant) and grid.cell_size, or give "
-                "--max-steps N to allow more",
+                "limit of %lld",
                 duration / dt, dt, duration, static_cast<long long>(max_steps));
-  return text;
+  return std::string(text) + (note.empty() ? "" : " (" + note + ")") +
+         ": check time.dt (or time.courant), grid.cell_size" +
+         (note.empty() ? "" : " and that velocity") + ", or give --max-steps N to allow more";
 }
 
 template <int Dim>
@@ -39,7 +40,8 @@ RunSummary SimulationOf<Dim>::run(const RunOptions& options,
   summary.output_directory =
       options.output_directory.empty() ? output.directory : options.output_directory;
   if (estimated_dt > 0.0 && time.duration / estimated_dt > static_cast<double>(options.max_steps))
-    throw InputError(step_limit_text(time.duration, estimated_dt, options.max_steps));
+    throw InputError(
+        step_limit_text(time.duration, estimated_dt, options.max_steps, time_step_note));
   solver.initialize();
   const double first_dt = solver.time_step();
   if (time.duration / first_dt > static_cast<double>(options.max_steps))

@@ -13,6 +13,7 @@ class Expression {
   static Expression parse(const std::string& text);
   static Expression constant(double value);
   double operator()(double x, double y, double z) const;
+  bool uses_z() const;  // whether z appears in it (a 2-D model has no z)
 
   struct Node;
 

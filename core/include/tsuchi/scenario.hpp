@@ -67,7 +67,8 @@ class Simulation {
   std::string resolved_yaml;  // the scenario with every default filled in
   TimeSettings time;
   OutputSettings output;
-  double estimated_dt = 0.0;  // the first time step, estimated at load [s] (0, NaN: unknown)
+  std::string time_step_note;  // what sets estimated_dt where it is not the wave speed
+  double estimated_dt = 0.0;   // the first time step, estimated at load [s] (0, NaN: unknown)
   // duration / estimated_dt: about how many steps the run takes (a courant run's time step
   // changes as the stiffness and the speeds do).
   double estimated_steps() const { return time.duration / estimated_dt; }
@@ -86,7 +87,9 @@ class SimulationOf : public Simulation {
 };
 
 // What `run` says when a run would take more than `max_steps` steps of `dt` over `duration`.
-std::string step_limit_text(double duration, double dt, Index max_steps);
+// `note`: what sets dt, where it is not the wave speed (Simulation::time_step_note).
+std::string step_limit_text(double duration, double dt, Index max_steps,
+                            const std::string& note = "");
 
 // How a scenario is loaded. scenario_plugins false (--no-scenario-plugins): a plugin_path or a
 // parameter naming a library to run (a UMAT's `library`) is refused where it is written, so that
