@@ -252,6 +252,63 @@ std::string read_input_file(const std::string& file, const std::string& what) {
   return text.str();
 }
 
+namespace {
+// Where a YAML text that failed to parse went wrong in ways yaml-cpp's messages do not say:
+// a tab in a line's indentation, or a bracket of a flow collection that is never closed or is
+// closed by the other kind (quoted strings and comments skipped). Empty when none is found.
+std::string yaml_diagnosis(const std::string& text, const std::string& file) {
+  int line = 1, column = 1;
+  bool line_start = true;
+  struct Open {
+    char bracket;
+    int line, column;
+  };
+  std::vector<Open> open;
+  auto at = [&](int l, int c) {
+    return SourceLocation{file, l, c}.str() + ": this is not valid YAML: ";
+  };
+  for (std::size_t i = 0; i < text.size(); ++i, ++column) {
+    const char c = text[i];
+    if (c == '\n') {
+      ++line;
+      column = 0;
+      line_start = true;
+      continue;
+    }
+    if (line_start && c == '\t')
+      return at(line, column) + "a tab in this line's indentation: YAML indents with spaces only";
+    if (c != ' ') line_start = false;
+    if (c == '#' && (i == 0 || text[i - 1] == ' ' || text[i - 1] == '\t')) {  // a comment
+      while (i + 1 < text.size() && text[i + 1] != '\n') ++i, ++column;
+    } else if (c == '"' || c == '\'') {  // a quoted scalar (on one line, as scenarios write them)
+      while (i + 1 < text.size() && text[i + 1] != c && text[i + 1] != '\n') {
+        if (c == '"' && text[i + 1] == '\\') ++i, ++column;
+        ++i, ++column;
+      }
+      if (i + 1 < text.size() && text[i + 1] == c) ++i, ++column;
+    } else if (c == '[' || c == '{') {
+      open.push_back({c, line, column});
+    } else if (c == ']' || c == '}') {
+      const char want = c == ']' ? '[' : '{';
+      if (open.empty())
+        return at(line, column) + "a '" + std::string(1, c) + "' that closes nothing";
+      if (open.back().bracket != want)
+        return at(open.back().line, open.back().column) + "the '" +
+               std::string(1, open.back().bracket) + "' opened here is closed by a '" +
+               std::string(1, c) + "' at line " + std::to_string(line) + ", column " +
+               std::to_string(column) + ": a '" + (open.back().bracket == '[' ? "]" : "}") +
+               "' is missing";
+      open.pop_back();
+    }
+  }
+  if (!open.empty())
+    return at(open.back().line, open.back().column) + "the '" +
+           std::string(1, open.back().bracket) + "' opened here is never closed with a '" +
+           (open.back().bracket == '[' ? "]" : "}") + "'";
+  return "";
+}
+}  // namespace
+
 YAML::Node parse_yaml(const std::string& text, const std::string& file) {
   try {
     const std::vector<YAML::Node> documents = YAML::LoadAll(text);
@@ -267,8 +324,12 @@ YAML::Node parse_yaml(const std::string& text, const std::string& file) {
                      "this YAML is nested more than " + std::to_string(e.depth()) +
                          " levels deep; a scenario needs a few");
   } catch (const YAML::Exception& e) {
+    const std::string diagnosis = yaml_diagnosis(text, file);
+    if (!diagnosis.empty()) throw InputError(diagnosis);
     std::string hint;
-    if (e.msg.find("illegal map value") != std::string::npos)
+    if (e.msg.find("end of map not found") != std::string::npos)
+      hint = " (check the indentation: the keys of one mapping start in one column)";
+    else if (e.msg.find("illegal map value") != std::string::npos)
       hint =
           " (a ':' where no value may start, or a key longer than 1024 characters, which YAML "
           "does not allow)";
