@@ -441,6 +441,7 @@ class Builder {
                                       (Dim == 2 ? ", polygon" : "") + " (the region to fill)");
     if (b.has("box")) {
       MapReader box(b.node("box"), file_, b.context() + ".box");
+      box.only({"min", "max"});
       r.kind = Region<Dim>::box;
       r.lo = to_vec<Dim>(box.reals("min", Dim));
       r.hi = to_vec<Dim>(box.reals("max", Dim));

@@ -416,19 +416,31 @@ std::vector<std::string> MapReader::unused_keys() const {
   return keys;
 }
 
+void MapReader::only(const std::vector<std::string>& allowed) const {
+  if (!node_.IsMap()) return;
+  for (const auto& kv : node_) {
+    const std::string key = kv.first.IsScalar() ? kv.first.Scalar() : std::string();
+    if (std::find(allowed.begin(), allowed.end(), key) == allowed.end()) unknown(kv.first, allowed);
+  }
+}
+
+void MapReader::unknown(const YAML::Node& key_node, const std::vector<std::string>& allowed) const {
+  const std::string key = key_node.IsScalar() ? key_node.Scalar() : std::string();
+  std::string list;
+  for (std::size_t i = 0; i < allowed.size(); ++i) list += (i ? ", " : "") + allowed[i];
+  const std::string nearest = nearest_name(key, allowed);
+  throw InputError(location_of(key_node, file_),
+                   context_ + ": unknown key '" + excerpt(key) + "'" +
+                       (nearest.empty() ? "." : "; did you mean '" + nearest + "'?") +
+                       " Allowed keys: " + list);
+}
+
 void MapReader::finish(const std::vector<std::string>& allowed_in) const {
   std::vector<std::string> allowed = allowed_in;
   if (allowed.empty()) allowed.assign(used_.begin(), used_.end());
   for (const auto& kv : node_) {
     const std::string key = kv.first.Scalar();
-    if (used_.count(key)) continue;
-    std::string list;
-    for (std::size_t i = 0; i < allowed.size(); ++i) list += (i ? ", " : "") + allowed[i];
-    const std::string nearest = nearest_name(key, allowed);
-    throw InputError(location_of(kv.first, file_),
-                     context_ + ": unknown key '" + excerpt(key) + "'" +
-                         (nearest.empty() ? "" : "; did you mean '" + nearest + "'?") +
-                         " Allowed keys: " + list);
+    if (!used_.count(key)) unknown(kv.first, allowed);
   }
 }
 

@@ -51,6 +51,9 @@ class MapReader {
   std::vector<std::string> unused_keys() const;
   // Error on any key not read: lists `allowed` (or the keys read) and the nearest.
   void finish(const std::vector<std::string>& allowed = {}) const;
+  // Error on any key not in `allowed`, before anything is read (so that a key given in place
+  // of a required one is reported as unknown, not the required one as missing).
+  void only(const std::vector<std::string>& allowed) const;
 
   YAML::Node& resolved() { return resolved_; }
   [[noreturn]] void fail(const std::string& key, const std::string& message) const;
@@ -60,6 +63,9 @@ class MapReader {
 
  private:
   YAML::Node value(const std::string& key);
+  // "unknown key" at key_node, with the nearest of `allowed` and the list.
+  [[noreturn]] void unknown(const YAML::Node& key_node,
+                            const std::vector<std::string>& allowed) const;
   const YAML::Node node_;  // const: look-ups never insert keys into the user's document
   std::string file_, context_;
   std::set<std::string> used_;

@@ -1,7 +1,7 @@
 # bad input: a box given as {from, to} instead of {min, max}
 # exit: 2
 # message: {file}:10:28: bodies[0].box: unknown key 'from'
-# message: 'min'
+# message: Allowed keys: min, max
 tsuchi: 1
 grid: {origin: [0, 0], extent: [1, 1], cell_size: 0.1}
 materials:
