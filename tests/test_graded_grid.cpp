@@ -5,12 +5,16 @@
 // test_elastic_column and test_vibrating_bar, and in test_direct_shear.
 #include <gtest/gtest.h>
 
+#include <random>
+
 #include <cmath>
+#include <random>
 #include <stdexcept>
 #include <utility>
 #include <vector>
 
 #include "support.hpp"
+#include "tsuchi/node_set.hpp"
 
 namespace {
 
@@ -111,6 +115,61 @@ TEST(GradedGrid, OverlappingBandsTakeTheFinerLevel) {
   EXPECT_EQ(g.cells[1], 15);  // the second band adds nothing finer
   EXPECT_EQ(g.cells[0], 11);  // x: the first coarse cell split in two
   EXPECT_NEAR(g.node_coordinate(0, 1), 0.05, 1e-15);
+}
+
+// Issue 17: a velocity condition on a face scanned every node of the grid (20-28 s for 10^9
+// cells before the model was refused). select_nodes visits only the face's or the box's index
+// range; it must select exactly the nodes the full scan's criterion selects, on uniform and
+// graded axes, for boxes inside, across and outside the grid.
+TEST(GradedGrid, NodeSetsSelectWhatAFullScanSelects) {
+  Registry registry;
+  auto graded = load_scenario_text(kGraded, "case.yaml", registry);
+  Registry again;
+  auto uniform = load_scenario_text(
+      replace(kGraded, "  refine:\n    - {axis: y, from: 0.4, to: 0.5, cell_size: 0.025}\n", ""),
+      "case.yaml", again);
+  std::mt19937 random(17);
+  std::uniform_real_distribution<double> coordinate(-0.3, 1.3);
+  for (Simulation* sim : {graded.get(), uniform.get()}) {
+    const GridGeometry<2>& g = test::as<2>(*sim).solver.grid.geometry;
+    auto full_scan = [&](const NodeSelection& s) {
+      std::vector<NodeId> nodes;
+      const double tol = 1e-9 * g.cell_size;
+      for (NodeId id = 0; id < static_cast<NodeId>(g.node_count()); ++id) {
+        const auto ijk = g.multi(id);
+        bool keep = true;
+        if (s.face_axis >= 0)
+          keep = ijk[s.face_axis] == (s.face_upper ? g.nodes[s.face_axis] - 1 : 0);
+        else
+          for (int d = 0; d < 2; ++d) {
+            const double x = g.node_coordinate(d, ijk[d]);
+            keep = keep && x >= s.box_min[d] - tol && x <= s.box_max[d] + tol;
+          }
+        if (keep) nodes.push_back(id);
+      }
+      return nodes;
+    };
+    for (int axis = 0; axis < 2; ++axis)
+      for (bool upper : {false, true}) {
+        NodeSelection s;
+        s.face_axis = axis;
+        s.face_upper = upper;
+        EXPECT_EQ(select_nodes(g, s), full_scan(s));
+      }
+    for (int k = 0; k < 500; ++k) {
+      NodeSelection s;
+      double a = coordinate(random), b = coordinate(random), c = coordinate(random),
+             d = coordinate(random);
+      if (k % 5 == 0) b = a = 0.1 * std::round(a * 10);  // on a node line
+      s.box_min = {std::min(a, b), std::min(c, d)};
+      s.box_max = {std::max(a, b), std::max(c, d)};
+      EXPECT_EQ(select_nodes(g, s), full_scan(s)) << s.box_min[0] << " " << s.box_max[0];
+    }
+    NodeSelection huge;  // a box of 1e300: clamped before any conversion to int
+    huge.box_min = {-1e300, -1e300};
+    huge.box_max = {1e300, 1e300};
+    EXPECT_EQ(select_nodes(g, huge).size(), static_cast<std::size_t>(g.node_count()));
+  }
 }
 
 // GridGeometry::grade refuses levels whose neighbours differ by more than one (the GIMP

@@ -1,5 +1,7 @@
 #include "tsuchi/node_set.hpp"
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 
 namespace tsuchi {
@@ -40,23 +42,42 @@ NodeSelection read_node_selection(const ParameterSet& params, int dimension) {
   return s;
 }
 
+// The nodes of the face, or within the box (to 1e-9 cells), in ascending order. Only the
+// nodes of the face or of the box's index range (one node wider each way, each then tested) are
+// visited: a face of a grid of 10^9 cells costs its own nodes, not the grid's.
 template <int Dim>
 std::vector<NodeId> select_nodes(const GridGeometry<Dim>& grid, const NodeSelection& s) {
-  std::vector<NodeId> nodes;
-  const NodeId n = static_cast<NodeId>(grid.node_count());
+  std::array<int, Dim> lo{}, hi{};
+  for (int d = 0; d < Dim; ++d) hi[d] = grid.nodes[d] - 1;
   const double tol = 1e-9 * grid.cell_size;
-  for (NodeId id = 0; id < n; ++id) {
-    const auto ijk = grid.multi(id);
-    bool keep = true;
-    if (s.face_axis >= 0) {
-      keep = ijk[s.face_axis] == (s.face_upper ? grid.nodes[s.face_axis] - 1 : 0);
-    } else {
-      for (int d = 0; d < Dim; ++d) {
-        const double x = grid.node_coordinate(d, ijk[d]);
-        keep = keep && x >= s.box_min[d] - tol && x <= s.box_max[d] + tol;
-      }
+  auto inside = [&](const std::array<int, Dim>& ijk) {
+    if (s.face_axis >= 0) return true;  // the range is the face
+    for (int d = 0; d < Dim; ++d) {
+      const double x = grid.node_coordinate(d, ijk[d]);
+      if (!(x >= s.box_min[d] - tol && x <= s.box_max[d] + tol)) return false;
     }
-    if (keep) nodes.push_back(id);
+    return true;
+  };
+  if (s.face_axis >= 0) {
+    lo[s.face_axis] = hi[s.face_axis] = s.face_upper ? grid.nodes[s.face_axis] - 1 : 0;
+  } else {
+    for (int d = 0; d < Dim; ++d) {
+      // clamped to just outside the grid first: no overflow for any box
+      const double below = grid.origin[d] - grid.cell_size, above = grid.upper(d) + grid.cell_size;
+      const double a = std::isnan(s.box_min[d]) ? below : std::clamp(s.box_min[d], below, above);
+      const double b = std::isnan(s.box_max[d]) ? above : std::clamp(s.box_max[d], below, above);
+      lo[d] = std::max(0, grid.node_at_or_above(d, a, 1e-9) - 1);
+      hi[d] = std::min(grid.nodes[d] - 1, grid.node_at_or_below(d, b, 1e-9) + 1);
+      if (lo[d] > hi[d]) return {};
+    }
+  }
+  std::vector<NodeId> nodes;
+  std::array<int, Dim> ijk = lo;
+  while (true) {  // axis 0 fastest: ascending node ids
+    if (inside(ijk)) nodes.push_back(grid.flat(ijk));
+    int d = 0;
+    for (; d < Dim && ++ijk[d] > hi[d]; ++d) ijk[d] = lo[d];
+    if (d == Dim) break;
   }
   return nodes;
 }
