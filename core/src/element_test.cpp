@@ -181,7 +181,10 @@ ElementTestSpec read_test(MapReader& t, int index) {
       {"triaxial_compression", "isotropic_compression", "oedometer", "simple_shear", "mixed"},
       "triaxial_compression");
   spec.steps = static_cast<int>(t.integer("steps", 200));
-  if (spec.steps < 1 || spec.steps > 10000000) t.fail("steps", "must be 1 to 1e7");
+  // A row of the CSV and of memory per step (about 190 and 530 bytes): 1e7 steps took 5.3 GB
+  // and wrote 1.9 GB; 1e6 keep a test under 0.6 GB.
+  if (spec.steps < 1 || spec.steps > 1000000)
+    t.fail("steps", "must be 1 to 1e6 (one CSV row each; 1e6 steps write about 190 MB)");
   spec.log_spacing = t.choice("spacing", {"linear", "log"}, "linear") == "log";
   auto positive = [&](const std::string& key, double fallback) {
     const double v = t.real(key, fallback);

@@ -1,7 +1,7 @@
-# bad input: an element test of 1e9 steps (beyond the limit of 1e7)
+# bad input: an element test of 1e9 steps (beyond the limit of 1e6)
 # command: element-test
 # exit: 2
-# message: {file}:8:62: tests[0].steps: must be 1 to 1e7
+# message: {file}:8:62: tests[0].steps: must be 1 to 1e6
 tsuchi: 1
 material: {law: linear_elastic, youngs_modulus: 1.0e7, poisson_ratio: 0.3}
 tests:
