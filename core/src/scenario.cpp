@@ -191,15 +191,6 @@ class Builder {
     return sim;
   }
 
-  // |v| without overflow for any finite v.
-  template <int Dim>
-  static double magnitude(const double* v) {
-    double largest = 0.0, sum = 0.0;
-    for (int d = 0; d < Dim; ++d) largest = std::max(largest, std::fabs(v[d]));
-    for (int d = 0; d < Dim && largest > 0.0; ++d) sum += (v[d] / largest) * (v[d] / largest);
-    return largest * std::sqrt(sum);
-  }
-
   // The run's first time step, estimated without the solver's arrays: time.dt, or
   // C h_min / (max over the materials of sqrt(M0 / rho) + the fastest particle's speed); `note`
   // says which body's velocity sets it where that speed exceeds the wave speed.
@@ -341,19 +332,10 @@ class Builder {
     const ParameterSet params = read_parameters(
         *block, e.schema, Dim, "shape function '" + e.name + "'", options_.scenario_plugins);
     solver.shape = e.template shape_factory<Dim>()(params);
-    for (int d = 0; d < Dim; ++d)
-      if (solver.grid.geometry.cells[d] < solver.shape->support_width() - 1)
-        throw InputError(given ? location_of(given, file_) : top.where(),
-                         "shape function '" + e.name + "' needs at least " +
-                             std::to_string(solver.shape->support_width() - 1) +
-                             " cells in each direction; the grid has " +
-                             std::to_string(solver.grid.geometry.cells[d]) + " in " + axis_name(d) +
-                             ": refine grid.cell_size or use `linear`");
-    if (solver.grid.geometry.graded() && !solver.shape->supports_graded_grid())
+    const std::string misfit = solver.shape_misfit();
+    if (!misfit.empty())
       throw InputError(given ? location_of(given, file_) : top.where(),
-                       "shape function '" + e.name +
-                           "' does not support a graded grid (grid.refine); use `linear` or "
-                           "`gimp`, or a uniform grid");
+                       "shape function '" + e.name + "' " + misfit);
     top.resolved()["shape_function"] = block->resolved();
   }
 
@@ -666,7 +648,8 @@ class Builder {
             throw InputError(body.where,
                              "body '" + body.name + "': the initial velocity is not finite at (" +
                                  std::to_string(s.x[0]) + ", " + std::to_string(s.x[1]) + ")");
-        const double speed = magnitude<Dim>(&P.velocity[p * Dim]);
+        const double* v = &P.velocity[p * Dim];
+        const double speed = Dim == 2 ? std::hypot(v[0], v[1]) : std::hypot(v[0], v[1], v[Dim - 1]);
         if (speed > fastest_speed_) {
           fastest_speed_ = speed;
           fastest_body_ = s.body;

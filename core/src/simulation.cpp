@@ -43,9 +43,6 @@ RunSummary SimulationOf<Dim>::run(const RunOptions& options,
     throw InputError(
         step_limit_text(time.duration, estimated_dt, options.max_steps, time_step_note));
   solver.initialize();
-  const double first_dt = solver.time_step();
-  if (time.duration / first_dt > static_cast<double>(options.max_steps))
-    throw InputError(step_limit_text(time.duration, first_dt, options.max_steps));
   std::unique_ptr<OutputWriter<Dim>> writer;
   if (options.write_output)
     writer =

@@ -50,6 +50,19 @@ const char* to_string(ConditionKind kind) {
 }
 
 template <int Dim>
+std::string Solver<Dim>::shape_misfit() const {
+  for (int d = 0; d < Dim; ++d)
+    if (grid.geometry.cells[d] < shape->support_width() - 1)
+      return "needs at least " + std::to_string(shape->support_width() - 1) +
+             " cells in each direction; the grid has " + std::to_string(grid.geometry.cells[d]) +
+             " in " + std::string(1, "xyz"[d]) + ": refine grid.cell_size or use `linear`";
+  if (grid.geometry.graded() && !shape->supports_graded_grid())
+    return "does not support a graded grid (grid.refine); use `linear` or `gimp`, or a uniform "
+           "grid";
+  return "";
+}
+
+template <int Dim>
 void Solver<Dim>::initialize() {
   if (!shape) throw InputError("no shape function was set");
   if (materials.size() != particles.materials.size())
@@ -62,16 +75,8 @@ void Solver<Dim>::initialize() {
   if (particles.count > std::numeric_limits<ParticleId>::max())
     throw InputError("the model has " + std::to_string(particles.count) + " particles; at most " +
                      std::to_string(std::numeric_limits<ParticleId>::max()) + " are supported");
-  for (int d = 0; d < Dim; ++d)
-    if (grid.geometry.cells[d] < shape->support_width() - 1)
-      throw InputError("the grid has " + std::to_string(grid.geometry.cells[d]) +
-                       " cell(s) in direction " + std::to_string(d) +
-                       "; this shape function needs at least " +
-                       std::to_string(shape->support_width() - 1));
-  if (grid.geometry.graded() && !shape->supports_graded_grid())
-    throw InputError(
-        "this shape function does not support a graded grid (grid.refine); use `linear` or "
-        "`gimp`, or a uniform grid");
+  const std::string misfit = shape_misfit();
+  if (!misfit.empty()) throw InputError("this shape function " + misfit);
   const int fields = particles.field_count();
   if (fields > 32)
     throw InputError("the model has " + std::to_string(fields) +

@@ -81,6 +81,10 @@ class Solver {
 
   // Allocate scratch, check the model, initialise the conditions. Call once before stepping.
   void initialize();
+  // What is wrong with the shape function on this grid (too few cells for its stencil, or a
+  // graded grid it does not support), as "needs at least ..." / "does not support ..."; ""
+  // when it fits. The loader says it at the shape_function's line, initialize() otherwise.
+  std::string shape_misfit() const;
   // The time step for the current state (fixed, or the Courant condition).
   double time_step() const;
   // One explicit step of length dt (eqs. 60-70). Throws RunError on NaN or a particle that
