@@ -44,11 +44,9 @@ void rename_into_place(const std::string& tmp, const std::string& path) {
 
 // The files a run writes into its output folder, and their temporary names.
 bool is_run_output(std::string name) {
-  if (name.size() > 4 && name.compare(name.size() - 4, 4, ".tmp") == 0)
-    name.resize(name.size() - 4);
+  if (name.ends_with(".tmp")) name.resize(name.size() - 4);
   if (name == "series.csv" || name == "reactions.csv" || name == "fields.xdmf") return true;
-  return name.size() > 10 && name.compare(0, 7, "fields_") == 0 &&
-         name.compare(name.size() - 3, 3, ".h5") == 0;
+  return name.size() > 10 && name.starts_with("fields_") && name.ends_with(".h5");
 }
 
 }  // namespace
@@ -89,8 +87,8 @@ void prepare_output_directory(const std::string& directory, bool overwrite) {
     const std::string name = e.path().filename().string();
     if (!is_run_output(name)) continue;
     found.push_back(e.path());
-    fields += name.compare(0, 7, "fields_") == 0;
-    temporary += name.size() > 4 && name.compare(name.size() - 4, 4, ".tmp") == 0;
+    fields += name.starts_with("fields_");
+    temporary += name.ends_with(".tmp");
   }
   if (ec) throw InputError("cannot list the output directory " + directory + ": " + ec.message());
   if (found.empty()) return;
