@@ -21,6 +21,12 @@
 namespace tsuchi::app {
 
 namespace {
+// Heap bytes a particle holds: its arrays, its stencil and its place in the binning order.
+double arrays_per_particle(const Solver<2>& solver) {
+  const MemoryEstimate m = solver.allocated_memory();
+  return (m.particles + m.stencils + m.working) / static_cast<double>(solver.particles.count);
+}
+
 std::string scenario_text(long particles, const std::string& shape, const std::string& law) {
   // 2 x 2 particles per cell; a block of nx x ny cells with nx = 2 ny.
   const long cells = std::max(1L, particles / 4);
@@ -204,7 +210,7 @@ int bench(const std::vector<std::string>& args) {
     checksums.push_back(checksum);
     std::cout << "  particles " << solver.particles.count << "  threads " << solver.threads_used()
               << "  " << best / 1e6 << " M particle-steps/s  (speed-up " << best / rates[0]
-              << ")  arrays " << solver.bytes_per_particle() << " B/particle  peak RSS " << peak_mib
+              << ")  arrays " << arrays_per_particle(solver) << " B/particle  peak RSS " << peak_mib
               << " MiB"
               << (reference && t != threads.front() ? " (the reference's arrays included)" : "")
               << "\n    time per step by phase [ms]:";

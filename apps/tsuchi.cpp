@@ -17,6 +17,7 @@
 #include "app.hpp"
 #include "tsuchi/element_test.hpp"
 #include "tsuchi/error.hpp"
+#include "tsuchi/memory.hpp"
 #include "tsuchi/registry.hpp"
 #include "tsuchi/scenario.hpp"
 
@@ -28,10 +29,12 @@ using namespace tsuchi;
 
 constexpr const char* kUsage =
     "usage: tsuchi <command> [options]\n"
-    "  run FILE [--out DIR] [--overwrite] [--max-steps N] [--no-scenario-plugins] [--quiet]\n"
+    "  run FILE [--out DIR] [--overwrite] [--max-steps N] [--max-memory SIZE]\n"
+    "           [--no-scenario-plugins] [--quiet]\n"
     "                                   run a scenario, writing HDF5/XDMF fields and CSV series\n"
     "                                   (--overwrite: replace an earlier run's files in DIR;\n"
-    "                                   --max-steps: default 1e8)\n"
+    "                                   --max-steps: default 1e8; --max-memory: 8G, 512M, ...,\n"
+    "                                   default the free memory)\n"
     "  check FILE [--no-scenario-plugins]\n"
     "                                   validate a scenario and print it with every default\n"
     "  --no-scenario-plugins: refuse a plugin_path or a UMAT library the file names (no code\n"
@@ -47,6 +50,14 @@ constexpr const char* kUsage =
 struct UsageError : InputError {
   using InputError::InputError;
 };
+
+double parse_size(const std::string& text, const std::string& option) {
+  try {
+    return parse_bytes(text, option);
+  } catch (const InputError& e) {
+    throw UsageError(e.what());
+  }
+}
 
 // A positive whole number of at most 1e15 given for `option` (100000 or 1e5).
 Index parse_count(const std::string& text, const std::string& option) {
@@ -79,6 +90,8 @@ int run(const std::vector<std::string>& args) {
       load.scenario_plugins = false;
     else if (args[i] == "--max-steps" && i + 1 < args.size())
       max_steps = parse_count(args[++i], "--max-steps");
+    else if (args[i] == "--max-memory" && i + 1 < args.size())
+      load.max_memory = parse_size(args[++i], "--max-memory");
     else if (!args[i].empty() && args[i][0] == '-')
       throw UsageError("unknown option " + args[i] + " for run");
     else if (file.empty())
@@ -94,13 +107,16 @@ int run(const std::vector<std::string>& args) {
   options.output_directory = out;
   options.overwrite = overwrite;
   options.max_steps = max_steps;
-  spdlog::info("running '{}' ({}-D, {} s) into {}", sim->title, sim->dimension(),
+  spdlog::info("running '{}' ({}-D, {} particles, about {} of memory, {} s) into {}", sim->title,
+               sim->dimension(), sim->particle_count, format_bytes(sim->memory.total()),
                sim->time.duration, out.empty() ? sim->output.directory : out);
   const RunSummary s = sim->run(options);
-  spdlog::info("done: {} steps to t = {:.6g} s in {:.2f} s ({:.1f} % writing output); output in {}",
-               s.steps, s.time, s.wall_seconds,
-               s.wall_seconds > 0 ? 100.0 * s.output_seconds / s.wall_seconds : 0.0,
-               s.output_directory);
+  spdlog::info(
+      "done: {} steps to t = {:.6g} s in {:.2f} s ({:.1f} % writing output), peak memory {} "
+      "(estimated {}); output in {}",
+      s.steps, s.time, s.wall_seconds,
+      s.wall_seconds > 0 ? 100.0 * s.output_seconds / s.wall_seconds : 0.0,
+      format_bytes(peak_resident_memory()), format_bytes(sim->memory.total()), s.output_directory);
   return 0;
 }
 
@@ -172,10 +188,20 @@ int check(const std::vector<std::string>& args) {
       throw UsageError("check takes one scenario file: tsuchi check FILE");
   }
   if (file.empty()) throw UsageError("check needs a scenario file: tsuchi check FILE");
+  load.build = false;
   Registry registry;
   auto sim = load_scenario(file, registry, load);
   std::cout << "# " << file << ": valid. The scenario with every default filled in:\n"
             << sim->resolved_yaml;
+  std::printf("# %lld particles; memory about %s\n", static_cast<long long>(sim->particle_count),
+              sim->memory.text().c_str());
+  const double available = available_memory();
+  if (sim->memory.total() > available)
+    std::printf(
+        "# warning: that is more than the %s this machine has free: `run` refuses it here (check "
+        "grid.cell_size and particles_per_cell; --max-memory sets the limit)\n",
+        format_bytes(available).c_str());
+  if (!sim->not_checked.empty()) std::printf("# not checked here: %s\n", sim->not_checked.c_str());
   const double steps = sim->estimated_steps();
   if (std::isfinite(steps)) {
     std::printf("# about %.3g steps (first time step %.3g s over %.6g s)\n", steps,

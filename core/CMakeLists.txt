@@ -6,6 +6,7 @@ add_library(tsuchi SHARED
   src/expression.cpp
   src/g2p.cpp
   src/grid_update.cpp
+  src/memory.cpp
   src/node_set.cpp
   src/output.cpp
   src/p2g.cpp

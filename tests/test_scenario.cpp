@@ -2,6 +2,7 @@
 // prints the resolved scenario with defaults.
 #include <gtest/gtest.h>
 
+#include <filesystem>
 #include <fstream>
 #include <functional>
 
@@ -216,18 +217,49 @@ TEST(Scenario, NoScenarioPluginsRefusesTheCodeAFileBrings) {
 }
 
 // Issue 17: out of memory was reported as "run failed" with std::bad_alloc's "std::bad_alloc".
-// A model of 10^8 particles under a 1 GB address-space limit: the app says it ran out of
-// memory, and what to change.
+// A model of 1.5e9 particles under a 1 GB address-space limit, with --max-memory set above it so
+// that the estimate lets it through: the app says it ran out of memory, and what to change.
 TEST(Scenario, OutOfMemoryIsReportedAsSuch) {
   const std::string dir = test::temporary_directory("out_of_memory");
   std::ofstream(dir + "/big.yaml")
       << replace(replace(kGood, "cell_size: 0.1", "cell_size: 0.0002"), "max: [0.8, 0.6]}",
                  "max: [0.8, 0.6]}, particles_per_cell: 16");
-  const auto r = test::run_app("check " + dir + "/big.yaml",
+  const auto r = test::run_app("run " + dir + "/big.yaml --max-memory 1T --out " + dir + "/out",
                                "ulimit -v 1000000 && " + test::binary_path("bin/tsuchi"));
   EXPECT_EQ(r.exit_code, 3) << r.output;
   EXPECT_NE(r.output.find("out of memory"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("grid.cell_size"), std::string::npos) << r.output;
+}
+
+// Issue 17: a mistyped cell_size made `check` alone take over 10 GB (it built the model), and
+// `run` died of bad_alloc after 7.8 GB. Now `check`, under a 1 GB address-space limit, counts
+// the 1.5e9 particles without making them and prints the estimate with a warning; `run`
+// refuses the model before building any of it, with the numbers and what to change.
+TEST(Scenario, ModelsAboveTheMemoryAreEstimatedNotBuilt) {
+  const std::string dir = test::temporary_directory("too_big");
+  const std::string file = dir + "/big.yaml";
+  std::ofstream(file) << replace(replace(kGood, "cell_size: 0.1", "cell_size: 0.0002"),
+                                 "max: [0.8, 0.6]}", "max: [0.8, 0.6]}, particles_per_cell: 16");
+  const std::string limited = "ulimit -v 1000000 && " + test::binary_path("bin/tsuchi");
+  const auto check = test::run_app("check " + file, limited);
+  EXPECT_EQ(check.exit_code, 0) << check.output;
+  // 48000 x 32000 particles (the body's 0.6 x 0.4 m at 16 per 0.0002 m cell and direction)
+  EXPECT_NE(check.output.find("# 1536000000 particles; memory about"), std::string::npos)
+      << check.output;
+  EXPECT_NE(check.output.find("# warning: that is more than the"), std::string::npos)
+      << check.output;
+  EXPECT_NE(check.output.find("# not checked here:"), std::string::npos) << check.output;
+  const auto run = test::run_app("run " + file + " --out " + dir + "/out", limited);
+  EXPECT_EQ(run.exit_code, 2) << run.output;
+  EXPECT_NE(run.output.find("big.yaml:2:"), std::string::npos) << run.output;  // cell_size
+  EXPECT_NE(run.output.find("1536000000 particles"), std::string::npos) << run.output;
+  EXPECT_NE(run.output.find("this machine has free"), std::string::npos) << run.output;
+  const auto capped =
+      test::run_app("run " + file + " --max-memory 512M --out " + dir + "/out", limited);
+  EXPECT_EQ(capped.exit_code, 2) << capped.output;
+  EXPECT_NE(capped.output.find("more than the 512 MB --max-memory allows"), std::string::npos)
+      << capped.output;
+  EXPECT_FALSE(std::filesystem::exists(dir + "/out"));  // refused before the output folder was made
 }
 
 // Issue 17: integers beyond an int were cut to their low 32 bits before their range check

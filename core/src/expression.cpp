@@ -2,6 +2,7 @@
 
 #include <cctype>
 #include <cmath>
+#include <initializer_list>
 #include <stdexcept>
 #include <vector>
 
@@ -213,17 +214,29 @@ double Expression::operator()(double x, double y, double z) const {
   return root_->eval(x, y, z);
 }
 
-bool Expression::uses_z() const {
-  std::vector<const Node*> open{root_.get()};  // no recursion: the depth is bounded anyway
+namespace {
+// Whether any node of the tree is one of `kinds` (no recursion: the depth is bounded anyway).
+bool has_node(const Expression::Node* root, std::initializer_list<int> kinds) {
+  std::vector<const Expression::Node*> open{root};
   while (!open.empty()) {
-    const Node* n = open.back();
+    const Expression::Node* n = open.back();
     open.pop_back();
     if (!n) continue;
-    if (n->kind == Node::var_z) return true;
+    for (const int k : kinds)
+      if (n->kind == k) return true;
     open.push_back(n->a.get());
     open.push_back(n->b.get());
   }
   return false;
+}
+}  // namespace
+
+bool Expression::uses_z() const {
+  return has_node(root_.get(), {Node::var_z});
+}
+
+bool Expression::is_constant() const {
+  return !has_node(root_.get(), {Node::var_x, Node::var_y, Node::var_z});
 }
 
 }  // namespace tsuchi

@@ -173,10 +173,11 @@ class Builder {
     read_shape<Dim>(top, solver);
     std::vector<MaterialSpec> materials = read_materials(top);
     std::vector<BodySpec<Dim>> bodies = read_bodies<Dim>(top, materials);
-    fill_particles<Dim>(solver, materials, bodies);
+    fill_particles<Dim>(solver, materials, bodies, *sim);
     read_conditions<Dim>(top, solver);
     read_stages<Dim>(top, solver, sim->time.stages);
-    check_prescriptions<Dim>(solver, static_cast<int>(sim->time.stages.size()));
+    if (particles_made_)
+      check_prescriptions<Dim>(solver, static_cast<int>(sim->time.stages.size()));
     read_time(top, sim->time);
     solver.courant = sim->time.courant;
     solver.fixed_dt = sim->time.dt;
@@ -224,6 +225,7 @@ class Builder {
   template <int Dim>
   void read_grid(MapReader& top, GridGeometry<Dim>& g, bool& remove_leaving) {
     MapReader grid(top.node("grid"), file_, "grid");
+    grid_where_ = grid.where("cell_size");
     const auto origin = grid.reals("origin", Dim);
     const auto extent = grid.reals("extent", Dim);
     g.cell_size = grid.real("cell_size");
@@ -542,91 +544,220 @@ class Builder {
     b.resolved()["velocity"] = resolved;
   }
 
+  // Along each axis, the candidate coordinates of a body's particles: n per cell of the cells
+  // covering its region, each cell's own width / n apart (on a graded axis the cells differ);
+  // candidate k is the k-th of their product, the first axis fastest.
+  template <int Dim>
+  struct Candidates {
+    std::array<std::vector<double>, Dim> at, spacing;
+    Index total = 1;
+
+    void get(Index k, Vec<Dim>& x, Vec<Dim>& half, double& volume) const {
+      volume = 1.0;
+      for (int d = 0; d < Dim; ++d) {
+        const Index i = k % static_cast<Index>(at[d].size());
+        k /= static_cast<Index>(at[d].size());
+        x[d] = at[d][i];
+        half[d] = 0.5 * spacing[d][i];
+        volume *= spacing[d][i];
+      }
+    }
+  };
+
+  template <int Dim>
+  Candidates<Dim> candidates(const GridGeometry<Dim>& g, const BodySpec<Dim>& body) const {
+    const int n = body.particles_per_cell;
+    Candidates<Dim> c;
+    const Vec<Dim> upper = g.upper();
+    for (int d = 0; d < Dim; ++d) {
+      const double tol = 1e-9 * g.cell_size;
+      if (body.region.lo[d] < g.origin[d] - tol || body.region.hi[d] > upper[d] + tol)
+        throw InputError(body.where,
+                         "body '" + body.name + "' reaches beyond the grid in " + axis_name(d) +
+                             " (it spans " + std::to_string(body.region.lo[d]) + " to " +
+                             std::to_string(body.region.hi[d]) + " m, the grid " +
+                             std::to_string(g.origin[d]) + " to " + std::to_string(upper[d]) +
+                             " m) and would be cut at its edge; enlarge grid.extent or move "
+                             "the body");
+      // clamped to the grid in floating point, before any conversion to int
+      const double first = std::floor((body.region.lo[d] - g.origin[d]) / g.cell_size);
+      const double last = std::ceil((body.region.hi[d] - g.origin[d]) / g.cell_size);
+      const int coarse = g.coarse_cells(d);
+      const int lo = static_cast<int>(std::clamp(first, 0.0, static_cast<double>(coarse)));
+      const int hi = static_cast<int>(std::clamp(last, 0.0, static_cast<double>(coarse)));
+      if (g.graded(d)) {
+        for (int cc = lo; cc < hi; ++cc)
+          for (int cell = g.coarse_first[d][cc];
+               cell < g.coarse_first[d][cc] + (1 << g.coarse_level[d][cc]); ++cell) {
+            const double sub = g.cell_width(d, cell) / n;
+            for (int i = 0; i < n; ++i) {
+              c.at[d].push_back(g.coordinate[d][cell] + (i + 0.5) * sub);
+              c.spacing[d].push_back(sub);
+            }
+          }
+      } else {
+        const double sub = g.cell_size / n;
+        for (int i = 0; i < std::max(0, hi - lo) * n; ++i) {
+          c.at[d].push_back(g.origin[d] + lo * g.cell_size + (i + 0.5) * sub);
+          c.spacing[d].push_back(sub);
+        }
+      }
+      c.total *= static_cast<Index>(c.at[d].size());
+      if (c.total > 2000000000)
+        throw InputError(body.where, "body '" + body.name +
+                                         "' would need more than 2e9 candidate particles; use "
+                                         "a coarser grid or fewer particles per cell");
+    }
+    return c;
+  }
+
+  // How many candidates lie in the region: a box's per axis (the comparisons of
+  // Region::contains, on sorted coordinates), other regions' one by one.
+  template <int Dim>
+  static Index count_inside(const Region<Dim>& region, const Candidates<Dim>& c) {
+    Index count = 1;
+    if (region.kind == Region<Dim>::box) {
+      for (int d = 0; d < Dim; ++d) {
+        const std::vector<double>& a = c.at[d];
+        count *= std::upper_bound(a.begin(), a.end(), region.hi[d]) -
+                 std::lower_bound(a.begin(), a.end(), region.lo[d]);
+      }
+      return count;
+    }
+    count = 0;
+    Vec<Dim> x, half;
+    double volume = 0.0;
+    for (Index k = 0; k < c.total; ++k) {
+      c.get(k, x, half, volume);
+      count += region.contains(x) ? 1 : 0;
+    }
+    return count;
+  }
+
+  // Body bi's initial velocity at x: finite, and the fastest so far noted (time step estimate).
+  template <int Dim>
+  Vec<Dim> initial_velocity(const BodySpec<Dim>& body, int bi, const Vec<Dim>& x) {
+    const double z = Dim == 3 ? x[Dim - 1] : 0.0;
+    Vec<Dim> v;
+    for (int d = 0; d < Dim; ++d) v[d] = body.velocity[d](x[0], x[1], z);
+    for (int d = 0; d < Dim; ++d)
+      if (!std::isfinite(v[d]))
+        throw InputError(body.where, "body '" + body.name +
+                                         "': the initial velocity is not finite at (" +
+                                         std::to_string(x[0]) + ", " + std::to_string(x[1]) + ")");
+    const double speed = Dim == 2 ? std::hypot(v[0], v[1]) : std::hypot(v[0], v[1], v[Dim - 1]);
+    if (speed > fastest_speed_) {
+      fastest_speed_ = speed;
+      fastest_body_ = bi;
+    }
+    return v;
+  }
+
+  // The bodies' velocity fields, in the order the bodies name them: body_field[b] of each.
+  template <int Dim>
+  static std::vector<std::string> velocity_fields(const std::vector<BodySpec<Dim>>& bodies,
+                                                  std::vector<std::uint8_t>& body_field) {
+    std::vector<std::string> fields;
+    body_field.assign(bodies.size(), 0);
+    for (std::size_t bi = 0; bi < bodies.size(); ++bi) {
+      auto it = std::find(fields.begin(), fields.end(), bodies[bi].velocity_field);
+      if (it == fields.end()) {
+        if (fields.size() == 32)
+          throw InputError(bodies[bi].where, "body '" + bodies[bi].name +
+                                                 "': at most 32 velocity fields are supported");
+        it = fields.insert(fields.end(), bodies[bi].velocity_field);
+      }
+      body_field[bi] = static_cast<std::uint8_t>(it - fields.begin());
+    }
+    return fields;
+  }
+
+  // Count the particles, estimate the model's memory from the counts and refuse it above the
+  // limit, then make the particles (unless this load only validates and the model is large).
   template <int Dim>
   void fill_particles(Solver<Dim>& solver, std::vector<MaterialSpec>& materials,
-                      const std::vector<BodySpec<Dim>>& bodies) {
+                      const std::vector<BodySpec<Dim>>& bodies, Simulation& sim) {
     const GridGeometry<Dim>& g = solver.grid.geometry;
+    std::vector<Candidates<Dim>> candidate(bodies.size());
+    std::vector<Index> material_count(materials.size(), 0);
+    ModelSize size;
+    size.dimension = Dim;
+    for (std::size_t bi = 0; bi < bodies.size(); ++bi) {
+      candidate[bi] = candidates<Dim>(g, bodies[bi]);
+      const Index inside = count_inside<Dim>(bodies[bi].region, candidate[bi]);
+      if (inside == 0)
+        throw InputError(bodies[bi].where,
+                         "body '" + bodies[bi].name +
+                             "' has no particles: its region lies outside the grid or is "
+                             "smaller than a particle spacing");
+      material_count[bodies[bi].material] += inside;
+      size.particles += inside;
+      size.state_values +=
+          inside * static_cast<Index>(materials[bodies[bi].material].law->state_variables().size());
+    }
+    std::vector<std::uint8_t> body_field;
+    const std::vector<std::string> fields = velocity_fields(bodies, body_field);
+    size.nodes = g.node_count();
+    size.support_width = solver.shape->support_width();
+    size.current_half_width = solver.shape->updates_half_width();
+    size.velocity_fields = static_cast<int>(fields.size());
+    size.nodal_average = solver.volumetric_strain == VolumetricStrain::nodal_average;
+    sim.particle_count = size.particles;
+    sim.memory = estimate_memory(size, resident_memory());
+    const double limit = options_.max_memory > 0.0 ? options_.max_memory : available_memory();
+    if (options_.build && sim.memory.total() > limit)
+      throw InputError(
+          grid_where_,
+          "the model needs about " + sim.memory.text() + " for " + std::to_string(size.particles) +
+              " particles and " + std::to_string(size.nodes) + " nodes, more than the " +
+              format_bytes(limit) +
+              (options_.max_memory > 0.0 ? " --max-memory allows" : " this machine has free") +
+              ": check grid.cell_size and the bodies' particles_per_cell" +
+              (options_.max_memory > 0.0 ? ", or raise --max-memory" : ""));
+    particles_made_ = options_.build || sim.memory.total() <= std::min(kCheckMemory, limit / 2);
+    if (!particles_made_) {  // tsuchi check of a large model: the speeds, without particles
+      for (std::size_t bi = 0; bi < bodies.size(); ++bi) {
+        const BodySpec<Dim>& body = bodies[bi];
+        bool constant = true;
+        for (int d = 0; d < Dim; ++d) constant = constant && body.velocity[d].is_constant();
+        Vec<Dim> x, half;
+        double volume = 0.0;
+        for (Index k = 0; k < candidate[bi].total; ++k) {
+          candidate[bi].get(k, x, half, volume);
+          if (!body.region.contains(x)) continue;
+          initial_velocity<Dim>(body, static_cast<int>(bi), x);
+          if (constant) break;
+        }
+      }
+      for (MaterialSpec& m : materials) solver.materials.push_back({m.name, std::move(m.law)});
+      sim.not_checked = "the model (" + format_bytes(sim.memory.total()) +
+                        ") was not built, so the conditions were read but not placed on it: "
+                        "their node and particle sets, and contradictions between them, are "
+                        "checked by `tsuchi run`";
+      return;
+    }
     struct Seed {
       Vec<Dim> x, half;
       double volume;
       int body;
     };
     std::vector<std::vector<Seed>> per_material(materials.size());
+    for (std::size_t m = 0; m < materials.size(); ++m) per_material[m].reserve(material_count[m]);
     for (std::size_t bi = 0; bi < bodies.size(); ++bi) {
       const BodySpec<Dim>& body = bodies[bi];
-      const int n = body.particles_per_cell;
-      // Along each axis, the candidate coordinates: n per cell of the cells covering the
-      // region, each cell's own width / n apart (on a graded axis the cells differ).
-      std::array<std::vector<double>, Dim> at, spacing;
-      Index total = 1;
-      const Vec<Dim> upper = g.upper();
-      for (int d = 0; d < Dim; ++d) {
-        const double tol = 1e-9 * g.cell_size;
-        if (body.region.lo[d] < g.origin[d] - tol || body.region.hi[d] > upper[d] + tol)
-          throw InputError(body.where,
-                           "body '" + body.name + "' reaches beyond the grid in " + axis_name(d) +
-                               " (it spans " + std::to_string(body.region.lo[d]) + " to " +
-                               std::to_string(body.region.hi[d]) + " m, the grid " +
-                               std::to_string(g.origin[d]) + " to " + std::to_string(upper[d]) +
-                               " m) and would be cut at its edge; enlarge grid.extent or move "
-                               "the body");
-        // clamped to the grid in floating point, before any conversion to int
-        const double first = std::floor((body.region.lo[d] - g.origin[d]) / g.cell_size);
-        const double last = std::ceil((body.region.hi[d] - g.origin[d]) / g.cell_size);
-        const int coarse = g.coarse_cells(d);
-        const int lo = static_cast<int>(std::clamp(first, 0.0, static_cast<double>(coarse)));
-        const int hi = static_cast<int>(std::clamp(last, 0.0, static_cast<double>(coarse)));
-        if (g.graded(d)) {
-          for (int cc = lo; cc < hi; ++cc)
-            for (int c = g.coarse_first[d][cc];
-                 c < g.coarse_first[d][cc] + (1 << g.coarse_level[d][cc]); ++c) {
-              const double sub = g.cell_width(d, c) / n;
-              for (int i = 0; i < n; ++i) {
-                at[d].push_back(g.coordinate[d][c] + (i + 0.5) * sub);
-                spacing[d].push_back(sub);
-              }
-            }
-        } else {
-          const double sub = g.cell_size / n;
-          for (int i = 0; i < std::max(0, hi - lo) * n; ++i) {
-            at[d].push_back(g.origin[d] + lo * g.cell_size + (i + 0.5) * sub);
-            spacing[d].push_back(sub);
-          }
-        }
-        total *= static_cast<Index>(at[d].size());
-        if (total > 2000000000)
-          throw InputError(body.where, "body '" + body.name +
-                                           "' would need more than 2e9 candidate particles; use "
-                                           "a coarser grid or fewer particles per cell");
-      }
-      // Walk the candidates; keep the centres inside the region.
-      std::size_t before = per_material[body.material].size();
-      for (Index k = 0; k < total; ++k) {
-        Index rest = k;
+      for (Index k = 0; k < candidate[bi].total; ++k) {  // keep the centres inside the region
         Seed s;
-        s.volume = 1.0;
-        for (int d = 0; d < Dim; ++d) {
-          const Index i = rest % static_cast<Index>(at[d].size());
-          rest /= static_cast<Index>(at[d].size());
-          s.x[d] = at[d][i];
-          s.half[d] = 0.5 * spacing[d][i];
-          s.volume *= spacing[d][i];
-        }
+        candidate[bi].get(k, s.x, s.half, s.volume);
         if (!body.region.contains(s.x)) continue;
-        if (!g.graded())
-          s.volume = std::pow(g.cell_size / n, Dim);  // uniform: as before, to the bit
+        if (!g.graded())  // uniform: as before, to the bit
+          s.volume = std::pow(g.cell_size / body.particles_per_cell, Dim);
         s.body = static_cast<int>(bi);
         per_material[body.material].push_back(s);
       }
-      if (per_material[body.material].size() == before)
-        throw InputError(body.where, "body '" + body.name +
-                                         "' has no particles: its region lies outside the grid "
-                                         "or is smaller than a particle spacing");
+      candidate[bi] = Candidates<Dim>();  // nothing more to hold
     }
     Particles<Dim>& P = solver.particles;
-    Index total = 0;
-    for (const auto& list : per_material) total += static_cast<Index>(list.size());
-    P.resize(total);
+    P.resize(size.particles);
     Index p = 0, state_size = 0;
     for (std::size_t m = 0; m < materials.size(); ++m) {
       MaterialRange range;
@@ -636,23 +767,12 @@ class Builder {
       range.state_count = static_cast<int>(vars.size());
       for (const Seed& s : per_material[m]) {
         const BodySpec<Dim>& body = bodies[s.body];
-        const double z = Dim == 3 ? s.x[Dim - 1] : 0.0;
+        const Vec<Dim> v = initial_velocity<Dim>(body, s.body, s.x);
         for (int d = 0; d < Dim; ++d) {
           P.position[p * Dim + d] = s.x[d];
           P.reference_position[p * Dim + d] = s.x[d];
-          P.velocity[p * Dim + d] = body.velocity[d](s.x[0], s.x[1], z);
+          P.velocity[p * Dim + d] = v[d];
           P.initial_half_width[p * Dim + d] = s.half[d];
-        }
-        for (int d = 0; d < Dim; ++d)
-          if (!std::isfinite(P.velocity[p * Dim + d]))
-            throw InputError(body.where,
-                             "body '" + body.name + "': the initial velocity is not finite at (" +
-                                 std::to_string(s.x[0]) + ", " + std::to_string(s.x[1]) + ")");
-        const double* v = &P.velocity[p * Dim];
-        const double speed = Dim == 2 ? std::hypot(v[0], v[1]) : std::hypot(v[0], v[1], v[Dim - 1]);
-        if (speed > fastest_speed_) {
-          fastest_speed_ = speed;
-          fastest_body_ = s.body;
         }
         if (body.geostatic) {  // tension positive: compression is negative
           const double vertical =
@@ -671,20 +791,7 @@ class Builder {
       P.materials.push_back(range);
     }
     P.state.assign(state_size, 0.0);
-    // Velocity fields, in the order the bodies name them (with one field for all, no
-    // per-particle field is kept).
-    std::vector<std::string> fields;
-    std::vector<std::uint8_t> body_field(bodies.size(), 0);
-    for (std::size_t bi = 0; bi < bodies.size(); ++bi) {
-      auto it = std::find(fields.begin(), fields.end(), bodies[bi].velocity_field);
-      if (it == fields.end()) {
-        if (fields.size() == 32)
-          throw InputError(bodies[bi].where, "body '" + bodies[bi].name +
-                                                 "': at most 32 velocity fields are supported");
-        it = fields.insert(fields.end(), bodies[bi].velocity_field);
-      }
-      body_field[bi] = static_cast<std::uint8_t>(it - fields.begin());
-    }
+    // With one field for all bodies no per-particle field is kept.
     if (fields.size() > 1 || !fields[0].empty()) P.velocity_field_names = fields;
     if (fields.size() > 1) {
       P.velocity_field.resize(P.count);
@@ -727,7 +834,7 @@ class Builder {
                             options_.scenario_plugins);
         auto condition = e.template condition_factory<Dim>()(params);
         try {  // select node sets now, so that `tsuchi check` reports empty ones with a location
-          condition->initialize(solver.grid.geometry, solver.particles);
+          if (particles_made_) condition->initialize(solver.grid.geometry, solver.particles);
         } catch (const InputError& error) {
           throw InputError(block->where(), context + ": " + error.what());
         }
@@ -834,6 +941,8 @@ class Builder {
   YAML::Node root_;
   std::string file_;
   std::vector<SourceLocation> condition_where_;  // per condition of the solver: its block
+  SourceLocation grid_where_;                    // grid.cell_size
+  bool particles_made_ = true;  // false: a check of a model too large to build (not_checked)
   Registry& registry_;
   LoadOptions options_;
   double fastest_speed_ = 0.0;  // of the particles at load [m/s], and its body

@@ -251,12 +251,19 @@ void Solver<Dim>::begin_stage(int stage) {
 }
 
 template <int Dim>
-double Solver<Dim>::bytes_per_particle() const {
-  if (particles.count == 0) return 0.0;
-  const double stencil_bytes =
-      4.0 * stencils.first_node.capacity() + 8.0 * stencils.weight.capacity() +
-      8.0 * stencils.gradient.capacity() + sizeof(ParticleId) * sorted_.capacity();
-  return particles.bytes_per_particle() + stencil_bytes / static_cast<double>(particles.count);
+MemoryEstimate Solver<Dim>::allocated_memory() const {
+  auto bytes = [](const auto& v) {
+    return static_cast<double>(sizeof(v[0])) * static_cast<double>(v.capacity());
+  };
+  MemoryEstimate m;
+  m.particles = particles.allocated_bytes();
+  m.stencils = bytes(stencils.first_node) + bytes(stencils.weight) + bytes(stencils.gradient);
+  m.grid = bytes(grid.mass) + bytes(grid.velocity) + bytes(grid.force) + bytes(grid.acceleration) +
+           bytes(grid.field_mass) + bytes(grid.field_mass_gradient) + bytes(grid.field_velocity) +
+           bytes(grid.field_force) + bytes(grid.field_acceleration) + bytes(grid.held);
+  m.working = bytes(sorted_) + bytes(volumetric_correction_) + bytes(node_volume_) +
+              bytes(node_volumetric_);
+  return m;
 }
 
 template class Solver<2>;

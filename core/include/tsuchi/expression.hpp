@@ -13,7 +13,8 @@ class Expression {
   static Expression parse(const std::string& text);
   static Expression constant(double value);
   double operator()(double x, double y, double z) const;
-  bool uses_z() const;  // whether z appears in it (a 2-D model has no z)
+  bool uses_z() const;       // whether z appears in it (a 2-D model has no z)
+  bool is_constant() const;  // whether none of x, y, z does
 
   struct Node;
 

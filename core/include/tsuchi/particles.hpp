@@ -161,16 +161,13 @@ struct Particles {
     return new_index;
   }
 
-  // Bytes held per particle by the particle arrays (capacity, not size).
-  double bytes_per_particle() const {
-    if (count == 0) return 0.0;
-    const double bytes =
-        8.0 * (position.capacity() + reference_position.capacity() + velocity.capacity() +
-               mass.capacity() + volume.capacity() + stress.capacity() + strain.capacity() +
-               deformation_gradient.capacity() + initial_half_width.capacity() +
-               half_width.capacity() + internal_energy.capacity() + state.capacity()) +
-        4.0 * material.capacity() + 1.0 * velocity_field.capacity();
-    return bytes / static_cast<double>(count);
+  // Bytes held by the particle arrays, state included (capacity, not size).
+  double allocated_bytes() const {
+    return 8.0 * (position.capacity() + reference_position.capacity() + velocity.capacity() +
+                  mass.capacity() + volume.capacity() + stress.capacity() + strain.capacity() +
+                  deformation_gradient.capacity() + initial_half_width.capacity() +
+                  half_width.capacity() + internal_energy.capacity() + state.capacity()) +
+           4.0 * material.capacity() + 1.0 * velocity_field.capacity();
   }
 };
 

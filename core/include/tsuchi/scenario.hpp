@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "tsuchi/memory.hpp"
 #include "tsuchi/registry.hpp"
 #include "tsuchi/solver.hpp"
 
@@ -72,6 +73,11 @@ class Simulation {
   // duration / estimated_dt: about how many steps the run takes (a courant run's time step
   // changes as the stiffness and the speeds do).
   double estimated_steps() const { return time.duration / estimated_dt; }
+  Index particle_count = 0;  // counted at load, before any particle is made
+  MemoryEstimate memory;     // what the run will hold, estimated at load from the counts
+  // What a load that did not build the model (LoadOptions::build false) could not check; ""
+  // when everything was.
+  std::string not_checked;
 };
 
 template <int Dim>
@@ -96,7 +102,17 @@ std::string step_limit_text(double duration, double dt, Index max_steps,
 // nothing the file brings is loaded or run.
 struct LoadOptions {
   bool scenario_plugins = true;
+  // false (tsuchi check): validate without building the model. The particles are made only
+  // where the model's estimated memory is below kCheckMemory (so that the conditions can be
+  // placed on them); above it the conditions' node and particle sets are left to `run`
+  // (Simulation::not_checked says so).
+  bool build = true;
+  // The most memory the model may need [bytes]; 0: what the machine has free. A model
+  // estimated above it is refused before any of it is built.
+  double max_memory = 0.0;
 };
+
+inline constexpr double kCheckMemory = 1e9;  // [bytes]
 
 // Read, validate and build. Plugins are loaded from the scenario's plugin_path, then
 // TSUCHI_PLUGIN_PATH, then the build/install plugin directory. Throws InputError.

@@ -11,6 +11,7 @@
 #include "tsuchi/constraints.hpp"
 #include "tsuchi/grid.hpp"
 #include "tsuchi/law.hpp"
+#include "tsuchi/memory.hpp"
 #include "tsuchi/particles.hpp"
 #include "tsuchi/shape.hpp"
 
@@ -103,8 +104,9 @@ class Solver {
   Index removed_particles() const { return removed_particles_; }
   // Threads used by the last parallel phase (to check thread-count independence).
   int threads_used() const { return threads_used_; }
-  // Heap bytes per particle held by particles, stencils and the scatter bins.
-  double bytes_per_particle() const;
+  // Heap bytes held by the model's arrays (capacities), as estimate_memory() counts them:
+  // particles, stencils, grid, working (binning order, volumetric averaging; program is 0).
+  MemoryEstimate allocated_memory() const;
   const std::array<double, kPhaseCount>& phase_seconds() const { return phase_seconds_; }
 
   // --- One step's phases, in the order advance() calls them (docs/theory.md). Public so that
