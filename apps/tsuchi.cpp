@@ -201,8 +201,11 @@ int check(const std::vector<std::string>& args) {
         "# warning: that is more than the %s this machine has free: `run` refuses it here (check "
         "grid.cell_size and particles_per_cell; --max-memory sets the limit)\n",
         format_bytes(available).c_str());
-  if (!sim->not_checked.empty()) std::printf("# not checked here: %s\n", sim->not_checked.c_str());
+  for (const std::string& item : sim->not_checked)
+    std::printf("# not checked here: %s\n", item.c_str());
   const double steps = sim->estimated_steps();
+  if (!std::isfinite(steps) && !sim->time_step_note.empty())
+    std::printf("# steps: not estimated here: %s\n", sim->time_step_note.c_str());
   if (std::isfinite(steps)) {
     std::printf("# about %.3g steps (first time step %.3g s over %.6g s)\n", steps,
                 sim->estimated_dt, sim->time.duration);

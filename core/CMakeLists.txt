@@ -12,6 +12,7 @@ add_library(tsuchi SHARED
   src/p2g.cpp
   src/registry.cpp
   src/scenario.cpp
+  src/shared_library.cpp
   src/schema.cpp
   src/shape_functions.cpp
   src/simulation.cpp

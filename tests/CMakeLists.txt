@@ -3,6 +3,10 @@ tsuchi_add_plugin(test_bad_abi SOURCES plugins/bad_abi.cpp NO_INSTALL
                   OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/plugins/bad_abi)
 target_compile_definitions(tsuchi_test_bad_abi PRIVATE TSUCHI_PLUGIN_ABI_VERSION=999u)
 
+# A plugin whose constructor writes a file when loaded: `check` must not load it.
+tsuchi_add_plugin(test_load_marker SOURCES plugins/load_marker.cpp NO_INSTALL
+                  OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/plugins/load_marker)
+
 # The plugin guide's constraint (a Coulomb floor), built as written there.
 tsuchi_add_plugin(test_coulomb_floor SOURCES plugins/coulomb_floor.cpp NO_INSTALL
                   OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/plugins/coulomb_floor)
@@ -36,7 +40,8 @@ foreach(t ${TSUCHI_TESTS})
   target_link_libraries(${t} PRIVATE tsuchi::core tsuchi_test_support tsuchi_warnings
                         GTest::gtest_main)
   add_dependencies(${t} tsuchi_app tsuchi_linear tsuchi_linear_elastic tsuchi_velocity
-                   tsuchi_gravity tsuchi_drucker_prager tsuchi_mohr_coulomb tsuchi_gimp tsuchi_bspline tsuchi_local_damping tsuchi_traction tsuchi_rigid_wall tsuchi_shear_plane tsuchi_test_bad_abi)
+                   tsuchi_gravity tsuchi_drucker_prager tsuchi_mohr_coulomb tsuchi_gimp tsuchi_bspline tsuchi_local_damping tsuchi_traction tsuchi_rigid_wall tsuchi_shear_plane tsuchi_test_bad_abi
+                   tsuchi_test_load_marker)
   # one OpenMP thread per test process: ctest runs two processes on the two cores (the
   # thread-count test asks for its two threads itself)
   if(t IN_LIST TSUCHI_SLOW_TESTS)

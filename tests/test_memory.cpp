@@ -109,8 +109,8 @@ TEST(MemoryEstimate, CheckCountsWhatRunBuilds) {
     const auto built = load_scenario_text(text, "case.yaml", b);
     EXPECT_EQ(counted->particle_count, built->particle_count);
     EXPECT_EQ(counted->memory.particles, built->memory.particles);
-    EXPECT_EQ(counted->estimated_dt, built->estimated_dt);              // the body speed: 0.1 m/s
-    EXPECT_TRUE(counted->not_checked.empty()) << counted->not_checked;  // small: built anyway
+    EXPECT_EQ(counted->estimated_dt, built->estimated_dt);  // the body speed: 0.1 m/s
+    EXPECT_TRUE(counted->not_checked.empty()) << counted->not_checked.front();  // built anyway
   }
 }
 

@@ -203,3 +203,114 @@ TEST(PluginLoading, CheckPrintsTheResolvedScenario) {
 }
 
 }  // namespace
+
+namespace {
+
+// Issue 17: `check` loaded every libtsuchi_*.so of a scenario's plugin_path, which runs the
+// library's constructors before the scenario is even read. Now it reads them as files only.
+// This plugin's constructor writes a marker file when the library is loaded: `check` leaves
+// none and names the block it could not check; `run` loads it (the marker appears), so the
+// test would see a load.
+TEST(PluginLoading, CheckReadsAScenariosPluginsAsFilesOnly) {
+  const std::string dir = test::temporary_directory("plugins_check_no_load");
+  const std::string plugins = test::binary_path("tests/plugins/load_marker");
+  const std::string marker = dir + "/loaded";
+  const std::string env = "TSUCHI_TEST_LOAD_MARKER=" + marker + " ";
+  const std::string file = write_scenario(dir, "plugin_path: [" + plugins + "]\n", kLaw);
+  std::ofstream(file, std::ios::app)
+      << "conditions: [{type: velocity, face: y_min, velocity_y: 0}, {type: from_my_plugins}]\n";
+  const auto check = test::run_app("check " + file, env + test::binary_path("bin/tsuchi"));
+  EXPECT_EQ(check.exit_code, 0) << check.output;
+  EXPECT_FALSE(fs::exists(marker)) << "check loaded the scenario's plugin library";
+  EXPECT_NE(check.output.find("# not checked here: conditions[1] (" + file + ":9:"),
+            std::string::npos)
+      << check.output;
+  EXPECT_NE(check.output.find("boundary condition 'from_my_plugins' is none of the installed"),
+            std::string::npos)
+      << check.output;
+  // run loads the library (and then refuses the condition type nobody registered)
+  const auto run = test::run_app("run " + file, env + test::binary_path("bin/tsuchi"));
+  EXPECT_EQ(run.exit_code, 2) << run.output;
+  EXPECT_NE(run.output.find("from_my_plugins"), std::string::npos) << run.output;
+  EXPECT_TRUE(fs::exists(marker)) << "run did not load the plugin: the test cannot see a load";
+}
+
+// A library that is no plugin (here the C library under a plugin's name) is refused from its
+// file alone, by check and run alike, before dlopen could run its constructors.
+TEST(PluginLoading, ALibraryWithoutTheEntryPointIsRefusedAsAFile) {
+  const std::string dir = test::temporary_directory("plugins_not_a_plugin");
+  fs::create_directories(dir + "/plugins");
+  fs::copy_file("/lib/x86_64-linux-gnu/libc.so.6", dir + "/plugins/libtsuchi_fake.so");
+  const std::string file = write_scenario(dir, "plugin_path: [plugins]\n", kLaw);
+  for (const char* command : {"check ", "run "}) {
+    const auto r = test::run_app(command + file);
+    EXPECT_EQ(r.exit_code, 2) << r.output;
+    EXPECT_NE(r.output.find("case.yaml:2:"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("libtsuchi_fake.so is not a Tsuchi plugin: it has no "
+                            "tsuchi_plugin_entry symbol"),
+              std::string::npos)
+        << r.output;
+  }
+}
+
+}  // namespace
+
+#include <cstring>
+#include <random>
+
+#include "tsuchi/shared_library.hpp"
+
+namespace {
+
+// The ELF reader behind both: what it finds in real files, and no crash or hang on damaged
+// ones (every offset comes from the file).
+TEST(SharedLibrary, IsReadAsAFile) {
+  const std::string libc = "/lib/x86_64-linux-gnu/libc.so.6";
+  const std::string plugin = test::binary_path("lib/tsuchi/plugins/libtsuchi_linear.so");
+  EXPECT_EQ(inspect_shared_library(plugin, "tsuchi_plugin_entry").problem, LibraryProblem::none);
+  EXPECT_EQ(inspect_shared_library(libc, "abort").problem, LibraryProblem::none);
+  EXPECT_EQ(inspect_shared_library(libc, "").problem, LibraryProblem::none);
+  EXPECT_EQ(inspect_shared_library(libc, "tsuchi_plugin_entry").problem, LibraryProblem::no_symbol);
+  // a symbol the library uses but does not define is not exported by it
+  EXPECT_EQ(inspect_shared_library(plugin, "dlopen").problem, LibraryProblem::no_symbol);
+  const std::string dir = test::temporary_directory("shared_library");
+  EXPECT_EQ(inspect_shared_library(dir + "/missing.so", "").problem, LibraryProblem::unreadable);
+  EXPECT_EQ(inspect_shared_library(dir, "").problem, LibraryProblem::unreadable);
+  std::ofstream(dir + "/text.so") << "<html>not a library</html>\n";
+  EXPECT_EQ(inspect_shared_library(dir + "/text.so", "").problem, LibraryProblem::not_elf);
+
+  std::ifstream in(libc, std::ios::binary);
+  const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  ASSERT_GT(bytes.size(), 4096u);
+  auto inspect = [&](const std::string& content, const std::string& symbol) {
+    std::ofstream(dir + "/damaged.so", std::ios::binary) << content;
+    return inspect_shared_library(dir + "/damaged.so", symbol).problem;
+  };
+  EXPECT_EQ(inspect(bytes.substr(0, 40), "abort"), LibraryProblem::not_elf);  // header cut
+  EXPECT_EQ(inspect(bytes.substr(0, 4096), "abort"), LibraryProblem::no_symbols);
+  std::string changed = bytes;
+  changed[4] = 1;  // ELFCLASS32
+  EXPECT_EQ(inspect(changed, "abort"), LibraryProblem::wrong_class);
+  changed = bytes;
+  changed[16] = 2;  // e_type ET_EXEC
+  EXPECT_EQ(inspect(changed, "abort"), LibraryProblem::not_shared);
+  // Random bytes over the file header, the section headers or anywhere: an answer, with no
+  // read outside the file (the sanitizer build would report one).
+  std::uint64_t section_headers = 0;
+  std::memcpy(&section_headers, bytes.data() + 0x28, sizeof section_headers);  // e_shoff
+  ASSERT_LT(section_headers, bytes.size());
+  std::mt19937 random(17);
+  for (int trial = 0; trial < 300; ++trial) {
+    changed = bytes;
+    for (int k = 0; k < 16; ++k) {
+      const std::size_t at = trial % 3 == 0 ? random() % 64
+                             : trial % 3 == 1
+                                 ? section_headers + random() % (bytes.size() - section_headers)
+                                 : random() % bytes.size();
+      changed[at] = static_cast<char>(random());
+    }
+    EXPECT_NE(inspect(changed, "abort"), LibraryProblem::unreadable);
+  }
+}
+
+}  // namespace

@@ -10,6 +10,8 @@
 #include <set>
 #include <sstream>
 
+#include "tsuchi/shared_library.hpp"
+
 namespace tsuchi {
 
 namespace fs = std::filesystem;
@@ -38,6 +40,28 @@ const char* key_of(PluginKind kind) {
   return "?";
 }
 
+namespace {
+
+// Why `file` cannot be a plugin, read as a file only; "" when it may be one (dlopen and the
+// descriptor decide the rest).
+std::string plugin_file_refusal(const std::string& file) {
+  const LibraryInspection look = inspect_shared_library(file, "tsuchi_plugin_entry");
+  switch (look.problem) {
+    case LibraryProblem::none:
+    case LibraryProblem::no_symbols:  // not readable as a file: dlsym will tell
+      return "";
+    case LibraryProblem::no_symbol:
+      return "file " + file +
+             " is not a Tsuchi plugin: it has no tsuchi_plugin_entry symbol (define it with "
+             "TSUCHI_PLUGIN from tsuchi/abi.hpp)";
+    default:
+      return "plugin file " + file + " " + look.text +
+             ": remove it from the plugin directory, or build the plugin there again";
+  }
+}
+
+}  // namespace
+
 PluginEntry Registry::entry(PluginKind kind, const std::string& name, const std::string& doc,
                             Schema schema) const {
   PluginEntry e;
@@ -62,15 +86,10 @@ void Registry::load_library(const std::string& file) {
   std::error_code ec;
   const std::string canonical = fs::weakly_canonical(fs::path(file), ec).string();
   if (!loaded_files_.insert(ec ? file : canonical).second) return;  // already loaded
-  {  // not a shared library at all (a text file, a download page saved as .so)
-    char magic[4] = {};
-    std::ifstream in(file, std::ios::binary);
-    in.read(magic, 4);
-    if (!in || magic[0] != 0x7f || magic[1] != 'E' || magic[2] != 'L' || magic[3] != 'F')
-      throw InputError("plugin file " + file +
-                       " is not a shared library (no ELF header): remove it from the plugin "
-                       "directory, or build the plugin there again");
-  }
+  // Read as a file first: a file that is no plugin (a text file, a download page saved as .so,
+  // a library without the entry point) is refused before dlopen runs any of its code.
+  const std::string refusal = plugin_file_refusal(file);
+  if (!refusal.empty()) throw InputError(refusal);
   // RTLD_LOCAL: a plugin's own symbols never satisfy another plugin's references. Loading runs
   // the library's static initialisers before the descriptor can be read: a limit of dlopen.
   void* handle = dlopen(file.c_str(), RTLD_NOW | RTLD_LOCAL);
@@ -125,23 +144,35 @@ void Registry::load_library(const std::string& file) {
 }
 
 void Registry::load_directories(const std::vector<std::string>& directories) {
-  for (const std::string& dir : directories) {
-    if (std::find(searched_.begin(), searched_.end(), dir) == searched_.end())
-      searched_.push_back(dir);
-    std::error_code ec;
-    if (!fs::is_directory(dir, ec)) continue;
-    std::vector<fs::path> files;
-    for (const auto& item : fs::directory_iterator(dir, ec)) {
-      const std::string name = item.path().filename().string();
-      if (name.rfind("libtsuchi_", 0) == 0 && item.path().extension() == ".so")
-        files.push_back(item.path());
+  for (const std::string& dir : directories)
+    for (const fs::path& f : plugin_files(dir)) load_library(f.string());
+}
+
+void Registry::inspect_directories(const std::vector<std::string>& directories) {
+  for (const std::string& dir : directories)
+    for (const fs::path& f : plugin_files(dir)) {
+      const std::string refusal = plugin_file_refusal(f.string());
+      if (!refusal.empty()) throw InputError(refusal);
+      inspected_.push_back(f.string());
     }
-    std::sort(files.begin(), files.end());
-    for (const fs::path& f : files) {
-      if (!seen_names_.insert(f.filename().string()).second) continue;  // shadowed
-      load_library(f.string());
-    }
+}
+
+std::vector<fs::path> Registry::plugin_files(const std::string& dir) {
+  if (std::find(searched_.begin(), searched_.end(), dir) == searched_.end())
+    searched_.push_back(dir);
+  std::vector<fs::path> files;
+  std::error_code ec;
+  if (!fs::is_directory(dir, ec)) return files;
+  for (const auto& item : fs::directory_iterator(dir, ec)) {
+    const std::string name = item.path().filename().string();
+    if (name.rfind("libtsuchi_", 0) == 0 && item.path().extension() == ".so")
+      files.push_back(item.path());
   }
+  std::sort(files.begin(), files.end());
+  std::vector<fs::path> unshadowed;
+  for (const fs::path& f : files)
+    if (seen_names_.insert(f.filename().string()).second) unshadowed.push_back(f);
+  return unshadowed;
 }
 
 std::vector<std::string> Registry::default_search_path() {

@@ -142,9 +142,14 @@ class Builder {
     }
     top.resolved()["plugin_path"] = resolved;
     const std::size_t own = dirs.size();  // the scenario's, each at its entry in plugin_path
-    for (const auto& d : Registry::default_search_path()) dirs.push_back(d);
     try {
-      registry_.load_directories(dirs);
+      if (options_.build) {
+        for (const auto& d : Registry::default_search_path()) dirs.push_back(d);
+        registry_.load_directories(dirs);
+      } else {  // tsuchi check: the scenario's libraries are read as files, none is loaded
+        registry_.inspect_directories(dirs);
+        registry_.load_directories(Registry::default_search_path());
+      }
     } catch (const InputError& e) {  // a library of the scenario's directories: say where named
       const std::string what = e.what();
       for (std::size_t k = 0; k < own; ++k)
@@ -183,6 +188,7 @@ class Builder {
     solver.fixed_dt = sim->time.dt;
     sim->estimated_dt = estimated_time_step(solver, materials, bodies, sim->time_step_note);
     read_output(top, sim->output, sim->time);
+    sim->not_checked = not_checked_;
     top.finish({"tsuchi", "title", "dimension", "plugin_path", "scheme", "volumetric_strain",
                 "grid", "shape_function", "materials", "bodies", "conditions", "stages", "time",
                 "output"});
@@ -200,9 +206,17 @@ class Builder {
                              const std::vector<BodySpec<Dim>>& bodies, std::string& note) const {
     if (solver.fixed_dt > 0.0) return solver.fixed_dt;
     double wave = 0.0;
-    for (std::size_t m = 0; m < materials.size() && m < solver.materials.size(); ++m)
-      wave = std::max(
-          wave, std::sqrt(solver.materials[m].law->initial_wave_modulus() / materials[m].density));
+    for (std::size_t m = 0; m < materials.size() && m < solver.materials.size(); ++m) {
+      const ConstitutiveLaw* law = solver.materials[m].law.get();
+      const double modulus = law ? law->initial_wave_modulus() : NAN;
+      if (!(modulus > 0.0 && std::isfinite(modulus))) {  // check, with a law it did not call
+        note = "the wave speed of material '" + materials[m].name +
+               "' is known at the run (its law was not loaded or called here; a UMAT's "
+               "wave_modulus gives it)";
+        return NAN;
+      }
+      wave = std::max(wave, std::sqrt(modulus / materials[m].density));
+    }
     if (fastest_speed_ > wave && fastest_body_ >= 0) {
       char speeds[120];
       std::snprintf(speeds, sizeof speeds,
@@ -313,16 +327,44 @@ class Builder {
     grid.resolved()["refine"] = resolved;
   }
 
-  // A plugin block: a mapping with `type`, or just the plugin name.
-  const PluginEntry& plugin_block(const YAML::Node& node, PluginKind kind,
+  // The plugin of that kind and name. nullptr where `check` read the scenario's plugin_path as
+  // files (their plugins are not registered) and the name is none of the loaded plugins':
+  // `what` is then noted as not checked.
+  const PluginEntry* find_plugin(PluginKind kind, const std::string& name,
+                                 const SourceLocation& where, const std::string& what) {
+    if (!registry_.inspected().empty()) {
+      bool known = false;
+      for (const PluginEntry* e : registry_.entries(kind)) known = known || e->name == name;
+      if (!known) {
+        not_checked_.push_back(what + " (" + where.str() + "): " + to_string(kind) + " '" + name +
+                               "' is none of the installed plugins; it may come from the "
+                               "scenario's plugin_path, whose libraries check reads as files "
+                               "and does not load");
+        return nullptr;
+      }
+    }
+    return &registry_.find(kind, name, where);
+  }
+
+  // A plugin block: a mapping with `type`, or just the plugin name (nullptr: see find_plugin).
+  const PluginEntry* plugin_block(const YAML::Node& node, PluginKind kind,
                                   const std::string& context, std::unique_ptr<MapReader>& block) {
     // yaml-cpp nodes are references: build the short form's mapping as a new node.
     YAML::Node shorthand(YAML::NodeType::Map);
     if (node.IsScalar()) shorthand["type"] = node.Scalar();
     block = std::make_unique<MapReader>(node.IsScalar() ? shorthand : node, file_, context);
     const std::string type = block->string("type");
-    return registry_.find(kind, type,
-                          node.IsScalar() ? location_of(node, file_) : block->where("type"));
+    return find_plugin(kind, type,
+                       node.IsScalar() ? location_of(node, file_) : block->where("type"), context);
+  }
+
+  // The parameters of a plugin block, for the plugin's factory. Where `check` validates
+  // without building, a library a parameter names (loads_code) is inspected, not run.
+  ParameterSet plugin_parameters(MapReader& block, const Schema& schema, int dimension,
+                                 const std::string& what) const {
+    ParameterSet p = read_parameters(block, schema, dimension, what, options_.scenario_plugins);
+    p.run_code = options_.build;
+    return p;
   }
 
   template <int Dim>
@@ -330,9 +372,14 @@ class Builder {
     const YAML::Node given = top.optional_node("shape_function");
     const YAML::Node node = given ? given : YAML::Node("linear");
     std::unique_ptr<MapReader> block;
-    const PluginEntry& e = plugin_block(node, PluginKind::shape, "shape_function", block);
-    const ParameterSet params = read_parameters(
-        *block, e.schema, Dim, "shape function '" + e.name + "'", options_.scenario_plugins);
+    const PluginEntry* plugin = plugin_block(node, PluginKind::shape, "shape_function", block);
+    if (!plugin) {
+      top.resolved()["shape_function"] = node;
+      return;
+    }
+    const PluginEntry& e = *plugin;
+    const ParameterSet params =
+        plugin_parameters(*block, e.schema, Dim, "shape function '" + e.name + "'");
     solver.shape = e.template shape_factory<Dim>()(params);
     const std::string misfit = solver.shape_misfit();
     if (!misfit.empty())
@@ -355,11 +402,18 @@ class Builder {
         if (other.name == spec.name)
           m.fail("name", "material '" + spec.name + "' is defined twice");
       const std::string law = m.string("law");
-      const PluginEntry& e = registry_.find(PluginKind::law, law, m.where("law"));
+      const PluginEntry* plugin =
+          find_plugin(PluginKind::law, law, m.where("law"), "materials[" + std::to_string(i) + "]");
       spec.density = m.real("density");
       if (!(spec.density > 0.0)) m.fail("density", "must be positive [kg/m^3]");
-      ParameterSet params = read_parameters(
-          m, e.schema, dimension_, "constitutive law '" + e.name + "'", options_.scenario_plugins);
+      if (!plugin) {  // its law is not checked; the material's name and density are
+        resolved.push_back(list[i]);
+        materials.push_back(std::move(spec));
+        continue;
+      }
+      const PluginEntry& e = *plugin;
+      ParameterSet params =
+          plugin_parameters(m, e.schema, dimension_, "constitutive law '" + e.name + "'");
       params.owner = spec.name;
       spec.law = e.make_law(params);
       resolved.push_back(m.resolved());
@@ -489,6 +543,9 @@ class Builder {
     body.geostatic = true;
     if (g.has("k0")) {
       body.k0 = g.real("k0");
+    } else if (!material.law) {  // a law check did not load: its K0 is the run's to find
+      not_checked_.push_back(b.context() + ".initial_stress: k0 from the law of material '" +
+                             material.name + "'");
     } else if (std::isfinite(material.law->at_rest_earth_pressure())) {
       body.k0 = material.law->at_rest_earth_pressure();  // the law's own K0
       g.resolved()["k0"] = body.k0;
@@ -672,6 +729,11 @@ class Builder {
     return fields;
   }
 
+  // A material's state variables (none known for a law `check` did not load).
+  static std::vector<StateVariable> state_of(const MaterialSpec& m) {
+    return m.law ? m.law->state_variables() : std::vector<StateVariable>();
+  }
+
   // Count the particles, estimate the model's memory from the counts and refuse it above the
   // limit, then make the particles (unless this load only validates and the model is large).
   template <int Dim>
@@ -693,13 +755,22 @@ class Builder {
       material_count[bodies[bi].material] += inside;
       size.particles += inside;
       size.state_values +=
-          inside * static_cast<Index>(materials[bodies[bi].material].law->state_variables().size());
+          inside * static_cast<Index>(state_of(materials[bodies[bi].material]).size());
     }
     std::vector<std::uint8_t> body_field;
     const std::vector<std::string> fields = velocity_fields(bodies, body_field);
     size.nodes = g.node_count();
-    size.support_width = solver.shape->support_width();
-    size.current_half_width = solver.shape->updates_half_width();
+    if (solver.shape) {
+      size.support_width = solver.shape->support_width();
+      size.current_half_width = solver.shape->updates_half_width();
+    } else {
+      size.support_width = 0;
+      not_checked_.push_back("the memory estimate leaves out the stencils of the shape function");
+    }
+    for (const MaterialSpec& m : materials)
+      if (!m.law)
+        not_checked_.push_back("the memory estimate leaves out the state variables of material '" +
+                               m.name + "'");
     size.velocity_fields = static_cast<int>(fields.size());
     size.nodal_average = solver.volumetric_strain == VolumetricStrain::nodal_average;
     sim.particle_count = size.particles;
@@ -730,10 +801,10 @@ class Builder {
         }
       }
       for (MaterialSpec& m : materials) solver.materials.push_back({m.name, std::move(m.law)});
-      sim.not_checked = "the model (" + format_bytes(sim.memory.total()) +
-                        ") was not built, so the conditions were read but not placed on it: "
-                        "their node and particle sets, and contradictions between them, are "
-                        "checked by `tsuchi run`";
+      not_checked_.push_back("the model (" + format_bytes(sim.memory.total()) +
+                             ") was not built, so the conditions were read but not placed on "
+                             "it: their node and particle sets, and contradictions between "
+                             "them, are checked by `tsuchi run`");
       return;
     }
     struct Seed {
@@ -763,7 +834,7 @@ class Builder {
       MaterialRange range;
       range.begin = p;
       range.state_offset = state_size;
-      const auto vars = materials[m].law->state_variables();
+      const auto vars = state_of(materials[m]);
       range.state_count = static_cast<int>(vars.size());
       for (const Seed& s : per_material[m]) {
         const BodySpec<Dim>& body = bodies[s.body];
@@ -801,7 +872,7 @@ class Builder {
     }
     for (std::size_t m = 0; m < materials.size(); ++m) {
       const MaterialRange& r = P.materials[m];
-      const auto vars = materials[m].law->state_variables();
+      const auto vars = state_of(materials[m]);
       for (Index q = r.begin; q < r.end; ++q)
         for (int k = 0; k < r.state_count; ++k)
           P.state[r.state_offset + (q - r.begin) * r.state_count + k] = vars[k].initial_value;
@@ -820,7 +891,12 @@ class Builder {
       for (std::size_t i = 0; i < list.size(); ++i) {
         const std::string context = prefix + "conditions[" + std::to_string(i) + "]";
         std::unique_ptr<MapReader> block;
-        const PluginEntry& e = plugin_block(list[i], PluginKind::condition, context, block);
+        const PluginEntry* plugin = plugin_block(list[i], PluginKind::condition, context, block);
+        if (!plugin) {
+          resolved.push_back(list[i]);
+          continue;
+        }
+        const PluginEntry& e = *plugin;
         const std::string name = block->name("name", e.name + std::to_string(i));
         for (const auto& other : solver.conditions)
           if (other.name == name)
@@ -830,8 +906,7 @@ class Builder {
                                          : " (it is this condition's default name, <type><index>: "
                                            "give it a name of its own)"));
         const ParameterSet params =
-            read_parameters(*block, e.schema, Dim, "boundary condition '" + e.name + "'",
-                            options_.scenario_plugins);
+            plugin_parameters(*block, e.schema, Dim, "boundary condition '" + e.name + "'");
         auto condition = e.template condition_factory<Dim>()(params);
         try {  // select node sets now, so that `tsuchi check` reports empty ones with a location
           if (particles_made_) condition->initialize(solver.grid.geometry, solver.particles);
@@ -943,6 +1018,7 @@ class Builder {
   std::vector<SourceLocation> condition_where_;  // per condition of the solver: its block
   SourceLocation grid_where_;                    // grid.cell_size
   bool particles_made_ = true;  // false: a check of a model too large to build (not_checked)
+  std::vector<std::string> not_checked_;  // Simulation::not_checked
   Registry& registry_;
   LoadOptions options_;
   double fastest_speed_ = 0.0;  // of the particles at load [m/s], and its body

@@ -1,6 +1,7 @@
 #pragma once
 // The registry of plugin implementations (constitutive laws, shape functions, boundary
 // conditions) and the loader that fills it from plugin shared libraries.
+#include <filesystem>
 #include <functional>
 #include <memory>
 #include <set>
@@ -94,6 +95,12 @@ class Registry {
   // found in an earlier directory shadows the same name in later ones, also across calls on
   // one registry; a file already loaded is not loaded again.
   void load_directories(const std::vector<std::string>& directories);
+  // Read the plugin libraries of the directories as files only (tsuchi check of a scenario's
+  // plugin_path): each must be a shared library exporting tsuchi_plugin_entry, and none is
+  // loaded; they shadow same-named files of later directories as loaded ones do. Their
+  // plugins are not registered: inspected() lists the files.
+  void inspect_directories(const std::vector<std::string>& directories);
+  const std::vector<std::string>& inspected() const { return inspected_; }
   // The default search path: TSUCHI_PLUGIN_PATH entries, then the build tree or install
   // prefix's plugin directory.
   static std::vector<std::string> default_search_path();
@@ -112,9 +119,13 @@ class Registry {
   PluginEntry entry(PluginKind kind, const std::string& name, const std::string& doc,
                     Schema schema) const;
   void add(PluginEntry e);
+  // The libtsuchi_*.so files of `dir` in name order, less those shadowed by a file of the same
+  // name in a directory listed before (which they then shadow in later ones).
+  std::vector<std::filesystem::path> plugin_files(const std::string& dir);
   std::vector<PluginEntry> entries_;
   std::vector<LoadedLibrary> libraries_;
   std::vector<std::string> searched_;
+  std::vector<std::string> inspected_;  // files read but not loaded (inspect_directories)
   std::set<std::string> loaded_files_;  // canonical paths: a file is loaded once
   std::set<std::string> seen_names_;    // file names: the first directory's file wins
   std::string loading_;                 // file being registered

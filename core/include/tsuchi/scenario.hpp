@@ -75,9 +75,10 @@ class Simulation {
   double estimated_steps() const { return time.duration / estimated_dt; }
   Index particle_count = 0;  // counted at load, before any particle is made
   MemoryEstimate memory;     // what the run will hold, estimated at load from the counts
-  // What a load that did not build the model (LoadOptions::build false) could not check; ""
-  // when everything was.
-  std::string not_checked;
+  // What a load that did not build the model (LoadOptions::build false) could not check, one
+  // item each (plugins from the scenario's plugin_path it did not load, a model too large to
+  // build); empty when everything was.
+  std::vector<std::string> not_checked;
 };
 
 template <int Dim>

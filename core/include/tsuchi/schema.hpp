@@ -95,6 +95,10 @@ class ParameterSet {
   SourceLocation block_location;  // where the plugin's block starts
   std::string owner;  // the name of what the parameters configure (a material's name), or ""
   int dimension = 0;  // of the problem: 2 or 3; 0 when not fixed (element tests: either)
+  // false (tsuchi check): a parameter declared loads_code() names a library to inspect as a
+  // file (tsuchi/shared_library.hpp), never to load or call; what only calling it would tell
+  // is left to the run.
+  bool run_code = true;
 
  private:
   const ParamValue& get(const std::string& name) const;

@@ -498,6 +498,34 @@ test::AppResult check_material(const std::string& name, const std::string& mater
   return test::run_app(command + " " + file + (command == "run" ? " --out " + dir + "/out" : ""));
 }
 
+// Issue 17: `tsuchi check` called the UMAT (its stiffness probe), so `library: libc.so.6,
+// symbol: abort` ended check with SIGABRT. check now reads the library as a file: the symbol
+// must be exported, nothing is called, and the step estimate waits for the run (or
+// wave_modulus). A missing symbol is still found.
+TEST(Umat, CheckReadsTheLibraryAndCallsNothing) {
+  const auto aborting = check_material("check_abort",
+                                       "{name: soil, law: umat, density: 2000, library: libc.so.6, "
+                                       "symbol: abort}");
+  EXPECT_EQ(aborting.exit_code, 0) << aborting.output;
+  EXPECT_NE(aborting.output.find("# steps: not estimated here: the wave speed of material 'soil' "
+                                 "is known at the run"),
+            std::string::npos)
+      << aborting.output;
+  const auto missing = check_material(
+      "check_no_symbol",
+      "{name: soil, law: umat, density: 2000, library: libc.so.6, symbol: no_such_umat}");
+  EXPECT_EQ(missing.exit_code, 2) << missing.output;
+  EXPECT_NE(missing.output.find("the library has no symbol 'no_such_umat'"), std::string::npos)
+      << missing.output;
+  const auto given =
+      check_material("check_wave_modulus",
+                     "{name: soil, law: umat, density: 2000, library: " + umat_library("elastic") +
+                         ", props: [1e6, 0.3], wave_modulus: "
+                         "1.35e6}");
+  EXPECT_EQ(given.exit_code, 0) << given.output;
+  EXPECT_NE(given.output.find("# about "), std::string::npos) << given.output;  // the estimate
+}
+
 TEST(Umat, BadInputStopsWithTheMaterialAndTheLibrary) {
   const std::string lib = umat_library("elastic");
   struct Case {

@@ -20,6 +20,7 @@
 
 #include "tsuchi/abi.hpp"
 #include "tsuchi/registry.hpp"
+#include "tsuchi/shared_library.hpp"
 
 namespace {
 
@@ -59,19 +60,10 @@ class Umat final : public ConstitutiveLaw {
     library_ = resolve_library(p);
     // p.fail writes "parameter 'name' " before this
     const std::string context = "of material '" + material_ + "' (UMAT " + library_ + "): ";
-    dlerror();
-    handle_.reset(dlopen(library_.c_str(), RTLD_NOW | RTLD_LOCAL));  // helpers stay private
-    if (!handle_) {
-      const char* why = dlerror();
-      p.fail("library", context + "the library cannot be loaded (" + std::string(why ? why : "?") +
-                            "); give its path, absolute or relative to the scenario file");
-    }
-    dlerror();
-    umat_ = reinterpret_cast<UmatFunction>(dlsym(handle_.get(), symbol_.c_str()));
-    if (!umat_)
-      p.fail("symbol", context + "the library has no symbol '" + symbol_ +
-                           "' (gfortran names SUBROUTINE UMAT 'umat_', a C function 'umat' is "
-                           "'umat'; `nm -D` lists what the library has)");
+    if (p.run_code)
+      open_library(p, context);
+    else  // tsuchi check: the file is read, nothing in it runs
+      inspect_library(p, context);
     props_ = p.real_list("props");
     state_count_ = static_cast<int>(p.integer("state_variables"));
     initial_state_.assign(state_count_, 0.0);
@@ -97,6 +89,8 @@ class Umat final : public ConstitutiveLaw {
     max_substeps_ = static_cast<int>(p.integer("max_substeps"));
     if (p.has("wave_modulus")) {
       initial_modulus_ = p.real("wave_modulus");
+    } else if (!p.run_code) {
+      initial_modulus_ = NAN;  // the UMAT's own stiffness is asked for at the run
     } else {  // ask the UMAT: its DDSDDE for a zero increment from the unstressed state
       const int dimension = p.dimension == 0 ? 3 : p.dimension;
       Point point{};
@@ -157,6 +151,43 @@ class Umat final : public ConstitutiveLaw {
 
  private:
   // One point's increment in the UMAT's layout (Fortran arrays are column-major).
+  void open_library(const ParameterSet& p, const std::string& context) {
+    dlerror();
+    handle_.reset(dlopen(library_.c_str(), RTLD_NOW | RTLD_LOCAL));  // helpers stay private
+    if (!handle_) {
+      const char* why = dlerror();
+      p.fail("library", context + "the library cannot be loaded (" + std::string(why ? why : "?") +
+                            "); give its path, absolute or relative to the scenario file");
+    }
+    dlerror();
+    umat_ = reinterpret_cast<UmatFunction>(dlsym(handle_.get(), symbol_.c_str()));
+    if (!umat_) p.fail("symbol", context + no_symbol_text());
+  }
+
+  // What open_library checks, from the file alone. A bare name (libumat.so) that is not beside
+  // the scenario is looked for where the dynamic loader looks by default.
+  void inspect_library(const ParameterSet& p, const std::string& context) {
+    std::string file = library_;
+    if (!fs::path(file).has_parent_path() && !fs::exists(file))
+      for (const char* dir : {"/lib/x86_64-linux-gnu", "/usr/lib/x86_64-linux-gnu", "/lib64",
+                              "/usr/lib64", "/lib", "/usr/lib"})
+        if (fs::exists(fs::path(dir) / file)) {
+          file = (fs::path(dir) / file).string();
+          break;
+        }
+    const LibraryInspection look = inspect_shared_library(file, symbol_);
+    if (look.problem == LibraryProblem::no_symbol) p.fail("symbol", context + no_symbol_text());
+    if (look.problem != LibraryProblem::none && look.problem != LibraryProblem::no_symbols)
+      p.fail("library", context + "the library cannot be loaded: " + file + " " + look.text +
+                            "; give its path, absolute or relative to the scenario file");
+  }
+
+  std::string no_symbol_text() const {
+    return "the library has no symbol '" + symbol_ +
+           "' (gfortran names SUBROUTINE UMAT 'umat_', a C function 'umat' is 'umat'; `nm -D` "
+           "lists what the library has)";
+  }
+
   struct Point {
     double stress[6], stran[6], dstran[6], drot[9], dfgrd0[9], dfgrd1[9], coords[3];
     double time, dtime, celent;

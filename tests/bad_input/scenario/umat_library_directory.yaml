@@ -1,7 +1,7 @@
 # bad input: a UMAT library that names a directory
 # exit: 2
 # message: {file}:9:15: parameter 'library' of material 'soil'
-# message: Is a directory
+# message: is a directory, not a library
 tsuchi: 1
 grid: {origin: [0, 0], extent: [1, 1], cell_size: 0.1}
 materials:

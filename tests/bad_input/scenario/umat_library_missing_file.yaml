@@ -1,7 +1,8 @@
 # bad input: a UMAT whose library file does not exist
 # exit: 2
-# message: {file}:9:15: parameter 'library' of material 'soil'
-# message: no_such_umat.so: cannot open shared object file: No such file or directory
+# message: {file}:10:15: parameter 'library' of material 'soil'
+# message: the library cannot be loaded:
+# message: no_such_umat.so does not exist
 tsuchi: 1
 grid: {origin: [0, 0], extent: [1, 1], cell_size: 0.1}
 materials:
