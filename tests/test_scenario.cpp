@@ -260,6 +260,22 @@ TEST(Scenario, ModelsAboveTheMemoryAreEstimatedNotBuilt) {
   EXPECT_NE(capped.output.find("more than the 512 MB --max-memory allows"), std::string::npos)
       << capped.output;
   EXPECT_FALSE(std::filesystem::exists(dir + "/out"));  // refused before the output folder was made
+  // Found by the fuzzer: a body along a row of 9e8 cells held its candidate coordinates in
+  // arrays (14 GB) before its particles were counted. A uniform axis is now arithmetic.
+  const std::string row = dir + "/row.yaml";
+  std::ofstream(row) << "tsuchi: 1\n"
+                        "grid: {origin: [0, 0], extent: [0.9, 1.0e-9], cell_size: 1.0e-9}\n"
+                        "materials:\n"
+                        "  - {name: soil, law: linear_elastic, density: 1800, youngs_modulus: "
+                        "1.0e7, poisson_ratio: 0.3}\n"
+                        "bodies:\n"
+                        "  - {material: soil, particles_per_cell: 1, box: {min: [0, 0], max: "
+                        "[0.9, 1.0e-9]}}\n"
+                        "time: {duration: 1.0e-9}\n";
+  const auto along = test::run_app("check " + row, limited);
+  EXPECT_EQ(along.exit_code, 0) << along.output;
+  EXPECT_NE(along.output.find("# 900000000 particles; memory about"), std::string::npos)
+      << along.output;
 }
 
 // Issue 17: integers beyond an int were cut to their low 32 bits before their range check

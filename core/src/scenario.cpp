@@ -18,6 +18,8 @@ namespace fs = std::filesystem;
 namespace {
 
 constexpr int kScenarioVersion = 1;
+// The most cells or particles in a row along a graded axis: its arrays are 8-16 bytes each.
+constexpr Index kMaxGradedRow = 100000000;
 
 // A region that bodies fill with particles.
 template <int Dim>
@@ -277,6 +279,11 @@ class Builder {
     if (!list) return;
     if (!list.IsSequence() || list.size() == 0)
       grid.fail("refine", "expected a list of bands, each with axis, from, to and cell_size");
+    for (int d = 0; d < Dim; ++d)  // each axis of a graded grid has arrays of its cells
+      if (g.cells[d] > kMaxGradedRow)
+        grid.fail("refine", std::string("a graded grid has at most 1e8 cells along an axis; ") +
+                                axis_name(d) + " has " + std::to_string(g.cells[d]) +
+                                " coarse cells: use a coarser cell_size");
     std::array<std::vector<int>, Dim> level;
     for (int d = 0; d < Dim; ++d) level[d].assign(g.cells[d], 0);
     std::vector<std::string> axes;
@@ -317,6 +324,11 @@ class Builder {
     for (int d = 0; d < Dim; ++d) {
       double along = 1.0;
       for (const int l : level[d]) along += std::ldexp(1.0, l);
+      if (along > static_cast<double>(kMaxGradedRow))
+        grid.fail("refine", std::string("the graded grid would have more than 1e8 cells along ") +
+                                axis_name(d) +
+                                "; use fewer or narrower bands, or coarser cells "
+                                "in them");
       nodes *= along;
     }
     if (nodes > 2.0e9)
@@ -603,21 +615,42 @@ class Builder {
 
   // Along each axis, the candidate coordinates of a body's particles: n per cell of the cells
   // covering its region, each cell's own width / n apart (on a graded axis the cells differ);
-  // candidate k is the k-th of their product, the first axis fastest.
+  // candidate k is the k-th of their product, the first axis fastest. A uniform axis is
+  // arithmetic (no array: a body along 10^9 cells costs nothing to count); a graded one holds
+  // its coordinates and spacings.
   template <int Dim>
   struct Candidates {
-    std::array<std::vector<double>, Dim> at, spacing;
+    std::array<Index, Dim> count{};
+    std::array<double, Dim> first{}, sub{};            // uniform axes: first + (i + 0.5) sub
+    std::array<std::vector<double>, Dim> at, spacing;  // graded axes
     Index total = 1;
 
+    double coordinate(int d, Index i) const {
+      return at[d].empty() ? first[d] + (static_cast<double>(i) + 0.5) * sub[d] : at[d][i];
+    }
+    double width(int d, Index i) const { return at[d].empty() ? sub[d] : spacing[d][i]; }
     void get(Index k, Vec<Dim>& x, Vec<Dim>& half, double& volume) const {
       volume = 1.0;
       for (int d = 0; d < Dim; ++d) {
-        const Index i = k % static_cast<Index>(at[d].size());
-        k /= static_cast<Index>(at[d].size());
-        x[d] = at[d][i];
-        half[d] = 0.5 * spacing[d][i];
-        volume *= spacing[d][i];
+        const Index i = k % count[d];
+        k /= count[d];
+        x[d] = coordinate(d, i);
+        half[d] = 0.5 * width(d, i);
+        volume *= width(d, i);
       }
+    }
+    // The first candidate along d whose coordinate is >= v (above: > v); count[d] if none.
+    Index first_from(int d, double v, bool above) const {
+      Index lo = 0, hi = count[d];
+      while (lo < hi) {
+        const Index mid = lo + (hi - lo) / 2;
+        const double x = coordinate(d, mid);
+        if (above ? x > v : x >= v)
+          hi = mid;
+        else
+          lo = mid + 1;
+      }
+      return lo;
     }
   };
 
@@ -643,6 +676,15 @@ class Builder {
       const int lo = static_cast<int>(std::clamp(first, 0.0, static_cast<double>(coarse)));
       const int hi = static_cast<int>(std::clamp(last, 0.0, static_cast<double>(coarse)));
       if (g.graded(d)) {
+        Index along = 0;  // counted before any is stored
+        for (int cc = lo; cc < hi; ++cc) along += (Index{1} << g.coarse_level[d][cc]) * n;
+        if (along > kMaxGradedRow)
+          throw InputError(body.where, "body '" + body.name +
+                                           "' would need more than 1e8 "
+                                           "particles in a row along the graded axis " +
+                                           axis_name(d) +
+                                           "; use coarser cells or fewer "
+                                           "particles per cell");
         for (int cc = lo; cc < hi; ++cc)
           for (int cell = g.coarse_first[d][cc];
                cell < g.coarse_first[d][cc] + (1 << g.coarse_level[d][cc]); ++cell) {
@@ -652,14 +694,13 @@ class Builder {
               c.spacing[d].push_back(sub);
             }
           }
+        c.count[d] = static_cast<Index>(c.at[d].size());
       } else {
-        const double sub = g.cell_size / n;
-        for (int i = 0; i < std::max(0, hi - lo) * n; ++i) {
-          c.at[d].push_back(g.origin[d] + lo * g.cell_size + (i + 0.5) * sub);
-          c.spacing[d].push_back(sub);
-        }
+        c.sub[d] = g.cell_size / n;
+        c.first[d] = g.origin[d] + lo * g.cell_size;
+        c.count[d] = static_cast<Index>(std::max(0, hi - lo)) * n;
       }
-      c.total *= static_cast<Index>(c.at[d].size());
+      c.total *= c.count[d];
       if (c.total > 2000000000)
         throw InputError(body.where, "body '" + body.name +
                                          "' would need more than 2e9 candidate particles; use "
@@ -669,16 +710,13 @@ class Builder {
   }
 
   // How many candidates lie in the region: a box's per axis (the comparisons of
-  // Region::contains, on sorted coordinates), other regions' one by one.
+  // Region::contains, by bisection of the increasing coordinates), other regions' one by one.
   template <int Dim>
   static Index count_inside(const Region<Dim>& region, const Candidates<Dim>& c) {
     Index count = 1;
     if (region.kind == Region<Dim>::box) {
-      for (int d = 0; d < Dim; ++d) {
-        const std::vector<double>& a = c.at[d];
-        count *= std::upper_bound(a.begin(), a.end(), region.hi[d]) -
-                 std::lower_bound(a.begin(), a.end(), region.lo[d]);
-      }
+      for (int d = 0; d < Dim; ++d)
+        count *= c.first_from(d, region.hi[d], true) - c.first_from(d, region.lo[d], false);
       return count;
     }
     count = 0;
