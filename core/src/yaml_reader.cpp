@@ -9,6 +9,7 @@
 #include <string>
 
 #include <yaml-cpp/depthguard.h>
+#include <yaml-cpp/eventhandler.h>
 
 namespace tsuchi {
 
@@ -309,16 +310,49 @@ std::string yaml_diagnosis(const std::string& text, const std::string& file) {
 }
 }  // namespace
 
+namespace {
+// Counts the documents of a YAML stream and keeps where the second begins; builds nothing.
+class DocumentCounter : public YAML::EventHandler {
+ public:
+  int count = 0;
+  YAML::Mark second;
+  void OnDocumentStart(const YAML::Mark& mark) override {
+    if (++count == 2) second = mark;
+  }
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnAlias(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnScalar(const YAML::Mark&, const std::string&, YAML::anchor_t,
+                const std::string&) override {}
+  void OnSequenceStart(const YAML::Mark&, const std::string&, YAML::anchor_t,
+                       YAML::EmitterStyle::value) override {}
+  void OnSequenceEnd() override {}
+  void OnMapStart(const YAML::Mark&, const std::string&, YAML::anchor_t,
+                  YAML::EmitterStyle::value) override {}
+  void OnMapEnd() override {}
+};
+}  // namespace
+
 YAML::Node parse_yaml(const std::string& text, const std::string& file) {
   try {
-    const std::vector<YAML::Node> documents = YAML::LoadAll(text);
-    if (documents.size() > 1) {
-      const YAML::Mark m = documents[1].Mark();
-      throw InputError(SourceLocation{file, m.line + 1, 1},
-                       "a second YAML document (after '---') begins here; a file holds one "
-                       "document: remove the '---' line or put the second in a file of its own");
+    // At most two documents are read, not YAML::LoadAll: yaml-cpp 0.7 (Debian 12's) loops in
+    // LoadAll on some broken input, adding empty documents until memory runs out (a 6.6 kB
+    // file took 24 GB; found by the fuzzer; the loop is jbeder/yaml-cpp pull request 1319).
+    std::istringstream in(text);
+    YAML::Parser parser(in);
+    DocumentCounter documents;
+    for (int k = 0; k < 2 && parser.HandleNextDocument(documents); ++k) {
     }
-    return documents.empty() ? YAML::Node() : documents.front();
+    if (documents.count > 1) {
+      const bool marked = text.find("\n---") != std::string::npos || text.rfind("---", 0) == 0;
+      throw InputError(
+          SourceLocation{file, documents.second.line + 1, documents.second.column + 1},
+          marked ? "a second YAML document begins here, at '---'; a file holds one "
+                   "document: remove the '---' line or put the second in a file of its own"
+                 : "this is not valid YAML: the parser cannot go on from here (check the "
+                   "brackets, quotes and indentation before this point)");
+    }
+    return documents.count == 0 ? YAML::Node() : YAML::Load(text);
   } catch (const YAML::DeepRecursion& e) {  // yaml-cpp says only "bad file"
     throw InputError(SourceLocation{file, e.mark.line + 1, e.mark.column + 1},
                      "this YAML is nested more than " + std::to_string(e.depth()) +

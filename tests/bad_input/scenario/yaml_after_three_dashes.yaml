@@ -1,6 +1,6 @@
 # bad input: a second YAML document after "---" (silently ignored: the user thinks duration is 5)
 # exit: 2
-# message: {file}:13:1: a second YAML document
+# message: {file}:12:1: a second YAML document begins here
 # message: document
 tsuchi: 1
 grid: {origin: [0, 0], extent: [1, 1], cell_size: 0.1}
