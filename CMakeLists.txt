@@ -14,6 +14,7 @@ endif()
 option(TSUCHI_WERROR "Treat compiler warnings as errors (CI builds)" OFF)
 option(TSUCHI_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(TSUCHI_SANITIZE "Build with address and undefined-behaviour sanitizers" OFF)
+option(TSUCHI_FUZZ "Build the libFuzzer target tests/fuzz (clang; with TSUCHI_SANITIZE)" OFF)
 
 # One layout for the build tree and the install tree: bin/tsuchi, lib/libtsuchi.so,
 # lib/tsuchi/plugins/libtsuchi_<name>.so. The loader finds plugins beside libtsuchi.
@@ -37,9 +38,22 @@ target_compile_options(tsuchi_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshad
 # No errno from the math library (nothing reads it): std::sqrt becomes one instruction and
 # loops over it vectorise. Values are unchanged (IEEE square roots either way).
 add_compile_options($<$<COMPILE_LANGUAGE:CXX>:-fno-math-errno>)
+# C and C++ only: the test UMATs are Fortran (gfortran), and one process must not hold two
+# compilers' sanitizer runtimes.
 if(TSUCHI_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
-  add_link_options(-fsanitize=address,undefined)
+  # -fno-sanitize-recover: an undefined-behaviour report fails the test that made it
+  add_compile_options($<$<COMPILE_LANGUAGE:C,CXX>:-fsanitize=address,undefined>
+                      $<$<COMPILE_LANGUAGE:C,CXX>:-fno-sanitize-recover=undefined>
+                      $<$<COMPILE_LANGUAGE:C,CXX>:-fno-omit-frame-pointer>)
+  add_link_options($<$<LINK_LANGUAGE:C,CXX>:-fsanitize=address,undefined>
+                   $<$<LINK_LANGUAGE:C,CXX>:-fno-sanitize-recover=undefined>)
+endif()
+if(TSUCHI_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "TSUCHI_FUZZ needs clang (libFuzzer): CC=clang CXX=clang++ cmake ...")
+  endif()
+  # coverage for libFuzzer, in every C++ target
+  add_compile_options($<$<COMPILE_LANGUAGE:C,CXX>:-fsanitize=fuzzer-no-link>)
 endif()
 
 if(TSUCHI_BUILD_TESTS)
@@ -70,6 +84,9 @@ add_subdirectory(plugins)
 add_subdirectory(apps)
 if(TSUCHI_BUILD_TESTS)
   add_subdirectory(tests)
+endif()
+if(TSUCHI_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()
 
 # The CMake package for out-of-tree plugins: find_package(Tsuchi) after `cmake --install`.

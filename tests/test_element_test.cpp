@@ -18,7 +18,7 @@ namespace {
 using namespace tsuchi;
 
 constexpr double kE = 10e6, kNu = 0.3;
-const double kK = kE / (3 * (1 - 2 * kNu)), kG = kE / (2 * (1 + kNu));
+const double kK = kE / (3 * (1 - 2 * kNu));
 
 std::unique_ptr<ConstitutiveLaw> drucker_prager(double phi, double psi, const std::string& cone) {
   static Registry registry;

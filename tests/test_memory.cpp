@@ -118,6 +118,7 @@ TEST(MemoryEstimate, CheckCountsWhatRunBuilds) {
 // the estimate on three models of 170-400 MB: the program's libraries and the allocator's
 // overhead are what the arrays leave out.
 TEST(MemoryEstimate, IsWithinAQuarterOfThePeakMemoryOfARun) {
+  if (test::address_sanitizer()) GTEST_SKIP() << "AddressSanitizer's shadow and redzones count";
   const std::string dir = test::temporary_directory("memory_peak");
   const struct {
     const char* name;

@@ -220,6 +220,7 @@ TEST(Scenario, NoScenarioPluginsRefusesTheCodeAFileBrings) {
 // A model of 1.5e9 particles under a 1 GB address-space limit, with --max-memory set above it so
 // that the estimate lets it through: the app says it ran out of memory, and what to change.
 TEST(Scenario, OutOfMemoryIsReportedAsSuch) {
+  if (test::address_sanitizer()) GTEST_SKIP() << "AddressSanitizer reserves the address space";
   const std::string dir = test::temporary_directory("out_of_memory");
   std::ofstream(dir + "/big.yaml")
       << replace(replace(kGood, "cell_size: 0.1", "cell_size: 0.0002"), "max: [0.8, 0.6]}",
@@ -236,6 +237,7 @@ TEST(Scenario, OutOfMemoryIsReportedAsSuch) {
 // the 1.5e9 particles without making them and prints the estimate with a warning; `run`
 // refuses the model before building any of it, with the numbers and what to change.
 TEST(Scenario, ModelsAboveTheMemoryAreEstimatedNotBuilt) {
+  if (test::address_sanitizer()) GTEST_SKIP() << "AddressSanitizer reserves the address space";
   const std::string dir = test::temporary_directory("too_big");
   const std::string file = dir + "/big.yaml";
   std::ofstream(file) << replace(replace(kGood, "cell_size: 0.1", "cell_size: 0.0002"),

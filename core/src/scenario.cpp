@@ -823,7 +823,8 @@ class Builder {
               (options_.max_memory > 0.0 ? " --max-memory allows" : " this machine has free") +
               ": check grid.cell_size and the bodies' particles_per_cell" +
               (options_.max_memory > 0.0 ? ", or raise --max-memory" : ""));
-    particles_made_ = options_.build || sim.memory.total() <= std::min(kCheckMemory, limit / 2);
+    particles_made_ =
+        options_.build || sim.memory.total() <= std::min(options_.check_memory, limit / 2);
     if (!particles_made_) {  // tsuchi check of a large model: the speeds, without particles
       for (std::size_t bi = 0; bi < bodies.size(); ++bi) {
         const BodySpec<Dim>& body = bodies[bi];

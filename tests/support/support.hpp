@@ -14,6 +14,22 @@ std::string source_path(const std::string& relative);      // under the source t
 std::string binary_path(const std::string& relative);      // under the build tree
 std::string temporary_directory(const std::string& name);  // fresh, under the build tree
 
+// Whether this build runs under AddressSanitizer (TSUCHI_SANITIZE): it reserves terabytes of
+// address space, so tests that limit it (ulimit -v) or measure memory skip themselves.
+constexpr bool address_sanitizer() {
+#if defined(__SANITIZE_ADDRESS__)
+  return true;
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+  return true;
+#else
+  return false;
+#endif
+#else
+  return false;
+#endif
+}
+
 // Load a scenario file from share/scenarios, after `edit` changed its YAML (may be null).
 YAML::Node read_yaml(const std::string& relative);
 std::unique_ptr<Simulation> load(const YAML::Node& scenario, const std::string& name,

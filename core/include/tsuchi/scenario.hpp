@@ -101,19 +101,21 @@ std::string step_limit_text(double duration, double dt, Index max_steps,
 // How a scenario is loaded. scenario_plugins false (--no-scenario-plugins): a plugin_path or a
 // parameter naming a library to run (a UMAT's `library`) is refused where it is written, so that
 // nothing the file brings is loaded or run.
+inline constexpr double kCheckMemory = 1e9;  // [bytes]
+
 struct LoadOptions {
   bool scenario_plugins = true;
   // false (tsuchi check): validate without building the model. The particles are made only
-  // where the model's estimated memory is below kCheckMemory (so that the conditions can be
+  // where the model's estimated memory is below check_memory (so that the conditions can be
   // placed on them); above it the conditions' node and particle sets are left to `run`
   // (Simulation::not_checked says so).
   bool build = true;
   // The most memory the model may need [bytes]; 0: what the machine has free. A model
   // estimated above it is refused before any of it is built.
   double max_memory = 0.0;
+  // build false: the largest model whose particles are made to place the conditions [bytes].
+  double check_memory = kCheckMemory;
 };
-
-inline constexpr double kCheckMemory = 1e9;  // [bytes]
 
 // Read, validate and build. Plugins are loaded from the scenario's plugin_path, then
 // TSUCHI_PLUGIN_PATH, then the build/install plugin directory. Throws InputError.
