@@ -39,7 +39,7 @@ TEST(Expression, EvaluatesAndReportsErrors) {
     FAIL() << "an unknown function must be an error";
   } catch (const std::invalid_argument& err) {
     EXPECT_NE(std::string(err.what()).find("unknown name 'sinn'"), std::string::npos);
-    EXPECT_NE(std::string(err.what()).find("column 6"), std::string::npos);
+    EXPECT_NE(std::string(err.what()).find("character 7"), std::string::npos);
   }
   EXPECT_THROW(Expression::parse("(1 + 2"), std::invalid_argument);
   EXPECT_THROW(Expression::parse("1 +"), std::invalid_argument);

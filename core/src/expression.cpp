@@ -70,8 +70,9 @@ class Parser {
 
  private:
   [[noreturn]] void fail(const std::string& what) const {
-    throw std::invalid_argument("column " + std::to_string(i_) + " of expression '" + excerpt(s_) +
-                                "': " + what);
+    // characters counted from 1, as file columns are
+    throw std::invalid_argument("character " + std::to_string(i_ + 1) + " of expression '" +
+                                excerpt(s_) + "': " + what);
   }
   void skip() {
     while (i_ < s_.size() && std::isspace(static_cast<unsigned char>(s_[i_]))) ++i_;

@@ -9,7 +9,7 @@ namespace tsuchi {
 
 class Expression {
  public:
-  // Throws std::invalid_argument with the offending column (0-based) in the message.
+  // Throws std::invalid_argument naming the offending character (counted from 1) in the message.
   static Expression parse(const std::string& text);
   static Expression constant(double value);
   double operator()(double x, double y, double z) const;

@@ -1,6 +1,6 @@
 # bad input: a body velocity component that is an empty string
 # exit: 2
-# message: {file}:9:33: bodies[0].velocity: column 0 of expression '': expression ends too early
+# message: {file}:9:33: bodies[0].velocity: character 1 of expression '': expression ends too early
 tsuchi: 1
 grid: {origin: [0, 0], extent: [1, 1], cell_size: 0.1}
 materials:

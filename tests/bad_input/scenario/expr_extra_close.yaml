@@ -1,6 +1,6 @@
 # bad input: a body velocity expression with one ')' too many
 # exit: 2
-# message: {file}:9:33: bodies[0].velocity: column 7 of expression '0.1 * x)': unexpected ')'
+# message: {file}:9:33: bodies[0].velocity: character 8 of expression '0.1 * x)': unexpected ')'
 tsuchi: 1
 grid: {origin: [0, 0], extent: [1, 1], cell_size: 0.1}
 materials:

@@ -1,6 +1,6 @@
 # bad input: '2 x' for '2 * x' in a body velocity
 # exit: 2
-# message: {file}:9:33: bodies[0].velocity: column 2 of expression '2 x': unexpected 'x'
+# message: {file}:9:33: bodies[0].velocity: character 3 of expression '2 x': unexpected 'x'
 tsuchi: 1
 grid: {origin: [0, 0], extent: [1, 1], cell_size: 0.1}
 materials:

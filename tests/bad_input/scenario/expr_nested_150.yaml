@@ -1,6 +1,6 @@
 # bad input: a body velocity expression nested 150 parentheses deep (the limit is 100)
 # exit: 2
-# message: {file}:10:16: bodies[0].velocity: column 100 of expression
+# message: {file}:10:16: bodies[0].velocity: character 101 of expression
 tsuchi: 1
 grid: {origin: [0, 0], extent: [1, 1], cell_size: 0.1}
 materials:

@@ -1,6 +1,6 @@
 # bad input: a body velocity expression with an unclosed parenthesis
 # exit: 2
-# message: {file}:9:33: bodies[0].velocity: column 12 of expression '0.1 * (x + 1': missing ')'
+# message: {file}:9:33: bodies[0].velocity: character 13 of expression '0.1 * (x + 1': missing ')'
 tsuchi: 1
 grid: {origin: [0, 0], extent: [1, 1], cell_size: 0.1}
 materials:

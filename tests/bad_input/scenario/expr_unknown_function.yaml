@@ -1,6 +1,6 @@
 # bad input: a body velocity using 'sinh', which expressions do not offer
 # exit: 2
-# message: {file}:10:33: bodies[0].velocity: column 0 of expression 'sinh(x)': unknown name 'sinh' (known: x, y, z, pi
+# message: {file}:10:33: bodies[0].velocity: character 1 of expression 'sinh(x)': unknown name 'sinh' (known: x, y, z, pi
 # message: (known: x, y, z, pi, sin, cos, tan, exp, log, sqrt, abs)
 tsuchi: 1
 grid: {origin: [0, 0], extent: [1, 1], cell_size: 0.1}

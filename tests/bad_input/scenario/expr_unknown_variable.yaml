@@ -1,6 +1,6 @@
 # bad input: a body velocity depending on time 't' (expressions are of position only)
 # exit: 2
-# message: {file}:9:33: bodies[0].velocity: column 6 of expression '0.1 * t': unknown name 't' (known: x, y, z, pi, sin
+# message: {file}:9:33: bodies[0].velocity: character 7 of expression '0.1 * t': unknown name 't' (known: x, y, z, pi, sin
 tsuchi: 1
 grid: {origin: [0, 0], extent: [1, 1], cell_size: 0.1}
 materials:
