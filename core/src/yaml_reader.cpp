@@ -109,9 +109,16 @@ bool MapReader::has(const std::string& key) const {
 }
 
 SourceLocation MapReader::where(const std::string& key) const {
-  const YAML::Node& map = node_;
-  const YAML::Node v = map[key];
-  return v ? location_of(v, file_) : where();
+  if (node_.IsMap())
+    for (const auto& kv : node_) {
+      if (!kv.first.IsScalar() || kv.first.Scalar() != key) continue;
+      // An alias (*name) is the node of its anchor, whose mark lies before the key that uses
+      // it: then the key is where the value was written.
+      const YAML::Mark k = kv.first.Mark(), v = kv.second.Mark();
+      const bool aliased = v.line < k.line || (v.line == k.line && v.column < k.column);
+      return location_of(aliased ? kv.first : kv.second, file_);
+    }
+  return where();
 }
 
 void MapReader::fail(const std::string& key, const std::string& message) const {

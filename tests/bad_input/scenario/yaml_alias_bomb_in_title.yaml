@@ -1,6 +1,6 @@
-# bad input: an alias bomb (10^7 leaves) used as the title; the location should be the alias, not the anchor
+# bad input: an alias bomb (10^7 leaves) used as the title: located at the key that uses the alias, not at the anchor
 # exit: 2
-# message: {file}:13:8:
+# message: {file}:13:1:
 # message: scenario.title: expected a string, got a list
 tsuchi: 1
 a: &a ["lol", "lol", "lol", "lol", "lol", "lol", "lol", "lol", "lol", "lol"]
