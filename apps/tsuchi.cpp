@@ -196,7 +196,7 @@ int check(const std::vector<std::string>& args) {
   std::printf("# %lld particles; memory about %s\n", static_cast<long long>(sim->particle_count),
               sim->memory.text().c_str());
   const double available = available_memory();
-  if (sim->memory.total() > available)
+  if (sim->memory.model() > available)
     std::printf(
         "# warning: that is more than the %s this machine has free: `run` refuses it here (check "
         "grid.cell_size and particles_per_cell; --max-memory sets the limit)\n",

@@ -155,6 +155,10 @@ TEST(MemoryEstimate, SizesAreReadWithTheirUnits) {
     EXPECT_THROW(parse_bytes(bad, "--max-memory"), InputError) << bad;
   EXPECT_EQ(format_bytes(1234567.0), "1.23 MB");
   EXPECT_EQ(format_bytes(999.0), "999 B");
+  EXPECT_EQ(format_bytes(999950.0), "1 MB");  // the unit after rounding (was "1e+03 kB")
+  EXPECT_EQ(format_bytes(999.6), "1 kB");
+  EXPECT_EQ(parse_bytes("8GB", "--max-memory"), 8e9);  // the units it prints
+  EXPECT_EQ(parse_bytes("512mb", "--max-memory"), 512e6);
 }
 
 }  // namespace

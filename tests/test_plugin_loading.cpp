@@ -228,11 +228,29 @@ TEST(PluginLoading, CheckReadsAScenariosPluginsAsFilesOnly) {
   EXPECT_NE(check.output.find("boundary condition 'from_my_plugins' is none of the installed"),
             std::string::npos)
       << check.output;
+  // what only loading would tell (a name registered twice, another ABI) is said to be left
+  EXPECT_NE(check.output.find("# not checked here: plugin_path: " + plugins +
+                              "/libtsuchi_test_load_marker.so were read as files, not loaded"),
+            std::string::npos)
+      << check.output;
   // run loads the library (and then refuses the condition type nobody registered)
   const auto run = test::run_app("run " + file, env + test::binary_path("bin/tsuchi"));
   EXPECT_EQ(run.exit_code, 2) << run.output;
   EXPECT_NE(run.output.find("from_my_plugins"), std::string::npos) << run.output;
   EXPECT_TRUE(fs::exists(marker)) << "run did not load the plugin: the test cannot see a load";
+}
+
+// A plugin_path naming the installed plugin directory itself (review of issue 17's change): its
+// plugins are the installed ones, so check loads them and validates as usual, here refusing a
+// negative Young's modulus (before, the directory was only inspected and nothing validated).
+TEST(PluginLoading, CheckLoadsAPluginPathThatIsTheInstalledDirectory) {
+  const std::string dir = test::temporary_directory("plugins_installed_path");
+  const std::string file = write_scenario(
+      dir, "plugin_path: [" + test::binary_path("lib/tsuchi/plugins") + "]\n",
+      "{name: m, law: linear_elastic, density: 1000, youngs_modulus: -5, poisson_ratio: 0.2}");
+  const auto r = test::run_app("check " + file);
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("youngs_modulus"), std::string::npos) << r.output;
 }
 
 // A library that is no plugin (here the C library under a plugin's name) is refused from its
@@ -258,6 +276,9 @@ TEST(PluginLoading, ALibraryWithoutTheEntryPointIsRefusedAsAFile) {
 #include <cstring>
 #include <random>
 
+#include <elf.h>
+
+#include "tsuchi/memory.hpp"
 #include "tsuchi/shared_library.hpp"
 
 namespace {
@@ -294,6 +315,29 @@ TEST(SharedLibrary, IsReadAsAFile) {
   changed = bytes;
   changed[16] = 2;  // e_type ET_EXEC
   EXPECT_EQ(inspect(changed, "abort"), LibraryProblem::not_shared);
+  changed = bytes;
+  changed[18] = static_cast<char>(183);  // e_machine EM_AARCH64: dlopen would refuse it
+  EXPECT_EQ(inspect(changed, "abort"), LibraryProblem::wrong_class);
+  // Review: tables claiming sizes beyond the file (here 200 MB each in a 2 MB file) were
+  // allocated before they were found not to fit. Now nothing is sized by them.
+  {
+    Elf64_Ehdr header{};
+    std::memcpy(&header, bytes.data(), sizeof header);
+    changed = bytes;
+    for (int k = 0; k < header.e_shnum; ++k) {
+      Elf64_Shdr section{};
+      const std::size_t at = header.e_shoff + k * sizeof(Elf64_Shdr);
+      std::memcpy(&section, changed.data() + at, sizeof section);
+      if (section.sh_type == SHT_DYNSYM || section.sh_type == SHT_STRTAB)
+        section.sh_size = 200u << 20;
+      std::memcpy(changed.data() + at, &section, sizeof section);
+    }
+    const double before = peak_resident_memory();
+    EXPECT_EQ(inspect(changed, "abort"), LibraryProblem::no_symbols);
+    if (!test::address_sanitizer()) {
+      EXPECT_LT(peak_resident_memory() - before, 100e6) << "the tables were allocated";
+    }
+  }
   // Random bytes over the file header, the section headers or anywhere: an answer, with no
   // read outside the file (the sanitizer build would report one).
   std::uint64_t section_headers = 0;

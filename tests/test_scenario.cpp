@@ -280,6 +280,36 @@ TEST(Scenario, ModelsAboveTheMemoryAreEstimatedNotBuilt) {
       << along.output;
 }
 
+// Review of issue 17's change: particle counts above 2^31 - 1 (the solver's 32-bit particle
+// ids) were refused only by initialize(), after the model was built. Two bodies of 1.2e9
+// particles each are now refused from their counts, by check too, in a fraction of a second.
+TEST(Scenario, MoreParticlesThanIdsAreRefusedFromTheCounts) {
+  const std::string text =
+      "tsuchi: 1\n"
+      "grid: {origin: [0, 0], extent: [1, 1], cell_size: 0.0001}\n"
+      "materials:\n"
+      "  - {name: soil, law: linear_elastic, density: 1800, youngs_modulus: 1.0e7, "
+      "poisson_ratio: 0.3}\n"
+      "bodies:\n"
+      "  - {material: soil, particles_per_cell: 4, box: {min: [0, 0], max: [1, 0.75]}}\n"
+      "  - {material: soil, particles_per_cell: 4, box: {min: [0, 0.25], max: [1, 1]}}\n"
+      "time: {duration: 1.0e-6}\n";
+  for (const bool build : {false, true}) {
+    LoadOptions options;
+    options.build = build;
+    options.max_memory = 1e15;  // not the memory: the count
+    Registry registry;
+    try {
+      load_scenario_text(text, "case.yaml", registry, options);
+      FAIL() << "no error";
+    } catch (const InputError& e) {
+      const std::string m = e.what();
+      EXPECT_NE(m.find("case.yaml:2:"), std::string::npos) << m;
+      EXPECT_NE(m.find("2400000000 particles; at most 2147483647"), std::string::npos) << m;
+    }
+  }
+}
+
 // Issue 17: integers beyond an int were cut to their low 32 bits before their range check
 // (state_variables: 4294967297 became 1, an element test's steps: 4294967346 ran 50 steps).
 TEST(Scenario, IntegersBeyondAnIntAreRefusedNotTruncated) {

@@ -6,8 +6,10 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <utility>
 
@@ -27,8 +29,20 @@ double read_number(const std::string& path) {
   return value;
 }
 
-// The limit of the cgroup this process is in, less what the cgroup uses [bytes]; NaN if it has
-// none. cgroup v2 (one hierarchy, "0::/path") and v1 (the memory controller's line).
+// The value of `key` in a memory.stat file [bytes]; 0 if absent.
+double stat_value(const std::string& path, const std::string& key) {
+  std::ifstream in(path);
+  std::string name;
+  double value = 0.0;
+  while (in >> name >> value)
+    if (name == key) return value;
+  return 0.0;
+}
+
+// The limit of each cgroup from this process's up to the root, less what that cgroup uses
+// [bytes], the smallest; NaN if none has a limit. The use leaves out the inactive page cache,
+// which the kernel gives back on demand. cgroup v2 (one hierarchy, "0::/path") and v1 (the
+// memory controller's line; its mount shows this process's cgroup at its root).
 double cgroup_room() {
   std::ifstream in("/proc/self/cgroup");
   std::string line;
@@ -38,16 +52,26 @@ double cgroup_room() {
     if (first == std::string::npos || second == std::string::npos) continue;
     const std::string controllers = line.substr(first + 1, second - first - 1);
     const std::string path = line.substr(second + 1);
-    double limit = NAN, used = NAN;
-    if (controllers.empty()) {  // v2
-      limit = read_number("/sys/fs/cgroup" + path + "/memory.max");
-      used = read_number("/sys/fs/cgroup" + path + "/memory.current");
-    } else if (controllers == "memory") {  // v1: the mount shows this cgroup at its root
-      limit = read_number("/sys/fs/cgroup/memory/memory.limit_in_bytes");
-      used = read_number("/sys/fs/cgroup/memory/memory.usage_in_bytes");
+    auto consider = [&](double limit, double used) {
+      if (std::isfinite(limit) && std::isfinite(used) && limit < 1e18)  // 2^63: no limit
+        room = std::isfinite(room) ? std::min(room, limit - used) : limit - used;
+    };
+    if (controllers.empty()) {  // v2: this cgroup and its parents
+      for (std::string dir = "/sys/fs/cgroup" + path;;) {
+        consider(read_number(dir + "/memory.max"),
+                 read_number(dir + "/memory.current") -
+                     stat_value(dir + "/memory.stat", "inactive_file"));
+        const auto slash = dir.rfind('/');
+        if (dir == "/sys/fs/cgroup" || slash == std::string::npos) break;
+        dir = dir.substr(0, slash);
+      }
+    } else if (controllers == "memory") {  // v1: the hierarchy's limit is in memory.stat
+      const std::string dir = "/sys/fs/cgroup/memory";
+      const double used = read_number(dir + "/memory.usage_in_bytes") -
+                          stat_value(dir + "/memory.stat", "total_inactive_file");
+      consider(read_number(dir + "/memory.limit_in_bytes"), used);
+      consider(stat_value(dir + "/memory.stat", "hierarchical_memory_limit"), used);
     }
-    if (std::isfinite(limit) && std::isfinite(used) && limit < 1e18)  // 2^63: no limit
-      room = std::isfinite(room) ? std::min(room, limit - used) : limit - used;
   }
   return room;
 }
@@ -98,8 +122,19 @@ double available_memory() {
       available = kilobytes * 1024.0;
       break;
     }
-  const double room = cgroup_room();
-  if (std::isfinite(room)) available = std::isfinite(available) ? std::min(available, room) : room;
+  auto lower = [&](double room) {
+    if (std::isfinite(room))
+      available = std::isfinite(available) ? std::min(available, room) : room;
+  };
+  lower(cgroup_room());
+  rlimit address_space{};  // ulimit -v: what is left of this process's address space
+  if (getrlimit(RLIMIT_AS, &address_space) == 0 && address_space.rlim_cur != RLIM_INFINITY) {
+    std::ifstream statm("/proc/self/statm");
+    double pages = 0.0;
+    if (statm >> pages)
+      lower(static_cast<double>(address_space.rlim_cur) -
+            pages * static_cast<double>(sysconf(_SC_PAGESIZE)));
+  }
   return available;
 }
 
@@ -119,13 +154,14 @@ double peak_resident_memory() {
 std::string format_bytes(double bytes) {
   const char* units[] = {"B", "kB", "MB", "GB", "TB", "PB"};
   int u = 0;
-  while (std::fabs(bytes) >= 1000.0 && u < 5) {
+  char text[32];
+  for (;;) {  // the unit after rounding: 999950 B is "1 MB", not "1e+03 kB"
+    std::snprintf(text, sizeof text, u == 0 ? "%.0f" : "%.3g", bytes);
+    if (u == 5 || std::fabs(std::atof(text)) < 1000.0) break;
     bytes /= 1000.0;
     ++u;
   }
-  char text[32];
-  std::snprintf(text, sizeof text, u == 0 ? "%.0f %s" : "%.3g %s", bytes, units[u]);
-  return text;
+  return std::string(text) + " " + units[u];
 }
 
 double parse_bytes(const std::string& text, const std::string& option) {
@@ -136,23 +172,25 @@ double parse_bytes(const std::string& text, const std::string& option) {
   } catch (const std::exception&) {
     used = 0;
   }
-  const std::string unit = used > 0 ? text.substr(used) : "";
+  std::string unit = used > 0 ? text.substr(used) : "";
+  for (char& c : unit) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+  if (unit.size() == 2 && unit[1] == 'B') unit.resize(1);  // GB as G, the units it prints
   const std::pair<const char*, double> units[] = {{"", 1.0},
                                                   {"B", 1.0},
                                                   {"K", 1e3},
                                                   {"M", 1e6},
                                                   {"G", 1e9},
                                                   {"T", 1e12},
-                                                  {"KiB", 1024.0},
-                                                  {"MiB", 1048576.0},
-                                                  {"GiB", 1073741824.0},
-                                                  {"TiB", 1099511627776.0}};
+                                                  {"KIB", 1024.0},
+                                                  {"MIB", 1048576.0},
+                                                  {"GIB", 1073741824.0},
+                                                  {"TIB", 1099511627776.0}};
   for (const auto& [name, scale] : units)
     if (used > 0 && unit == name && value > 0.0 && std::isfinite(value * scale))
       return value * scale;
   throw InputError(option +
-                   " takes a size such as 8G, 512M or 2.5e9 (bytes; K, M, G, T are "
-                   "powers of 1000, KiB, MiB, GiB, TiB of 1024), not '" +
+                   " takes a size such as 8G, 512MB or 2.5e9 (bytes; K, M, G, T or kB, "
+                   "MB, GB, TB are powers of 1000, KiB, MiB, GiB, TiB of 1024), not '" +
                    text.substr(0, 40) + "'");
 }
 

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <sstream>
 
 #include "tsuchi/expression.hpp"
@@ -18,6 +19,13 @@ namespace fs = std::filesystem;
 namespace {
 
 constexpr int kScenarioVersion = 1;
+
+// Whether two paths name one directory (after symbolic links and "..").
+bool same_directory(const std::string& a, const std::string& b) {
+  std::error_code ea, eb;
+  const fs::path ca = fs::weakly_canonical(a, ea), cb = fs::weakly_canonical(b, eb);
+  return !ea && !eb && ca == cb;
+}
 // The most cells or particles in a row along a graded axis: its arrays are 8-16 bytes each.
 constexpr Index kMaxGradedRow = 100000000;
 
@@ -149,8 +157,26 @@ class Builder {
         for (const auto& d : Registry::default_search_path()) dirs.push_back(d);
         registry_.load_directories(dirs);
       } else {  // tsuchi check: the scenario's libraries are read as files, none is loaded
-        registry_.inspect_directories(dirs);
-        registry_.load_directories(Registry::default_search_path());
+        // (a directory that is also on the default search path holds installed plugins: loaded)
+        const std::vector<std::string> installed = Registry::default_search_path();
+        std::vector<std::string> own_dirs;
+        for (const std::string& d : dirs) {
+          bool is_installed = false;
+          for (const std::string& i : installed)
+            is_installed = is_installed || same_directory(d, i);
+          if (!is_installed) own_dirs.push_back(d);
+        }
+        registry_.inspect_directories(own_dirs);
+        registry_.load_directories(installed);
+        if (!registry_.inspected().empty()) {
+          std::string files;
+          for (const std::string& f : registry_.inspected())
+            files += (files.empty() ? "" : ", ") + f;
+          not_checked_.push_back(
+              "plugin_path: " + files +
+              " were read as files, not loaded: whether the loader takes them (ABI, build "
+              "mode) and what they register (a name registered twice) is found by `tsuchi run`");
+        }
       }
     } catch (const InputError& e) {  // a library of the scenario's directories: say where named
       const std::string what = e.what();
@@ -211,7 +237,7 @@ class Builder {
     for (std::size_t m = 0; m < materials.size() && m < solver.materials.size(); ++m) {
       const ConstitutiveLaw* law = solver.materials[m].law.get();
       const double modulus = law ? law->initial_wave_modulus() : NAN;
-      if (!(modulus > 0.0 && std::isfinite(modulus))) {  // check, with a law it did not call
+      if (!options_.build && !(modulus > 0.0 && std::isfinite(modulus))) {  // a law not called
         note = "the wave speed of material '" + materials[m].name +
                "' is known at the run (its law was not loaded or called here; a UMAT's "
                "wave_modulus gives it)";
@@ -813,18 +839,24 @@ class Builder {
     size.nodal_average = solver.volumetric_strain == VolumetricStrain::nodal_average;
     sim.particle_count = size.particles;
     sim.memory = estimate_memory(size, resident_memory());
-    const double limit = options_.max_memory > 0.0 ? options_.max_memory : available_memory();
-    if (options_.build && sim.memory.total() > limit)
+    if (size.particles > std::numeric_limits<std::int32_t>::max())
+      throw InputError(grid_where_, "the model would have " + std::to_string(size.particles) +
+                                        " particles; at most 2147483647 are supported: check "
+                                        "grid.cell_size and the bodies' particles_per_cell");
+    // --max-memory bounds the whole process; the free memory is what the model adds to it
+    const bool capped = options_.max_memory > 0.0;
+    const double limit = capped ? options_.max_memory : available_memory();
+    const double needed = capped ? sim.memory.total() : sim.memory.model();
+    if (options_.build && needed > limit)
       throw InputError(
           grid_where_,
           "the model needs about " + sim.memory.text() + " for " + std::to_string(size.particles) +
               " particles and " + std::to_string(size.nodes) + " nodes, more than the " +
-              format_bytes(limit) +
-              (options_.max_memory > 0.0 ? " --max-memory allows" : " this machine has free") +
-              ": check grid.cell_size and the bodies' particles_per_cell" +
-              (options_.max_memory > 0.0 ? ", or raise --max-memory" : ""));
-    particles_made_ =
-        options_.build || sim.memory.total() <= std::min(options_.check_memory, limit / 2);
+              format_bytes(limit) + (capped ? " --max-memory allows" : " this machine has free") +
+              ": check grid.cell_size, the bodies' particles_per_cell and the laws' "
+              "state_variables" +
+              (capped ? ", or raise --max-memory" : ""));
+    particles_made_ = options_.build || needed <= std::min(options_.check_memory, limit / 2);
     if (!particles_made_) {  // tsuchi check of a large model: the speeds, without particles
       for (std::size_t bi = 0; bi < bodies.size(); ++bi) {
         const BodySpec<Dim>& body = bodies[bi];

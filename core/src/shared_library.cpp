@@ -24,8 +24,12 @@ class FileRanges {
     }
   }
   bool open() const { return static_cast<bool>(in_); }
+  // Whether [offset, offset + bytes) lies in the file (checked before anything is sized by it).
+  bool holds(unsigned long long offset, unsigned long long bytes) const {
+    return offset <= size_ && bytes <= size_ - offset;
+  }
   bool read(unsigned long long offset, unsigned long long bytes, void* to) {
-    if (offset > size_ || bytes > size_ - offset) return false;
+    if (!holds(offset, bytes)) return false;
     in_.seekg(static_cast<std::streamoff>(offset));
     in_.read(static_cast<char*>(to), static_cast<std::streamsize>(bytes));
     return static_cast<bool>(in_);
@@ -37,6 +41,13 @@ class FileRanges {
 };
 
 constexpr unsigned long long kMaxTable = 256ull << 20;  // a symbol or string table [bytes]
+#if defined(__x86_64__)
+constexpr unsigned kMachine = EM_X86_64;
+#elif defined(__aarch64__)
+constexpr unsigned kMachine = EM_AARCH64;
+#else
+#error "add this processor's ELF machine number"
+#endif
 
 }  // namespace
 
@@ -63,10 +74,16 @@ LibraryInspection inspect_shared_library(const std::string& file, const std::str
   if (header.e_type != ET_DYN)
     return {LibraryProblem::not_shared,
             "is an ELF file but not a shared library (an object file or a program?)"};
+  if (header.e_machine != kMachine)
+    return {LibraryProblem::wrong_class, "is a library for another processor (ELF machine " +
+                                             std::to_string(header.e_machine) +
+                                             ", this build's is " + std::to_string(kMachine) + ")"};
   if (symbol.empty()) return {};
   const LibraryInspection no_table{LibraryProblem::no_symbols,
                                    "has no dynamic symbol table that can be read as a file"};
-  if (header.e_shentsize != sizeof(Elf64_Shdr) || header.e_shnum == 0) return no_table;
+  if (header.e_shentsize != sizeof(Elf64_Shdr) || header.e_shnum == 0 ||
+      !f.holds(header.e_shoff, header.e_shnum * sizeof(Elf64_Shdr)))
+    return no_table;
   std::vector<Elf64_Shdr> sections(header.e_shnum);
   if (!f.read(header.e_shoff, sections.size() * sizeof(Elf64_Shdr), sections.data()))
     return no_table;
@@ -76,7 +93,9 @@ LibraryInspection inspect_shared_library(const std::string& file, const std::str
         table.sh_entsize != sizeof(Elf64_Sym))
       return no_table;
     const Elf64_Shdr& strings = sections[table.sh_link];
-    if (strings.sh_type != SHT_STRTAB || strings.sh_size > kMaxTable) return no_table;
+    if (strings.sh_type != SHT_STRTAB || strings.sh_size > kMaxTable ||
+        !f.holds(table.sh_offset, table.sh_size) || !f.holds(strings.sh_offset, strings.sh_size))
+      return no_table;
     std::vector<Elf64_Sym> symbols(table.sh_size / sizeof(Elf64_Sym));
     std::vector<char> names(strings.sh_size + 1, '\0');  // one past the end: a terminator
     if (!f.read(table.sh_offset, symbols.size() * sizeof(Elf64_Sym), symbols.data()) ||

@@ -28,6 +28,7 @@ struct MemoryEstimate {
   double working = 0.0;    // binning order, volumetric averaging, the output buffer
   double program = 0.0;    // the process before the model: libraries, plugins, the scenario
   double total() const { return particles + stencils + grid + working + program; }
+  double model() const { return total() - program; }  // what building the model adds
   // "1.23 GB (particles 0.80 GB, stencils 0.31 GB, grid 52 MB, working 20 MB, program 25 MB)"
   std::string text() const;
 };

@@ -543,7 +543,9 @@ TEST(Umat, BadInputStopsWithTheMaterialAndTheLibrary) {
        "parameter 'ntens' of material 'soil' (UMAT " + lib + "): must be 4 (plane strain"},
   };
   for (const Case& c : cases) {
-    const auto r = check_material(c.name, c.material);
+    // a bare library name is the dynamic loader's to find: `run` looks for it, `check` does not
+    const auto r =
+        check_material(c.name, c.material, c.name == "missing_library" ? "run" : "check");
     std::printf("%s: exit %d: %s", c.name.c_str(), r.exit_code, r.output.c_str());
     EXPECT_EQ(r.exit_code, 2);
     EXPECT_NE(r.output.find(c.expected), std::string::npos);

@@ -165,16 +165,17 @@ class Umat final : public ConstitutiveLaw {
   }
 
   // What open_library checks, from the file alone. A bare name (libumat.so) that is not beside
-  // the scenario is looked for where the dynamic loader looks by default.
+  // the scenario is the dynamic loader's to find at the run (LD_LIBRARY_PATH, its cache,
+  // RUNPATH): check does not guess where. Only if this process has it already (libc, libm)
+  // is its symbol looked up, which runs nothing new; otherwise it is left to the run.
   void inspect_library(const ParameterSet& p, const std::string& context) {
-    std::string file = library_;
-    if (!fs::path(file).has_parent_path() && !fs::exists(file))
-      for (const char* dir : {"/lib/x86_64-linux-gnu", "/usr/lib/x86_64-linux-gnu", "/lib64",
-                              "/usr/lib64", "/lib", "/usr/lib"})
-        if (fs::exists(fs::path(dir) / file)) {
-          file = (fs::path(dir) / file).string();
-          break;
-        }
+    const std::string& file = library_;
+    if (!fs::path(file).has_parent_path()) {
+      std::unique_ptr<void, LibraryCloser> loaded(dlopen(file.c_str(), RTLD_NOW | RTLD_NOLOAD));
+      if (loaded && !dlsym(loaded.get(), symbol_.c_str()))
+        p.fail("symbol", context + no_symbol_text());
+      return;
+    }
     const LibraryInspection look = inspect_shared_library(file, symbol_);
     if (look.problem == LibraryProblem::no_symbol) p.fail("symbol", context + no_symbol_text());
     if (look.problem != LibraryProblem::none && look.problem != LibraryProblem::no_symbols)
@@ -346,6 +347,7 @@ Schema schema() {
       .fallback(std::vector<double>{});
   s.integer("state_variables", "NSTATV: state variables per point (kept per particle)")
       .at_least(0)
+      .at_most(10000)
       .fallback(0L);
   s.real_list("initial_state", "", "initial STATEV values (default: zeros)").optional();
   s.string("cmname", "CMNAME handed to the UMAT (default: the material's name, in capitals)")
