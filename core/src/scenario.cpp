@@ -665,6 +665,16 @@ class Builder {
         volume *= width(d, i);
       }
     }
+    // f(x, half, volume) for each candidate inside `region`, in order, until f returns false.
+    template <class F>
+    void for_each_inside(const Region<Dim>& region, F&& f) const {
+      Vec<Dim> x, half;
+      double volume = 0.0;
+      for (Index k = 0; k < total; ++k) {
+        get(k, x, half, volume);
+        if (region.contains(x) && !f(x, half, volume)) return;
+      }
+    }
     // The first candidate along d whose coordinate is >= v (above: > v); count[d] if none.
     Index first_from(int d, double v, bool above) const {
       Index lo = 0, hi = count[d];
@@ -746,12 +756,10 @@ class Builder {
       return count;
     }
     count = 0;
-    Vec<Dim> x, half;
-    double volume = 0.0;
-    for (Index k = 0; k < c.total; ++k) {
-      c.get(k, x, half, volume);
-      count += region.contains(x) ? 1 : 0;
-    }
+    c.for_each_inside(region, [&](const Vec<Dim>&, const Vec<Dim>&, double) {
+      ++count;
+      return true;
+    });
     return count;
   }
 
@@ -862,14 +870,10 @@ class Builder {
         const BodySpec<Dim>& body = bodies[bi];
         bool constant = true;
         for (int d = 0; d < Dim; ++d) constant = constant && body.velocity[d].is_constant();
-        Vec<Dim> x, half;
-        double volume = 0.0;
-        for (Index k = 0; k < candidate[bi].total; ++k) {
-          candidate[bi].get(k, x, half, volume);
-          if (!body.region.contains(x)) continue;
+        candidate[bi].for_each_inside(body.region, [&](const Vec<Dim>& x, const Vec<Dim>&, double) {
           initial_velocity<Dim>(body, static_cast<int>(bi), x);
-          if (constant) break;
-        }
+          return !constant;  // one point gives a constant velocity
+        });
       }
       for (MaterialSpec& m : materials) solver.materials.push_back({m.name, std::move(m.law)});
       not_checked_.push_back("the model (" + format_bytes(sim.memory.total()) +
@@ -887,15 +891,13 @@ class Builder {
     for (std::size_t m = 0; m < materials.size(); ++m) per_material[m].reserve(material_count[m]);
     for (std::size_t bi = 0; bi < bodies.size(); ++bi) {
       const BodySpec<Dim>& body = bodies[bi];
-      for (Index k = 0; k < candidate[bi].total; ++k) {  // keep the centres inside the region
-        Seed s;
-        candidate[bi].get(k, s.x, s.half, s.volume);
-        if (!body.region.contains(s.x)) continue;
-        if (!g.graded())  // uniform: as before, to the bit
-          s.volume = std::pow(g.cell_size / body.particles_per_cell, Dim);
-        s.body = static_cast<int>(bi);
-        per_material[body.material].push_back(s);
-      }
+      candidate[bi].for_each_inside(body.region, [&](const Vec<Dim>& x, const Vec<Dim>& half,
+                                                     double volume) {
+        // uniform: the volume as before, to the bit
+        const double v = g.graded() ? volume : std::pow(g.cell_size / body.particles_per_cell, Dim);
+        per_material[body.material].push_back({x, half, v, static_cast<int>(bi)});
+        return true;
+      });
       candidate[bi] = Candidates<Dim>();  // nothing more to hold
     }
     Particles<Dim>& P = solver.particles;
