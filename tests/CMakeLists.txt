@@ -31,6 +31,7 @@ set(TSUCHI_TESTS
   test_footing
   test_bad_input
   test_memory
+  test_contact
   test_direct_shear)
 # Labels (ctest -L fast / -L slow): the suites whose cases take seconds to minutes are slow
 # (the direct shear models, the thread-count runs, the footing); every other case is fast.

@@ -155,7 +155,7 @@ void for_each_target(Grid<Dim>& grid, const typename ConstraintRows<Dim>::Contac
   if (c.field >= 0) {
     const Index k = grid.field_node(c.field, c.node);
     f(c.field, &grid.field_velocity[k * Dim], grid.field_mass[k]);
-  } else if (grid.fields > 1 && grid.held[n] != 0) {
+  } else if (grid.apart(n)) {
     for (int field = 0; field < grid.fields; ++field) {
       const Index k = grid.field_node(field, c.node);
       if (grid.field_mass[k] > 0.0) f(field, &grid.field_velocity[k * Dim], grid.field_mass[k]);

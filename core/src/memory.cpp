@@ -95,9 +95,9 @@ MemoryEstimate estimate_memory(const ModelSize& s, double program) {
   for (int d = 0; d < dim; ++d) stencil *= s.support_width;
   m.stencils = n * (4.0 + kDouble * stencil * (1 + dim));
   // Grid: mass, velocity, force, acceleration; with several fields each field's mass, mass
-  // gradient, velocity, force and acceleration, and the nodes' held bits.
+  // gradient, velocity, force and acceleration, and the nodes' held and contact bits.
   m.grid = nodes * kDouble * (1 + 3 * dim);
-  if (s.velocity_fields > 1) m.grid += nodes * (s.velocity_fields * kDouble * (1 + 4 * dim) + 4.0);
+  if (s.velocity_fields > 1) m.grid += nodes * (s.velocity_fields * kDouble * (1 + 4 * dim) + 8.0);
   // The binning order (int32), the nodal average's per-particle and per-node values, and the
   // largest passing buffer: the HDF5 writer's Dim-padded vectors (3 doubles a particle).
   m.working = n * (4.0 + 3 * kDouble);

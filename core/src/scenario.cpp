@@ -87,6 +87,14 @@ struct BodySpec {
   double k0 = 0.0, surface = 0.0, surcharge = 0.0, gravity = 0.0;
 };
 
+// An entry of the scenario's `contact` list: two bodies (indices) and their friction.
+struct ContactSpec {
+  std::string name;
+  int body[2] = {0, 0};
+  double friction = 0.0;
+  SourceLocation where, bodies_where;
+};
+
 template <int Dim>
 Vec<Dim> to_vec(const std::vector<double>& v) {
   Vec<Dim> out{};
@@ -206,9 +214,11 @@ class Builder {
     read_shape<Dim>(top, solver);
     std::vector<MaterialSpec> materials = read_materials(top);
     std::vector<BodySpec<Dim>> bodies = read_bodies<Dim>(top, materials);
+    const std::vector<ContactSpec> contacts = read_contacts<Dim>(top, bodies);
     fill_particles<Dim>(solver, materials, bodies, *sim);
     read_conditions<Dim>(top, solver);
     read_stages<Dim>(top, solver, sim->time.stages);
+    add_contacts<Dim>(solver, contacts, bodies);
     if (particles_made_)
       check_prescriptions<Dim>(solver, static_cast<int>(sim->time.stages.size()));
     read_time(top, sim->time);
@@ -218,8 +228,8 @@ class Builder {
     read_output(top, sim->output, sim->time);
     sim->not_checked = not_checked_;
     top.finish({"tsuchi", "title", "dimension", "plugin_path", "scheme", "volumetric_strain",
-                "grid", "shape_function", "materials", "bodies", "conditions", "stages", "time",
-                "output"});
+                "grid", "shape_function", "materials", "bodies", "contact", "conditions", "stages",
+                "time", "output"});
     YAML::Emitter out;
     out << top.resolved();
     sim->resolved_yaml = std::string(out.c_str()) + "\n";
@@ -780,6 +790,101 @@ class Builder {
       fastest_body_ = bi;
     }
     return v;
+  }
+
+  // The scenario's `contact` list: pairs of bodies in frictional contact (docs/theory.md,
+  // "Contact between bodies"). A body of a pair that names no velocity_field gets one of its
+  // own, named after it; two bodies of a pair may not share one.
+  template <int Dim>
+  std::vector<ContactSpec> read_contacts(MapReader& top, std::vector<BodySpec<Dim>>& bodies) {
+    std::vector<ContactSpec> contacts;
+    const YAML::Node list = top.optional_node("contact");
+    if (!list) return contacts;
+    if (!list.IsSequence())
+      top.fail("contact", "expected a list of contacts, each {bodies: [a, b], friction: mu}");
+    YAML::Node resolved(YAML::NodeType::Sequence);
+    for (std::size_t i = 0; i < list.size(); ++i) {
+      MapReader c(list[i], file_, "contact[" + std::to_string(i) + "]");
+      ContactSpec spec;
+      spec.where = c.where();
+      if (!c.has("bodies")) c.missing("bodies", "the two bodies in contact, e.g. [block, slope]");
+      spec.bodies_where = c.where("bodies");
+      const std::vector<std::string> names = c.strings("bodies");
+      if (names.size() != 2)
+        c.fail("bodies", "expected the names of two bodies, e.g. [block, slope]; got " +
+                             std::to_string(names.size()));
+      for (int k = 0; k < 2; ++k) {
+        auto it = std::find_if(bodies.begin(), bodies.end(),
+                               [&](const BodySpec<Dim>& b) { return b.name == names[k]; });
+        if (it == bodies.end()) {
+          std::vector<std::string> all;
+          for (const auto& b : bodies) all.push_back(b.name);
+          const std::string nearest = nearest_name(names[k], all);
+          c.fail("bodies", "no body named '" + names[k] + "'" +
+                               (nearest.empty() ? "" : "; did you mean '" + nearest + "'?"));
+        }
+        spec.body[k] = static_cast<int>(it - bodies.begin());
+      }
+      if (spec.body[0] == spec.body[1])
+        c.fail("bodies", "a body cannot be in contact with itself ('" + names[0] + "')");
+      for (const ContactSpec& other : contacts)
+        if ((other.body[0] == spec.body[0] && other.body[1] == spec.body[1]) ||
+            (other.body[0] == spec.body[1] && other.body[1] == spec.body[0]))
+          c.fail("bodies", "bodies '" + names[0] + "' and '" + names[1] +
+                               "' are already in contact (" + other.name + ")");
+      if (!c.has("friction"))
+        c.missing("friction", "the Coulomb friction coefficient mu; 0 for frictionless contact");
+      spec.friction = c.real("friction");
+      if (!(spec.friction >= 0.0) || !std::isfinite(spec.friction))
+        c.fail("friction", "must be a finite number >= 0 (the Coulomb coefficient mu)");
+      spec.name = c.name("name", "contact_" + names[0] + "_" + names[1]);
+      for (const ContactSpec& other : contacts)
+        if (other.name == spec.name)
+          c.fail("name", "contact name '" + spec.name + "' is used twice");
+      c.finish({"bodies", "friction", "name"});
+      resolved.push_back(c.resolved());
+      contacts.push_back(spec);
+    }
+    for (const ContactSpec& spec : contacts)
+      for (const int b : spec.body)
+        if (bodies[b].velocity_field.empty()) {
+          bodies[b].velocity_field = bodies[b].name;
+          top.resolved()["bodies"][b]["velocity_field"] = bodies[b].name;
+        }
+    for (const ContactSpec& spec : contacts) {
+      const BodySpec<Dim>& a = bodies[spec.body[0]];
+      const BodySpec<Dim>& b = bodies[spec.body[1]];
+      if (a.velocity_field == b.velocity_field)
+        throw InputError(spec.bodies_where,
+                         "contact '" + spec.name + "': bodies '" + a.name + "' and '" + b.name +
+                             "' share velocity field '" + a.velocity_field +
+                             "'; bodies in contact need one each: remove velocity_field from "
+                             "one of them (it then gets its own)");
+    }
+    top.resolved()["contact"] = resolved;
+    return contacts;
+  }
+
+  // The contacts as conditions of the model (after every condition of the scenario's), on the
+  // velocity fields of their bodies.
+  template <int Dim>
+  void add_contacts(Solver<Dim>& solver, const std::vector<ContactSpec>& contacts,
+                    const std::vector<BodySpec<Dim>>& bodies) {
+    std::vector<std::uint8_t> body_field;
+    velocity_fields(bodies, body_field);
+    for (const ContactSpec& spec : contacts) {
+      for (const auto& other : solver.conditions)
+        if (other.name == spec.name)
+          throw InputError(spec.where, "contact name '" + spec.name +
+                                           "' is a condition's name too: give the contact a "
+                                           "`name` of its own");
+      solver.conditions.push_back(
+          {spec.name,
+           std::make_unique<FieldContact<Dim>>(body_field[spec.body[0]], body_field[spec.body[1]],
+                                               spec.friction),
+           -1});
+      condition_where_.push_back(spec.where);
+    }
   }
 
   // The bodies' velocity fields, in the order the bodies name them: body_field[b] of each.

@@ -45,6 +45,8 @@ const char* to_string(ConditionKind kind) {
       return "constraint";
     case ConditionKind::probe:
       return "probe";
+    case ConditionKind::contact:
+      return "contact";
   }
   return "?";
 }
@@ -114,6 +116,7 @@ void Solver<Dim>::initialize() {
   scratch_.assign(static_cast<std::size_t>(scratch_threads_) * kLawChunk * kScratchPerPoint, 0.0);
 
   for (auto& condition : conditions) condition->initialize(grid.geometry, particles);
+  gather_contacts();
   initialized_ = true;
 }
 
@@ -213,6 +216,7 @@ void Solver<Dim>::advance(double dt) {
     map_mass_momentum_and_force();  // eqs. 60, 61a
   compute_nodal_velocity();
   measure_probes(dt);       // the state at the start of the step
+  find_contact_nodes();     // where bodies in contact meet
   collect_constraints(dt);  // what the constraints want of the grid in this step
   if (scheme == Scheme::usf) {
     constrain_mapped_velocity();  // v^k
@@ -260,7 +264,8 @@ MemoryEstimate Solver<Dim>::allocated_memory() const {
   m.stencils = bytes(stencils.first_node) + bytes(stencils.weight) + bytes(stencils.gradient);
   m.grid = bytes(grid.mass) + bytes(grid.velocity) + bytes(grid.force) + bytes(grid.acceleration) +
            bytes(grid.field_mass) + bytes(grid.field_mass_gradient) + bytes(grid.field_velocity) +
-           bytes(grid.field_force) + bytes(grid.field_acceleration) + bytes(grid.held);
+           bytes(grid.field_force) + bytes(grid.field_acceleration) + bytes(grid.held) +
+           bytes(grid.in_contact);
   m.working = bytes(sorted_) + bytes(volumetric_correction_) + bytes(node_volume_) +
               bytes(node_volumetric_);
   return m;

@@ -54,7 +54,7 @@ template <int Dim>
 void Solver<Dim>::constrain_mapped_velocity() {
   PhaseTimer timer(phase_seconds_[kConditionPhase]);
   constraints_.constrain_mapped_velocity(grid);
-  if (grid.fields > 1) separate_held_fields(0.0);
+  if (grid.fields > 1) resolve_velocity_fields(0.0);
 }
 
 template <int Dim>
@@ -67,14 +67,14 @@ void Solver<Dim>::constrain_grid_velocity(double dt) {
     reducer_.sum(force, Dim);
     static_cast<Constraint<Dim>&>(*conditions[c]).record(force);
   }
-  if (grid.fields > 1) separate_held_fields(dt);
+  if (grid.fields > 1) resolve_velocity_fields(dt);
 }
 
 template <int Dim>
 void Solver<Dim>::constrain_remapped_velocity() {
   PhaseTimer timer(phase_seconds_[kConditionPhase]);
   constraints_.constrain_remapped_velocity(grid);
-  if (grid.fields > 1) separate_held_fields(0.0);
+  if (grid.fields > 1) resolve_velocity_fields(0.0);
 }
 
 template StepContext Solver<2>::context_of(std::size_t c, double dt) const;

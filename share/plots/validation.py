@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Runs the three verification cases with the `tsuchi` app and draws the figures of
+"""Runs the verification cases with the `tsuchi` app and draws the figures of
 docs/validation.md: the vibrating bar, the elastic column and the colliding disks.
 Usage: validation.py [TSUCHI_BINARY] [FIGURE_DIRECTORY]
 (defaults: build/bin/tsuchi and docs/figures; work files go to build/validation)."""
@@ -258,6 +258,46 @@ def walls(tsuchi, work, figures):
     return lines
 
 
+def contact(tsuchi, work, figures):
+    """Contact between MPM bodies: the block on the incline, mu = 0.3 (slides) and 0.7 (sticks)."""
+    fig, (a, b) = plt.subplots(1, 2, figsize=(10, 4))
+    g, theta = 9.81, math.radians(30)
+    lines = []
+    for mu, ramp, style in ((0.3, 0.0, "k-"), (0.7, 0.2, "b-")):
+        def edit(s, mu=mu, ramp=ramp):
+            s["contact"][0]["friction"] = mu
+            s["conditions"][1]["ramp_time"] = ramp
+            s["time"]["duration"] = 0.5
+            s["output"] = {"field_interval": 0.01, "series_interval": 0.002}
+
+        out, rc, err = run_variant(tsuchi, work, f"incline_mu{mu}", "block_on_incline.yaml", edit)
+        t, v = [], []
+        for name in sorted(glob.glob(os.path.join(out, "fields_*.h5"))):
+            with h5py.File(name, "r") as h5:
+                block = h5["reference_position"][:, 1] > 0.1
+                m = h5["mass"][:][block]
+                t.append(h5.attrs["time"])
+                v.append(np.sum(m * h5["velocity"][:, 0][block]) / np.sum(m))
+        a.plot(t, v, style + "o", ms=3, label=f"Tsuchi, mu = {mu}")
+        r = {k: np.array(x) for k, x in read_csv(os.path.join(out, "reactions.csv")).items()}
+        keep = r["time"] > 0.05
+        ratio = -r["contact_block_incline.force_x"][keep] / r["contact_block_incline.force_y"][keep]
+        b.plot(r["time"][keep], ratio, style, lw=0.8, label=f"mu = {mu}")
+        lines.append(f"| mu = {mu} | v at 0.5 s {v[-1]:.4f} m/s | F_t/F_n {np.median(ratio):.4f} (median) |")
+    tt = np.linspace(0, 0.5, 100)
+    a.plot(tt, g * (math.sin(theta) - 0.3 * math.cos(theta)) * tt, "r:", lw=2, label="g (sin θ - μ cos θ) t")
+    a.set_xlabel("time [s]")
+    a.set_ylabel("block velocity down the slope [m/s]")
+    a.set_title("MPM block on an MPM incline, θ = 30°")
+    a.legend(fontsize=8)
+    a.grid(alpha=0.3)
+    b.axhline(math.tan(theta), color="r", ls=":", label="tan θ (what sticking needs)")
+    b.axhline(0.3, color="k", ls=":", lw=0.8)
+    finish(fig, b, os.path.join(figures, "contact_incline.png"), "time [s]", "contact F_t / F_n",
+           "friction the incline gives the block")
+    return lines
+
+
 def main():
     tsuchi = os.path.abspath(sys.argv[1] if len(sys.argv) > 1 else os.path.join(ROOT, "build", "bin", "tsuchi"))
     figures = os.path.abspath(sys.argv[2] if len(sys.argv) > 2 else os.path.join(ROOT, "docs", "figures"))
@@ -277,6 +317,8 @@ def main():
     print("\n".join(disks(tsuchi, work, figures)))
     print("rigid walls:")
     print("\n".join(walls(tsuchi, work, figures)))
+    print("contact between bodies:")
+    print("\n".join(contact(tsuchi, work, figures)))
     print(f"figures in {figures}")
 
 

@@ -111,8 +111,10 @@ inline void add_ramp_time_parameter(Schema& schema, const std::string& what) {
       .fallback(0.0);
 }
 
-enum class ConditionKind { load, constraint, probe };
-const char* to_string(ConditionKind kind);  // "load", "constraint", "probe"
+// contact: between two bodies' velocity fields, made by the core from the scenario's `contact`
+// list and resolved by it (tsuchi/contact.hpp); no plugin is of this kind.
+enum class ConditionKind { load, constraint, probe, contact };
+const char* to_string(ConditionKind kind);  // "load", "constraint", "probe", "contact"
 
 // What every kind of condition has: set-up, stages, particle renumbering, its recorded values
 // and its state for a restart.

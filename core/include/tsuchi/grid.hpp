@@ -168,6 +168,9 @@ struct Grid {
   std::vector<double> field_force;          // Dim per field node: the field's f^int
   std::vector<double> field_acceleration;   // Dim per field node: as acceleration
   std::vector<std::uint32_t> held;          // per node: bit f = field f held apart this step
+  // per node: bit f = field f has mass there and so has a field it is in contact with (the
+  // scenario's `contact` pairs); set each step after P2G
+  std::vector<std::uint32_t> in_contact;
 
   void allocate(const GridGeometry<Dim>& g, int field_count = 1) {
     geometry = g;
@@ -184,9 +187,13 @@ struct Grid {
     field_force.assign(nf * Dim, 0.0);
     field_acceleration.assign(nf * Dim, 0.0);
     held.assign(fields > 1 ? n : 0, 0u);
+    in_contact.assign(fields > 1 ? n : 0, 0u);
   }
   Index node_count() const { return geometry.node_count(); }
   Index field_node(int f, NodeId n) const { return f * node_count() + n; }
+  // Whether the fields at node n move apart in this step (a field held apart there, or bodies
+  // in contact): each particle then reads its own field's values there.
+  bool apart(Index n) const { return fields > 1 && (held[n] | in_contact[n]) != 0; }
 
   // Impose velocity component `d` of node `n` to `value` after the grid update (eq. 63),
   // keeping the acceleration consistent with the velocity the node had after P2G, v_start

@@ -9,6 +9,7 @@
 
 #include "tsuchi/condition.hpp"
 #include "tsuchi/constraints.hpp"
+#include "tsuchi/contact.hpp"
 #include "tsuchi/grid.hpp"
 #include "tsuchi/law.hpp"
 #include "tsuchi/memory.hpp"
@@ -121,6 +122,7 @@ class Solver {
   // The conditions, by kind (docs/theory.md, "Conditions: loads, constraints, probes").
   void measure_probes(double dt);                // on the state at the step's start
   void collect_constraints(double dt);           // this step's rows; fields held
+  void find_contact_nodes();                     // where bodies in contact meet
   void constrain_mapped_velocity();              // USF's v^k
   void apply_loads(LoadPoint point, double dt);  // eq. 61b, damping
   void update_grid(double dt);                   // eqs. 62-63
@@ -143,12 +145,17 @@ class Solver {
   void scatter(bool mass, bool momentum, bool force);
   void map_momentum() { scatter(false, true, false); }     // eq. 66's sums
   StepContext context_of(std::size_t c, double dt) const;  // on condition c's clock
-  void separate_held_fields(double dt);  // held fields: the others together; contact
+  // Where fields move apart (held, or bodies in contact): welded fields together, contact
+  // between the others; dt > 0 (the grid update) changes the accelerations too and books the
+  // contacts' impulses.
+  void resolve_velocity_fields(double dt);
+  void resolve_node_contacts(Index n, double dt);  // at a node where bodies in contact meet
+  void gather_contacts();                          // the model's contact conditions, by field pair
   // What particle p reads of a nodal vector at node n: the node's value, or where a field is
   // held apart there, that of p's own field.
   const double* nodal_value(const std::vector<double>& node_values,
                             const std::vector<double>& field_values, Index p, Index n) const {
-    if (grid.fields == 1 || grid.held[n] == 0) return &node_values[n * Dim];
+    if (!grid.apart(n)) return &node_values[n * Dim];
     return &field_values[grid.field_node(particles.velocity_field[p], static_cast<NodeId>(n)) *
                          Dim];
   }
@@ -194,6 +201,10 @@ class Solver {
   Index removed_particles_ = 0;
   int stage_ = 0;
   ConstraintSolver<Dim> constraints_;
+  std::vector<FieldContact<Dim>*> contacts_;     // the model's contact conditions
+  std::vector<std::uint32_t> contact_partners_;  // per field: bit g = in contact with field g
+  std::vector<int> contact_of_pair_;             // fields x fields: index in contacts_, or -1
+  std::vector<NodeId> contact_nodes_;            // this step's nodes with in_contact bits
   SerialReducer reducer_;
   std::vector<char> condition_active_;     // per condition (empty: all active)
   std::vector<double> condition_started_;  // time its clock started [s]

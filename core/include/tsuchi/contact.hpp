@@ -1,0 +1,63 @@
+#pragma once
+// Contact between two MPM bodies (docs/theory.md, "Contact between bodies"): the scenario's
+// `contact` list names pairs of bodies; each body of a pair moves on a velocity field of its
+// own, and where the two fields meet at a node the core resolves their contact there
+// (Bardenhagen et al. 2000, 2001): they may not approach along the normal, separate freely
+// and slide by Coulomb's law. Every pair not listed stays welded. A contact is a condition of
+// kind `contact` in the model's list, so that reactions.csv records it like the others: the
+// force body b applies to body a, and the work friction has dissipated so far.
+#include <string>
+#include <vector>
+
+#include "tsuchi/condition.hpp"
+
+namespace tsuchi {
+
+template <int Dim>
+class FieldContact final : public Condition<Dim> {
+ public:
+  // Contact between the material of velocity fields a and b (a != b), friction coefficient mu.
+  FieldContact(int field_a, int field_b, double friction)
+      : field_a_(field_a), field_b_(field_b), friction_(friction) {}
+  ConditionKind kind() const override { return ConditionKind::contact; }
+  int field_a() const { return field_a_; }
+  int field_b() const { return field_b_; }
+  double friction() const { return friction_; }
+
+  // For the core, in the grid update: start the step's sums; add the impulse body b gave body
+  // a at one node [N s] and the work friction dissipated there [J]; end the step over dt.
+  void begin_step() {
+    for (double& v : impulse_) v = 0.0;
+  }
+  void book(const double* impulse_on_a, double friction_work) {
+    for (int d = 0; d < Dim; ++d) impulse_[d] += impulse_on_a[d];
+    values_[Dim] += friction_work;
+  }
+  void end_step(double dt) {
+    for (int d = 0; d < Dim; ++d) values_[d] = impulse_[d] / dt;
+  }
+
+  // force_x, force_y(, force_z) [N; N/m in 2-D]: on body a by body b in the last step;
+  // friction_work [J; J/m in 2-D]: since the start.
+  std::vector<std::string> reaction_names() const override {
+    std::vector<std::string> names = force_component_names<Dim>();
+    names.push_back("friction_work");
+    return names;
+  }
+  const double* reactions() const override { return values_; }
+  std::size_t force_count() const override { return Dim; }
+  void save_state(ConditionState& state) const override {
+    state.put("friction_work", {values_[Dim]});
+  }
+  void restore_state(const ConditionState& state) override {
+    if (const auto* w = state.get("friction_work"); w && w->size() == 1) values_[Dim] = (*w)[0];
+  }
+
+ private:
+  int field_a_, field_b_;
+  double friction_;
+  double impulse_[Dim] = {};
+  double values_[Dim + 1] = {};
+};
+
+}  // namespace tsuchi
