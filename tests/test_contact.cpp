@@ -14,7 +14,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
 
+#include "body_sums.hpp"
 #include "support.hpp"
 #include "tsuchi/output.hpp"
 
@@ -24,27 +26,6 @@ using namespace tsuchi;
 
 constexpr double kG = 9.81;
 constexpr double kTheta = 30.0 * 3.14159265358979323846 / 180.0;
-
-// The velocity field a body of the model moves on (a body in a contact gets its own, named
-// after it).
-template <int Dim>
-int field_of(const Particles<Dim>& P, const std::string& body) {
-  const auto& names = P.velocity_field_names;
-  const auto it = std::find(names.begin(), names.end(), body);
-  return it == names.end() ? -1 : static_cast<int>(it - names.begin());
-}
-
-// Mass-weighted mean of component d of the velocity (position: velocity = false) of field f.
-template <int Dim>
-double field_mean(const Particles<Dim>& P, int f, int d, bool velocity) {
-  double m = 0.0, s = 0.0;
-  for (Index p = 0; p < P.count; ++p) {
-    if (P.velocity_field[p] != f) continue;
-    m += P.mass[p];
-    s += P.mass[p] * (velocity ? P.velocity[p * Dim + d] : P.position[p * Dim + d]);
-  }
-  return s / m;
-}
 
 struct InclineResult {
   double acceleration = 0.0;   // least-squares slope of the block's v_x over the window [m/s^2]
@@ -85,23 +66,18 @@ InclineResult run_incline(double mu, double ramp, double duration, double fit_fr
   Registry registry;
   auto sim = test::load(s, "verification/block_on_incline.yaml", registry);
   auto& solver = test::as<Dim>(*sim).solver;
-  const int block = field_of(solver.particles, "block");
+  const int block = test::field_of(solver.particles, "block");
   EXPECT_GE(block, 0);
-  const double x0 = field_mean(solver.particles, block, 0, false);
-  double st = 0, sv = 0, stt = 0, stv = 0, n = 0;
+  const double x_axis[Dim] = {1.0};
+  const double x0 = test::field_mean(solver.particles, block, x_axis, false);
+  test::LineFit fit;
   InclineResult r;
-  test::as<Dim>(*sim).run(test::quiet_run(), [&](const Solver<Dim>& sv_) {
-    const double v = field_mean(sv_.particles, block, 0, true);
-    r.displacement =
-        std::max(r.displacement, std::fabs(field_mean(sv_.particles, block, 0, false) - x0));
-    if (sv_.time < fit_from) return;
-    st += sv_.time;
-    sv += v;
-    stt += sv_.time * sv_.time;
-    stv += sv_.time * v;
-    n += 1;
+  test::as<Dim>(*sim).run(test::quiet_run(), [&](const Solver<Dim>& sv) {
+    const double x = test::field_mean(sv.particles, block, x_axis, false);
+    r.displacement = std::max(r.displacement, std::fabs(x - x0));
+    if (sv.time >= fit_from) fit.add(sv.time, test::field_mean(sv.particles, block, x_axis, true));
   });
-  r.acceleration = (n * stv - st * sv) / (n * stt - st * st);
+  r.acceleration = fit.slope();
   for (const auto& c : solver.conditions)
     if (c->kind() == ConditionKind::contact) r.friction_work = c->reactions()[Dim];
   return r;
@@ -159,7 +135,7 @@ time: {duration: 0.3}
     Registry registry;
     auto sim = test::load(YAML::Load(text), "gap.yaml", registry);
     auto& solver = test::as<2>(*sim).solver;
-    const int block = field_of(solver.particles, "block");
+    const int block = test::field_of(solver.particles, "block");
     auto gap = [&](const Particles<2>& P) {
       double block_bottom = 1e300, slab_top = -1e300;
       for (Index p = 0; p < P.count; ++p) {
@@ -198,8 +174,8 @@ TEST(Contact, CollidingDisksKeepMomentumAndTheContactImpulseIsWhatEachDiskReceiv
   Registry registry;
   auto sim = test::load(s, "verification/colliding_disks.yaml", registry);
   auto& solver = test::as<2>(*sim).solver;
-  const int a = field_of(solver.particles, "lower_left");
-  const int b = field_of(solver.particles, "upper_right");
+  const int a = test::field_of(solver.particles, "lower_left");
+  const int b = test::field_of(solver.particles, "upper_right");
   ASSERT_GE(a, 0);
   ASSERT_GE(b, 0);
   const Condition<2>* record = nullptr;

@@ -91,6 +91,8 @@ struct BodySpec {
 struct ContactSpec {
   std::string name;
   int body[2] = {0, 0};
+  int normal_from = -1;  // the body whose surface gives the normal (index); -1: the larger
+  int normal_reach = 3;  // cells each way over which its mass gradient is summed
   double friction = 0.0;
   SourceLocation where, bodies_where;
 };
@@ -837,11 +839,24 @@ class Builder {
       spec.friction = c.real("friction");
       if (!(spec.friction >= 0.0) || !std::isfinite(spec.friction))
         c.fail("friction", "must be a finite number >= 0 (the Coulomb coefficient mu)");
+      if (c.has("normal_from")) {
+        const std::string from = c.name("normal_from");
+        if (from != names[0] && from != names[1])
+          c.fail("normal_from", "must be one of the pair's bodies, '" + names[0] + "' or '" +
+                                    names[1] + "'; got '" + from + "'");
+        spec.normal_from = from == names[0] ? spec.body[0] : spec.body[1];
+      }
+      const long reach = c.integer("normal_smoothing", 3);
+      if (reach < 0 || reach > 5)
+        c.fail("normal_smoothing",
+               "must be 0 to 5 (cells each way over which the normal is "
+               "averaged; 3 is the default)");
+      spec.normal_reach = static_cast<int>(reach);
       spec.name = c.name("name", "contact_" + names[0] + "_" + names[1]);
       for (const ContactSpec& other : contacts)
         if (other.name == spec.name)
           c.fail("name", "contact name '" + spec.name + "' is used twice");
-      c.finish({"bodies", "friction", "name"});
+      c.finish({"bodies", "friction", "normal_from", "normal_smoothing", "name"});
       resolved.push_back(c.resolved());
       contacts.push_back(spec);
     }
@@ -872,7 +887,12 @@ class Builder {
                     const std::vector<BodySpec<Dim>>& bodies) {
     std::vector<std::uint8_t> body_field;
     velocity_fields(bodies, body_field);
-    for (const ContactSpec& spec : contacts) {
+    for (ContactSpec spec : contacts) {
+      if (spec.normal_from < 0)  // the larger body (by particle volume), the first if equal
+        spec.normal_from =
+            body_volume(solver, bodies, spec.body[1]) > body_volume(solver, bodies, spec.body[0])
+                ? spec.body[1]
+                : spec.body[0];
       for (const auto& other : solver.conditions)
         if (other.name == spec.name)
           throw InputError(spec.where, "contact name '" + spec.name +
@@ -881,10 +901,20 @@ class Builder {
       solver.conditions.push_back(
           {spec.name,
            std::make_unique<FieldContact<Dim>>(body_field[spec.body[0]], body_field[spec.body[1]],
-                                               spec.friction),
+                                               spec.friction, body_field[spec.normal_from],
+                                               spec.normal_reach),
            -1});
       condition_where_.push_back(spec.where);
     }
+  }
+
+  // A body's volume as its particles fill it: count x (h / particles per cell)^Dim [m^Dim; m^2
+  // in 2-D] (h the coarse cell: on a graded grid an estimate, enough to compare two bodies).
+  template <int Dim>
+  double body_volume(const Solver<Dim>& solver, const std::vector<BodySpec<Dim>>& bodies,
+                     int b) const {
+    return static_cast<double>(body_particles_[b]) *
+           std::pow(solver.grid.geometry.cell_size / bodies[b].particles_per_cell, Dim);
   }
 
   // The bodies' velocity fields, in the order the bodies name them: body_field[b] of each.
@@ -929,6 +959,7 @@ class Builder {
                          "body '" + bodies[bi].name +
                              "' has no particles: its region lies outside the grid or is "
                              "smaller than a particle spacing");
+      body_particles_.push_back(inside);
       material_count[bodies[bi].material] += inside;
       size.particles += inside;
       size.state_values +=
@@ -1194,6 +1225,7 @@ class Builder {
   YAML::Node root_;
   std::string file_;
   std::vector<SourceLocation> condition_where_;  // per condition of the solver: its block
+  std::vector<Index> body_particles_;            // per body: its particles, counted
   SourceLocation grid_where_;                    // grid.cell_size
   bool particles_made_ = true;  // false: a check of a model too large to build (not_checked)
   std::vector<std::string> not_checked_;  // Simulation::not_checked

@@ -6,6 +6,7 @@
 #include <omp.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 #include "solver_internal.hpp"
@@ -101,29 +102,73 @@ struct FieldGroup {
   }
 };
 
-// The change of velocity group a takes in its contact with group b (b takes -m_a/m_b of it):
-// where they approach along the normal n (from a towards b: the mass gradient of the group
-// with more mass at the node, g_a or -g_b; Nairn 2013's maximum-volume normal), the normal relative
-// velocity goes to zero and the tangential one too (stick) or by at most mu times the normal change
-// (slip). Returns whether they were in contact; `friction_work` is the work of the tangential
-// impulse over the slip that remains [J].
+// The mass gradient of field f summed over node n and those of its neighbours within `reach`
+// nodes along each axis where field `with` has mass too: a body's surface normal along its
+// surface with the other body, smoothed over that many cells each way, so that the staircase
+// of a surface cut across the grid (particles on a lattice) averages out, and the body's
+// other surfaces (its sides, where the other body is not) stay out.
 template <int Dim>
-bool pair_contact(const FieldGroup<Dim>& a, const FieldGroup<Dim>& b, double friction, double* dv_a,
-                  double& friction_work) {
-  double normal[Dim], length = 0.0, relative[Dim], approach = 0.0;
-  const bool a_heavier = a.mass >= b.mass;
-  for (int d = 0; d < Dim; ++d) {
-    normal[d] = a_heavier ? a.mass_gradient[d] : -b.mass_gradient[d];
-    length += normal[d] * normal[d];
-    relative[d] = a.momentum[d] / a.mass - b.momentum[d] / b.mass;  // v_a - v_b
+void smoothed_gradient(const Grid<Dim>& grid, int f, int with, int reach, Index n, double* g) {
+  const auto ijk = grid.geometry.multi(static_cast<NodeId>(n));
+  for (int d = 0; d < Dim; ++d) g[d] = 0.0;
+  const int side = 2 * reach + 1;
+  int neighbours = 1;
+  for (int d = 0; d < Dim; ++d) neighbours *= side;
+  for (int k = 0; k < neighbours; ++k) {
+    std::array<int, Dim> at = ijk;
+    bool inside = true;
+    for (int d = 0, rest = k; d < Dim; ++d, rest /= side) {
+      at[d] += rest % side - reach;
+      inside = inside && at[d] >= 0 && at[d] < grid.geometry.nodes[d];
+    }
+    if (!inside) continue;
+    const NodeId node = grid.geometry.flat(at);
+    if (!(grid.field_mass[grid.field_node(with, node)] > 0.0)) continue;
+    const Index e = grid.field_node(f, node);
+    for (int d = 0; d < Dim; ++d) g[d] += grid.field_mass_gradient[e * Dim + d];
   }
-  friction_work = 0.0;
-  if (!(length > 0.0)) return false;
-  length = std::sqrt(length);
+}
+
+// The normal from group a towards group b at node n (not unit): the smoothed surface normal
+// of the contact's `normal_from` body, out of it (the other body's where that one has no
+// gradient there); where neither group holds that body (three bodies at a node), the mass
+// gradient of the heavier group.
+template <int Dim>
+void contact_normal(const Grid<Dim>& grid, const FieldGroup<Dim>& a, const FieldGroup<Dim>& b,
+                    const FieldContact<Dim>& contact, Index n, double* normal) {
+  const int from = contact.normal_from();
+  const int other = from == contact.field_a() ? contact.field_b() : contact.field_a();
+  const bool in_a = ((a.fields >> from) & 1u) != 0, in_b = ((b.fields >> from) & 1u) != 0;
+  if (in_a || in_b) {
+    double length = 0.0;
+    smoothed_gradient(grid, from, other, contact.normal_reach(), n, normal);
+    for (int d = 0; d < Dim; ++d) length += normal[d] * normal[d];
+    const bool own = length > 0.0;
+    if (!own)
+      smoothed_gradient(grid, other, from, contact.normal_reach(), n,
+                        normal);                     // out of the other body
+    const double sign = (in_a == own) ? 1.0 : -1.0;  // out of a: towards b
+    for (int d = 0; d < Dim; ++d) normal[d] *= sign;
+    return;
+  }
+  for (int d = 0; d < Dim; ++d)
+    normal[d] = a.mass >= b.mass ? a.mass_gradient[d] : -b.mass_gradient[d];
+}
+
+// The change of velocity group a takes in its contact with group b (b takes -m_a/m_b of it),
+// along the unit normal n from a towards b: where they approach, the normal relative
+// velocity goes to zero and the tangential one too (stick) or by at most mu times the normal
+// change (slip). Returns whether they were in contact; `friction_work` is the work of the
+// tangential impulse over the slip that remains [J].
+template <int Dim>
+bool pair_contact(const FieldGroup<Dim>& a, const FieldGroup<Dim>& b, const double* normal,
+                  double friction, double* dv_a, double& friction_work) {
+  double relative[Dim], approach = 0.0;
   for (int d = 0; d < Dim; ++d) {
-    normal[d] /= length;
+    relative[d] = a.momentum[d] / a.mass - b.momentum[d] / b.mass;  // v_a - v_b
     approach += relative[d] * normal[d];
   }
+  friction_work = 0.0;
   if (!(approach > 0.0)) return false;  // separating, or sliding along: free
   double tangential[Dim], slip = 0.0;
   for (int d = 0; d < Dim; ++d) {
@@ -286,8 +331,12 @@ void Solver<Dim>::resolve_node_contacts(Index n, double dt) {
       FieldGroup<Dim>& a = group[i];
       FieldGroup<Dim>& b = group[j];
       FieldContact<Dim>& contact = *contacts_[contact_of_pair_[a.heaviest * F + b.heaviest]];
-      double dv_a[Dim], dv_b[Dim], friction_work;
-      if (!pair_contact(a, b, contact.friction(), dv_a, friction_work)) continue;
+      double normal[Dim], length = 0.0, dv_a[Dim], dv_b[Dim], friction_work;
+      contact_normal(grid, a, b, contact, n, normal);
+      for (int d = 0; d < Dim; ++d) length += normal[d] * normal[d];
+      if (!(length > 0.0)) continue;
+      for (int d = 0; d < Dim; ++d) normal[d] /= std::sqrt(length);
+      if (!pair_contact(a, b, normal, contact.friction(), dv_a, friction_work)) continue;
       for (int d = 0; d < Dim; ++d) dv_b[d] = -a.mass / b.mass * dv_a[d];
       a.change_velocity(grid, n, dv_a, dt);
       b.change_velocity(grid, n, dv_b, dt);

@@ -16,13 +16,21 @@ namespace tsuchi {
 template <int Dim>
 class FieldContact final : public Condition<Dim> {
  public:
-  // Contact between the material of velocity fields a and b (a != b), friction coefficient mu.
-  FieldContact(int field_a, int field_b, double friction)
-      : field_a_(field_a), field_b_(field_b), friction_(friction) {}
+  // Contact between the material of velocity fields a and b (a != b), friction coefficient mu;
+  // the normal from the surface of field normal_from's body (a or b), its mass gradient summed
+  // over the nodes within normal_reach of each contact node.
+  FieldContact(int field_a, int field_b, double friction, int normal_from, int normal_reach)
+      : field_a_(field_a),
+        field_b_(field_b),
+        normal_from_(normal_from),
+        normal_reach_(normal_reach),
+        friction_(friction) {}
   ConditionKind kind() const override { return ConditionKind::contact; }
   int field_a() const { return field_a_; }
   int field_b() const { return field_b_; }
   double friction() const { return friction_; }
+  int normal_from() const { return normal_from_; }
+  int normal_reach() const { return normal_reach_; }
 
   // For the core, in the grid update: start the step's sums; add the impulse body b gave body
   // a at one node [N s] and the work friction dissipated there [J]; end the step over dt.
@@ -54,7 +62,7 @@ class FieldContact final : public Condition<Dim> {
   }
 
  private:
-  int field_a_, field_b_;
+  int field_a_, field_b_, normal_from_, normal_reach_;
   double friction_;
   double impulse_[Dim] = {};
   double values_[Dim + 1] = {};

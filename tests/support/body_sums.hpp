@@ -1,0 +1,48 @@
+#pragma once
+// Sums over one body's particles, for the contact tests: which velocity field a body moves on
+// (a body in a contact gets its own, named after it) and the mass-weighted mean of a component
+// of its particles' velocity or position.
+#include <algorithm>
+#include <string>
+
+#include "tsuchi/particles.hpp"
+
+namespace tsuchi::test {
+
+template <int Dim>
+int field_of(const Particles<Dim>& P, const std::string& body) {
+  const auto& names = P.velocity_field_names;
+  const auto it = std::find(names.begin(), names.end(), body);
+  return it == names.end() ? -1 : static_cast<int>(it - names.begin());
+}
+
+// Mass-weighted mean over field f's particles of sum_d direction[d] x (velocity, or position
+// where velocity is false) component d.
+template <int Dim>
+double field_mean(const Particles<Dim>& P, int f, const double (&direction)[Dim], bool velocity) {
+  double m = 0.0, s = 0.0;
+  for (Index p = 0; p < P.count; ++p) {
+    if (P.velocity_field[p] != f) continue;
+    double along = 0.0;
+    for (int d = 0; d < Dim; ++d)
+      along += direction[d] * (velocity ? P.velocity[p * Dim + d] : P.position[p * Dim + d]);
+    m += P.mass[p];
+    s += P.mass[p] * along;
+  }
+  return s / m;
+}
+
+// The least-squares slope of y(t) from sums of t, y, t^2 and t y, accumulated point by point.
+struct LineFit {
+  double n = 0, t = 0, y = 0, tt = 0, ty = 0;
+  void add(double ti, double yi) {
+    n += 1;
+    t += ti;
+    y += yi;
+    tt += ti * ti;
+    ty += ti * yi;
+  }
+  double slope() const { return (n * ty - t * y) / (n * tt - t * t); }
+};
+
+}  // namespace tsuchi::test
