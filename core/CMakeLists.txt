@@ -11,6 +11,7 @@ add_library(tsuchi SHARED
   src/output.cpp
   src/p2g.cpp
   src/registry.cpp
+  src/rigid_body.cpp
   src/scenario.cpp
   src/shared_library.cpp
   src/schema.cpp

@@ -32,11 +32,12 @@ set(TSUCHI_TESTS
   test_bad_input
   test_memory
   test_contact
-  test_contact_across_grid
+  test_contact_slow
+  test_rigid_body
   test_direct_shear)
 # Labels (ctest -L fast / -L slow): the suites whose cases take seconds to minutes are slow
 # (the direct shear models, the thread-count runs, the footing); every other case is fast.
-set(TSUCHI_SLOW_TESTS test_direct_shear test_threads test_footing test_contact_across_grid)
+set(TSUCHI_SLOW_TESTS test_direct_shear test_threads test_footing test_contact_slow)
 foreach(t ${TSUCHI_TESTS})
   add_executable(${t} ${t}.cpp)
   target_link_libraries(${t} PRIVATE tsuchi::core tsuchi_test_support tsuchi_warnings

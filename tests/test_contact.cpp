@@ -164,11 +164,7 @@ time: {duration: 0.3}
 TEST(Contact, CollidingDisksKeepMomentumAndTheContactImpulseIsWhatEachDiskReceives) {
   YAML::Node s = test::read_yaml("share/scenarios/verification/colliding_disks.yaml");
   s["bodies"][1]["velocity"][1] = 0.0;  // oblique: the lower disk also slides past
-  YAML::Node contact;
-  contact["bodies"].push_back("lower_left");
-  contact["bodies"].push_back("upper_right");
-  contact["friction"] = 0.3;
-  s["contact"].push_back(contact);
+  s["contact"].push_back(test::contact_entry("lower_left", "upper_right", 0.3));
   s["time"]["duration"] = 2.0;
   s.remove("output");
   Registry registry;

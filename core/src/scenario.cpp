@@ -85,6 +85,12 @@ struct BodySpec {
   // the horizontal normal stresses k0 times that.
   bool geostatic = false;
   double k0 = 0.0, surface = 0.0, surcharge = 0.0, gravity = 0.0;
+  // A rigid body (`rigid:`): its held degrees of freedom (translations, then rotations) and
+  // initial angular velocity [rad/s] (2-D: about z; 3-D: a vector).
+  bool rigid = false;
+  std::array<bool, Dim == 2 ? 3 : 6> held{};
+  std::array<double, Dim == 2 ? 1 : 3> angular_velocity{};
+  SourceLocation rigid_where;
 };
 
 // An entry of the scenario's `contact` list: two bodies (indices) and their friction.
@@ -511,8 +517,9 @@ class Builder {
       read_region<Dim>(b, body.region);
       read_velocity<Dim>(b, body);
       read_initial_stress<Dim>(b, body, materials[body.material]);
+      if (b.has("rigid")) read_rigid<Dim>(b, body);
       b.finish({"name", "material", "particles_per_cell", "velocity_field", "box", "circle",
-                "sphere", "polygon", "velocity", "initial_stress"});
+                "sphere", "polygon", "velocity", "initial_stress", "rigid"});
       resolved.push_back(b.resolved());
       bodies.push_back(std::move(body));
     }
@@ -794,6 +801,55 @@ class Builder {
     return v;
   }
 
+  // A body's `rigid:` block (docs/theory.md, "Rigid bodies"): `hold` lists the degrees of
+  // freedom that keep their initial velocity (x, y, z, rotation in 2-D; rotation_x, _y, _z in
+  // 3-D), `angular_velocity` the initial rate [rad/s]. Its velocity must be constant.
+  template <int Dim>
+  void read_rigid(MapReader& b, BodySpec<Dim>& body) {
+    body.rigid = true;
+    body.rigid_where = b.where("rigid");
+    const YAML::Node node = b.optional_node("rigid");
+    MapReader r(node.IsNull() ? YAML::Node(YAML::NodeType::Map) : node, file_,
+                b.context() + ".rigid");
+    std::vector<std::string> names;
+    for (int d = 0; d < Dim; ++d) names.push_back(axis_name(d));
+    if (Dim == 2)
+      names.push_back("rotation");
+    else
+      for (const char* a : {"rotation_x", "rotation_y", "rotation_z"}) names.push_back(a);
+    for (const std::string& h : r.strings("hold")) {
+      const auto it = std::find(names.begin(), names.end(), h);
+      if (it == names.end()) {
+        std::string all;
+        for (std::size_t k = 0; k < names.size(); ++k) all += (k ? ", " : "") + names[k];
+        r.fail("hold", "no degree of freedom '" + h + "'; a " + std::to_string(Dim) +
+                           "-D rigid body has " + all);
+      }
+      body.held[it - names.begin()] = true;
+    }
+    const int rotations = Dim == 2 ? 1 : 3;
+    if (r.has("angular_velocity")) {
+      const std::vector<double> w = Dim == 2 ? std::vector<double>{r.real("angular_velocity")}
+                                             : r.reals("angular_velocity", 3);
+      for (int k = 0; k < rotations; ++k) {
+        if (!std::isfinite(w[k])) r.fail("angular_velocity", "must be finite [rad/s]");
+        body.angular_velocity[k] = w[k];
+      }
+    }
+    for (int d = 0; d < Dim; ++d)
+      if (!body.velocity[d].is_constant())
+        throw InputError(body.velocity_where, b.context() +
+                                                  ".velocity: a rigid body's velocity is one "
+                                                  "vector (numbers, not expressions of x, y, z); "
+                                                  "give its rotation as rigid.angular_velocity");
+    if (body.geostatic)
+      b.fail("initial_stress", "a rigid body carries no stress: remove initial_stress");
+    if (body.velocity_field.empty()) body.velocity_field = body.name;
+    r.finish({"hold", "angular_velocity"});
+    b.resolved()["rigid"] = r.resolved();
+    b.resolved()["velocity_field"] = body.velocity_field;
+  }
+
   // The scenario's `contact` list: pairs of bodies in frictional contact (docs/theory.md,
   // "Contact between bodies"). A body of a pair that names no velocity_field gets one of its
   // own, named after it; two bodies of a pair may not share one.
@@ -887,6 +943,7 @@ class Builder {
                     const std::vector<BodySpec<Dim>>& bodies) {
     std::vector<std::uint8_t> body_field;
     velocity_fields(bodies, body_field);
+    add_rigid_bodies<Dim>(solver, bodies, body_field);
     for (ContactSpec spec : contacts) {
       if (spec.normal_from < 0)  // the larger body (by particle volume), the first if equal
         spec.normal_from =
@@ -905,6 +962,60 @@ class Builder {
                                                spec.normal_reach),
            -1});
       condition_where_.push_back(spec.where);
+    }
+  }
+
+  // The rigid bodies as conditions of the model, each on a field of its own, their materials
+  // theirs alone (a rigid body's law is never called).
+  template <int Dim>
+  void add_rigid_bodies(Solver<Dim>& solver, const std::vector<BodySpec<Dim>>& bodies,
+                        const std::vector<std::uint8_t>& body_field) {
+    for (std::size_t bi = 0; bi < bodies.size(); ++bi) {
+      const BodySpec<Dim>& body = bodies[bi];
+      if (!body.rigid) continue;
+      if (bodies.size() == 1)
+        throw InputError(body.rigid_where, "body '" + body.name +
+                                               "' is rigid and the model's only body: a rigid "
+                                               "body moves material, so add the bodies it meets");
+      for (std::size_t other = 0; other < bodies.size(); ++other) {
+        if (other == bi) continue;
+        if (body_field[other] == body_field[bi])
+          throw InputError(body.rigid_where,
+                           "body '" + body.name + "' is rigid and shares velocity field '" +
+                               body.velocity_field + "' with body '" + bodies[other].name +
+                               "': a rigid body needs a field of its own");
+        if (bodies[other].material == body.material && !bodies[other].rigid)
+          throw InputError(body.rigid_where,
+                           "body '" + body.name +
+                               "' is rigid and its material is also that of body '" +
+                               bodies[other].name +
+                               "', which is not: give the rigid body a material of its own (its "
+                               "density counts, its law is not called)");
+      }
+      if (static_cast<std::size_t>(body.material) < solver.materials.size())
+        solver.materials[body.material].rigid = true;
+      RigidOutline<Dim> outline;
+      const Region<Dim>& region = body.region;
+      outline.kind = region.kind == Region<Dim>::box    ? RigidOutline<Dim>::box
+                     : region.kind == Region<Dim>::ball ? RigidOutline<Dim>::ball
+                                                        : RigidOutline<Dim>::polygon;
+      outline.lo = region.lo;
+      outline.hi = region.hi;
+      outline.centre = region.centre;
+      outline.radius = region.radius;
+      outline.vertices = region.vertices;
+      Vec<Dim> velocity{};
+      for (int d = 0; d < Dim; ++d) velocity[d] = body.velocity[d](0.0, 0.0, 0.0);
+      const std::string name = body.name;
+      for (const auto& other : solver.conditions)
+        if (other.name == name)
+          throw InputError(body.rigid_where,
+                           "rigid body '" + name + "' has the name of a condition: rename one");
+      auto rigid = std::make_unique<RigidBody<Dim>>(body_field[bi], outline, body.held, velocity,
+                                                    body.angular_velocity);
+      if (particles_made_) rigid->initialize(solver.grid.geometry, solver.particles);
+      solver.conditions.push_back({name, std::move(rigid), -1});
+      condition_where_.push_back(body.rigid_where);
     }
   }
 

@@ -47,6 +47,8 @@ const char* to_string(ConditionKind kind) {
       return "probe";
     case ConditionKind::contact:
       return "contact";
+    case ConditionKind::rigid_body:
+      return "rigid_body";
   }
   return "?";
 }
@@ -117,6 +119,7 @@ void Solver<Dim>::initialize() {
 
   for (auto& condition : conditions) condition->initialize(grid.geometry, particles);
   gather_contacts();
+  move_rigid_bodies();  // their particles with the bodies' velocities, rotation included
   initialized_ = true;
 }
 
@@ -139,7 +142,9 @@ void Solver<Dim>::size_particle_arrays() {
   chunk_errors_.assign(chunks_.size(), nullptr);
   chunk_modulus_.resize(chunks_.size());
   for (std::size_t c = 0; c < chunks_.size(); ++c)
-    chunk_modulus_[c] = materials[chunks_[c].material].law->initial_wave_modulus();
+    chunk_modulus_[c] = materials[chunks_[c].material].rigid
+                            ? 0.0  // a rigid body's speed counts, not its law's
+                            : materials[chunks_[c].material].law->initial_wave_modulus();
   chunk_speed_.assign(chunks_.size(), 0.0);
   chunk_speed_current_ = false;
   chunk_failure_.assign(chunks_.size(), -1);
@@ -228,6 +233,7 @@ void Solver<Dim>::advance(double dt) {
   update_grid(dt);                               // eqs. 62-63
   constrain_grid_velocity(dt);                   // v^L and a; the reactions
   update_particles(dt);                          // eqs. 64-65
+  move_rigid_bodies();                           // their particles where the bodies are
   if (scheme == Scheme::musl) {
     remap_velocity();  // eq. 66
     constrain_remapped_velocity();

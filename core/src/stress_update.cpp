@@ -89,6 +89,10 @@ void Solver<Dim>::update_stress(double dt) {
   const Index nchunks = static_cast<Index>(chunks_.size());
 #pragma omp parallel for schedule(static) if (parallel_)
   for (Index c = 0; c < nchunks; ++c) {
+    if (materials[chunks_[c].material].rigid) {  // rigid bodies: no strain, no stress
+      chunk_speed_[c] = wave_speed(c);
+      continue;
+    }
     const LawScratch scratch = law_scratch(omp_get_thread_num());
     batch_kinematics(c, dt, scratch);
     if (!call_law(c, dt, scratch)) continue;

@@ -155,20 +155,21 @@ void contact_normal(const Grid<Dim>& grid, const FieldGroup<Dim>& a, const Field
     normal[d] = a.mass >= b.mass ? a.mass_gradient[d] : -b.mass_gradient[d];
 }
 
-// The change of velocity group a takes in its contact with group b (b takes -m_a/m_b of it),
-// along the unit normal n from a towards b: where they approach, the normal relative
-// velocity goes to zero and the tangential one too (stick) or by at most mu times the normal
-// change (slip). Returns whether they were in contact; `friction_work` is the work of the
-// tangential impulse over the slip that remains [J].
+// The change of the relative velocity v_a - v_b that the contact of groups a and b makes,
+// along the unit normal n from a towards b: where they approach (or always, `bonded`: a rigid
+// body welded to the material), the normal relative velocity goes to zero and the tangential
+// one too (stick) or by at most mu times the normal change (slip). Returns whether they were
+// in contact; `slip_left` is the tangential slip after it (|w| - mu u) and `normal_change` u.
 template <int Dim>
-bool pair_contact(const FieldGroup<Dim>& a, const FieldGroup<Dim>& b, const double* normal,
-                  double friction, double* dv_a, double& friction_work) {
-  double relative[Dim], approach = 0.0;
-  for (int d = 0; d < Dim; ++d) {
-    relative[d] = a.momentum[d] / a.mass - b.momentum[d] / b.mass;  // v_a - v_b
-    approach += relative[d] * normal[d];
+bool relative_change(const double* relative, const double* normal, double friction, bool bonded,
+                     double* change, double& normal_change, double& slip_left) {
+  double approach = 0.0;
+  for (int d = 0; d < Dim; ++d) approach += relative[d] * normal[d];
+  normal_change = slip_left = 0.0;
+  if (bonded) {
+    for (int d = 0; d < Dim; ++d) change[d] = -relative[d];
+    return true;
   }
-  friction_work = 0.0;
   if (!(approach > 0.0)) return false;  // separating, or sliding along: free
   double tangential[Dim], slip = 0.0;
   for (int d = 0; d < Dim; ++d) {
@@ -176,15 +177,14 @@ bool pair_contact(const FieldGroup<Dim>& a, const FieldGroup<Dim>& b, const doub
     slip += tangential[d] * tangential[d];
   }
   slip = std::sqrt(slip);
-  const double share = b.mass / (a.mass + b.mass);  // a's part of the relative change
-  if (slip <= friction * approach) {                // stick: both take the centre of mass's
-    for (int d = 0; d < Dim; ++d) dv_a[d] = -share * relative[d];
+  normal_change = approach;
+  if (slip <= friction * approach) {  // stick: the relative velocity goes
+    for (int d = 0; d < Dim; ++d) change[d] = -relative[d];
     return true;
   }
   const double limit = friction * approach / slip;  // slip: the tangential change is mu u
-  for (int d = 0; d < Dim; ++d) dv_a[d] = -share * (approach * normal[d] + limit * tangential[d]);
-  // the tangential impulse on a, -(m_a m_b / m) mu u t, over the slip left, (|w| - mu u) t
-  friction_work = a.mass * share * friction * approach * (slip - friction * approach);
+  for (int d = 0; d < Dim; ++d) change[d] = -(approach * normal[d] + limit * tangential[d]);
+  slip_left = slip - friction * approach;
   return true;
 }
 
@@ -212,13 +212,34 @@ void Solver<Dim>::gather_contacts() {
     contact_partners_[b] |= 1u << a;
     contacts_.push_back(&contact);
   }
+  // A rigid body meets every other field: with the friction of its listed contacts, welded
+  // (bonded) to the others.
+  rigid_bodies_.clear();
+  rigid_of_field_.assign(F, nullptr);
+  for (const ConditionEntry<Dim>& c : conditions) {
+    if (c->kind() != ConditionKind::rigid_body) continue;
+    auto& body = static_cast<RigidBody<Dim>&>(*c);
+    const int r = body.field();
+    if (F < 2)
+      throw InputError("rigid body '" + c.name +
+                       "' is the model's only body: it needs material to act on");
+    if (r < 0 || r >= F || rigid_of_field_[r])
+      throw InputError("rigid body '" + c.name + "' needs a velocity field of its own");
+    rigid_of_field_[r] = &body;
+    rigid_bodies_.push_back(&body);
+    for (int f = 0; f < F; ++f)
+      if (f != r) {
+        contact_partners_[r] |= 1u << f;
+        contact_partners_[f] |= 1u << r;
+      }
+  }
 }
 
 // After P2G: at each node, the fields with mass there that have a contact partner with mass
 // there (grid.in_contact), and the list of those nodes in node order.
 template <int Dim>
 void Solver<Dim>::find_contact_nodes() {
-  if (contacts_.empty()) return;
+  if (contacts_.empty() && rigid_bodies_.empty()) return;
   PhaseTimer timer(phase_seconds_[kConditionPhase]);
   const Index nodes = grid.node_count();
   const int F = grid.fields;
@@ -234,6 +255,38 @@ void Solver<Dim>::find_contact_nodes() {
   contact_nodes_.clear();
   for (Index n = 0; n < nodes; ++n)
     if (grid.in_contact[n] != 0) contact_nodes_.push_back(static_cast<NodeId>(n));
+  if (!rigid_bodies_.empty()) find_rigid_touches();
+}
+
+// The nodes where a rigid body meets material: every node of the stencil of a particle (not of
+// a rigid body) whose domain reaches the body's outline, its centre within its largest
+// half-width of it (signed distance <= l), where the body's field has mass.
+template <int Dim>
+void Solver<Dim>::find_rigid_touches() {
+  touches_rigid_.assign(grid.node_count(), 0);
+  const std::vector<double>& half = particles.current_half_width();
+  const int S = stencils.nodes_per_particle;
+#pragma omp parallel for schedule(static) if (parallel_)
+  for (Index p = 0; p < particles.count; ++p) {
+    if (rigid_of_field_[particles.velocity_field[p]]) continue;
+    Vec<Dim> x{};
+    double l = 0.0;
+    for (int d = 0; d < Dim; ++d) {
+      x[d] = particles.position[p * Dim + d];
+      l = std::max(l, half[p * Dim + d]);
+    }
+    for (const RigidBody<Dim>* body : rigid_bodies_) {
+      if (body->signed_distance(x) > l) continue;
+      const Index first = stencils.first_node[p];
+      for (int j = 0; j < S; ++j) {
+        const Index n = first + stencils.offset[j];
+        if (grid.field_mass[grid.field_node(body->field(), static_cast<NodeId>(n))] > 0.0) {
+#pragma omp atomic write
+          touches_rigid_[n] = 1;
+        }
+      }
+    }
+  }
 }
 
 // Where a condition held some fields apart, the node's other fields move together with the
@@ -281,12 +334,43 @@ void Solver<Dim>::resolve_velocity_fields(double dt) {
     for (int h = 0; h < F; ++h)
       if (is_held(h)) held_field_contact(grid, n, h, dt);
   }
-  if (contacts_.empty()) return;
-  if (dt > 0.0)
+  if (contacts_.empty() && rigid_bodies_.empty()) return;
+  if (dt > 0.0) {
     for (FieldContact<Dim>* c : contacts_) c->begin_step();
+    for (RigidBody<Dim>* r : rigid_bodies_) r->begin_step(grid, dt);  // loads: V*, omega*
+  }
+  impose_rigid_motion();
   for (const NodeId n : contact_nodes_) resolve_node_contacts(n, dt);  // in node order
-  if (dt > 0.0)
+  if (dt > 0.0) {
     for (FieldContact<Dim>* c : contacts_) c->end_step(dt);
+    for (RigidBody<Dim>* r : rigid_bodies_) r->end_step(dt);  // impulses; the motion
+  }
+}
+
+// Each rigid body's field moves with the body at every node where it has mass,
+// v_i = V + omega x (x_i - X) (the node too where the body is alone there).
+template <int Dim>
+void Solver<Dim>::impose_rigid_motion() {
+  const Index nodes = grid.node_count();
+  for (RigidBody<Dim>* body : rigid_bodies_) {
+    const int r = body->field();
+#pragma omp parallel for schedule(static) if (parallel_)
+    for (Index n = 0; n < nodes; ++n) {
+      const Index k = grid.field_node(r, static_cast<NodeId>(n));
+      if (!(grid.field_mass[k] > 0.0)) continue;
+      const Vec<Dim> v = body->velocity_at(grid.geometry.node_position(static_cast<NodeId>(n)));
+      const bool alone = grid.field_mass[k] >= grid.mass[n];
+      for (int d = 0; d < Dim; ++d) {
+        grid.field_velocity[k * Dim + d] = v[d];
+        if (alone) grid.velocity[n * Dim + d] = v[d];
+      }
+    }
+  }
+}
+
+template <int Dim>
+void Solver<Dim>::move_rigid_bodies() {
+  for (RigidBody<Dim>* body : rigid_bodies_) body->place_particles(particles);
 }
 
 // At a node where bodies in contact meet: the fields not held apart form groups, fields
@@ -330,21 +414,57 @@ void Solver<Dim>::resolve_node_contacts(Index n, double dt) {
     for (int j = i + 1; j < groups; ++j) {
       FieldGroup<Dim>& a = group[i];
       FieldGroup<Dim>& b = group[j];
-      FieldContact<Dim>& contact = *contacts_[contact_of_pair_[a.heaviest * F + b.heaviest]];
-      double normal[Dim], length = 0.0, dv_a[Dim], dv_b[Dim], friction_work;
-      contact_normal(grid, a, b, contact, n, normal);
+      const int listed = contact_of_pair_[a.heaviest * F + b.heaviest];
+      FieldContact<Dim>* contact = listed >= 0 ? contacts_[listed] : nullptr;
+      RigidBody<Dim>* rigid_a = rigid_of_field_[a.heaviest];
+      RigidBody<Dim>* rigid_b = rigid_of_field_[b.heaviest];
+      const Vec<Dim> x = grid.geometry.node_position(static_cast<NodeId>(n));
+      double normal[Dim], length = 0.0;
+      if ((rigid_a || rigid_b) && !touches_rigid_[n]) continue;  // not reached yet: free
+      if (rigid_a || rigid_b) {
+        // the rigid body's exact outline, out of a towards b: of its faces within a cell of
+        // the node, the one that faces the other material most (-g of the other group)
+        const FieldGroup<Dim>& other = rigid_a ? b : a;
+        Vec<Dim> towards{};
+        for (int d = 0; d < Dim; ++d) towards[d] = -other.mass_gradient[d];
+        const Vec<Dim> out =
+            (rigid_a ? rigid_a : rigid_b)->outward_normal(x, towards, grid.geometry.cell_size);
+        for (int d = 0; d < Dim; ++d) normal[d] = rigid_a ? out[d] : -out[d];
+      } else {
+        contact_normal(grid, a, b, *contact, n, normal);
+      }
       for (int d = 0; d < Dim; ++d) length += normal[d] * normal[d];
       if (!(length > 0.0)) continue;
       for (int d = 0; d < Dim; ++d) normal[d] /= std::sqrt(length);
-      if (!pair_contact(a, b, normal, contact.friction(), dv_a, friction_work)) continue;
-      for (int d = 0; d < Dim; ++d) dv_b[d] = -a.mass / b.mass * dv_a[d];
-      a.change_velocity(grid, n, dv_a, dt);
-      b.change_velocity(grid, n, dv_b, dt);
-      if (dt > 0.0) {  // the impulse on the contact's body a
-        const bool a_first = ((a.fields >> contact.field_a()) & 1u) != 0;
-        double impulse[Dim];
-        for (int d = 0; d < Dim; ++d) impulse[d] = a_first ? a.mass * dv_a[d] : b.mass * dv_b[d];
-        contact.book(impulse, friction_work);
+      double relative[Dim], change[Dim], normal_change, slip_left;
+      for (int d = 0; d < Dim; ++d) relative[d] = a.momentum[d] / a.mass - b.momentum[d] / b.mass;
+      const double friction = contact ? contact->friction() : 0.0;
+      if (!relative_change<Dim>(relative, normal, friction, !contact, change, normal_change,
+                                slip_left))
+        continue;
+      // a's part of the change m_b / m, b's m_a / m; the impulse on a is m_a m_b / m times the
+      // change. A rigid body's mass is infinite there: the material takes the whole change,
+      // the body's field keeps the body's velocity, and the body takes the impulse as a whole
+      // (end_step).
+      const double share = rigid_a ? 0.0 : rigid_b ? 1.0 : b.mass / (a.mass + b.mass);
+      const double m_ab = rigid_a ? b.mass : rigid_b ? a.mass : a.mass * share;
+      double dv_a[Dim], dv_b[Dim], impulse_a[Dim], impulse_b[Dim];
+      for (int d = 0; d < Dim; ++d) {
+        dv_a[d] = share * change[d];
+        dv_b[d] = -(1.0 - share) * change[d];
+        impulse_a[d] = m_ab * change[d];
+        impulse_b[d] = -impulse_a[d];
+      }
+      if (!rigid_a) a.change_velocity(grid, n, dv_a, dt);
+      if (!rigid_b) b.change_velocity(grid, n, dv_b, dt);
+      if (dt > 0.0) {  // the impulses: on the contact's body a, and on the rigid bodies
+        if (contact) {
+          const bool a_first = ((a.fields >> contact->field_a()) & 1u) != 0;
+          contact->book(a_first ? impulse_a : impulse_b,
+                        m_ab * friction * normal_change * slip_left);
+        }
+        if (rigid_a) rigid_a->book(x, impulse_a);
+        if (rigid_b) rigid_b->book(x, impulse_b);
       }
     }
   for (int h = 0; h < F; ++h)
@@ -359,5 +479,11 @@ template void Solver<2>::resolve_velocity_fields(double dt);
 template void Solver<3>::resolve_velocity_fields(double dt);
 template void Solver<2>::resolve_node_contacts(Index n, double dt);
 template void Solver<3>::resolve_node_contacts(Index n, double dt);
+template void Solver<2>::find_rigid_touches();
+template void Solver<3>::find_rigid_touches();
+template void Solver<2>::impose_rigid_motion();
+template void Solver<3>::impose_rigid_motion();
+template void Solver<2>::move_rigid_bodies();
+template void Solver<3>::move_rigid_bodies();
 
 }  // namespace tsuchi

@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <string>
 
+#include <yaml-cpp/yaml.h>
+
 #include "tsuchi/particles.hpp"
 
 namespace tsuchi::test {
@@ -30,6 +32,15 @@ double field_mean(const Particles<Dim>& P, int f, const double (&direction)[Dim]
     s += P.mass[p] * along;
   }
   return s / m;
+}
+
+// A `contact` entry: bodies a and b, friction mu.
+inline YAML::Node contact_entry(const std::string& a, const std::string& b, double mu) {
+  YAML::Node contact;
+  contact["bodies"].push_back(a);
+  contact["bodies"].push_back(b);
+  contact["friction"] = mu;
+  return contact;
 }
 
 // The least-squares slope of y(t) from sums of t, y, t^2 and t y, accumulated point by point.

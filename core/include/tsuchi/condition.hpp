@@ -112,9 +112,11 @@ inline void add_ramp_time_parameter(Schema& schema, const std::string& what) {
 }
 
 // contact: between two bodies' velocity fields, made by the core from the scenario's `contact`
-// list and resolved by it (tsuchi/contact.hpp); no plugin is of this kind.
-enum class ConditionKind { load, constraint, probe, contact };
-const char* to_string(ConditionKind kind);  // "load", "constraint", "probe", "contact"
+// list and resolved by it (tsuchi/contact.hpp); rigid_body: a body that moves as one
+// (tsuchi/rigid_body.hpp). No plugin is of these two kinds.
+enum class ConditionKind { load, constraint, probe, contact, rigid_body };
+// "load", "constraint", "probe", "contact", "rigid_body"
+const char* to_string(ConditionKind kind);
 
 // What every kind of condition has: set-up, stages, particle renumbering, its recorded values
 // and its state for a restart.

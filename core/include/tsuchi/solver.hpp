@@ -14,6 +14,7 @@
 #include "tsuchi/law.hpp"
 #include "tsuchi/memory.hpp"
 #include "tsuchi/particles.hpp"
+#include "tsuchi/rigid_body.hpp"
 #include "tsuchi/shape.hpp"
 
 namespace tsuchi {
@@ -36,6 +37,7 @@ const char* phase_name(int phase);
 struct Material {
   std::string name;
   std::unique_ptr<ConstitutiveLaw> law;
+  bool rigid = false;  // of rigid bodies only: its law is never called (tsuchi/rigid_body.hpp)
 };
 
 // A condition of the model: its name (reactions.csv), the condition, and the stage it belongs
@@ -128,6 +130,7 @@ class Solver {
   void update_grid(double dt);                   // eqs. 62-63
   void constrain_grid_velocity(double dt);       // v^L, a; reactions
   void update_particles(double dt);              // eqs. 64-65
+  void move_rigid_bodies();                      // their particles where the bodies are
   void remap_velocity();                         // eq. 66
   void constrain_remapped_velocity();            // MUSL: after eq. 66
   void update_stress(double dt);                 // eqs. 67-70
@@ -205,6 +208,13 @@ class Solver {
   std::vector<std::uint32_t> contact_partners_;  // per field: bit g = in contact with field g
   std::vector<int> contact_of_pair_;             // fields x fields: index in contacts_, or -1
   std::vector<NodeId> contact_nodes_;            // this step's nodes with in_contact bits
+  std::vector<RigidBody<Dim>*> rigid_bodies_;    // the model's rigid bodies
+  std::vector<RigidBody<Dim>*> rigid_of_field_;  // per field: its rigid body, or null
+  void impose_rigid_motion();                    // each rigid body's field moves with it
+  // per node: 1 where a particle whose domain meets a rigid body's outline maps (contact with
+  // a rigid body acts only there: no contact before the material reaches it)
+  std::vector<std::uint8_t> touches_rigid_;
+  void find_rigid_touches();
   SerialReducer reducer_;
   std::vector<char> condition_active_;     // per condition (empty: all active)
   std::vector<double> condition_started_;  // time its clock started [s]

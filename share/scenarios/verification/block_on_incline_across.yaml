@@ -2,7 +2,7 @@
 # the grid at 30 deg and gravity vertical: both bodies are polygons, their particles on the
 # grid's lattice, so the surface is a staircase at the particles' scale. The block
 # (0.2 x 0.1 m) starts on the surface; it accelerates at g (sin 30 - mu cos 30) = 2.356
-# m/s^2 down the slope. tests/test_contact_across_grid.cpp runs it at h = 5 mm.
+# m/s^2 down the slope. tests/test_contact_slow.cpp runs it at h = 5 mm.
 tsuchi: 1
 title: block on an incline cut across the grid
 dimension: 2

@@ -1,0 +1,117 @@
+#pragma once
+// Rigid bodies (docs/theory.md, "Rigid bodies"): a body of the scenario with `rigid:` moves
+// as one, 3 degrees of freedom in 2-D and 6 in 3-D (rotation by quaternion), its mass, centroid
+// and inertia from its particles. Its particles map to a velocity field of its own, whose
+// nodal velocity the core sets to the body's motion, V + omega x (x_i - X); where the body
+// meets another, the contact acts on the other alone (the rigid body's velocity is not changed
+// there), with the normal of the body's exact outline, and its impulses, with the loads' nodal
+// forces on the body's field, drive the body's free degrees of freedom. A held degree of
+// freedom keeps its initial velocity (a body driven at a constant velocity or rate).
+// The body is a condition of kind `rigid_body`, so that reactions.csv records it.
+#include <array>
+#include <string>
+#include <vector>
+
+#include "tsuchi/condition.hpp"
+
+namespace tsuchi {
+
+// A rigid body's outline at t = 0 (in the scenario's frame): a box, a circle (sphere) or a
+// polygon (2-D).
+template <int Dim>
+struct RigidOutline {
+  enum Kind { box, ball, polygon } kind = box;
+  Vec<Dim> lo{}, hi{};  // box
+  Vec<Dim> centre{};    // ball
+  double radius = 0.0;
+  std::vector<std::array<double, 2>> vertices;  // polygon (counter-clockwise or not)
+
+  // The outward unit normal of the outline at a point x of the outline's frame at t = 0: of
+  // the faces (edges) within `reach` of x, the one that faces `towards` most (the direction in
+  // which the other material lies, so that at a corner the face that meets it is chosen);
+  // with none that near, the normal at the outline's point nearest x (outside a corner, the
+  // direction from the corner to x).
+  Vec<Dim> outward_normal(const Vec<Dim>& x, const Vec<Dim>& towards, double reach) const;
+  // The signed distance from x to the outline: positive outside, negative inside [m].
+  double signed_distance(const Vec<Dim>& x) const;
+};
+
+template <int Dim>
+class RigidBody final : public Condition<Dim> {
+ public:
+  static constexpr int kRotations = Dim == 2 ? 1 : 3;  // rotational degrees of freedom
+
+  // The body of velocity field `field` with this outline; `held[d]` for d < Dim: translation
+  // along axis d held, then rotation(s); its initial velocity and angular velocity (2-D: about
+  // z; 3-D: a vector) [m/s, rad/s].
+  RigidBody(int field, RigidOutline<Dim> outline, std::array<bool, Dim + kRotations> held,
+            Vec<Dim> velocity, std::array<double, kRotations> angular_velocity)
+      : field_(field),
+        outline_(std::move(outline)),
+        held_(held),
+        velocity_(velocity),
+        angular_velocity_(angular_velocity) {}
+
+  ConditionKind kind() const override { return ConditionKind::rigid_body; }
+  int field() const { return field_; }
+  void initialize(const GridGeometry<Dim>& grid, const Particles<Dim>& particles) override;
+
+  // For the core, once per step:
+  // the loads' forces on the body (its share of each node's external force, summed) and their
+  // moment about the centroid give the free degrees of freedom their velocity at the step's
+  // end before contact: V* = V + dt F / M, omega* likewise.
+  void begin_step(const Grid<Dim>& grid, double dt);
+  // The body's velocity at point x [m/s] (Dim values).
+  Vec<Dim> velocity_at(const Vec<Dim>& x) const;
+  // The outward unit normal of the body's outline at point x (in the current position), of
+  // the faces within `reach` the one facing `towards` most (RigidOutline::outward_normal).
+  Vec<Dim> outward_normal(const Vec<Dim>& x, const Vec<Dim>& towards, double reach) const;
+  // The signed distance from point x (current position) to the body's outline [m].
+  double signed_distance(const Vec<Dim>& x) const {
+    return outline_.signed_distance(to_initial_frame(x));
+  }
+  // An impulse the body received at point x in the grid update [N s].
+  void book(const Vec<Dim>& x, const double* impulse);
+  // After the contacts: the impulses change the free velocities (held ones keep theirs), and
+  // the body moves over dt (X += dt V, the rotation by dt omega); then its particles are put
+  // where the body is, with its velocity.
+  void end_step(double dt);
+  void place_particles(Particles<Dim>& particles) const;
+
+  // force_x, force_y(, force_z), moment (2-D: moment_z; 3-D: moment_x, _y, _z): what the
+  // contacts applied to the body in the last step [N, N m; per metre in 2-D]; then
+  // position_x, ... of the centroid [m] and the rotation (2-D: angle [rad]; 3-D: the rotation
+  // vector, axis times angle [rad]).
+  std::vector<std::string> reaction_names() const override;
+  const double* reactions() const override { return values_.data(); }
+  std::size_t force_count() const override { return Dim + kRotations; }
+  void save_state(ConditionState& state) const override;
+  void restore_state(const ConditionState& state) override;
+
+  double mass() const { return mass_; }
+  const Vec<Dim>& centroid() const { return position_; }
+  const Vec<Dim>& velocity() const { return velocity_; }
+  const std::array<double, kRotations>& angular_velocity() const { return angular_velocity_; }
+
+ private:
+  Vec<Dim> to_initial_frame(const Vec<Dim>& x) const;  // R^T (x - X) + X0
+  void rotate(const double* in, double* out, bool inverse) const;
+  void world_inertia(double (&I)[3][3]) const;  // R I0 R^T (3-D)
+
+  int field_;
+  RigidOutline<Dim> outline_;
+  std::array<bool, Dim + kRotations> held_;
+  Vec<Dim> velocity_;
+  std::array<double, kRotations> angular_velocity_;
+  double mass_ = 0.0;
+  Vec<Dim> initial_centroid_{}, position_{};
+  double inertia_[3][3] = {};  // about the centroid, in the frame at t = 0 (2-D: [2][2] = I_zz)
+  // Rotation: 2-D the angle [rad]; 3-D a unit quaternion (w, x, y, z).
+  double angle_ = 0.0;
+  std::array<double, 4> quaternion_{1.0, 0.0, 0.0, 0.0};
+  Vec<Dim> impulse_{};
+  std::array<double, kRotations> angular_impulse_{};
+  std::vector<double> values_ = std::vector<double>(2 * (Dim + kRotations), 0.0);
+};
+
+}  // namespace tsuchi

@@ -1,0 +1,469 @@
+// Rigid bodies (docs/theory.md, "Rigid bodies"): mass and inertia from the particles, the
+// loads' and contacts' forces and moments, the motion (symplectic Euler; rotation by angle in
+// 2-D and by unit quaternion in 3-D) and the outline's exact normals.
+#include "tsuchi/rigid_body.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "tsuchi/error.hpp"
+
+namespace tsuchi {
+
+namespace {
+
+template <int Dim>
+Vec<Dim> unit(Vec<Dim> v, const Vec<Dim>& fallback) {
+  double length = 0.0;
+  for (int d = 0; d < Dim; ++d) length += v[d] * v[d];
+  if (!(length > 0.0)) return fallback;
+  length = std::sqrt(length);
+  for (int d = 0; d < Dim; ++d) v[d] /= length;
+  return v;
+}
+
+template <int Dim>
+Vec<Dim> axis_y() {
+  Vec<Dim> v{};
+  v[1] = 1.0;
+  return v;
+}
+
+// The cross product of a and b as 3 components (2-D vectors in the xy plane: only z).
+void cross(const double* a, const double* b, double* out) {
+  out[0] = a[1] * b[2] - a[2] * b[1];
+  out[1] = a[2] * b[0] - a[0] * b[2];
+  out[2] = a[0] * b[1] - a[1] * b[0];
+}
+
+void solve3(const double (&m)[3][3], const double* b, double* x) {  // Cramer's rule
+  const double det = m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1]) -
+                     m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0]) +
+                     m[0][2] * (m[1][0] * m[2][1] - m[1][1] * m[2][0]);
+  for (int k = 0; k < 3; ++k) {
+    double c[3][3];
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) c[i][j] = j == k ? b[i] : m[i][j];
+    x[k] = (c[0][0] * (c[1][1] * c[2][2] - c[1][2] * c[2][1]) -
+            c[0][1] * (c[1][0] * c[2][2] - c[1][2] * c[2][0]) +
+            c[0][2] * (c[1][0] * c[2][1] - c[1][1] * c[2][0])) /
+           det;
+  }
+}
+
+// Each edge of a polygon with x: per_edge(a, b, t, distance2) for the edge from a to b, t the
+// parameter of its point nearest x and distance2 the squared distance to it; returns whether
+// x is inside (the even-odd rule).
+template <class PerEdge>
+bool walk_edges(const std::vector<std::array<double, 2>>& vertices, const double* x,
+                PerEdge&& per_edge) {
+  bool inside = false;
+  for (std::size_t i = 0, j = vertices.size() - 1; i < vertices.size(); j = i++) {
+    const auto& a = vertices[j];
+    const auto& b = vertices[i];
+    if ((a[1] > x[1]) != (b[1] > x[1]) &&
+        x[0] < (b[0] - a[0]) * (x[1] - a[1]) / (b[1] - a[1]) + a[0])
+      inside = !inside;
+    const double ex = b[0] - a[0], ey = b[1] - a[1], length2 = ex * ex + ey * ey;
+    const double t = length2 > 0.0
+                         ? std::clamp(((x[0] - a[0]) * ex + (x[1] - a[1]) * ey) / length2, 0.0, 1.0)
+                         : 0.0;
+    const double dx = x[0] - a[0] - t * ex, dy = x[1] - a[1] - t * ey;
+    per_edge(a, b, t, dx * dx + dy * dy);
+  }
+  return inside;
+}
+
+}  // namespace
+
+template <int Dim>
+Vec<Dim> RigidOutline<Dim>::outward_normal(const Vec<Dim>& x, const Vec<Dim>& towards,
+                                           double reach) const {
+  auto facing = [&](const Vec<Dim>& n) {
+    double dot = 0.0;
+    for (int d = 0; d < Dim; ++d) dot += n[d] * towards[d];
+    return dot;
+  };
+  switch (kind) {
+    case box: {
+      // the faces within reach of x (x within reach of the face's rectangle)
+      Vec<Dim> best{};
+      double best_facing = -INFINITY;
+      for (int d = 0; d < Dim; ++d)
+        for (const double side : {-1.0, 1.0}) {
+          const double plane = side < 0 ? lo[d] : hi[d];
+          bool near = std::fabs(x[d] - plane) <= reach;
+          for (int e = 0; e < Dim && near; ++e)
+            if (e != d) near = x[e] >= lo[e] - reach && x[e] <= hi[e] + reach;
+          if (!near) continue;
+          Vec<Dim> n{};
+          n[d] = side;
+          if (facing(n) > best_facing) best_facing = facing(n), best = n;
+        }
+      if (best_facing > -INFINITY) return best;
+      bool inside = true;
+      Vec<Dim> nearest = x;
+      for (int d = 0; d < Dim; ++d) {
+        nearest[d] = std::clamp(x[d], lo[d], hi[d]);
+        inside = inside && nearest[d] == x[d];
+      }
+      if (!inside) {
+        Vec<Dim> out{};
+        for (int d = 0; d < Dim; ++d) out[d] = x[d] - nearest[d];
+        return unit<Dim>(out, axis_y<Dim>());
+      }
+      int face_axis = 0;  // inside: the nearest face's normal
+      double face_distance = INFINITY, side = 1.0;
+      for (int d = 0; d < Dim; ++d) {
+        if (x[d] - lo[d] < face_distance) face_distance = x[d] - lo[d], face_axis = d, side = -1.0;
+        if (hi[d] - x[d] < face_distance) face_distance = hi[d] - x[d], face_axis = d, side = 1.0;
+      }
+      Vec<Dim> n{};
+      n[face_axis] = side;
+      return n;
+    }
+    case ball: {
+      Vec<Dim> out{};
+      for (int d = 0; d < Dim; ++d) out[d] = x[d] - centre[d];
+      return unit<Dim>(out, axis_y<Dim>());
+    }
+    case polygon: {
+      // of the edges within reach, the one facing `towards` most; else the nearest point of
+      // the edges: outside, the direction from it to x; inside, from x to it; on the edge,
+      // the edge's outward normal
+      double area = 0.0, best = INFINITY, near_facing = -INFINITY;
+      for (std::size_t i = 0, j = vertices.size() - 1; i < vertices.size(); j = i++)
+        area += vertices[j][0] * vertices[i][1] - vertices[i][0] * vertices[j][1];
+      const double orientation = area > 0.0 ? 1.0 : -1.0;  // counter-clockwise: (ey, -ex) out
+      Vec<Dim> normal = axis_y<Dim>(), outwards{}, near_normal{};
+      const bool inside = walk_edges(vertices, x.data(),
+                                     [&](const auto& a, const auto& b, double t, double distance2) {
+                                       Vec<Dim> edge{};
+                                       edge[0] = orientation * (b[1] - a[1]);
+                                       edge[1] = -orientation * (b[0] - a[0]);
+                                       edge = unit<Dim>(edge, axis_y<Dim>());
+                                       if (distance2 <= reach * reach && facing(edge) > near_facing)
+                                         near_facing = facing(edge), near_normal = edge;
+                                       if (distance2 < best) {
+                                         best = distance2;
+                                         outwards[0] = x[0] - (a[0] + t * (b[0] - a[0]));
+                                         outwards[1] = x[1] - (a[1] + t * (b[1] - a[1]));
+                                         normal = edge;
+                                       }
+                                     });
+      if (near_facing > -INFINITY) return near_normal;
+      if (best > 1e-24) {
+        if (inside)
+          for (int d = 0; d < Dim; ++d) outwards[d] = -outwards[d];
+        return unit<Dim>(outwards, normal);
+      }
+      return normal;
+    }
+  }
+  return axis_y<Dim>();
+}
+
+template <int Dim>
+double RigidOutline<Dim>::signed_distance(const Vec<Dim>& x) const {
+  switch (kind) {
+    case box: {
+      double outside = 0.0, inside = -INFINITY;
+      for (int d = 0; d < Dim; ++d) {
+        const double q = std::max(lo[d] - x[d], x[d] - hi[d]);  // > 0 outside along d
+        outside += q > 0.0 ? q * q : 0.0;
+        inside = std::max(inside, q);
+      }
+      return outside > 0.0 ? std::sqrt(outside) : inside;
+    }
+    case ball: {
+      double r2 = 0.0;
+      for (int d = 0; d < Dim; ++d) r2 += (x[d] - centre[d]) * (x[d] - centre[d]);
+      return std::sqrt(r2) - radius;
+    }
+    case polygon: {
+      double best = INFINITY;
+      const bool inside =
+          walk_edges(vertices, x.data(), [&](const auto&, const auto&, double, double distance2) {
+            best = std::min(best, distance2);
+          });
+      return inside ? -std::sqrt(best) : std::sqrt(best);
+    }
+  }
+  return INFINITY;
+}
+
+template <int Dim>
+void RigidBody<Dim>::initialize(const GridGeometry<Dim>&, const Particles<Dim>& P) {
+  mass_ = 0.0;
+  Vec<Dim> moment{};
+  for (Index p = 0; p < P.count; ++p) {
+    if (P.velocity_field.empty() || P.velocity_field[p] != field_) continue;
+    mass_ += P.mass[p];
+    for (int d = 0; d < Dim; ++d) moment[d] += P.mass[p] * P.reference_position[p * Dim + d];
+  }
+  if (!(mass_ > 0.0)) throw InputError("a rigid body has no particles");
+  for (int d = 0; d < Dim; ++d) initial_centroid_[d] = position_[d] = moment[d] / mass_;
+  // About the centroid: sum m (|r|^2 1 - r r), each particle with its own share, a box of
+  // 2 l0 a side: m (|a|^2 1 - a a) / 3 summed over its half-widths a.
+  for (auto& row : inertia_)
+    for (double& v : row) v = 0.0;
+  for (Index p = 0; p < P.count; ++p) {
+    if (P.velocity_field[p] != field_) continue;
+    double r[3] = {}, l[3] = {};
+    for (int d = 0; d < Dim; ++d) {
+      r[d] = P.reference_position[p * Dim + d] - initial_centroid_[d];
+      l[d] = P.initial_half_width[p * Dim + d];
+    }
+    const double m = P.mass[p];
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) {
+        const double delta = i == j ? 1.0 : 0.0;
+        const double r2 = r[0] * r[0] + r[1] * r[1] + r[2] * r[2];
+        const double l2 = (l[0] * l[0] + l[1] * l[1] + l[2] * l[2]) / 3.0;
+        inertia_[i][j] +=
+            m * (delta * (r2 + l2) - r[i] * r[j] - (i == j ? l[i] * l[i] / 3.0 : 0.0));
+      }
+  }
+  values_.assign(2 * (Dim + kRotations), 0.0);
+  for (int d = 0; d < Dim; ++d) values_[Dim + kRotations + d] = position_[d];
+}
+
+template <int Dim>
+void RigidBody<Dim>::rotate(const double* in, double* out, bool inverse) const {
+  if constexpr (Dim == 2) {
+    const double c = std::cos(angle_), s = inverse ? -std::sin(angle_) : std::sin(angle_);
+    out[0] = c * in[0] - s * in[1];
+    out[1] = s * in[0] + c * in[1];
+  } else {
+    const double w = quaternion_[0];
+    const double u[3] = {inverse ? -quaternion_[1] : quaternion_[1],
+                         inverse ? -quaternion_[2] : quaternion_[2],
+                         inverse ? -quaternion_[3] : quaternion_[3]};
+    double t[3], ut[3];  // v' = v + 2 w (u x v) + 2 u x (u x v)
+    cross(u, in, t);
+    cross(u, t, ut);
+    for (int d = 0; d < 3; ++d) out[d] = in[d] + 2.0 * w * t[d] + 2.0 * ut[d];
+  }
+}
+
+template <int Dim>
+Vec<Dim> RigidBody<Dim>::to_initial_frame(const Vec<Dim>& x) const {
+  double r[Dim], r0[Dim];
+  for (int d = 0; d < Dim; ++d) r[d] = x[d] - position_[d];
+  rotate(r, r0, true);
+  Vec<Dim> out{};
+  for (int d = 0; d < Dim; ++d) out[d] = r0[d] + initial_centroid_[d];
+  return out;
+}
+
+template <int Dim>
+Vec<Dim> RigidBody<Dim>::outward_normal(const Vec<Dim>& x, const Vec<Dim>& towards,
+                                        double reach) const {
+  Vec<Dim> towards0{};
+  rotate(towards.data(), towards0.data(), true);
+  const Vec<Dim> n0 = outline_.outward_normal(to_initial_frame(x), towards0, reach);
+  Vec<Dim> n{};
+  rotate(n0.data(), n.data(), false);
+  return n;
+}
+
+template <int Dim>
+Vec<Dim> RigidBody<Dim>::velocity_at(const Vec<Dim>& x) const {
+  Vec<Dim> v = velocity_;
+  double r[3] = {}, w[3] = {}, wr[3];
+  for (int d = 0; d < Dim; ++d) r[d] = x[d] - position_[d];
+  if constexpr (Dim == 2)
+    w[2] = angular_velocity_[0];
+  else
+    for (int d = 0; d < 3; ++d) w[d] = angular_velocity_[d];
+  cross(w, r, wr);
+  for (int d = 0; d < Dim; ++d) v[d] += wr[d];
+  return v;
+}
+
+// The inertia about the centroid in the current frame, R I0 R^T (3-D).
+template <int Dim>
+void RigidBody<Dim>::world_inertia(double (&I)[3][3]) const {
+  double R[3][3];
+  for (int j = 0; j < 3; ++j) {  // columns of R: the rotated axes
+    double e[3] = {}, c[3];
+    e[j] = 1.0;
+    rotate(e, c, false);
+    for (int i = 0; i < 3; ++i) R[i][j] = c[i];
+  }
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) {
+      I[i][j] = 0.0;
+      for (int a = 0; a < 3; ++a)
+        for (int b = 0; b < 3; ++b) I[i][j] += R[i][a] * inertia_[a][b] * R[j][b];
+    }
+}
+
+template <int Dim>
+void RigidBody<Dim>::begin_step(const Grid<Dim>& grid, double dt) {
+  // the loads' share of each node's external force: (m_body / m) (f - sum_f f_f^int)
+  double force[Dim] = {}, moment[3] = {};
+  const Index nodes = grid.node_count();
+  for (Index n = 0; n < nodes; ++n) {
+    const double mb = grid.field_mass[grid.field_node(field_, static_cast<NodeId>(n))];
+    if (!(mb > 0.0)) continue;
+    double f[3] = {}, r[3] = {}, rf[3];
+    for (int d = 0; d < Dim; ++d) {
+      double external = grid.force[n * Dim + d];
+      for (int k = 0; k < grid.fields; ++k)
+        external -= grid.field_force[grid.field_node(k, static_cast<NodeId>(n)) * Dim + d];
+      f[d] = mb / grid.mass[n] * external;
+      force[d] += f[d];
+    }
+    const Vec<Dim> x = grid.geometry.node_position(static_cast<NodeId>(n));
+    for (int d = 0; d < Dim; ++d) r[d] = x[d] - position_[d];
+    cross(r, f, rf);
+    for (int k = 0; k < 3; ++k) moment[k] += rf[k];
+  }
+  for (int d = 0; d < Dim; ++d)
+    if (!held_[d]) velocity_[d] += dt * force[d] / mass_;
+  double dw[3] = {};
+  if constexpr (Dim == 2) {
+    dw[2] = dt * moment[2] / inertia_[2][2];
+    if (!held_[Dim]) angular_velocity_[0] += dw[2];
+  } else {
+    double I[3][3], w[3] = {angular_velocity_[0], angular_velocity_[1], angular_velocity_[2]};
+    world_inertia(I);
+    double Iw[3], gyro[3], rhs[3];
+    for (int i = 0; i < 3; ++i) Iw[i] = I[i][0] * w[0] + I[i][1] * w[1] + I[i][2] * w[2];
+    cross(w, Iw, gyro);
+    for (int i = 0; i < 3; ++i) rhs[i] = dt * (moment[i] - gyro[i]);
+    solve3(I, rhs, dw);
+    for (int k = 0; k < 3; ++k)
+      if (!held_[Dim + k]) angular_velocity_[k] += dw[k];
+  }
+  for (int d = 0; d < Dim; ++d) impulse_[d] = 0.0;
+  for (double& a : angular_impulse_) a = 0.0;
+}
+
+template <int Dim>
+void RigidBody<Dim>::book(const Vec<Dim>& x, const double* impulse) {
+  double r[3] = {}, J[3] = {}, rJ[3];
+  for (int d = 0; d < Dim; ++d) {
+    r[d] = x[d] - position_[d];
+    J[d] = impulse[d];
+    impulse_[d] += impulse[d];
+  }
+  cross(r, J, rJ);
+  if constexpr (Dim == 2)
+    angular_impulse_[0] += rJ[2];
+  else
+    for (int k = 0; k < 3; ++k) angular_impulse_[k] += rJ[k];
+}
+
+template <int Dim>
+void RigidBody<Dim>::end_step(double dt) {
+  for (int d = 0; d < Dim; ++d) {
+    if (!held_[d]) velocity_[d] += impulse_[d] / mass_;
+    values_[d] = impulse_[d] / dt;
+  }
+  if constexpr (Dim == 2) {
+    if (!held_[Dim]) angular_velocity_[0] += angular_impulse_[0] / inertia_[2][2];
+    values_[Dim] = angular_impulse_[0] / dt;
+  } else {
+    double I[3][3], dw[3];
+    world_inertia(I);
+    solve3(I, angular_impulse_.data(), dw);
+    for (int k = 0; k < 3; ++k) {
+      if (!held_[Dim + k]) angular_velocity_[k] += dw[k];
+      values_[Dim + k] = angular_impulse_[k] / dt;
+    }
+  }
+  // the motion over the step, with the velocities at its end (symplectic Euler)
+  for (int d = 0; d < Dim; ++d) position_[d] += dt * velocity_[d];
+  if constexpr (Dim == 2) {
+    angle_ += dt * angular_velocity_[0];
+  } else {  // q = exp(dt omega / 2) q: the turn by |omega| dt about omega (exact for the step)
+    const double* w = angular_velocity_.data();
+    const double rate = std::sqrt(w[0] * w[0] + w[1] * w[1] + w[2] * w[2]);
+    const double half = 0.5 * rate * dt;
+    const double c = std::cos(half), s = rate > 0.0 ? std::sin(half) / rate : 0.0;
+    const double r[4] = {c, s * w[0], s * w[1], s * w[2]};
+    const std::array<double, 4> q = quaternion_;
+    quaternion_[0] = r[0] * q[0] - r[1] * q[1] - r[2] * q[2] - r[3] * q[3];
+    quaternion_[1] = r[0] * q[1] + r[1] * q[0] + r[2] * q[3] - r[3] * q[2];
+    quaternion_[2] = r[0] * q[2] - r[1] * q[3] + r[2] * q[0] + r[3] * q[1];
+    quaternion_[3] = r[0] * q[3] + r[1] * q[2] - r[2] * q[1] + r[3] * q[0];
+    double norm = 0.0;
+    for (const double e : quaternion_) norm += e * e;
+    for (double& e : quaternion_) e /= std::sqrt(norm);
+  }
+  for (int d = 0; d < Dim; ++d) values_[Dim + kRotations + d] = position_[d];
+  if constexpr (Dim == 2) {
+    values_[2 * Dim + kRotations] = angle_;
+  } else {  // the rotation vector: axis times angle
+    const double s = std::sqrt(quaternion_[1] * quaternion_[1] + quaternion_[2] * quaternion_[2] +
+                               quaternion_[3] * quaternion_[3]);
+    const double angle = 2.0 * std::atan2(s, quaternion_[0]);
+    for (int k = 0; k < 3; ++k)
+      values_[2 * Dim + kRotations + k] = s > 0.0 ? angle * quaternion_[k + 1] / s : 0.0;
+  }
+}
+
+template <int Dim>
+void RigidBody<Dim>::place_particles(Particles<Dim>& P) const {
+  for (Index p = 0; p < P.count; ++p) {
+    if (P.velocity_field[p] != field_) continue;
+    double r0[Dim], r[Dim];
+    for (int d = 0; d < Dim; ++d) r0[d] = P.reference_position[p * Dim + d] - initial_centroid_[d];
+    rotate(r0, r, false);
+    Vec<Dim> x{};
+    for (int d = 0; d < Dim; ++d) x[d] = P.position[p * Dim + d] = position_[d] + r[d];
+    const Vec<Dim> v = velocity_at(x);
+    for (int d = 0; d < Dim; ++d) P.velocity[p * Dim + d] = v[d];
+  }
+}
+
+template <int Dim>
+std::vector<std::string> RigidBody<Dim>::reaction_names() const {
+  std::vector<std::string> names = force_component_names<Dim>();
+  if (Dim == 2) {
+    names.push_back("moment_z");
+  } else {
+    for (const char* a : {"moment_x", "moment_y", "moment_z"}) names.push_back(a);
+  }
+  for (int d = 0; d < Dim; ++d) names.push_back(std::string("position_") + "xyz"[d]);
+  if (Dim == 2) {
+    names.push_back("rotation");
+  } else {
+    for (const char* a : {"rotation_x", "rotation_y", "rotation_z"}) names.push_back(a);
+  }
+  return names;
+}
+
+template <int Dim>
+void RigidBody<Dim>::save_state(ConditionState& state) const {
+  state.put("position", std::vector<double>(position_.begin(), position_.end()));
+  state.put("velocity", std::vector<double>(velocity_.begin(), velocity_.end()));
+  state.put("angular_velocity",
+            std::vector<double>(angular_velocity_.begin(), angular_velocity_.end()));
+  state.put("rotation", Dim == 2 ? std::vector<double>{angle_}
+                                 : std::vector<double>(quaternion_.begin(), quaternion_.end()));
+}
+
+template <int Dim>
+void RigidBody<Dim>::restore_state(const ConditionState& state) {
+  auto take = [&](const char* name, double* out, std::size_t n) {
+    const auto* v = state.get(name);
+    if (v && v->size() == n) std::copy(v->begin(), v->end(), out);
+  };
+  take("position", position_.data(), Dim);
+  take("velocity", velocity_.data(), Dim);
+  take("angular_velocity", angular_velocity_.data(), kRotations);
+  if (Dim == 2)
+    take("rotation", &angle_, 1);
+  else
+    take("rotation", quaternion_.data(), 4);
+}
+
+template struct RigidOutline<2>;
+template struct RigidOutline<3>;
+template class RigidBody<2>;
+template class RigidBody<3>;
+
+}  // namespace tsuchi

@@ -1,0 +1,79 @@
+// The slow checks of contact (label slow):
+//  - contact between MPM bodies on a surface cut across the grid
+// (share/scenarios/verification/block_on_incline_across.yaml, docs/theory.md, "Contact between
+// bodies"): an elastic block slides down an elastic 30 deg incline, both polygons, gravity
+// vertical, mu = 0.3. Its acceleration down the slope, fitted over 0.1-0.3 s, is within 5 % of
+// g (sin theta - mu cos theta) at h = 5 mm (normals smoothed over 3 cells each way, the
+// default); about 80 s on one thread;
+//  - a free rigid disk rolling down an elastic incline
+// (share/scenarios/verification/rigid_disk_rolling.yaml, mu = 0.5 >= tan(theta) / 3): its
+// acceleration, fitted to its centre's position over 0.05-0.3 s, within 5 % of
+// (2/3) g sin(theta) at h = 5 mm (20 cells across the radius); about 60 s.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "body_sums.hpp"
+#include "support.hpp"
+
+namespace {
+
+using namespace tsuchi;
+
+TEST(ContactAcrossGrid, BlockSlidesDownAnInclineCutAcrossTheGridWithinFivePercent) {
+  const double g = 9.81, theta = 30.0 * 3.14159265358979323846 / 180.0, mu = 0.3;
+  YAML::Node s = test::read_yaml("share/scenarios/verification/block_on_incline_across.yaml");
+  s["grid"]["cell_size"] = 0.005;
+  s.remove("output");
+  Registry registry;
+  auto sim = test::load(s, "verification/block_on_incline_across.yaml", registry);
+  auto& solver = test::as<2>(*sim).solver;
+  const int block = test::field_of(solver.particles, "block");
+  ASSERT_GE(block, 0);
+  const double down_slope[2] = {std::cos(theta), -std::sin(theta)};
+  test::LineFit fit;
+  test::as<2>(*sim).run(test::quiet_run(), [&](const Solver<2>& sv) {
+    if (sv.time >= 0.1) fit.add(sv.time, test::field_mean(sv.particles, block, down_slope, true));
+  });
+  const double expected = g * (std::sin(theta) - mu * std::cos(theta));
+  std::printf("across the grid, h = 5 mm: acceleration %.4f m/s^2 against %.4f (%+.2f %%)\n",
+              fit.slope(), expected, 100.0 * (fit.slope() / expected - 1.0));
+  EXPECT_NEAR(fit.slope(), expected, 0.05 * expected);
+}
+
+TEST(ContactSlow, RigidDiskRollsDownAnInclineWithinFivePercent) {
+  const double g = 9.81, theta = 30.0 * 3.14159265358979323846 / 180.0;
+  YAML::Node s = test::read_yaml("share/scenarios/verification/rigid_disk_rolling.yaml");
+  s["grid"]["cell_size"] = 0.005;
+  s.remove("output");
+  Registry registry;
+  auto sim = test::load(s, "verification/rigid_disk_rolling.yaml", registry);
+  auto& solver = test::as<2>(*sim).solver;
+  const RigidBody<2>* disk = nullptr;
+  for (const auto& c : solver.conditions)
+    if (c.name == "disk") disk = static_cast<const RigidBody<2>*>(c.condition.get());
+  ASSERT_NE(disk, nullptr);
+  // x(t) = x0 + v0 t + a t^2 / 2 by least squares over the window: the sums of t^k x
+  double S[5] = {}, T[3] = {};
+  test::as<2>(*sim).run(test::quiet_run(), [&](const Solver<2>& sv) {
+    if (sv.time < 0.05) return;
+    double tk = 1.0;
+    for (int k = 0; k < 5; ++k, tk *= sv.time) {
+      S[k] += tk;
+      if (k < 3) T[k] += tk * disk->centroid()[0];
+    }
+  });
+  // the normal equations [S0 S1 S2; S1 S2 S3; S2 S3 S4] c = T, Cramer's rule for c2
+  auto det = [](double a, double b, double c, double d, double e, double f, double gg, double h,
+                double i) {
+    return a * (e * i - f * h) - b * (d * i - f * gg) + c * (d * h - e * gg);
+  };
+  const double D = det(S[0], S[1], S[2], S[1], S[2], S[3], S[2], S[3], S[4]);
+  const double c2 = det(S[0], S[1], T[0], S[1], S[2], T[1], S[2], S[3], T[2]) / D;
+  const double a = 2.0 * c2, expected = 2.0 / 3.0 * g * std::sin(theta);
+  std::printf("rigid disk, h = 5 mm: acceleration %.4f m/s^2 against %.4f (%+.2f %%)\n", a,
+              expected, 100.0 * (a / expected - 1.0));
+  EXPECT_NEAR(a, expected, 0.05 * expected);
+}
+
+}  // namespace
