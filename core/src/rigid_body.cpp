@@ -36,21 +36,6 @@ void cross(const double* a, const double* b, double* out) {
   out[2] = a[0] * b[1] - a[1] * b[0];
 }
 
-void solve3(const double (&m)[3][3], const double* b, double* x) {  // Cramer's rule
-  const double det = m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1]) -
-                     m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0]) +
-                     m[0][2] * (m[1][0] * m[2][1] - m[1][1] * m[2][0]);
-  for (int k = 0; k < 3; ++k) {
-    double c[3][3];
-    for (int i = 0; i < 3; ++i)
-      for (int j = 0; j < 3; ++j) c[i][j] = j == k ? b[i] : m[i][j];
-    x[k] = (c[0][0] * (c[1][1] * c[2][2] - c[1][2] * c[2][1]) -
-            c[0][1] * (c[1][0] * c[2][2] - c[1][2] * c[2][0]) +
-            c[0][2] * (c[1][0] * c[2][1] - c[1][1] * c[2][0])) /
-           det;
-  }
-}
-
 // Each edge of a polygon with x: per_edge(a, b, t, distance2) for the edge from a to b, t the
 // parameter of its point nearest x and distance2 the squared distance to it; returns whether
 // x is inside (the even-odd rule).
@@ -281,6 +266,37 @@ Vec<Dim> RigidBody<Dim>::velocity_at(const Vec<Dim>& x) const {
   return v;
 }
 
+// I dw = b on the free rotations only (held ones: dw = 0): the free block of I, solved by
+// Gaussian elimination with partial pivoting (at most 3 unknowns).
+template <int Dim>
+void RigidBody<Dim>::solve_free(const double (&I)[3][3], const double* b, double* dw) const {
+  int free[3], n = 0;
+  for (int k = 0; k < 3; ++k) {
+    dw[k] = 0.0;
+    if (!held_[Dim + k]) free[n++] = k;
+  }
+  double A[3][4];
+  for (int i = 0; i < n; ++i) {
+    for (int j = 0; j < n; ++j) A[i][j] = I[free[i]][free[j]];
+    A[i][n] = b[free[i]];
+  }
+  for (int c = 0; c < n; ++c) {
+    int pivot = c;
+    for (int r = c + 1; r < n; ++r)
+      if (std::fabs(A[r][c]) > std::fabs(A[pivot][c])) pivot = r;
+    for (int j = 0; j <= n; ++j) std::swap(A[c][j], A[pivot][j]);
+    for (int r = c + 1; r < n; ++r) {
+      const double f = A[r][c] / A[c][c];
+      for (int j = c; j <= n; ++j) A[r][j] -= f * A[c][j];
+    }
+  }
+  for (int i = n - 1; i >= 0; --i) {
+    double x = A[i][n];
+    for (int j = i + 1; j < n; ++j) x -= A[i][j] * dw[free[j]];
+    dw[free[i]] = x / A[i][i];
+  }
+}
+
 // The inertia about the centroid in the current frame, R I0 R^T (3-D).
 template <int Dim>
 void RigidBody<Dim>::world_inertia(double (&I)[3][3]) const {
@@ -333,9 +349,8 @@ void RigidBody<Dim>::begin_step(const Grid<Dim>& grid, double dt) {
     for (int i = 0; i < 3; ++i) Iw[i] = I[i][0] * w[0] + I[i][1] * w[1] + I[i][2] * w[2];
     cross(w, Iw, gyro);
     for (int i = 0; i < 3; ++i) rhs[i] = dt * (moment[i] - gyro[i]);
-    solve3(I, rhs, dw);
-    for (int k = 0; k < 3; ++k)
-      if (!held_[Dim + k]) angular_velocity_[k] += dw[k];
+    solve_free(I, rhs, dw);
+    for (int k = 0; k < 3; ++k) angular_velocity_[k] += dw[k];
   }
   for (int d = 0; d < Dim; ++d) impulse_[d] = 0.0;
   for (double& a : angular_impulse_) a = 0.0;
@@ -368,9 +383,9 @@ void RigidBody<Dim>::end_step(double dt) {
   } else {
     double I[3][3], dw[3];
     world_inertia(I);
-    solve3(I, angular_impulse_.data(), dw);
+    solve_free(I, angular_impulse_.data(), dw);
     for (int k = 0; k < 3; ++k) {
-      if (!held_[Dim + k]) angular_velocity_[k] += dw[k];
+      angular_velocity_[k] += dw[k];
       values_[Dim + k] = angular_impulse_[k] / dt;
     }
   }

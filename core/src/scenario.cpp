@@ -253,6 +253,7 @@ class Builder {
     if (solver.fixed_dt > 0.0) return solver.fixed_dt;
     double wave = 0.0;
     for (std::size_t m = 0; m < materials.size() && m < solver.materials.size(); ++m) {
+      if (solver.materials[m].rigid) continue;  // its law is never called
       const ConstitutiveLaw* law = solver.materials[m].law.get();
       const double modulus = law ? law->initial_wave_modulus() : NAN;
       if (!options_.build && !(modulus > 0.0 && std::isfinite(modulus))) {  // a law not called
@@ -925,6 +926,20 @@ class Builder {
     for (const ContactSpec& spec : contacts) {
       const BodySpec<Dim>& a = bodies[spec.body[0]];
       const BodySpec<Dim>& b = bodies[spec.body[1]];
+      if (a.rigid && b.rigid)
+        throw InputError(spec.bodies_where,
+                         "contact '" + spec.name + "': bodies '" + a.name + "' and '" + b.name +
+                             "' are both rigid; contact between rigid bodies is not supported "
+                             "(they pass through each other): make one of them an MPM body");
+      for (const BodySpec<Dim>* body : {&a, &b})
+        for (const BodySpec<Dim>& other : bodies)
+          if (&other != &a && &other != &b && other.velocity_field == body->velocity_field)
+            throw InputError(spec.bodies_where,
+                             "contact '" + spec.name + "': body '" + body->name +
+                                 "' shares velocity field '" + body->velocity_field +
+                                 "' with body '" + other.name +
+                                 "', which would be in this contact too: give each body in a "
+                                 "contact a field of its own (remove its velocity_field)");
       if (a.velocity_field == b.velocity_field)
         throw InputError(spec.bodies_where,
                          "contact '" + spec.name + "': bodies '" + a.name + "' and '" + b.name +

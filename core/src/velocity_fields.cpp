@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <array>
+#include <bit>
 #include <cmath>
 
 #include "solver_internal.hpp"
@@ -407,8 +408,9 @@ void Solver<Dim>::resolve_node_contacts(Index n, double dt) {
     group[joined].add(grid, n, f);
   }
   // The merge above may reorder groups; pairs go in the order of each group's lowest field.
-  std::sort(group, group + groups,
-            [](const FieldGroup<Dim>& x, const FieldGroup<Dim>& y) { return x.fields < y.fields; });
+  std::sort(group, group + groups, [](const FieldGroup<Dim>& x, const FieldGroup<Dim>& y) {
+    return std::countr_zero(x.fields) < std::countr_zero(y.fields);  // their lowest fields
+  });
   for (int g = 0; g < groups; ++g) group[g].weld(grid, n, dt);
   for (int i = 0; i < groups; ++i)
     for (int j = i + 1; j < groups; ++j) {

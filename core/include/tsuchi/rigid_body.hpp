@@ -97,6 +97,8 @@ class RigidBody final : public Condition<Dim> {
   Vec<Dim> to_initial_frame(const Vec<Dim>& x) const;  // R^T (x - X) + X0
   void rotate(const double* in, double* out, bool inverse) const;
   void world_inertia(double (&I)[3][3]) const;  // R I0 R^T (3-D)
+  // I dw = b on the free rotations, dw = 0 on the held ones (3-D)
+  void solve_free(const double (&I)[3][3], const double* b, double* dw) const;
 
   int field_;
   RigidOutline<Dim> outline_;
