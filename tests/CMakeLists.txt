@@ -33,7 +33,6 @@ set(TSUCHI_TESTS
   test_memory
   test_contact
   test_contact_slow
-  test_rigid_body
   test_direct_shear)
 # Labels (ctest -L fast / -L slow): the suites whose cases take seconds to minutes are slow
 # (the direct shear models, the thread-count runs, the footing); every other case is fast.

@@ -1,4 +1,15 @@
-// The slow checks of contact (label slow):
+// The slow checks of contact and rigid bodies (label slow; tests/test_contact.cpp has the fast
+// ones):
+//  - a block on an incline (share/scenarios/verification/block_on_incline.yaml, theta = 30 deg,
+//    the surface along the grid, gravity tilted): with mu = 0.3 it accelerates at
+//    g (sin theta - mu cos theta) within 2 %, in 2-D and 3-D; with mu = 0.7 > tan theta,
+//    gravity ramped over about 30 of the bodies' first periods, it moves less than 0.01 h in
+//    0.5 s;
+//  - a block dropped from a gap onto a slab never passes into it, and rests at most 2h - 2 l0
+//    (linear) or 2h (GIMP) short of it: how far the two fields' supports reach;
+//  - a rigid plate dragged over an elastic block under its own weight
+//    (rigid_plate_drag.yaml, mu = 0.3), in 2-D and 3-D: while it slides the friction on it,
+//    over 0.1-0.2 s, is mu times the normal force (1 %), and the normal force its weight (2 %);
 //  - contact between MPM bodies on a surface cut across the grid
 // (share/scenarios/verification/block_on_incline_across.yaml, docs/theory.md, "Contact between
 // bodies"): an elastic block slides down an elastic 30 deg incline, both polygons, gravity
@@ -17,6 +28,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
 
 #include "body_sums.hpp"
 #include "support.hpp"
@@ -25,7 +37,204 @@ namespace {
 
 using namespace tsuchi;
 
-TEST(ContactAcrossGrid, BlockSlidesDownAnInclineCutAcrossTheGridWithinFivePercent) {
+constexpr double kG = 9.81;
+constexpr double kTheta = 30.0 * 3.14159265358979323846 / 180.0;
+
+struct InclineResult {
+  double acceleration = 0.0;   // least-squares slope of the block's v_x over the window [m/s^2]
+  double displacement = 0.0;   // the block's largest |x - x0| over the run [m]
+  double friction_work = 0.0;  // [J/m]
+};
+
+// The block on the incline (2-D: the verification scenario; 3-D: the same extruded along z),
+// friction mu, gravity ramped over `ramp` s, run for `duration` s; the block's acceleration
+// is fitted over [fit_from, duration].
+template <int Dim>
+InclineResult run_incline(double mu, double ramp, double duration, double fit_from) {
+  YAML::Node s = test::read_yaml("share/scenarios/verification/block_on_incline.yaml");
+  s["contact"][0]["friction"] = mu;
+  s["conditions"][1]["ramp_time"] = ramp;
+  s["time"]["duration"] = duration;
+  s.remove("output");
+  if (Dim == 3) {
+    s["dimension"] = 3;
+    s["grid"]["origin"].push_back(0.0);
+    s["grid"]["extent"][1] = 0.26;
+    s["grid"]["extent"].push_back(0.06);
+    s["grid"]["cell_size"] = 0.02;
+    s["bodies"][0]["box"]["min"].push_back(0.0);
+    s["bodies"][0]["box"]["max"].push_back(0.06);
+    s["bodies"][1]["box"]["min"].push_back(0.02);
+    s["bodies"][1]["box"]["max"].push_back(0.04);
+    s["conditions"][1]["acceleration"].push_back(0.0);
+    s["conditions"][0]["velocity_z"] = 0.0;
+    YAML::Node sides;
+    sides["type"] = "velocity";
+    sides["face"] = "z_min";
+    sides["velocity_z"] = 0.0;
+    s["conditions"].push_back(sides);
+    sides["face"] = "z_max";
+    s["conditions"].push_back(sides);
+  }
+  Registry registry;
+  auto sim = test::load(s, "verification/block_on_incline.yaml", registry);
+  auto& solver = test::as<Dim>(*sim).solver;
+  const int block = test::field_of(solver.particles, "block");
+  EXPECT_GE(block, 0);
+  const double x_axis[Dim] = {1.0};
+  const double x0 = test::field_mean(solver.particles, block, x_axis, false);
+  test::LineFit fit;
+  InclineResult r;
+  test::as<Dim>(*sim).run(test::quiet_run(), [&](const Solver<Dim>& sv) {
+    const double x = test::field_mean(sv.particles, block, x_axis, false);
+    r.displacement = std::max(r.displacement, std::fabs(x - x0));
+    if (sv.time >= fit_from) fit.add(sv.time, test::field_mean(sv.particles, block, x_axis, true));
+  });
+  r.acceleration = fit.slope();
+  for (const auto& c : solver.conditions)
+    if (c->kind() == ConditionKind::contact) r.friction_work = c->reactions()[Dim];
+  return r;
+}
+
+TEST(ContactSlow, BlockSlidesDownAnInclineAlongTheGridWithinTwoPercent) {
+  const double mu = 0.3;
+  const InclineResult r = run_incline<2>(mu, 0.0, 0.3, 0.1);
+  const double expected = kG * (std::sin(kTheta) - mu * std::cos(kTheta));
+  std::printf("mu %.2f: acceleration %.5f m/s^2 against %.5f (%+.2f %%), friction work %.4f J/m\n",
+              mu, r.acceleration, expected, 100.0 * (r.acceleration / expected - 1.0),
+              r.friction_work);
+  EXPECT_NEAR(r.acceleration, expected, 0.02 * expected);
+  EXPECT_GT(r.friction_work, 0.0);
+}
+
+TEST(ContactSlow, BlockSticksOnAnInclineWhenFrictionExceedsTheSlope) {
+  const double h = 0.01;
+  const InclineResult r = run_incline<2>(0.7, 0.2, 0.5, 0.4);
+  std::printf("mu 0.70: largest displacement %.3e m (0.01 h = %.1e m)\n", r.displacement, 0.01 * h);
+  EXPECT_LT(r.displacement, 0.01 * h);
+}
+
+TEST(ContactSlow, BlockSlidesDownAnInclineIn3D) {
+  const double mu = 0.3;
+  const InclineResult r = run_incline<3>(mu, 0.0, 0.3, 0.1);
+  const double expected = kG * (std::sin(kTheta) - mu * std::cos(kTheta));
+  std::printf("3-D, mu %.2f: acceleration %.5f m/s^2 against %.5f (%+.2f %%)\n", mu, r.acceleration,
+              expected, 100.0 * (r.acceleration / expected - 1.0));
+  EXPECT_NEAR(r.acceleration, expected, 0.02 * expected);
+}
+
+// A block (2 particles per cell, l0 = h/4) starting a cell above a fixed slab falls on it under
+// gravity with damping: the contact meets it where both fields first share a node, before the
+// surfaces touch. The gap it rests at is bounded by the shapes' reach; the bodies never overlap.
+TEST(ContactSlow, BodiesStartedApartNeverPassThrough) {
+  const double h = 0.01, l0 = h / 4;
+  for (const std::string shape : {"linear", "gimp"}) {
+    const std::string text = R"(tsuchi: 1
+grid: {origin: [0, 0], extent: [0.4, 0.3], cell_size: 0.01}
+shape_function: )" + shape + R"(
+materials:
+  - {name: elastic, law: linear_elastic, density: 2000, youngs_modulus: 2.0e7, poisson_ratio: 0.3}
+bodies:
+  - {name: slab, material: elastic, box: {min: [0, 0], max: [0.4, 0.1]}}
+  - {name: block, material: elastic, box: {min: [0.1, 0.11], max: [0.3, 0.21]}}
+contact:
+  - {bodies: [block, slab], friction: 0.3}
+conditions:
+  - {name: bottom, type: velocity, face: y_min, velocity_x: 0, velocity_y: 0}
+  - {name: gravity, type: gravity, acceleration: [0, -9.81]}
+  - {name: damping, type: local_damping, coefficient: 0.2}
+time: {duration: 0.3}
+)";
+    Registry registry;
+    auto sim = test::load(YAML::Load(text), "gap.yaml", registry);
+    auto& solver = test::as<2>(*sim).solver;
+    const int block = test::field_of(solver.particles, "block");
+    auto gap = [&](const Particles<2>& P) {
+      double block_bottom = 1e300, slab_top = -1e300;
+      for (Index p = 0; p < P.count; ++p) {
+        const double y = P.position[p * 2 + 1];
+        if (P.velocity_field[p] == block)
+          block_bottom = std::min(block_bottom, y - l0);
+        else
+          slab_top = std::max(slab_top, y + l0);
+      }
+      return block_bottom - slab_top;
+    };
+    double smallest = 1e300;
+    test::as<2>(*sim).run(test::quiet_run(), [&](const Solver<2>& sv) {
+      smallest = std::min(smallest, gap(sv.particles));
+    });
+    const double rest = gap(solver.particles);
+    const double reach = shape == "linear" ? 2 * h - 2 * l0 : 2 * h;
+    std::printf("%s: from a gap of h, rests at %.3f h (smallest %.3f h; bound %.2f h)\n",
+                shape.c_str(), rest / h, smallest / h, reach / h);
+    EXPECT_GT(smallest, -0.01 * h) << shape;  // no overlap beyond 1 % of a cell
+    EXPECT_LT(rest, reach) << shape;
+  }
+}
+
+template <int Dim>
+const Condition<Dim>* condition_named(const Solver<Dim>& solver, const std::string& name) {
+  for (const auto& c : solver.conditions)
+    if (c.name == name) return c.condition.get();
+  return nullptr;
+}
+
+template <int Dim>
+void drag_plate(YAML::Node s) {
+  Registry registry;
+  auto sim = test::load(s, "verification/rigid_plate_drag.yaml", registry);
+  auto& solver = test::as<Dim>(*sim).solver;
+  const auto* plate = condition_named(solver, "plate");
+  ASSERT_NE(plate, nullptr);
+  const double mu = 0.3, weight = static_cast<const RigidBody<Dim>*>(plate)->mass() * 9.81;
+  double worst_ratio = 0.0, friction_sum = 0.0, normal_sum = 0.0, steps = 0.0;
+  test::as<Dim>(*sim).run(test::quiet_run(), [&](const Solver<Dim>& sv) {
+    if (sv.time < 0.1) return;  // gravity ramped over 0.05 s, then settling
+    const double* f = plate->reactions();
+    worst_ratio = std::max(worst_ratio, std::fabs(-f[0] / f[1] / mu - 1.0));
+    friction_sum -= f[0];
+    normal_sum += f[1];
+    steps += 1;
+  });
+  const double normal = normal_sum / steps, ratio = friction_sum / normal_sum;
+  std::printf(
+      "%d-D plate: mean friction / normal %.5f (mu %.2f, %+.2f %%; single steps within "
+      "%.1f %%); normal force %.2f N%s against the weight %.2f (%+.3f %%)\n",
+      Dim, ratio, mu, 100.0 * (ratio / mu - 1.0), 100.0 * worst_ratio, normal, Dim == 2 ? "/m" : "",
+      weight, 100.0 * (normal / weight - 1.0));
+  EXPECT_NEAR(ratio, mu, 0.01 * mu);
+  EXPECT_NEAR(normal, weight, 0.02 * weight);
+}
+
+TEST(ContactSlow, PlateDraggedOverABlockFeelsMuTimesItsWeight) {
+  YAML::Node s = test::read_yaml("share/scenarios/verification/rigid_plate_drag.yaml");
+  s.remove("output");
+  drag_plate<2>(s);
+}
+
+TEST(ContactSlow, PlateDraggedOverABlockIn3D) {
+  YAML::Node s = test::read_yaml("share/scenarios/verification/rigid_plate_drag.yaml");
+  s.remove("output");
+  s["dimension"] = 3;
+  s["grid"]["origin"].push_back(0.0);
+  s["grid"]["extent"].push_back(0.1);
+  s["grid"]["cell_size"] = 0.02;
+  s["bodies"][0]["box"]["min"].push_back(0.0);
+  s["bodies"][0]["box"]["max"].push_back(0.1);
+  s["bodies"][1]["box"]["min"].push_back(0.02);  // 3 cells wide, a block cell each side
+  s["bodies"][1]["box"]["max"].push_back(0.08);
+  s["bodies"][1]["box"]["max"][1] = 0.14;  // 2 cells thick
+  s["bodies"][1]["velocity"].push_back(0.0);
+  YAML::Node hold;
+  for (const char* h : {"x", "z", "rotation_x", "rotation_y", "rotation_z"}) hold.push_back(h);
+  s["bodies"][1]["rigid"]["hold"] = hold;
+  s["conditions"][0]["velocity_z"] = 0.0;
+  s["conditions"][1]["acceleration"].push_back(0.0);
+  drag_plate<3>(s);
+}
+
+TEST(ContactSlow, BlockSlidesDownAnInclineCutAcrossTheGridWithinFivePercent) {
   const double g = 9.81, theta = 30.0 * 3.14159265358979323846 / 180.0, mu = 0.3;
   YAML::Node s = test::read_yaml("share/scenarios/verification/block_on_incline_across.yaml");
   s["grid"]["cell_size"] = 0.005;

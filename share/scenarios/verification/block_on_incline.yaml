@@ -2,7 +2,7 @@
 # in Coulomb contact (docs/theory.md, "Contact between bodies"). The incline's surface lies
 # along the grid; gravity is tilted instead: g = 9.81 (sin 30, -cos 30). The block
 # accelerates at g (sin theta - mu cos theta) = 2.356 m/s^2 down the slope (+x).
-# tests/test_contact.cpp runs it, and with mu = 0.7 > tan theta (it sticks).
+# tests/test_contact_slow.cpp runs it, and with mu = 0.7 > tan theta (it sticks).
 tsuchi: 1
 title: block on an incline, MPM against MPM
 dimension: 2

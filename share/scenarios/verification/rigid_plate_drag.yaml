@@ -1,7 +1,7 @@
 # A rigid plate (0.2 x 0.02 m, 200 kg/m) dragged at 0.05 m/s over an elastic block under its
 # own weight (gravity ramped over 0.05 s): x and rotation held (driven), y free. Coulomb
 # contact with mu = 0.3: once it slides, the friction on the plate is mu times the normal
-# force, and the normal force is the plate's weight, 1962 N/m (tests/test_rigid_body.cpp).
+# force, and the normal force is the plate's weight, 1962 N/m (tests/test_contact_slow.cpp).
 tsuchi: 1
 title: rigid plate dragged over an elastic block
 dimension: 2
