@@ -22,20 +22,9 @@ namespace {
 
 using namespace tsuchi;
 
-template <int Dim>
-const Condition<Dim>* condition_named(const Solver<Dim>& solver, const std::string& name) {
-  for (const auto& c : solver.conditions)
-    if (c.name == name) return c.condition.get();
-  return nullptr;
-}
-
 // Two disks colliding off-centre with friction, no boundary touched.
 TEST(Contact, CollidingDisksKeepMomentumAndTheContactImpulseIsWhatEachDiskReceives) {
-  YAML::Node s = test::read_yaml("share/scenarios/verification/colliding_disks.yaml");
-  s["bodies"][1]["velocity"][1] = 0.0;  // oblique: the lower disk also slides past
-  s["contact"].push_back(test::contact_entry("lower_left", "upper_right", 0.3));
-  s["time"]["duration"] = 2.0;
-  s.remove("output");
+  const YAML::Node s = test::disks_in_contact();
   Registry registry;
   auto sim = test::load(s, "verification/colliding_disks.yaml", registry);
   auto& solver = test::as<2>(*sim).solver;
@@ -43,9 +32,7 @@ TEST(Contact, CollidingDisksKeepMomentumAndTheContactImpulseIsWhatEachDiskReceiv
   const int b = test::field_of(solver.particles, "upper_right");
   ASSERT_GE(a, 0);
   ASSERT_GE(b, 0);
-  const Condition<2>* record = nullptr;
-  for (const auto& c : solver.conditions)
-    if (c->kind() == ConditionKind::contact) record = c.condition.get();
+  const Condition<2>* record = test::condition_named(solver, "contact_lower_left_upper_right");
   ASSERT_NE(record, nullptr);
   auto momentum = [&](int f, int d) {
     double p = 0.0;
@@ -87,7 +74,7 @@ TEST(Contact, CollidingDisksKeepMomentumAndTheContactImpulseIsWhatEachDiskReceiv
 }
 
 TEST(RigidBody, FreeRigidDiskCollidingWithAnElasticOneKeepsMomentum) {
-  YAML::Node s = test::read_yaml("share/scenarios/verification/colliding_disks.yaml");
+  YAML::Node s = test::disks_in_contact();  // off-centre: the rigid disk turns
   YAML::Node steel;
   steel["name"] = "steel";
   steel["law"] = "linear_elastic";
@@ -97,14 +84,10 @@ TEST(RigidBody, FreeRigidDiskCollidingWithAnElasticOneKeepsMomentum) {
   s["materials"].push_back(steel);
   s["bodies"][0]["material"] = "steel";
   s["bodies"][0]["rigid"] = YAML::Node(YAML::NodeType::Map);
-  s["bodies"][1]["velocity"][1] = 0.0;  // off-centre: the rigid disk turns
-  s["contact"].push_back(test::contact_entry("lower_left", "upper_right", 0.3));
-  s["time"]["duration"] = 2.0;
-  s.remove("output");
   Registry registry;
   auto sim = test::load(s, "verification/colliding_disks.yaml", registry);
   auto& solver = test::as<2>(*sim).solver;
-  const auto* disk = static_cast<const RigidBody<2>*>(condition_named(solver, "lower_left"));
+  const auto* disk = static_cast<const RigidBody<2>*>(test::condition_named(solver, "lower_left"));
   ASSERT_NE(disk, nullptr);
   auto momentum = [&](int d) {
     double p = 0.0;
@@ -174,7 +157,7 @@ time: {duration: 0.25}
   auto sim = test::load(YAML::Load(text), "spin.yaml", registry);
   auto& solver = test::as<Dim>(*sim).solver;
   test::as<Dim>(*sim).run(test::quiet_run());
-  const auto* square = condition_named(solver, "square");
+  const auto* square = test::condition_named(solver, "square");
   const double angle = rate * solver.time;
   const double recorded = square->reactions()[Dim == 2 ? 2 * Dim + 1 : 2 * Dim + 3 + 2];
   const double c = std::cos(angle), sn = std::sin(angle);

@@ -91,8 +91,7 @@ InclineResult run_incline(double mu, double ramp, double duration, double fit_fr
     if (sv.time >= fit_from) fit.add(sv.time, test::field_mean(sv.particles, block, x_axis, true));
   });
   r.acceleration = fit.slope();
-  for (const auto& c : solver.conditions)
-    if (c->kind() == ConditionKind::contact) r.friction_work = c->reactions()[Dim];
+  r.friction_work = test::condition_named(solver, "contact_block_incline")->reactions()[Dim];
   return r;
 }
 
@@ -174,18 +173,11 @@ time: {duration: 0.3}
 }
 
 template <int Dim>
-const Condition<Dim>* condition_named(const Solver<Dim>& solver, const std::string& name) {
-  for (const auto& c : solver.conditions)
-    if (c.name == name) return c.condition.get();
-  return nullptr;
-}
-
-template <int Dim>
 void drag_plate(YAML::Node s) {
   Registry registry;
   auto sim = test::load(s, "verification/rigid_plate_drag.yaml", registry);
   auto& solver = test::as<Dim>(*sim).solver;
-  const auto* plate = condition_named(solver, "plate");
+  const auto* plate = test::condition_named(solver, "plate");
   ASSERT_NE(plate, nullptr);
   const double mu = 0.3, weight = static_cast<const RigidBody<Dim>*>(plate)->mass() * 9.81;
   double worst_ratio = 0.0, friction_sum = 0.0, normal_sum = 0.0, steps = 0.0;
@@ -235,7 +227,7 @@ TEST(ContactSlow, PlateDraggedOverABlockIn3D) {
 }
 
 TEST(ContactSlow, BlockSlidesDownAnInclineCutAcrossTheGridWithinFivePercent) {
-  const double g = 9.81, theta = 30.0 * 3.14159265358979323846 / 180.0, mu = 0.3;
+  const double g = kG, theta = kTheta, mu = 0.3;
   YAML::Node s = test::read_yaml("share/scenarios/verification/block_on_incline_across.yaml");
   s["grid"]["cell_size"] = 0.005;
   s.remove("output");
@@ -256,16 +248,14 @@ TEST(ContactSlow, BlockSlidesDownAnInclineCutAcrossTheGridWithinFivePercent) {
 }
 
 TEST(ContactSlow, RigidDiskRollsDownAnInclineWithinFivePercent) {
-  const double g = 9.81, theta = 30.0 * 3.14159265358979323846 / 180.0;
+  const double g = kG, theta = kTheta;
   YAML::Node s = test::read_yaml("share/scenarios/verification/rigid_disk_rolling.yaml");
   s["grid"]["cell_size"] = 0.005;
   s.remove("output");
   Registry registry;
   auto sim = test::load(s, "verification/rigid_disk_rolling.yaml", registry);
   auto& solver = test::as<2>(*sim).solver;
-  const RigidBody<2>* disk = nullptr;
-  for (const auto& c : solver.conditions)
-    if (c.name == "disk") disk = static_cast<const RigidBody<2>*>(c.condition.get());
+  const auto* disk = static_cast<const RigidBody<2>*>(test::condition_named(solver, "disk"));
   ASSERT_NE(disk, nullptr);
   // x(t) = x0 + v0 t + a t^2 / 2 by least squares over the window: the sums of t^k x
   double S[5] = {}, T[3] = {};
@@ -301,9 +291,7 @@ TEST(ContactSlow, RigidFootingPressureHasNoJumpsAtNodeRows) {
     Registry registry;
     auto sim = test::load(s, "verification/strip_footing_rigid.yaml", registry);
     auto& solver = test::as<2>(*sim).solver;
-    const Condition<2>* footing = nullptr;
-    for (const auto& c : solver.conditions)
-      if (c.name == "footing") footing = c.condition.get();
+    const Condition<2>* footing = test::condition_named(solver, "footing");
     ASSERT_NE(footing, nullptr);
     double sum[4] = {}, count[4] = {};  // windows of 0.02 B from s/B = 0.02
     test::as<2>(*sim).run(test::quiet_run(), [&](const Solver<2>& sv) {

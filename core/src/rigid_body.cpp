@@ -200,14 +200,12 @@ void RigidBody<Dim>::initialize(const GridGeometry<Dim>&, const Particles<Dim>& 
       l[d] = P.initial_half_width[p * Dim + d];
     }
     const double m = P.mass[p];
-    for (int i = 0; i < 3; ++i)
-      for (int j = 0; j < 3; ++j) {
-        const double delta = i == j ? 1.0 : 0.0;
-        const double r2 = r[0] * r[0] + r[1] * r[1] + r[2] * r[2];
-        const double l2 = (l[0] * l[0] + l[1] * l[1] + l[2] * l[2]) / 3.0;
-        inertia_[i][j] +=
-            m * (delta * (r2 + l2) - r[i] * r[j] - (i == j ? l[i] * l[i] / 3.0 : 0.0));
-      }
+    const double r2 = r[0] * r[0] + r[1] * r[1] + r[2] * r[2];
+    const double l2 = (l[0] * l[0] + l[1] * l[1] + l[2] * l[2]) / 3.0;
+    for (int i = 0; i < 3; ++i) {
+      for (int j = 0; j < 3; ++j) inertia_[i][j] -= m * r[i] * r[j];
+      inertia_[i][i] += m * (r2 + l2 - l[i] * l[i] / 3.0);
+    }
   }
   values_.assign(2 * (Dim + kRotations), 0.0);
   for (int d = 0; d < Dim; ++d) values_[Dim + kRotations + d] = position_[d];

@@ -7,7 +7,8 @@
 
 #include <yaml-cpp/yaml.h>
 
-#include "tsuchi/particles.hpp"
+#include "support.hpp"
+#include "tsuchi/solver.hpp"
 
 namespace tsuchi::test {
 
@@ -34,6 +35,14 @@ double field_mean(const Particles<Dim>& P, int f, const double (&direction)[Dim]
   return s / m;
 }
 
+// The model's condition named `name` (a contact, a rigid body, a plugin's), or null.
+template <int Dim>
+const Condition<Dim>* condition_named(const Solver<Dim>& solver, const std::string& name) {
+  for (const auto& c : solver.conditions)
+    if (c.name == name) return c.condition.get();
+  return nullptr;
+}
+
 // A `contact` entry: bodies a and b, friction mu.
 inline YAML::Node contact_entry(const std::string& a, const std::string& b, double mu) {
   YAML::Node contact;
@@ -41,6 +50,18 @@ inline YAML::Node contact_entry(const std::string& a, const std::string& b, doub
   contact["bodies"].push_back(b);
   contact["friction"] = mu;
   return contact;
+}
+
+// The colliding disks of share/scenarios/verification/colliding_disks.yaml, off-centre (the
+// upper disk moves along x only, so that the lower one slides past it), in Coulomb contact
+// with mu = 0.3, for 2 s, no output.
+inline YAML::Node disks_in_contact() {
+  YAML::Node s = read_yaml("share/scenarios/verification/colliding_disks.yaml");
+  s["bodies"][1]["velocity"][1] = 0.0;
+  s["contact"].push_back(contact_entry("lower_left", "upper_right", 0.3));
+  s["time"]["duration"] = 2.0;
+  s.remove("output");
+  return s;
 }
 
 // The least-squares slope of y(t) from sums of t, y, t^2 and t y, accumulated point by point.
