@@ -11,6 +11,10 @@ tsuchi_add_plugin(test_load_marker SOURCES plugins/load_marker.cpp NO_INSTALL
 tsuchi_add_plugin(test_coulomb_floor SOURCES plugins/coulomb_floor.cpp NO_INSTALL
                   OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/plugins/coulomb_floor)
 
+# A probe comparing the bodies' layout conditions validate against with the particles made.
+tsuchi_add_plugin(test_layout_probe SOURCES plugins/layout_probe.cpp NO_INSTALL
+                  OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/plugins/layout_probe)
+
 set(TSUCHI_TESTS
   test_schema
   test_scenario
@@ -66,6 +70,7 @@ tsuchi_add_plugin(test_other_mode SOURCES plugins/other_mode.cpp NO_INSTALL
 target_compile_options(tsuchi_test_other_mode PRIVATE $<IF:$<CONFIG:Debug>,-DNDEBUG,-UNDEBUG>)
 add_dependencies(test_plugin_loading tsuchi_test_other_mode)
 add_dependencies(test_constraints tsuchi_test_coulomb_floor)
+add_dependencies(test_scenario tsuchi_test_layout_probe)
 
 # Out-of-tree plugins: install into a temporary prefix, build share/examples/undrained_clay
 # against it with find_package(Tsuchi), run its scenario (needs the whole build first).

@@ -250,7 +250,8 @@ TEST(Scenario, ModelsAboveTheMemoryAreEstimatedNotBuilt) {
       << check.output;
   EXPECT_NE(check.output.find("# warning: that is more than the"), std::string::npos)
       << check.output;
-  EXPECT_NE(check.output.find("# not checked here:"), std::string::npos) << check.output;
+  // its condition (a velocity face) is checked without particles: nothing is left to `run`
+  EXPECT_EQ(check.output.find("# not checked here:"), std::string::npos) << check.output;
   const auto run = test::run_app("run " + file + " --out " + dir + "/out", limited);
   EXPECT_EQ(run.exit_code, 2) << run.output;
   EXPECT_NE(run.output.find("big.yaml:2:"), std::string::npos) << run.output;  // cell_size
@@ -278,6 +279,138 @@ TEST(Scenario, ModelsAboveTheMemoryAreEstimatedNotBuilt) {
   EXPECT_EQ(along.exit_code, 0) << along.output;
   EXPECT_NE(along.output.find("# 900000000 particles; memory about"), std::string::npos)
       << along.output;
+}
+
+// Issue 17: `check` made the particles of models under 1 GB so that the conditions could be
+// placed on them, and above that left every condition's node and particle sets to `run`
+// ("# not checked here: the model ... was not built"), exit 0. Each of these mistakes in a
+// model of 1.5e9 particles now ends `check`, under a 1 GB address-space limit, at its line:
+// the conditions check themselves against the bodies' layout, with no particle made.
+TEST(Scenario, ConditionsOfModelsAboveTheMemoryAreCheckedWithoutParticles) {
+  if (test::address_sanitizer()) GTEST_SKIP() << "AddressSanitizer reserves the address space";
+  const std::string dir = test::temporary_directory("too_big_conditions");
+  // 48000 x 32000 particles, 1.25e-5 m apart: the top row at y = 0.6 - 6.25e-6 m
+  const std::string big = replace(replace(kGood, "cell_size: 0.1", "cell_size: 0.0002"),
+                                  "max: [0.8, 0.6]}", "max: [0.8, 0.6]}, particles_per_cell: 16");
+  const std::string limited = "ulimit -v 1000000 && " + test::binary_path("bin/tsuchi");
+  const struct {
+    const char* name;
+    const char* condition;
+    int exit_code;
+    const char* message;
+  } cases[] = {
+      {"traction_above",
+       "{type: traction, surface: y_max, traction: [0, -1.0e4], "
+       "box_min: [0.2, 0.61], box_max: [0.8, 0.62]}",
+       2, "the traction condition's box holds no particle"},
+      {"traction_two_rows",
+       "{type: traction, surface: y_max, traction: [0, -1.0e4], "
+       "box_min: [0.2, 0.59997], box_max: [0.8, 0.6]}",
+       2, "holds particles one behind the other"},
+      {"traction_top_row",
+       "{type: traction, surface: y_max, traction: [0, -1.0e4], "
+       "box_min: [0.2, 0.59999], box_max: [0.8, 0.6]}",
+       0, "# 1536000000 particles"},
+      {"traction_whole",
+       "{type: traction, surface: y_max, traction: [0, -1.0e4], "
+       "box_min: [0.2, 0.2], box_max: [0.8, 0.6]}",
+       0, "# not checked here: conditions[1] ("},
+      {"plane_below", "{type: shear_plane, plane_y: 0.1, x_min: 0.2, x_max: 0.8}", 2,
+       "must have soil above and below it"},
+      {"plane_through", "{type: shear_plane, plane_y: 0.4, x_min: 0.2, x_max: 0.8}", 0,
+       "# 1536000000 particles"},
+      {"contradiction", "{type: velocity, face: y_min, velocity_y: 0.1}", 2,
+       "prescribe velocity_y of the node at (0, 0) m differently"},
+  };
+  for (const auto& c : cases) {
+    const std::string file = dir + "/" + c.name + ".yaml";
+    std::ofstream(file) << replace(big, "time:", std::string("  - ") + c.condition + "\ntime:");
+    const auto check = test::run_app("check " + file, limited);
+    EXPECT_EQ(check.exit_code, c.exit_code) << c.name << ": " << check.output;
+    EXPECT_NE(check.output.find(c.message), std::string::npos) << c.name << ": " << check.output;
+    if (c.exit_code == 2) {  // at the condition's line (the second in the list)
+      EXPECT_NE(check.output.find(c.name + std::string(".yaml:9:")), std::string::npos)
+          << c.name << ": " << check.output;
+    } else if (std::string(c.message).find("not checked") == std::string::npos) {
+      EXPECT_EQ(check.output.find("# not checked here:"), std::string::npos)
+          << c.name << ": " << check.output;
+    }
+  }
+}
+
+// The layout the scenario reader gives conditions to check themselves against, with no particle
+// made (box bodies answered from index ranges, others by walking the queried box), is the
+// particles the run then makes: the count in a box, the walk over it and the bounds, exactly;
+// the sums of positions and half-widths to rounding. A circle and a polygon on a graded grid
+// with a box of another particle density (2-D), and a sphere beside a box (3-D); boxes that cut
+// the bodies, hold all, hold none, and hold one particle row.
+TEST(Scenario, TheBodiesLayoutIsTheParticlesMade) {
+  const std::string plugin = test::binary_path("tests/plugins/layout_probe");
+  const std::string probe = "  - {type: layout_probe, box_min: ";
+  const std::string two_d =
+      "tsuchi: 1\nplugin_path: [" + plugin +
+      "]\n"
+      "grid:\n  origin: [0, 0]\n  extent: [1, 1]\n  cell_size: 0.05\n"
+      "  refine: [{axis: y, from: 0.3, to: 0.55, cell_size: 0.0125}]\n"
+      "shape_function: {type: gimp}\n"
+      "materials:\n"
+      "  - {name: soil, law: linear_elastic, density: 1800, youngs_modulus: 1.0e7, "
+      "poisson_ratio: 0.3}\n"
+      "bodies:\n"
+      "  - {material: soil, circle: {centre: [0.3, 0.4], radius: 0.17}}\n"
+      "  - {material: soil, polygon: {vertices: [[0.55, 0.1], [0.95, 0.12], [0.7, 0.6]]}}\n"
+      "  - {material: soil, particles_per_cell: 3, box: {min: [0.05, 0.7], max: [0.9, 0.85]}}\n"
+      "conditions:\n" +
+      probe + "[0.2, 0.35], box_max: [0.8, 0.5]}\n" + probe + "[0, 0], box_max: [1, 1]}\n" + probe +
+      "[0.0, 0.9], box_max: [1, 1]}\n" + probe + "[0.1, 0.72], box_max: [0.6, 0.73]}\n" + probe +
+      "[0.4, 0.0], box_max: [0.9, 0.8]}\n" + "time: {duration: 1.0e-4}\n";
+  const std::string three_d =
+      "tsuchi: 1\nplugin_path: [" + plugin +
+      "]\ndimension: 3\n"
+      "grid: {origin: [0, 0, 0], extent: [0.6, 0.6, 0.4], cell_size: 0.05}\n"
+      "materials:\n"
+      "  - {name: soil, law: linear_elastic, density: 1800, youngs_modulus: 1.0e7, "
+      "poisson_ratio: 0.3}\n"
+      "bodies:\n"
+      "  - {material: soil, sphere: {centre: [0.3, 0.3, 0.2], radius: 0.15}}\n"
+      "  - {material: soil, box: {min: [0.0, 0.0, 0.0], max: [0.6, 0.1, 0.4]}}\n"
+      "conditions:\n" +
+      probe + "[0.1, 0.05, 0.1], box_max: [0.35, 0.3, 0.25]}\n" + probe +
+      "[0, 0, 0], box_max: [0.6, 0.6, 0.4]}\n" + probe +
+      "[0.5, 0.5, 0], box_max: [0.6, 0.6, 0.4]}\n" + "time: {duration: 1.0e-4}\n";
+  for (const std::string& text : {two_d, three_d}) {
+    Registry registry;
+    const auto sim = load_scenario_text(text, "layout.yaml", registry);
+    const int dim = sim->dimension();
+    auto compare = [&](const auto& solver) {
+      ASSERT_FALSE(solver.conditions.empty());
+      const int n = 2 + 4 * dim;
+      for (const auto& c : solver.conditions) {
+        const double* v = c->reactions();
+        const double* w = v + n;
+        EXPECT_EQ(v[0], w[0]) << c.name << ": count";
+        EXPECT_EQ(v[1], w[1]) << c.name << ": walked";
+        EXPECT_EQ(v[0], v[1]) << c.name << ": the count is the walk's";
+        for (int k = 2; k < 2 + 2 * dim; ++k)
+          EXPECT_NEAR(v[k], w[k], 1e-12 * (1.0 + w[1])) << c.name << ": sum " << k;
+        for (int k = 2 + 2 * dim; k < n; ++k) EXPECT_EQ(v[k], w[k]) << c.name << ": bounds";
+      }
+      EXPECT_EQ(solver.conditions[1]->reactions()[0], static_cast<double>(solver.particles.count));
+      EXPECT_GT(solver.conditions[0]->reactions()[0], 0.0);
+    };
+    if (dim == 2) {
+      auto& solver = test::as<2>(*sim).solver;
+      solver.initialize();
+      compare(solver);
+      EXPECT_EQ(solver.conditions[2]->reactions()[0], 0.0);  // above every body
+      // the row at y = 0.725 m: x = 0.05 + (i + 1/2) h/3 in [0.1, 0.6] for i = 3 ... 32
+      EXPECT_EQ(solver.conditions[3]->reactions()[0], 30.0);
+    } else {
+      auto& solver = test::as<3>(*sim).solver;
+      solver.initialize();
+      compare(solver);
+    }
+  }
 }
 
 // Review of issue 17's change: particle counts above 2^31 - 1 (the solver's 32-bit particle

@@ -223,12 +223,13 @@ class Builder {
     std::vector<MaterialSpec> materials = read_materials(top);
     std::vector<BodySpec<Dim>> bodies = read_bodies<Dim>(top, materials);
     const std::vector<ContactSpec> contacts = read_contacts<Dim>(top, bodies);
-    fill_particles<Dim>(solver, materials, bodies, *sim);
-    read_conditions<Dim>(top, solver);
-    read_stages<Dim>(top, solver, sim->time.stages);
+    BodiesLayout<Dim> layout;
+    fill_particles<Dim>(solver, materials, bodies, *sim, layout);
+    read_conditions<Dim>(top, solver, layout);
+    read_stages<Dim>(top, solver, layout, sim->time.stages);
+    std::vector<Candidates<Dim>>().swap(layout.candidate);  // nothing more to hold
     add_contacts<Dim>(solver, contacts, bodies);
-    if (particles_made_)
-      check_prescriptions<Dim>(solver, static_cast<int>(sim->time.stages.size()));
+    check_prescriptions<Dim>(solver, static_cast<int>(sim->time.stages.size()));
     read_time(top, sim->time);
     solver.courant = sim->time.courant;
     solver.fixed_dt = sim->time.dt;
@@ -695,6 +696,37 @@ class Builder {
         if (region.contains(x) && !f(x, half, volume)) return;
       }
     }
+    // f(x, half) for each candidate of the index box [a, b) inside `region`, until f returns
+    // false; false then.
+    template <class F>
+    bool for_each_in(const std::array<Index, Dim>& a, const std::array<Index, Dim>& b,
+                     const Region<Dim>& region, F&& f) const {
+      for (int d = 0; d < Dim; ++d)
+        if (a[d] >= b[d]) return true;
+      std::array<Index, Dim> i = a;
+      Vec<Dim> x, half;
+      while (true) {
+        for (int d = 0; d < Dim; ++d) {
+          x[d] = coordinate(d, i[d]);
+          half[d] = 0.5 * width(d, i[d]);
+        }
+        if (region.contains(x) && !f(x, half)) return false;
+        int d = 0;  // the next index, the first axis fastest
+        while (d < Dim && ++i[d] == b[d]) {
+          i[d] = a[d];
+          ++d;
+        }
+        if (d == Dim) return true;
+      }
+    }
+    // The index box [a, b) of the candidates in the closed box [lo, hi] [m].
+    void range(const Vec<Dim>& lo, const Vec<Dim>& hi, std::array<Index, Dim>& a,
+               std::array<Index, Dim>& b) const {
+      for (int d = 0; d < Dim; ++d) {
+        a[d] = first_from(d, lo[d], false);
+        b[d] = std::max(a[d], first_from(d, hi[d], true));
+      }
+    }
     // The first candidate along d whose coordinate is >= v (above: > v); count[d] if none.
     Index first_from(int d, double v, bool above) const {
       Index lo = 0, hi = count[d];
@@ -782,6 +814,80 @@ class Builder {
     });
     return count;
   }
+
+  // The bodies' particles as they will be made, for the conditions to check themselves against
+  // (Condition::validate) without any particle: a box body answers from index ranges, others
+  // by walking the candidates of the queried box.
+  template <int Dim>
+  struct BodiesLayout final : ParticleLayout<Dim> {
+    std::vector<Candidates<Dim>> candidate;  // per body
+    std::vector<const Region<Dim>*> region;  // per body
+    Index limit = 0;                         // copy_limit
+    std::vector<std::string>* skipped = nullptr;
+    std::string checking;  // the condition being validated, with its location
+
+    Index count_in_box(const Vec<Dim>& lo, const Vec<Dim>& hi) const override {
+      Index count = 0;
+      for (std::size_t bi = 0; bi < candidate.size(); ++bi) {
+        std::array<Index, Dim> a, b;
+        candidate[bi].range(lo, hi, a, b);
+        if (region[bi]->kind == Region<Dim>::box) {
+          std::array<Index, Dim> ra, rb;
+          candidate[bi].range(region[bi]->lo, region[bi]->hi, ra, rb);
+          Index n = 1;
+          for (int d = 0; d < Dim; ++d)
+            n *= std::max<Index>(0, std::min(b[d], rb[d]) - std::max(a[d], ra[d]));
+          count += n;
+          continue;
+        }
+        candidate[bi].for_each_in(a, b, *region[bi], [&](const Vec<Dim>&, const Vec<Dim>&) {
+          ++count;
+          return true;
+        });
+      }
+      return count;
+    }
+    void for_each_in_box(
+        const Vec<Dim>& lo, const Vec<Dim>& hi,
+        const std::function<void(const Vec<Dim>&, const Vec<Dim>&)>& f) const override {
+      for (std::size_t bi = 0; bi < candidate.size(); ++bi) {
+        std::array<Index, Dim> a, b;
+        candidate[bi].range(lo, hi, a, b);
+        candidate[bi].for_each_in(a, b, *region[bi], [&](const Vec<Dim>& x, const Vec<Dim>& l) {
+          f(x, l);
+          return true;
+        });
+      }
+    }
+    void bounds(Vec<Dim>& lo, Vec<Dim>& hi) const override {
+      lo.fill(INFINITY);
+      hi.fill(-INFINITY);
+      for (std::size_t bi = 0; bi < candidate.size(); ++bi) {
+        const Candidates<Dim>& c = candidate[bi];
+        std::array<Index, Dim> a, b;
+        c.range(region[bi]->lo, region[bi]->hi, a, b);  // every region lies in its lo, hi
+        if (region[bi]->kind == Region<Dim>::box) {
+          for (int d = 0; d < Dim; ++d)
+            if (a[d] < b[d]) {
+              lo[d] = std::min(lo[d], c.coordinate(d, a[d]));
+              hi[d] = std::max(hi[d], c.coordinate(d, b[d] - 1));
+            }
+          continue;
+        }
+        c.for_each_in(a, b, *region[bi], [&](const Vec<Dim>& x, const Vec<Dim>&) {
+          for (int d = 0; d < Dim; ++d) {
+            lo[d] = std::min(lo[d], x[d]);
+            hi[d] = std::max(hi[d], x[d]);
+          }
+          return true;
+        });
+      }
+    }
+    Index copy_limit() const override { return limit; }
+    void not_checked(const std::string& what) const override {
+      if (skipped) skipped->push_back(checking + ": " + what);
+    }
+  };
 
   // Body bi's initial velocity at x: finite, and the fastest so far noted (time step estimate).
   template <int Dim>
@@ -1028,7 +1134,7 @@ class Builder {
                            "rigid body '" + name + "' has the name of a condition: rename one");
       auto rigid = std::make_unique<RigidBody<Dim>>(body_field[bi], outline, body.held, velocity,
                                                     body.angular_velocity);
-      if (particles_made_) rigid->initialize(solver.grid.geometry, solver.particles);
+      if (options_.build) rigid->initialize(solver.grid.geometry, solver.particles);
       solver.conditions.push_back({name, std::move(rigid), -1});
       condition_where_.push_back(body.rigid_where);
     }
@@ -1071,9 +1177,12 @@ class Builder {
   // limit, then make the particles (unless this load only validates and the model is large).
   template <int Dim>
   void fill_particles(Solver<Dim>& solver, std::vector<MaterialSpec>& materials,
-                      const std::vector<BodySpec<Dim>>& bodies, Simulation& sim) {
+                      const std::vector<BodySpec<Dim>>& bodies, Simulation& sim,
+                      BodiesLayout<Dim>& layout) {
     const GridGeometry<Dim>& g = solver.grid.geometry;
-    std::vector<Candidates<Dim>> candidate(bodies.size());
+    std::vector<Candidates<Dim>>& candidate = layout.candidate;
+    candidate.resize(bodies.size());
+    for (const BodySpec<Dim>& body : bodies) layout.region.push_back(&body.region);
     std::vector<Index> material_count(materials.size(), 0);
     ModelSize size;
     size.dimension = Dim;
@@ -1093,6 +1202,11 @@ class Builder {
     }
     std::vector<std::uint8_t> body_field;
     const std::vector<std::string> fields = velocity_fields(bodies, body_field);
+    if (fields.size() > 1 || !fields[0].empty()) layout.velocity_field_names = fields;
+    // `check` copies at most check_memory's worth of positions and half-widths out of it
+    layout.limit = options_.build ? std::numeric_limits<Index>::max()
+                                  : static_cast<Index>(options_.check_memory / (16.0 * Dim));
+    layout.skipped = &not_checked_;
     size.nodes = g.node_count();
     if (solver.shape) {
       size.support_width = solver.shape->support_width();
@@ -1126,8 +1240,7 @@ class Builder {
               ": check grid.cell_size, the bodies' particles_per_cell and the laws' "
               "state_variables" +
               (capped ? ", or raise --max-memory" : ""));
-    particles_made_ = options_.build || needed <= std::min(options_.check_memory, limit / 2);
-    if (!particles_made_) {  // tsuchi check of a large model: the speeds, without particles
+    if (!options_.build) {  // tsuchi check: the speeds, without particles
       for (std::size_t bi = 0; bi < bodies.size(); ++bi) {
         const BodySpec<Dim>& body = bodies[bi];
         bool constant = true;
@@ -1138,10 +1251,6 @@ class Builder {
         });
       }
       for (MaterialSpec& m : materials) solver.materials.push_back({m.name, std::move(m.law)});
-      not_checked_.push_back("the model (" + format_bytes(sim.memory.total()) +
-                             ") was not built, so the conditions were read but not placed on "
-                             "it: their node and particle sets, and contradictions between "
-                             "them, are checked by `tsuchi run`");
       return;
     }
     struct Seed {
@@ -1160,7 +1269,6 @@ class Builder {
         per_material[body.material].push_back({x, half, v, static_cast<int>(bi)});
         return true;
       });
-      candidate[bi] = Candidates<Dim>();  // nothing more to hold
     }
     Particles<Dim>& P = solver.particles;
     P.resize(size.particles);
@@ -1216,8 +1324,8 @@ class Builder {
   }
 
   template <int Dim>
-  void read_conditions(MapReader& top, Solver<Dim>& solver, int stage = -1,
-                       const std::string& prefix = "") {
+  void read_conditions(MapReader& top, Solver<Dim>& solver, BodiesLayout<Dim>& layout,
+                       int stage = -1, const std::string& prefix = "") {
     const YAML::Node list = top.optional_node("conditions");
     YAML::Node resolved(YAML::NodeType::Sequence);
     if (list) {
@@ -1243,12 +1351,13 @@ class Builder {
         const ParameterSet params =
             plugin_parameters(*block, e.schema, Dim, "boundary condition '" + e.name + "'");
         auto condition = e.template condition_factory<Dim>()(params);
-        try {  // select node sets now, so that `tsuchi check` reports empty ones with a location
-          if (particles_made_) condition->initialize(solver.grid.geometry, solver.particles);
+        try {  // check it now, against the bodies, so that errors have a location
+          layout.checking = context + " (" + block->where().str() + ")";
+          condition->validate(solver.grid.geometry, layout);
         } catch (const InputError& error) {
           throw InputError(block->where(), context + ": " + error.what());
         }
-        solver.conditions.push_back({name, std::move(condition), stage});
+        solver.conditions.push_back({name, std::move(condition), stage, true});
         condition_where_.push_back(block->where());
         resolved.push_back(block->resolved());
       }
@@ -1280,7 +1389,8 @@ class Builder {
   }
 
   template <int Dim>
-  void read_stages(MapReader& top, Solver<Dim>& solver, std::vector<StageSettings>& stages) {
+  void read_stages(MapReader& top, Solver<Dim>& solver, BodiesLayout<Dim>& layout,
+                   std::vector<StageSettings>& stages) {
     const YAML::Node list = top.optional_node("stages");
     if (!list) return;
     if (!list.IsSequence() || list.size() == 0)
@@ -1303,7 +1413,7 @@ class Builder {
         stage.fail("energy_ratio",
                    "must be zero (off) or positive: the stage ends once the "
                    "kinetic energy is below this fraction of the strain energy");
-      read_conditions<Dim>(stage, solver, static_cast<int>(i), context + ".");
+      read_conditions<Dim>(stage, solver, layout, static_cast<int>(i), context + ".");
       stage.finish({"name", "duration", "min_duration", "energy_ratio", "conditions"});
       resolved.push_back(stage.resolved());
       stages.push_back(st);
@@ -1353,8 +1463,7 @@ class Builder {
   std::vector<SourceLocation> condition_where_;  // per condition of the solver: its block
   std::vector<Index> body_particles_;            // per body: its particles, counted
   SourceLocation grid_where_;                    // grid.cell_size
-  bool particles_made_ = true;  // false: a check of a model too large to build (not_checked)
-  std::vector<std::string> not_checked_;  // Simulation::not_checked
+  std::vector<std::string> not_checked_;         // Simulation::not_checked
   Registry& registry_;
   LoadOptions options_;
   double fastest_speed_ = 0.0;  // of the particles at load [m/s], and its body

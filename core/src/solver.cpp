@@ -117,7 +117,12 @@ void Solver<Dim>::initialize() {
   scratch_threads_ = omp_get_max_threads();
   scratch_.assign(static_cast<std::size_t>(scratch_threads_) * kLawChunk * kScratchPerPoint, 0.0);
 
-  for (auto& condition : conditions) condition->initialize(grid.geometry, particles);
+  const LayoutOfParticles<Dim> layout(particles);
+  for (ConditionEntry<Dim>& c : conditions) {
+    if (!c.validated) c->validate(grid.geometry, layout);
+    c.validated = true;
+    c->initialize(grid.geometry, particles);
+  }
   gather_contacts();
   move_rigid_bodies();  // their particles with the bodies' velocities, rotation included
   initialized_ = true;

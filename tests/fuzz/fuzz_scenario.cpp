@@ -1,8 +1,9 @@
 // libFuzzer target (issue 17): scenario text in, `tsuchi check`'s validation out. The plugin
-// registry is loaded once; nothing a scenario names is loaded (--no-scenario-plugins) and no
-// model over 16 MB is built. Every input must end in a parsed scenario or an InputError:
-// any other exception, a crash, a sanitizer report, a leak, a timeout or more memory than
-// -rss_limit_mb / -malloc_limit_mb allow is a finding. See docs/user-guide.md, "Fuzzing".
+// registry is loaded once; nothing a scenario names is loaded (--no-scenario-plugins), no
+// model is built and a condition copies at most 16 MB of particles to check itself. Every input
+// must end in a parsed scenario or an InputError: any other exception, a crash, a sanitizer report,
+// a leak, a timeout or more memory than -rss_limit_mb / -malloc_limit_mb allow is a finding. See
+// docs/user-guide.md, "Fuzzing".
 #include <cstddef>
 #include <cstdint>
 #include <cstdio>

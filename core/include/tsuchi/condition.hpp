@@ -12,8 +12,10 @@
 // Every kind records its values through reaction_names() / reactions(), may save and restore
 // the state it carries from step to step (restart), and forms global sums through the
 // view's Reducer (the sums that must be taken across ranks under MPI).
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -118,6 +120,87 @@ enum class ConditionKind { load, constraint, probe, contact, rigid_body };
 // "load", "constraint", "probe", "contact", "rigid_body"
 const char* to_string(ConditionKind kind);
 
+// Where the particles will be, before any is made: what a condition checks itself against when
+// the scenario is read, by `tsuchi check` (which never makes the particles) as by `tsuchi run`.
+// The loader answers from the bodies' regions and particle lattices (counts in a box per axis
+// without a walk where the body is a box); the solver, for conditions made by hand, from the
+// particles. Positions are the particles' initial ones, to the bit.
+template <int Dim>
+class ParticleLayout {
+ public:
+  virtual ~ParticleLayout() = default;
+  // As Particles::velocity_field_names: the name of each velocity field ("" where the bodies
+  // named none); one entry or none for a model with one field.
+  std::vector<std::string> velocity_field_names;
+  int field_count() const {
+    return velocity_field_names.size() > 1 ? static_cast<int>(velocity_field_names.size()) : 1;
+  }
+  // The number of particles whose initial position lies in the closed box [lo, hi] [m].
+  virtual Index count_in_box(const Vec<Dim>& lo, const Vec<Dim>& hi) const = 0;
+  // f(position, initial half-width) [m] for each of those particles, in no set order.
+  virtual void for_each_in_box(
+      const Vec<Dim>& lo, const Vec<Dim>& hi,
+      const std::function<void(const Vec<Dim>&, const Vec<Dim>&)>& f) const = 0;
+  // The smallest box holding every particle's initial position [m].
+  virtual void bounds(Vec<Dim>& lo, Vec<Dim>& hi) const = 0;
+  // How many particles a condition may copy out of the layout to check them (`tsuchi check`
+  // stays within bounded memory; `tsuchi run` has admitted the model's memory: no limit).
+  // Above it, a condition leaves that check out and says so with not_checked().
+  virtual Index copy_limit() const = 0;
+  virtual void not_checked(const std::string& what) const = 0;
+};
+
+// The layout of particles that exist (conditions made by hand, validated by Solver::initialize):
+// their reference positions and initial half-widths. Above a copy limit of none, nothing is
+// left unchecked.
+template <int Dim>
+class LayoutOfParticles final : public ParticleLayout<Dim> {
+ public:
+  explicit LayoutOfParticles(const Particles<Dim>& particles) : P_(particles) {
+    this->velocity_field_names = particles.velocity_field_names;
+  }
+  Index count_in_box(const Vec<Dim>& lo, const Vec<Dim>& hi) const override {
+    Index count = 0;
+    for (Index p = 0; p < P_.count; ++p) count += inside(p, lo, hi) ? 1 : 0;
+    return count;
+  }
+  void for_each_in_box(
+      const Vec<Dim>& lo, const Vec<Dim>& hi,
+      const std::function<void(const Vec<Dim>&, const Vec<Dim>&)>& f) const override {
+    Vec<Dim> x, half;
+    for (Index p = 0; p < P_.count; ++p) {
+      if (!inside(p, lo, hi)) continue;
+      for (int d = 0; d < Dim; ++d) {
+        x[d] = P_.reference_position[p * Dim + d];
+        half[d] = P_.initial_half_width[p * Dim + d];
+      }
+      f(x, half);
+    }
+  }
+  void bounds(Vec<Dim>& lo, Vec<Dim>& hi) const override {
+    lo.fill(INFINITY);
+    hi.fill(-INFINITY);
+    for (Index p = 0; p < P_.count; ++p)
+      for (int d = 0; d < Dim; ++d) {
+        lo[d] = std::min(lo[d], P_.reference_position[p * Dim + d]);
+        hi[d] = std::max(hi[d], P_.reference_position[p * Dim + d]);
+      }
+  }
+  Index copy_limit() const override { return P_.count; }
+  void not_checked(const std::string&) const override {}
+
+ private:
+  bool inside(Index p, const Vec<Dim>& lo, const Vec<Dim>& hi) const {
+    bool in = true;
+    for (int d = 0; d < Dim; ++d) {
+      const double x = P_.reference_position[p * Dim + d];
+      in = in && x >= lo[d] && x <= hi[d];
+    }
+    return in;
+  }
+  const Particles<Dim>& P_;
+};
+
 // What every kind of condition has: set-up, stages, particle renumbering, its recorded values
 // and its state for a restart.
 template <int Dim>
@@ -125,7 +208,16 @@ class Condition {
  public:
   virtual ~Condition() = default;
   virtual ConditionKind kind() const = 0;
-  // Called once before the first step (select node sets, check they are not empty).
+  // Called once when the scenario is read, by `tsuchi check` too, before any particle exists:
+  // check the set-up against the grid and the layout (a node set or a box that holds nothing,
+  // a field no body names), throwing InputError, and select what depends on the grid alone
+  // (node sets), so that contradicting prescriptions are found (emit_fixed). A condition made
+  // by hand is validated by Solver::initialize, against the particles.
+  virtual void validate(const GridGeometry<Dim>& grid, const ParticleLayout<Dim>& layout) {
+    (void)grid;
+    (void)layout;
+  }
+  // Called once before the first step, after validate, on the particles: select particle sets.
   virtual void initialize(const GridGeometry<Dim>& grid, const Particles<Dim>& particles) {
     (void)grid;
     (void)particles;
@@ -225,7 +317,7 @@ class Constraint : public Condition<Dim> {
   // Once per step, after P2G: add this step's rows.
   virtual void emit(const ConstraintView<Dim>& view, ConstraintRows<Dim>& rows) = 0;
   // Optional: the prescribed components it emits in every step whatever the state (node sets
-  // chosen in initialize), so that loading the scenario (and `tsuchi check`) finds two
+  // chosen in validate), so that loading the scenario (and `tsuchi check`) finds two
   // conditions that contradict each other before anything runs.
   virtual void emit_fixed(const GridGeometry<Dim>& grid, ConstraintRows<Dim>& rows) const {
     (void)grid;

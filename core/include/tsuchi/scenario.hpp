@@ -105,15 +105,16 @@ inline constexpr double kCheckMemory = 1e9;  // [bytes]
 
 struct LoadOptions {
   bool scenario_plugins = true;
-  // false (tsuchi check): validate without building the model. The particles are made only
-  // where the model's estimated memory is below check_memory (so that the conditions can be
-  // placed on them); above it the conditions' node and particle sets are left to `run`
-  // (Simulation::not_checked says so).
+  // false (tsuchi check): validate without building the model. No particle, grid or solver
+  // array is made: the memory is estimated from the particle counts, and the conditions check
+  // themselves against the bodies' layout (Condition::validate).
   bool build = true;
   // The most memory the model may need [bytes]; 0: what the machine has free. A model
   // estimated above it is refused before any of it is built.
   double max_memory = 0.0;
-  // build false: the largest model whose particles are made to place the conditions [bytes].
+  // build false: the most memory a condition's check may fill with copies of particle
+  // positions and half-widths (a traction's one-layer check) [bytes]; above it that check is
+  // left to `run` (Simulation::not_checked says so).
   double check_memory = kCheckMemory;
 };
 

@@ -48,6 +48,7 @@ struct ConditionEntry {
   std::string name;
   std::unique_ptr<Condition<Dim>> condition;
   int stage = -1;
+  bool validated = false;  // Condition::validate was called (by the scenario reader)
   Condition<Dim>* operator->() const { return condition.get(); }
   Condition<Dim>& operator*() const { return *condition; }
 };

@@ -74,13 +74,10 @@ class RigidWall final : public Constraint<Dim> {
 
     read_velocity(p);
   }
-  void initialize(const GridGeometry<Dim>& grid, const Particles<Dim>& particles) override {
-    tag_pending_ = true;
-    touched_.clear();
-    if (front_only_) front_mass_.assign(grid.node_count(), 0.0);
+  void validate(const GridGeometry<Dim>& grid, const ParticleLayout<Dim>& layout) override {
     field_ = -1;
     if (!field_name_.empty()) {
-      const auto& names = particles.velocity_field_names;
+      const auto& names = layout.velocity_field_names;
       const auto it = std::find(names.begin(), names.end(), field_name_);
       if (it == names.end()) {
         std::string named;
@@ -93,7 +90,7 @@ class RigidWall final : public Constraint<Dim> {
                          "`, and the others another field");
       }
       // with one field for all bodies (they all name this one) the wall acts on every field
-      field_ = particles.field_count() > 1 ? static_cast<int>(it - names.begin()) : -1;
+      field_ = layout.field_count() > 1 ? static_cast<int>(it - names.begin()) : -1;
     }
     // The wall must meet the grid (a wall outside it would silently do nothing).
     bool meets = true;
@@ -107,6 +104,11 @@ class RigidWall final : public Constraint<Dim> {
       throw InputError("the rigid wall at corner " + format(corner_) +
                        " lies outside the grid; check corner and edge against grid.origin "
                        "and grid.extent");
+  }
+  void initialize(const GridGeometry<Dim>& grid, const Particles<Dim>&) override {
+    tag_pending_ = true;
+    touched_.clear();
+    if (front_only_) front_mass_.assign(grid.node_count(), 0.0);
   }
 
   void emit(const ConstraintView<Dim>& view, ConstraintRows<Dim>& rows) override {

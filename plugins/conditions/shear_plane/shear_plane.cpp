@@ -56,7 +56,7 @@ class ShearPlane final : public Probe<Dim> {
     if (!(x_max_ > x_min_)) p.fail("x_max", "must exceed x_min");
   }
 
-  void initialize(const GridGeometry<Dim>& grid, const Particles<Dim>& P) override {
+  void validate(const GridGeometry<Dim>& grid, const ParticleLayout<Dim>& layout) override {
     // cells of the grid's size at the plane and at the top (they differ on a graded grid)
     const int plane_cell = grid.cell_of(1, plane_y_);
     if (plane_cell < 0)
@@ -65,15 +65,16 @@ class ShearPlane final : public Probe<Dim> {
     h_ = grid.cell_width(1, plane_cell);  // on a node: the finer of the cells either side
     if (plane_cell > 0 && std::fabs(grid.node_coordinate(1, plane_cell) - plane_y_) < 1e-9 * h_)
       h_ = std::min(h_, grid.cell_width(1, plane_cell - 1));
-    top_ = -INFINITY;
-    for (Index q = 0; q < P.count; ++q) top_ = std::max(top_, P.reference_position[q * Dim + 1]);
+    Vec<Dim> lo, hi;
+    layout.bounds(lo, hi);
+    top_ = hi[1];
     top_cell_ = grid.cell_width(1, std::max(0, grid.cell_of(1, top_)));
-    bool below = false, above = false;
-    for (Index q = 0; q < P.count; ++q) {
-      const double y = P.reference_position[q * Dim + 1];
-      below = below || y < plane_y_ - half_band();
-      above = above || y > plane_y_ + half_band();
-    }
+    // soil strictly below plane_y - half band and strictly above plane_y + half band
+    Vec<Dim> below_hi = hi, above_lo = lo;
+    below_hi[1] = std::nextafter(plane_y_ - half_band(), -INFINITY);
+    above_lo[1] = std::nextafter(plane_y_ + half_band(), INFINITY);
+    const bool below = below_hi[1] >= lo[1] && layout.count_in_box(lo, below_hi) > 0;
+    const bool above = above_lo[1] <= hi[1] && layout.count_in_box(above_lo, hi) > 0;
     if (!below || !above)
       throw InputError("the shear plane at y = " + std::to_string(plane_y_) +
                        " m must have soil above and below it");

@@ -20,10 +20,13 @@ using namespace tsuchi;
 template <int Dim>
 class Traction final : public Load<Dim> {
  public:
-  explicit Traction(const ParameterSet& p)
-      : box_min_(p.real_list("box_min")),
-        box_max_(p.real_list("box_max")),
-        ramp_(p.real("ramp_time")) {
+  explicit Traction(const ParameterSet& p) : ramp_(p.real("ramp_time")) {
+    const auto& lo = p.real_list("box_min");
+    const auto& hi = p.real_list("box_max");
+    for (int d = 0; d < Dim; ++d) {
+      box_min_[d] = lo[d];
+      box_max_[d] = hi[d];
+    }
     const auto& t = p.real_list("traction");
     for (int d = 0; d < Dim; ++d) traction_[d] = t[d];
     const std::string& s = p.string("surface");
@@ -32,6 +35,25 @@ class Traction final : public Load<Dim> {
     if (normal_axis_ >= Dim) p.fail("surface", "'" + s + "' does not exist in 2-D");
     for (int d = 0; d < Dim; ++d)
       if (box_max_[d] < box_min_[d]) p.fail("box_max", "must not be below box_min");
+  }
+
+  void validate(const GridGeometry<Dim>&, const ParticleLayout<Dim>& layout) override {
+    const Index count = layout.count_in_box(box_min_, box_max_);
+    if (count == 0)
+      throw InputError(
+          "the traction condition's box holds no particle: put it around the "
+          "particles of the loaded surface");
+    if (count > layout.copy_limit()) {
+      layout.not_checked("the traction condition's box holds " + std::to_string(count) +
+                         " particles, too many to check here that they form one layer");
+      return;
+    }
+    std::vector<Footprint> loaded;
+    loaded.reserve(count);
+    layout.for_each_in_box(box_min_, box_max_, [&](const Vec<Dim>& x, const Vec<Dim>& half) {
+      loaded.push_back({x, half});
+    });
+    check_one_layer(loaded);
   }
 
   void initialize(const GridGeometry<Dim>&, const Particles<Dim>& particles) override {
@@ -44,41 +66,35 @@ class Traction final : public Load<Dim> {
       }
       if (inside) loaded_.push_back(q);
     }
-    if (loaded_.empty())
-      throw InputError(
-          "the traction condition's box holds no particle: put it around the "
-          "particles of the loaded surface");
-    check_one_layer(particles);
   }
 
+  // A loaded particle: its position and half-widths [m].
+  struct Footprint {
+    Vec<Dim> x, half;
+  };
   // Every loaded particle carries t A_p: two of them one behind the other along the normal
   // (their faces across it overlapping) would load the surface twice. A sweep along the first
   // axis across the normal, in order of position, compares each particle with those whose
   // footprints can reach it.
-  void check_one_layer(const Particles<Dim>& P) const {
-    const double* l = P.current_half_width().data();
+  void check_one_layer(std::vector<Footprint>& loaded) const {
     const int a = normal_axis_ == 0 ? 1 : 0;  // the sweep's axis
-    std::vector<Index> order(loaded_);
-    std::sort(order.begin(), order.end(),
-              [&](Index p, Index q) { return P.position[p * Dim + a] < P.position[q * Dim + a]; });
+    std::sort(loaded.begin(), loaded.end(),
+              [&](const Footprint& p, const Footprint& q) { return p.x[a] < q.x[a]; });
     double widest = 0.0;
-    for (const Index q : order) widest = std::max(widest, l[q * Dim + a]);
-    for (std::size_t i = 0; i < order.size(); ++i) {
-      const Index p = order[i];
-      for (std::size_t j = i + 1; j < order.size(); ++j) {
-        const Index q = order[j];
-        const double gap = P.position[q * Dim + a] - P.position[p * Dim + a];
-        if (gap >= l[p * Dim + a] + widest) break;
+    for (const Footprint& q : loaded) widest = std::max(widest, q.half[a]);
+    for (std::size_t i = 0; i < loaded.size(); ++i) {
+      const Footprint& p = loaded[i];
+      for (std::size_t j = i + 1; j < loaded.size(); ++j) {
+        const Footprint& q = loaded[j];
+        if (q.x[a] - p.x[a] >= p.half[a] + widest) break;
         bool overlap = true;  // footprints overlap by more than a thousandth of a particle
         for (int d = 0; d < Dim && overlap; ++d)
           if (d != normal_axis_)
-            overlap = std::fabs(P.position[q * Dim + d] - P.position[p * Dim + d]) <
-                      (l[p * Dim + d] + l[q * Dim + d]) * (1.0 - 1e-3);
+            overlap = std::fabs(q.x[d] - p.x[d]) < (p.half[d] + q.half[d]) * (1.0 - 1e-3);
         if (!overlap) continue;
-        auto at = [&](Index r) {
+        auto at = [](const Footprint& r) {
           std::string s = "(";
-          for (int d = 0; d < Dim; ++d)
-            s += (d ? ", " : "") + std::to_string(P.position[r * Dim + d]);
+          for (int d = 0; d < Dim; ++d) s += (d ? ", " : "") + std::to_string(r.x[d]);
           return s + ")";
         };
         throw InputError("the traction condition's box holds particles one behind the other, at " +
@@ -143,7 +159,7 @@ class Traction final : public Load<Dim> {
   const double* reactions() const override { return reaction_.data(); }
 
  private:
-  std::vector<double> box_min_, box_max_;
+  Vec<Dim> box_min_{}, box_max_{};
   double ramp_;
   std::array<double, Dim> traction_{};
   int normal_axis_ = 1;

@@ -30,7 +30,7 @@ class VelocityCondition final : public Constraint<Dim> {
                        "velocity condition: give at least one of velocity_x, velocity_y" +
                            std::string(Dim == 3 ? ", velocity_z" : "") + " [m/s]");
   }
-  void initialize(const GridGeometry<Dim>& grid, const Particles<Dim>&) override {
+  void validate(const GridGeometry<Dim>& grid, const ParticleLayout<Dim>&) override {
     nodes_ = select_nodes(grid, selection_);
     if (nodes_.empty())
       throw InputError("the velocity condition's " + selection_.description +
