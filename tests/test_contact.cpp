@@ -9,6 +9,9 @@
 //  - A rigid body spun at a held rate, in 2-D and 3-D: after 0.25 s its particles are where
 //    the rotation by the rate times the time puts them (1e-9 m), and the body's recorded
 //    rotation is that angle.
+//  - A rigid body driven by velocity, displacement and rotation tables (2-D, 3-D): where the
+//    tables put it at every step, to 1e-12; a free one under a force and moment at its
+//    centroid: the box's mass and inertia, and the exact symplectic-Euler motion.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -17,6 +20,7 @@
 
 #include "body_sums.hpp"
 #include "support.hpp"
+#include "tsuchi/time_table.hpp"
 
 namespace {
 
@@ -122,23 +126,21 @@ TEST(RigidBody, FreeRigidDiskCollidingWithAnElasticOneKeepsMomentum) {
   EXPECT_GT(spin, 0.0);  // friction turned it
 }
 
-// A rigid square spun about its centre at a held rate, an elastic block far from it.
+// A rigid square (cube) with an elastic block far from it, no gravity, a fixed step: the
+// scenario text with the square's `rigid:` block given.
 template <int Dim>
-void spin(double rate) {
-  std::string text = Dim == 2 ? R"(tsuchi: 1
+std::string lone_square(const std::string& rigid, double duration) {
+  const std::string text = Dim == 2 ? R"(tsuchi: 1
 grid: {origin: [0, 0], extent: [1, 1], cell_size: 0.05}
 materials:
   - {name: soil, law: linear_elastic, density: 1000, youngs_modulus: 1.0e4, poisson_ratio: 0.3}
   - {name: steel, law: linear_elastic, density: 1000, youngs_modulus: 1.0e4, poisson_ratio: 0.3}
 bodies:
-  - {name: block, material: soil, box: {min: [0.8, 0.8], max: [0.9, 0.9]}}
-  - name: square
-    material: steel
-    box: {min: [0.3, 0.3], max: [0.5, 0.5]}
-    rigid: {hold: [x, y, rotation], angular_velocity: RATE}
-time: {duration: 0.25}
+  - {name: block, material: soil, box: {min: [0.85, 0.85], max: [0.95, 0.95]}}
+  - {name: square, material: steel, box: {min: [0.3, 0.3], max: [0.5, 0.5]}, rigid: RIGID}
+time: {duration: DURATION, dt: 1.0e-3}
 )"
-                              : R"(tsuchi: 1
+                                    : R"(tsuchi: 1
 dimension: 3
 grid: {origin: [0, 0, 0], extent: [1, 1, 1], cell_size: 0.1}
 materials:
@@ -146,13 +148,20 @@ materials:
   - {name: steel, law: linear_elastic, density: 1000, youngs_modulus: 1.0e4, poisson_ratio: 0.3}
 bodies:
   - {name: block, material: soil, box: {min: [0.8, 0.8, 0.8], max: [0.9, 0.9, 0.9]}}
-  - name: square
-    material: steel
-    box: {min: [0.3, 0.3, 0.3], max: [0.5, 0.5, 0.5]}
-    rigid: {hold: [x, y, z, rotation_x, rotation_y, rotation_z], angular_velocity: [0, 0, RATE]}
-time: {duration: 0.25}
+  - {name: square, material: steel, box: {min: [0.3, 0.3, 0.3], max: [0.5, 0.5, 0.5]}, rigid: RIGID}
+time: {duration: DURATION, dt: 1.0e-3}
 )";
-  text = test::replace(text, "RATE", std::to_string(rate));
+  return test::replace(test::replace(text, "RIGID", rigid), "DURATION", std::to_string(duration));
+}
+
+// A rigid square spun about its centre at a held rate, an elastic block far from it.
+template <int Dim>
+void spin(double rate) {
+  const std::string text = lone_square<Dim>(
+      Dim == 2 ? "{hold: [x, y, rotation], angular_velocity: " + std::to_string(rate) + "}"
+               : "{hold: [x, y, z, rotation_x, rotation_y, rotation_z], angular_velocity: [0, 0, " +
+                     std::to_string(rate) + "]}",
+      0.25);
   Registry registry;
   auto sim = test::load(YAML::Load(text), "spin.yaml", registry);
   auto& solver = test::as<Dim>(*sim).solver;
@@ -179,6 +188,109 @@ time: {duration: 0.25}
 TEST(RigidBody, SpunBodyStaysRigidAndTurnsByRateTimesTime) {
   spin<2>(2.0);
   spin<3>(2.0);
+}
+
+// Issue 18: a rigid body driven by tables. Over 0.3 s (past the tables' end) the centroid is
+// where the tables' displacement puts it at every step, x by a displacement table, y by the
+// integral of a velocity table, the rotation by its angle table (2-D) or the integral of an
+// angular-velocity table about z (3-D), to 1e-12; its particles turn with it (1e-12 m).
+template <int Dim>
+void driven_by_tables() {
+  const std::string rotation =
+      Dim == 2 ? "rotation: [0, 0.3, 0.2]" : "angular_velocity_z: [1, 4, -2]";
+  const std::string rigid =
+      "{table: {time: [0, 0.1, 0.2], displacement_x: [0, 0.02, -0.01], "
+      "velocity_y: [0.1, -0.2, 0.3], " +
+      rotation + "}}";
+  Registry registry;
+  auto sim = test::load(YAML::Load(lone_square<Dim>(rigid, 0.3)), "driven.yaml", registry);
+  auto& solver = test::as<Dim>(*sim).solver;
+  const auto* square = test::condition_named(solver, "square");
+  ASSERT_NE(square, nullptr);
+  const TimeTable ux({0, 0.1, 0.2}, {0, 0.02, -0.01}), vy({0, 0.1, 0.2}, {0.1, -0.2, 0.3});
+  const TimeTable turn =
+      Dim == 2 ? TimeTable({0, 0.1, 0.2}, {0, 0.3, 0.2}) : TimeTable({0, 0.1, 0.2}, {1, 4, -2});
+  double worst = 0.0, worst_particle = 0.0;
+  int steps = 0;
+  test::as<Dim>(*sim).run(test::quiet_run(), [&](const Solver<Dim>& sv) {
+    const double t = sv.time;
+    const double* v = square->reactions();
+    const double angle = Dim == 2 ? turn.value(t) : turn.integral(t);
+    const double* at = v + Dim + (Dim == 2 ? 1 : 3);  // position, then rotation
+    worst = std::max({worst, std::fabs(at[0] - (0.4 + ux.value(t))),
+                      std::fabs(at[1] - (0.4 + vy.integral(t))),
+                      std::fabs(at[Dim + (Dim == 2 ? 0 : 2)] - angle)});
+    const double c = std::cos(angle), sn = std::sin(angle);
+    const auto& P = sv.particles;
+    for (Index p = 0; p < P.count; ++p) {
+      if (P.reference_position[p * Dim] > 0.6) continue;  // the block
+      const double rx = P.reference_position[p * Dim] - 0.4;
+      const double ry = P.reference_position[p * Dim + 1] - 0.4;
+      worst_particle =
+          std::max({worst_particle, std::fabs(P.position[p * Dim] - (at[0] + c * rx - sn * ry)),
+                    std::fabs(P.position[p * Dim + 1] - (at[1] + sn * rx + c * ry))});
+    }
+    ++steps;
+  });
+  std::printf("%d-D driven: %d steps; centroid and rotation off by %.2e, particles by %.2e m\n",
+              Dim, steps, worst, worst_particle);
+  EXPECT_GE(steps, 299);
+  EXPECT_LT(worst, 1e-12);
+  EXPECT_LT(worst_particle, 1e-12);
+}
+
+TEST(RigidBody, DrivenBodyIsWhereItsTablesPutIt) {
+  driven_by_tables<2>();
+  driven_by_tables<3>();
+}
+
+// Issue 18: a free rigid square (cube) under a force and a moment at its centroid, nothing
+// else on it. Its inertia from its particles is the box's, m (a^2 + b^2) / 12 (m a^2 / 6 for
+// the cube); symplectic Euler at a fixed step gives x_n = x_0 + (F / m) dt^2 n (n + 1) / 2 and
+// the angle (M / I) dt^2 n (n + 1) / 2 exactly, checked to 1e-12 of the travel. Ramped over
+// 0.1 s (half-cosine, midpoint in each step), the velocity at 0.2 s is (F / m)(t - T / 2) to
+// 1e-6 of it.
+template <int Dim>
+void pushed_and_turned() {
+  const std::string force = Dim == 2 ? "[4, -2]" : "[4, -2, 1]";
+  const std::string moment = Dim == 2 ? "0.5" : "[0, 0, 0.5]";
+  const double side = 0.2, m = 1000.0 * std::pow(side, Dim);
+  const double I = Dim == 2 ? m * 2.0 * side * side / 12.0 : m * side * side / 6.0;
+  const double F[3] = {4.0, -2.0, 1.0}, M = 0.5, dt = 1e-3;
+  for (const double ramp : {0.0, 0.1}) {
+    const std::string rigid =
+        "{force: " + force + ", moment: " + moment + ", ramp_time: " + std::to_string(ramp) + "}";
+    Registry registry;
+    auto sim = test::load(YAML::Load(lone_square<Dim>(rigid, 0.2)), "pushed.yaml", registry);
+    auto& solver = test::as<Dim>(*sim).solver;
+    const auto* square =
+        static_cast<const RigidBody<Dim>*>(test::condition_named(solver, "square"));
+    ASSERT_NE(square, nullptr);
+    test::as<Dim>(*sim).run(test::quiet_run());
+    EXPECT_NEAR(square->mass(), m, 1e-12 * m);
+    const double n = std::round(solver.time / dt), t = solver.time;
+    const double* at = square->reactions() + Dim + (Dim == 2 ? 1 : 3);
+    if (ramp == 0.0) {
+      const double travel = dt * dt * n * (n + 1.0) / 2.0;
+      for (int d = 0; d < Dim; ++d)
+        EXPECT_NEAR(at[d], 0.4 + F[d] / m * travel, 1e-12 * std::fabs(F[d] / m * travel)) << d;
+      EXPECT_NEAR(at[Dim + (Dim == 2 ? 0 : 2)], M / I * travel, 1e-12 * (M / I * travel));
+      std::printf("%d-D pushed: %g steps, x %.15f (%.15f), angle %.15f (%.15f)\n", Dim, n, at[0],
+                  0.4 + F[0] / m * travel, at[Dim + (Dim == 2 ? 0 : 2)], M / I * travel);
+    } else {
+      for (int d = 0; d < Dim; ++d) {
+        const double v = F[d] / m * (t - ramp / 2.0);
+        EXPECT_NEAR(square->velocity()[d], v, 1e-6 * std::fabs(v)) << d;
+      }
+      const double w = M / I * (t - ramp / 2.0);
+      EXPECT_NEAR(square->angular_velocity()[Dim == 2 ? 0 : 2], w, 1e-6 * w);
+    }
+  }
+}
+
+TEST(RigidBody, FreeBodyAcceleratesByTheForceAndMomentAppliedToIt) {
+  pushed_and_turned<2>();
+  pushed_and_turned<3>();
 }
 
 }  // namespace

@@ -314,7 +314,28 @@ void RigidBody<Dim>::world_inertia(double (&I)[3][3]) const {
 }
 
 template <int Dim>
-void RigidBody<Dim>::begin_step(const Grid<Dim>& grid, double dt) {
+void RigidBody<Dim>::drive(int dof, TimeTable table, bool displacement) {
+  drive_[dof] = {std::move(table), displacement};
+  held_[dof] = true;
+  const Drive& d = drive_[dof];
+  // the rate at t = 0: a velocity table's first value, a displacement table's first slope
+  const double start = displacement ? d.table.slope_after(0.0) : d.table.value(0.0);
+  if (dof < Dim)
+    velocity_[dof] = start;
+  else
+    angular_velocity_[dof - Dim] = start;
+}
+
+template <int Dim>
+void RigidBody<Dim>::apply(const Vec<Dim>& force, const std::array<double, kRotations>& moment,
+                           double ramp_time) {
+  applied_force_ = force;
+  applied_moment_ = moment;
+  ramp_time_ = ramp_time;
+}
+
+template <int Dim>
+void RigidBody<Dim>::begin_step(const Grid<Dim>& grid, double time, double dt) {
   // the loads' share of each node's external force: (m_body / m) (f - sum_f f_f^int)
   double force[Dim] = {}, moment[3] = {};
   const Index nodes = grid.node_count();
@@ -334,6 +355,12 @@ void RigidBody<Dim>::begin_step(const Grid<Dim>& grid, double dt) {
     cross(r, f, rf);
     for (int k = 0; k < 3; ++k) moment[k] += rf[k];
   }
+  const double factor = half_cosine_ramp(time + 0.5 * dt, ramp_time_);
+  for (int d = 0; d < Dim; ++d) force[d] += factor * applied_force_[d];
+  if constexpr (Dim == 2)
+    moment[2] += factor * applied_moment_[0];
+  else
+    for (int k = 0; k < 3; ++k) moment[k] += factor * applied_moment_[k];
   for (int d = 0; d < Dim; ++d)
     if (!held_[d]) velocity_[d] += dt * force[d] / mass_;
   double dw[3] = {};
@@ -349,6 +376,15 @@ void RigidBody<Dim>::begin_step(const Grid<Dim>& grid, double dt) {
     for (int i = 0; i < 3; ++i) rhs[i] = dt * (moment[i] - gyro[i]);
     solve_free(I, rhs, dw);
     for (int k = 0; k < 3; ++k) angular_velocity_[k] += dw[k];
+  }
+  // driven: the table's displacement over the step, as a velocity
+  for (int k = 0; k < Dim + kRotations; ++k) {
+    if (drive_[k].table.empty()) continue;
+    const double rate = (drive_[k].at(time + dt) - drive_[k].at(time)) / dt;
+    if (k < Dim)
+      velocity_[k] = rate;
+    else
+      angular_velocity_[k - Dim] = rate;
   }
   for (int d = 0; d < Dim; ++d) impulse_[d] = 0.0;
   for (double& a : angular_impulse_) a = 0.0;

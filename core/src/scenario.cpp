@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "tsuchi/expression.hpp"
+#include "tsuchi/time_table.hpp"
 #include "yaml_reader.hpp"
 
 namespace tsuchi {
@@ -91,6 +92,13 @@ struct BodySpec {
   std::array<bool, Dim == 2 ? 3 : 6> held{};
   std::array<double, Dim == 2 ? 1 : 3> angular_velocity{};
   SourceLocation rigid_where;
+  // rigid.table: per degree of freedom, a velocity or displacement table (empty: none)
+  std::array<TimeTable, Dim == 2 ? 3 : 6> drive;
+  std::array<bool, Dim == 2 ? 3 : 6> drive_displacement{};
+  // rigid.force, rigid.moment, rigid.ramp_time: applied at the centroid
+  Vec<Dim> applied_force{};
+  std::array<double, Dim == 2 ? 1 : 3> applied_moment{};
+  double ramp_time = 0.0;
 };
 
 // An entry of the scenario's `contact` list: two bodies (indices) and their friction.
@@ -949,12 +957,83 @@ class Builder {
                                                   ".velocity: a rigid body's velocity is one "
                                                   "vector (numbers, not expressions of x, y, z); "
                                                   "give its rotation as rigid.angular_velocity");
+    if (r.has("table")) read_rigid_table<Dim>(r, body);
+    if (r.has("force")) {
+      const std::vector<double> f = r.reals("force", Dim);
+      for (int d = 0; d < Dim; ++d) body.applied_force[d] = f[d];
+    }
+    if (r.has("moment")) {
+      const std::vector<double> m =
+          Dim == 2 ? std::vector<double>{r.real("moment")} : r.reals("moment", 3);
+      for (int k = 0; k < rotations; ++k) body.applied_moment[k] = m[k];
+    }
+    body.ramp_time = r.real("ramp_time", 0.0);
+    if (!(body.ramp_time >= 0.0)) r.fail("ramp_time", "must be zero (at once) or positive [s]");
     if (body.geostatic)
       b.fail("initial_stress", "a rigid body carries no stress: remove initial_stress");
     if (body.velocity_field.empty()) body.velocity_field = body.name;
-    r.finish({"hold", "angular_velocity"});
+    r.finish({"hold", "angular_velocity", "table", "force", "moment", "ramp_time"});
     b.resolved()["rigid"] = r.resolved();
     b.resolved()["velocity_field"] = body.velocity_field;
+  }
+
+  // rigid.table: `time` [s] and, per degree of freedom it drives, its velocity (velocity_x ...,
+  // angular_velocity(_x ...)) or its displacement from the start (displacement_x ..., rotation
+  // (_x ...)) at those times [m/s, rad/s; m, rad]. A driven degree of freedom is held.
+  template <int Dim>
+  void read_rigid_table(MapReader& r, BodySpec<Dim>& body) {
+    MapReader t(r.node("table"), file_, r.context() + ".table");
+    const std::vector<double> time = t.reals("time", 0);
+    const std::string wrong = TimeTable::check_times(time);
+    if (!wrong.empty()) t.fail("time", wrong);
+    std::vector<std::string> velocity_keys, displacement_keys;
+    for (int d = 0; d < Dim; ++d) {
+      velocity_keys.push_back(std::string("velocity_") + "xyz"[d]);
+      displacement_keys.push_back(std::string("displacement_") + "xyz"[d]);
+    }
+    if (Dim == 2) {
+      velocity_keys.push_back("angular_velocity");
+      displacement_keys.push_back("rotation");
+    } else {
+      for (const char* a : {"_x", "_y", "_z"}) {
+        velocity_keys.push_back(std::string("angular_velocity") + a);
+        displacement_keys.push_back(std::string("rotation") + a);
+      }
+    }
+    std::vector<std::string> known = {"time"};
+    bool any = false;
+    for (std::size_t k = 0; k < velocity_keys.size(); ++k) {
+      known.push_back(velocity_keys[k]);
+      known.push_back(displacement_keys[k]);
+      const bool by_velocity = t.has(velocity_keys[k]),
+                 by_displacement = t.has(displacement_keys[k]);
+      if (by_velocity && by_displacement)
+        t.fail(displacement_keys[k],
+               "give either " + velocity_keys[k] + " or " + displacement_keys[k] + ", not both");
+      if (!by_velocity && !by_displacement) continue;
+      any = true;
+      const std::string& key = by_velocity ? velocity_keys[k] : displacement_keys[k];
+      const std::vector<double> value = t.reals(key, 0);
+      if (value.size() != time.size())
+        t.fail(key, "needs one value per entry of time (" + std::to_string(time.size()) + ")");
+      body.drive[k] = TimeTable(time, value);
+      body.drive_displacement[k] = by_displacement;
+      if (by_displacement && body.drive[k].value(0.0) != 0.0)
+        t.fail(key, "the displacement at t = 0 must be 0: the body starts where its region is");
+      const int d = static_cast<int>(k);
+      const bool moving =
+          d < Dim ? body.velocity[d](0.0, 0.0, 0.0) != 0.0 : body.angular_velocity[d - Dim] != 0.0;
+      if (moving)
+        t.fail(key, std::string("drives a degree of freedom that the body's ") +
+                        (d < Dim ? "velocity" : "rigid.angular_velocity") +
+                        " also sets; give its motion in one place");
+    }
+    t.finish(known);
+    if (!any)
+      t.fail("time",
+             "the table drives no degree of freedom: add velocity_x, displacement_x, "
+             "... (one value per time)");
+    r.resolved()["table"] = t.resolved();
   }
 
   // The scenario's `contact` list: pairs of bodies in frictional contact (docs/theory.md,
@@ -1134,6 +1213,10 @@ class Builder {
                            "rigid body '" + name + "' has the name of a condition: rename one");
       auto rigid = std::make_unique<RigidBody<Dim>>(body_field[bi], outline, body.held, velocity,
                                                     body.angular_velocity);
+      for (std::size_t k = 0; k < body.drive.size(); ++k)
+        if (!body.drive[k].empty())
+          rigid->drive(static_cast<int>(k), body.drive[k], body.drive_displacement[k]);
+      rigid->apply(body.applied_force, body.applied_moment, body.ramp_time);
       if (options_.build) rigid->initialize(solver.grid.geometry, solver.particles);
       solver.conditions.push_back({name, std::move(rigid), -1});
       condition_where_.push_back(body.rigid_where);

@@ -338,7 +338,7 @@ void Solver<Dim>::resolve_velocity_fields(double dt) {
   if (contacts_.empty() && rigid_bodies_.empty()) return;
   if (dt > 0.0) {
     for (FieldContact<Dim>* c : contacts_) c->begin_step();
-    for (RigidBody<Dim>* r : rigid_bodies_) r->begin_step(grid, dt);  // loads: V*, omega*
+    for (RigidBody<Dim>* r : rigid_bodies_) r->begin_step(grid, time, dt);  // loads: V*, omega*
   }
   impose_rigid_motion();
   for (const NodeId n : contact_nodes_) resolve_node_contacts(n, dt);  // in node order

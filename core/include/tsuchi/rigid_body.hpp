@@ -6,13 +6,16 @@
 // meets another, the contact acts on the other alone (the rigid body's velocity is not changed
 // there), with the normal of the body's exact outline, and its impulses, with the loads' nodal
 // forces on the body's field, drive the body's free degrees of freedom. A held degree of
-// freedom keeps its initial velocity (a body driven at a constant velocity or rate).
+// freedom keeps its initial velocity (a body driven at a constant velocity or rate), or follows
+// a table of velocity or displacement in time; a free one answers to the contacts, the loads
+// and a force and moment applied at the centroid.
 // The body is a condition of kind `rigid_body`, so that reactions.csv records it.
 #include <array>
 #include <string>
 #include <vector>
 
 #include "tsuchi/condition.hpp"
+#include "tsuchi/time_table.hpp"
 
 namespace tsuchi {
 
@@ -54,13 +57,22 @@ class RigidBody final : public Condition<Dim> {
 
   ConditionKind kind() const override { return ConditionKind::rigid_body; }
   int field() const { return field_; }
+  // Degree of freedom `dof` (translations along x, y(, z), then rotations) follows a table from
+  // the start: of its velocity [m/s, rad/s], or with `displacement` of its displacement from
+  // where it starts [m, rad] (0 at t = 0). It is held; over each step it moves by the table's
+  // displacement over the step, exactly. Its initial velocity becomes the table's at t = 0.
+  void drive(int dof, TimeTable table, bool displacement);
+  // A force [N; N/m in 2-D] and moment [N m; N m/m in 2-D] acting at the centroid on the free
+  // degrees of freedom, rising over ramp_time [s] (half-cosine; 0: at once).
+  void apply(const Vec<Dim>& force, const std::array<double, kRotations>& moment, double ramp_time);
   void initialize(const GridGeometry<Dim>& grid, const Particles<Dim>& particles) override;
 
   // For the core, once per step:
   // the loads' forces on the body (its share of each node's external force, summed) and their
   // moment about the centroid give the free degrees of freedom their velocity at the step's
   // end before contact: V* = V + dt F / M, omega* likewise.
-  void begin_step(const Grid<Dim>& grid, double dt);
+  // Driven degrees of freedom take their mean velocity over [time, time + dt].
+  void begin_step(const Grid<Dim>& grid, double time, double dt);
   // The body's velocity at point x [m/s] (Dim values).
   Vec<Dim> velocity_at(const Vec<Dim>& x) const;
   // The outward unit normal of the body's outline at point x (in the current position), of
@@ -114,6 +126,15 @@ class RigidBody final : public Condition<Dim> {
   Vec<Dim> impulse_{};
   std::array<double, kRotations> angular_impulse_{};
   std::vector<double> values_ = std::vector<double>(2 * (Dim + kRotations), 0.0);
+  struct Drive {
+    TimeTable table;
+    bool displacement = false;
+    double at(double t) const { return displacement ? table.value(t) : table.integral(t); }
+  };
+  std::array<Drive, Dim + kRotations> drive_;  // empty tables: not driven
+  Vec<Dim> applied_force_{};
+  std::array<double, kRotations> applied_moment_{};
+  double ramp_time_ = 0.0;
 };
 
 }  // namespace tsuchi

@@ -14,6 +14,7 @@
 
 #include "tsuchi/abi.hpp"
 #include "tsuchi/registry.hpp"
+#include "tsuchi/time_table.hpp"
 
 namespace {
 
@@ -211,24 +212,22 @@ class RigidWall final : public Constraint<Dim> {
     }
     if (p.has("velocity"))
       p.fail("velocity", "give either velocity (constant) or table_time with table_velocity_*");
-    table_time_ = p.real_list("table_time");
-    if (table_time_.empty()) p.fail("table_time", "must not be empty");
-    if (table_time_[0] < 0.0) p.fail("table_time", "starts at t = 0 or later [s]");
-    for (std::size_t k = 1; k < table_time_.size(); ++k)
-      if (!(table_time_[k] > table_time_[k - 1]))
-        p.fail("table_time", "must increase strictly [s]");
+    const std::vector<double>& time = p.real_list("table_time");
+    const std::string wrong = TimeTable::check_times(time);
+    if (!wrong.empty()) p.fail("table_time", wrong);
     for (int d = 0; d < 3; ++d) {
       if (d >= Dim) {
         if (p.has(table_names[d])) p.fail(table_names[d], "does not exist in 2-D");
         continue;
       }
-      if (!p.has(table_names[d]))
-        table_velocity_[d].assign(table_time_.size(), 0.0);  // a missing component is 0
-      else
-        table_velocity_[d] = p.real_list(table_names[d]);
-      if (table_velocity_[d].size() != table_time_.size())
-        p.fail(table_names[d], "needs one value per entry of table_time (" +
-                                   std::to_string(table_time_.size()) + ")");
+      // a missing component is 0
+      const std::vector<double> velocity = p.has(table_names[d])
+                                               ? p.real_list(table_names[d])
+                                               : std::vector<double>(time.size(), 0.0);
+      if (velocity.size() != time.size())
+        p.fail(table_names[d],
+               "needs one value per entry of table_time (" + std::to_string(time.size()) + ")");
+      table_[d] = TimeTable(time, velocity);
     }
   }
 
@@ -236,30 +235,8 @@ class RigidWall final : public Constraint<Dim> {
   // piecewise-linear table, held at its end values outside it).
   Vec<Dim> displacement(double t) const {
     Vec<Dim> u{};
-    if (table_time_.empty()) {
-      for (int d = 0; d < Dim; ++d) u[d] = constant_velocity_[d] * t;
-      return u;
-    }
-    const auto& T = table_time_;
-    const std::size_t n = T.size();
-    auto add = [&](double t0, double t1, std::size_t k0, std::size_t k1, double f0, double f1) {
-      // integral over [t0, t1] of the velocity, linear between V(k0)+(V(k1)-V(k0))*f
-      for (int d = 0; d < Dim; ++d) {
-        const auto& V = table_velocity_[d];
-        const double v0 = V[k0] + (V[k1] - V[k0]) * f0, v1 = V[k0] + (V[k1] - V[k0]) * f1;
-        u[d] += 0.5 * (v0 + v1) * (t1 - t0);
-      }
-    };
-    if (t <= T[0]) {
-      add(0.0, t, 0, 0, 0.0, 0.0);
-      return u;
-    }
-    add(0.0, T[0], 0, 0, 0.0, 0.0);
-    for (std::size_t k = 0; k + 1 < n && T[k] < t; ++k) {
-      const double t1 = std::min(t, T[k + 1]);
-      add(T[k], t1, k, k + 1, 0.0, (t1 - T[k]) / (T[k + 1] - T[k]));
-    }
-    if (t > T[n - 1]) add(T[n - 1], t, n - 1, n - 1, 0.0, 0.0);
+    for (int d = 0; d < Dim; ++d)
+      u[d] = table_[d].empty() ? constant_velocity_[d] * t : table_[d].integral(t);
     return u;
   }
 
@@ -426,8 +403,7 @@ class RigidWall final : public Constraint<Dim> {
   double friction_ = 0.0;
   double ahead_ = 0.5;  // nodes in front of the wall closer than this [cells] are claimed
   Vec<Dim> constant_velocity_{};
-  std::vector<double> table_time_;
-  std::array<std::vector<double>, 3> table_velocity_;
+  std::array<TimeTable, Dim> table_;  // velocity per axis [m/s]; empty: constant_velocity_
   // This step:
   Vec<Dim> position_{}, velocity_{};  // of the corner at t + dt; mean velocity over the step
   std::array<double, 3 * Dim>
