@@ -1,13 +1,16 @@
 // Output: the HDF5 fields hold exactly the particle state, fields.xdmf indexes every field
-// file, series.csv has one row per series time with the energies, and no temporary file is
-// left behind.
+// file, series.csv has one row per series time with the energies, no temporary file is left
+// behind, and each rigid body's outline is written where the body is.
 #include <gtest/gtest.h>
 #include <hdf5.h>
 
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 
+#include "body_sums.hpp"
 #include "support.hpp"
 #include "tsuchi/output.hpp"
 
@@ -224,6 +227,104 @@ TEST(Output, TheAppRefusesAUsedFolderAndOverwriteReplacesIt) {
       << again.output;
   const auto replaced = test::run_app(run + " --overwrite");
   EXPECT_EQ(replaced.exit_code, 0) << replaced.output;
+}
+
+}  // namespace
+
+namespace {
+
+// Issue 18: a rigid body's outline is in the fields, where the body is: a square driven along
+// x and turned by tables (2-D) has its four corners at X + R(angle)(corner - X0) in the last
+// snapshot, to 1e-12 m, as one polygon; a free sphere (3-D) 16 x 32 quadrilaterals of points
+// at its radius from its centroid. fields.xdmf indexes each outline as a collection of its own.
+TEST(Output, RigidBodyOutlinesAreInTheFields) {
+  const std::string materials =
+      "materials:\n"
+      "  - {name: soil, law: linear_elastic, density: 1000, youngs_modulus: 1.0e4, "
+      "poisson_ratio: 0.3}\n"
+      "  - {name: steel, law: linear_elastic, density: 1000, youngs_modulus: 1.0e4, "
+      "poisson_ratio: 0.3}\n";
+  for (const int dim : {2, 3}) {
+    const std::string dir = test::temporary_directory("rigid_outline_" + std::to_string(dim));
+    const std::string text =
+        dim == 2
+            ? "tsuchi: 1\n"
+              "grid: {origin: [0, 0], extent: [1, 1], cell_size: 0.05}\n" +
+                  materials +
+                  "bodies:\n"
+                  "  - {name: block, material: soil, box: {min: [0.85, 0.85], max: [0.95, 0.95]}}\n"
+                  "  - {name: square, material: steel, box: {min: [0.3, 0.3], max: [0.5, 0.4]},\n"
+                  "     rigid: {hold: [y], table: {time: [0, 0.1], displacement_x: [0, 0.05], "
+                  "rotation: [0, 0.4]}}}\n"
+                  "time: {duration: 0.1, dt: 1.0e-3}\n"
+                  "output: {field_interval: 0.05}\n"
+            : "tsuchi: 1\ndimension: 3\n"
+              "grid: {origin: [0, 0, 0], extent: [1, 1, 1], cell_size: 0.1}\n" +
+                  materials +
+                  "bodies:\n"
+                  "  - {name: block, material: soil, box: {min: [0.8, 0.8, 0.8], max: [0.9, 0.9, "
+                  "0.9]}}\n"
+                  "  - {name: ball, material: steel, sphere: {centre: [0.4, 0.4, 0.4], radius: "
+                  "0.2},\n"
+                  "     velocity: [0.1, 0, 0], rigid: {angular_velocity: [1, 2, 3]}}\n"
+                  "time: {duration: 0.1, dt: 1.0e-3}\n"
+                  "output: {field_interval: 0.05}\n";
+    Registry registry;
+    auto sim = load_scenario_text(text, dir + "/outline.yaml", registry);
+    sim->run(test::quiet_run(dir));
+    const std::string last = dir + "/fields_000002.h5";
+    const auto points = read_dataset(last, "rigid_body_0_points");
+    const auto cells = read_dataset(last, "rigid_body_0_cells");
+    std::ifstream in(dir + "/fields.xdmf");
+    std::stringstream xdmf;
+    xdmf << in.rdbuf();
+    if (dim == 2) {
+      const auto& solver = test::as<2>(*sim).solver;
+      const double* v = test::condition_named(solver, "square")->reactions();
+      const double X = v[3], Y = v[4], angle = v[5];
+      EXPECT_NEAR(X, 0.4 + 0.05, 1e-12);  // the tables' ends
+      EXPECT_NEAR(angle, 0.4, 1e-12);
+      ASSERT_EQ(points.size(), 12u);
+      ASSERT_EQ(cells, (std::vector<double>{0, 1, 2, 3}));
+      const double corner[4][2] = {{0.3, 0.3}, {0.5, 0.3}, {0.5, 0.4}, {0.3, 0.4}};
+      const double c = std::cos(angle), s = std::sin(angle);
+      for (int k = 0; k < 4; ++k) {
+        const double rx = corner[k][0] - 0.4, ry = corner[k][1] - 0.35;
+        EXPECT_NEAR(points[3 * k], X + c * rx - s * ry, 1e-12) << k;
+        EXPECT_NEAR(points[3 * k + 1], Y + s * rx + c * ry, 1e-12) << k;
+        EXPECT_EQ(points[3 * k + 2], 0.0);
+      }
+      EXPECT_NE(xdmf.str().find("<Grid Name=\"rigid body square\" GridType=\"Collection\""),
+                std::string::npos);
+      EXPECT_NE(xdmf.str().find("TopologyType=\"Polygon\" NumberOfElements=\"1\" "
+                                "NodesPerElement=\"4\""),
+                std::string::npos);
+    } else {
+      const auto& solver = test::as<3>(*sim).solver;
+      const double* v = test::condition_named(solver, "ball")->reactions();
+      ASSERT_EQ(points.size(), 3u * 17 * 32);
+      ASSERT_EQ(cells.size(), 4u * 16 * 32);
+      double worst = 0.0;
+      for (std::size_t k = 0; k < points.size() / 3; ++k)
+        worst = std::max(worst, std::fabs(std::hypot(points[3 * k] - v[6], points[3 * k + 1] - v[7],
+                                                     points[3 * k + 2] - v[8]) -
+                                          0.2));
+      EXPECT_LT(worst, 1e-12);
+      EXPECT_NEAR(v[6], 0.4 + 0.1 * 0.1, 1e-12);  // free, nothing on it: V t
+      EXPECT_EQ(*std::max_element(cells.begin(), cells.end()), 17.0 * 32 - 1);
+      EXPECT_NE(xdmf.str().find("TopologyType=\"Quadrilateral\" NumberOfElements=\"512\""),
+                std::string::npos);
+    }
+    // three snapshots of the outline, in their own collection after the particles'
+    const std::string& x = xdmf.str();
+    const std::size_t own = x.find("<Grid Name=\"rigid body ");
+    ASSERT_NE(own, std::string::npos);
+    std::size_t count = 0;
+    for (std::size_t at = x.find("<Geometry", own); at != std::string::npos;
+         at = x.find("<Geometry", at + 1))
+      ++count;
+    EXPECT_EQ(count, 3u);
+  }
 }
 
 }  // namespace

@@ -16,6 +16,7 @@
 #include <sstream>
 
 #include "tsuchi/error.hpp"
+#include "tsuchi/rigid_body.hpp"
 
 namespace tsuchi {
 
@@ -147,8 +148,8 @@ class H5File {
   void write(const std::string& name, const double* data, Index rows, int columns) {
     write_typed(name, H5T_NATIVE_DOUBLE, H5T_IEEE_F64LE, data, rows, columns);
   }
-  void write(const std::string& name, const std::int32_t* data, Index rows) {
-    write_typed(name, H5T_NATIVE_INT32, H5T_STD_I32LE, data, rows, 1);
+  void write(const std::string& name, const std::int32_t* data, Index rows, int columns = 1) {
+    write_typed(name, H5T_NATIVE_INT32, H5T_STD_I32LE, data, rows, columns);
   }
   void attribute(const std::string& name, double value) {
     hid_t space = H5Screate(H5S_SCALAR);
@@ -173,6 +174,17 @@ class H5File {
   }
   hid_t id_ = -1;
 };
+
+// `text` for an XML attribute value: &, < and > escaped (names hold no double quote).
+std::string xml_text(const std::string& text) {
+  std::string out;
+  for (const char c : text)
+    out += c == '&'   ? std::string("&amp;")
+           : c == '<' ? "&lt;"
+           : c == '>' ? "&gt;"
+                      : std::string(1, c);
+  return out;
+}
 
 std::string csv_number(double v) {
   std::ostringstream s;
@@ -261,6 +273,22 @@ void OutputWriter<Dim>::write_fields(const Solver<Dim>& solver) {
       }
       file.write("state_" + var, buffer.data(), n, 1);
     }
+    rigid_outlines_.clear();
+    for (const ConditionEntry<Dim>& c : solver.conditions) {
+      if (c->kind() != ConditionKind::rigid_body) continue;
+      RigidOutlineSnapshot o;
+      o.name = c.name;
+      std::vector<double> points;
+      std::vector<std::int32_t> cells;
+      static_cast<const RigidBody<Dim>&>(*c).outline_now(points, cells, o.corners);
+      o.points = static_cast<Index>(points.size() / 3);
+      o.cells = static_cast<Index>(cells.size()) / o.corners;
+      // by number (a body's name may hold '/', HDF5's path separator)
+      o.dataset = "rigid_body_" + std::to_string(rigid_outlines_.size());
+      file.write(o.dataset + "_points", points.data(), o.points, 3);
+      file.write(o.dataset + "_cells", cells.data(), o.cells, o.corners);
+      rigid_outlines_.push_back(o);
+    }
     file.close();
   }
   rename_into_place(path + ".tmp", path);
@@ -301,11 +329,34 @@ void OutputWriter<Dim>::write_fields(const Solver<Dim>& solver) {
     for (const std::string& var : state_names_) attribute("state_" + var, "Scalar", 1);
     x << "   </Grid>\n";
     xdmf_grids_ += x.str();
+    // each rigid body's outline, a collection of its own
+    rigid_grids_.resize(rigid_outlines_.size());
+    for (std::size_t b = 0; b < rigid_outlines_.size(); ++b) {
+      const RigidOutlineSnapshot& o = rigid_outlines_[b];
+      const char* topology = Dim == 2 ? "Polygon" : o.corners == 8 ? "Hexahedron" : "Quadrilateral";
+      std::ostringstream g;
+      g << "   <Grid Name=\"step " << s.step << "\" GridType=\"Uniform\">\n"
+        << "    <Time Value=\"" << std::setprecision(12) << s.time << "\"/>\n"
+        << "    <Topology TopologyType=\"" << topology << "\" NumberOfElements=\"" << o.cells
+        << "\" NodesPerElement=\"" << o.corners << "\"><DataItem Dimensions=\"" << o.cells << " "
+        << o.corners << "\" NumberType=\"Int\" Precision=\"4\" Format=\"HDF\">" << s.file << ":/"
+        << o.dataset << "_cells</DataItem></Topology>\n"
+        << "    <Geometry GeometryType=\"XYZ\"><DataItem Dimensions=\"" << o.points
+        << " 3\" NumberType=\"Float\" Precision=\"8\" Format=\"HDF\">" << s.file << ":/"
+        << o.dataset << "_points</DataItem></Geometry>\n"
+        << "   </Grid>\n";
+      rigid_grids_[b] += g.str();
+    }
   }
-  const std::string xdmf =
+  std::string xdmf =
       "<?xml version=\"1.0\" ?>\n<Xdmf Version=\"3.0\">\n <Domain>\n"
       "  <Grid Name=\"particles\" GridType=\"Collection\" CollectionType=\"Temporal\">\n" +
-      xdmf_grids_ + "  </Grid>\n </Domain>\n</Xdmf>\n";
+      xdmf_grids_ + "  </Grid>\n";
+  for (std::size_t b = 0; b < rigid_grids_.size(); ++b)
+    xdmf += "  <Grid Name=\"rigid body " + xml_text(rigid_outlines_[b].name) +
+            "\" GridType=\"Collection\" CollectionType=\"Temporal\">\n" + rigid_grids_[b] +
+            "  </Grid>\n";
+  xdmf += " </Domain>\n</Xdmf>\n";
   write_file_atomically((fs::path(directory_) / "fields.xdmf").string(), xdmf);
   flush_series();
   seconds_writing_ +=

@@ -469,6 +469,60 @@ void RigidBody<Dim>::place_particles(Particles<Dim>& P) const {
 }
 
 template <int Dim>
+void RigidBody<Dim>::outline_now(std::vector<double>& points, std::vector<std::int32_t>& cells,
+                                 int& corners) const {
+  constexpr double kPi = 3.14159265358979323846;
+  std::vector<Vec<Dim>> at_start;  // in the frame at t = 0
+  cells.clear();
+  const RigidOutline<Dim>& o = outline_;
+  if constexpr (Dim == 2) {
+    if (o.kind == RigidOutline<Dim>::box) {
+      at_start = {{o.lo[0], o.lo[1]}, {o.hi[0], o.lo[1]}, {o.hi[0], o.hi[1]}, {o.lo[0], o.hi[1]}};
+    } else if (o.kind == RigidOutline<Dim>::ball) {
+      for (int k = 0; k < 64; ++k)
+        at_start.push_back({o.centre[0] + o.radius * std::cos(2.0 * kPi * k / 64.0),
+                            o.centre[1] + o.radius * std::sin(2.0 * kPi * k / 64.0)});
+    } else {
+      for (const auto& v : o.vertices) at_start.push_back({v[0], v[1]});
+    }
+    corners = static_cast<int>(at_start.size());
+    for (int k = 0; k < corners; ++k) cells.push_back(k);
+  } else {
+    if (o.kind == RigidOutline<Dim>::box) {  // VTK's hexahedron order
+      for (const int k : {0, 1, 3, 2, 4, 5, 7, 6})
+        at_start.push_back({(k & 1) ? o.hi[0] : o.lo[0], (k & 2) ? o.hi[1] : o.lo[1],
+                            (k & 4) ? o.hi[2] : o.lo[2]});
+      corners = 8;
+      for (int k = 0; k < 8; ++k) cells.push_back(k);
+    } else {  // rings of latitude from pole to pole, 32 points each
+      const int rings = 17, around = 32;
+      for (int i = 0; i < rings; ++i) {
+        const double polar = kPi * i / (rings - 1);
+        for (int j = 0; j < around; ++j) {
+          const double azimuth = 2.0 * kPi * j / around;
+          at_start.push_back({o.centre[0] + o.radius * std::sin(polar) * std::cos(azimuth),
+                              o.centre[1] + o.radius * std::sin(polar) * std::sin(azimuth),
+                              o.centre[2] + o.radius * std::cos(polar)});
+        }
+      }
+      corners = 4;
+      for (int i = 0; i + 1 < rings; ++i)
+        for (int j = 0; j < around; ++j) {
+          const int a = i * around + j, b = i * around + (j + 1) % around;
+          for (const int k : {a, b, b + around, a + around}) cells.push_back(k);
+        }
+    }
+  }
+  points.assign(3 * at_start.size(), 0.0);
+  for (std::size_t k = 0; k < at_start.size(); ++k) {
+    double r0[Dim], r[Dim];
+    for (int d = 0; d < Dim; ++d) r0[d] = at_start[k][d] - initial_centroid_[d];
+    rotate(r0, r, false);
+    for (int d = 0; d < Dim; ++d) points[3 * k + d] = position_[d] + r[d];
+  }
+}
+
+template <int Dim>
 std::vector<std::string> RigidBody<Dim>::reaction_names() const {
   std::vector<std::string> names = force_component_names<Dim>();
   if (Dim == 2) {

@@ -51,6 +51,14 @@ class OutputWriter {
   // Each row and each snapshot's XDMF entry is formatted once, when it is recorded; a flush
   // writes the text so far (a rewrite that formats nothing again).
   std::string series_text_, reactions_text_, xdmf_grids_;
+  // The rigid bodies' outlines in the last snapshot, and each body's XDMF entries so far.
+  struct RigidOutlineSnapshot {
+    std::string name, dataset;  // the body's; rigid_body_<k> in the .h5
+    Index points = 0, cells = 0;
+    int corners = 0;
+  };
+  std::vector<RigidOutlineSnapshot> rigid_outlines_;
+  std::vector<std::string> rigid_grids_;
   std::vector<std::pair<std::size_t, std::size_t>> reaction_counts_;  // (columns, forces)
   std::vector<double> reaction_impulse_;  // per reaction column, since the last row
   double reaction_time_ = 0.0;            // time summed into reaction_impulse_
