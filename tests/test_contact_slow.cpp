@@ -10,6 +10,8 @@
 //  - a rigid plate dragged over an elastic block under its own weight
 //    (rigid_plate_drag.yaml, mu = 0.3), in 2-D and 3-D: while it slides the friction on it,
 //    over 0.1-0.2 s, is mu times the normal force (1 %), and the normal force its weight (2 %);
+//    pressed by an applied force onto Drucker-Prager sand (rigid_plate_drag_dp.yaml) with mu
+//    below the sand's Davis ratio, the same over 0.2-0.5 s;
 //  - contact between MPM bodies on a surface cut across the grid
 // (share/scenarios/verification/block_on_incline_across.yaml, docs/theory.md, "Contact between
 // bodies"): an elastic block slides down an elastic 30 deg incline, both polygons, gravity
@@ -172,17 +174,21 @@ time: {duration: 0.3}
   }
 }
 
+// The plate of `s` dragged with mu = 0.3: from `from` [s] on (loaded, settled and sliding),
+// its mean friction / normal is mu (1 %), and the normal force its weight plus `pressed` [N/m]
+// (2 %).
 template <int Dim>
-void drag_plate(YAML::Node s) {
+void drag_plate(YAML::Node s, double from = 0.1, double pressed = 0.0) {
   Registry registry;
   auto sim = test::load(s, "verification/rigid_plate_drag.yaml", registry);
   auto& solver = test::as<Dim>(*sim).solver;
   const auto* plate = test::condition_named(solver, "plate");
   ASSERT_NE(plate, nullptr);
-  const double mu = 0.3, weight = static_cast<const RigidBody<Dim>*>(plate)->mass() * 9.81;
+  const double mu = 0.3,
+               weight = static_cast<const RigidBody<Dim>*>(plate)->mass() * 9.81 + pressed;
   double worst_ratio = 0.0, friction_sum = 0.0, normal_sum = 0.0, steps = 0.0;
   test::as<Dim>(*sim).run(test::quiet_run(), [&](const Solver<Dim>& sv) {
-    if (sv.time < 0.1) return;  // gravity ramped over 0.05 s, then settling
+    if (sv.time < from) return;
     const double* f = plate->reactions();
     worst_ratio = std::max(worst_ratio, std::fabs(-f[0] / f[1] / mu - 1.0));
     friction_sum -= f[0];
@@ -203,6 +209,15 @@ TEST(ContactSlow, PlateDraggedOverABlockFeelsMuTimesItsWeight) {
   YAML::Node s = test::read_yaml("share/scenarios/verification/rigid_plate_drag.yaml");
   s.remove("output");
   drag_plate<2>(s);
+}
+
+// Issue 18: the plate pressed by 1000 N/m onto a Drucker-Prager sand layer (phi = 33 deg,
+// psi = 0) and dragged with mu = 0.3, below the sand's Davis ratio 0.545: it slides on the
+// sand, friction / normal mu over 0.2-0.5 s.
+TEST(ContactSlow, PlateDraggedOverDruckerPragerSandFeelsMuBelowTheDavisRatio) {
+  YAML::Node s = test::read_yaml("share/scenarios/verification/rigid_plate_drag_dp.yaml");
+  s.remove("output");
+  drag_plate<2>(s, 0.2, 1000.0);
 }
 
 TEST(ContactSlow, PlateDraggedOverABlockIn3D) {
