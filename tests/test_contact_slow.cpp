@@ -25,7 +25,9 @@
 //  - the strip footing as a rigid body (share/scenarios/verification/strip_footing_rigid.yaml):
 // the bearing pressure averaged over windows of 0.02 B of settlement moves by less than 2 % of
 // (2 + pi) c_u between windows over s/B = 0.02-0.10, at 5 and 10 cells across the half-width
-// (the rigid wall's node-row claims made it jump by up to 11.7 % and 2.3 %: issue 16).
+// (the rigid wall's node-row claims made it jump by up to 11.7 % and 2.3 %: issue 16); and in
+// issue 18's set-up (strip_footing_rigid_study.yaml) at 8 and 16 cells across B, converging to
+// Prandtl's pressure from above.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -325,6 +327,44 @@ TEST(ContactSlow, RigidFootingPressureHasNoJumpsAtNodeRows) {
     std::printf("; largest jump %.2f %% of q_u\n", 100.0 * worst / qu);
     EXPECT_LT(worst, 0.02 * qu) << h;
   }
+}
+
+// Issue 18: the rigid footing of strip_footing_rigid_study.yaml (weightless Tresca soil,
+// E / c_u = 300, uGIMP with the nodal average, 2.5 B x 3 B) at 8 and 16 cells across B,
+// smooth: the pressure over s/B = 0.05-0.10 lies above Prandtl's (2 + pi) c_u and comes down
+// towards it with the cell, the error at 16 cells below 0.7 of that at 8. (Measured 18.1 %
+// and 10.8 %; 32 cells, too slow for a test, gives 6.4 %: docs/validation.md.)
+TEST(ContactSlow, RigidFootingConvergesToPrandtlFromAbove) {
+  const double qu = (2.0 + 3.14159265358979323846) * 10000.0, half_width = 0.5, B = 1.0;
+  double error[2] = {};
+  for (const int cells : {8, 16}) {
+    const double h = B / cells;
+    YAML::Node s = test::read_yaml("share/scenarios/verification/strip_footing_rigid_study.yaml");
+    s["grid"]["cell_size"] = h;
+    s["grid"]["extent"][1] = 3.0 + 2 * h;
+    s["bodies"][1]["box"]["max"][1] = 3.0 + 2 * h;  // two cells thick
+    s.remove("output");
+    Registry registry;
+    auto sim = test::load(s, "verification/strip_footing_rigid_study.yaml", registry);
+    auto& solver = test::as<2>(*sim).solver;
+    const auto* footing =
+        static_cast<const RigidBody<2>*>(test::condition_named(solver, "footing"));
+    ASSERT_NE(footing, nullptr);
+    const double start = footing->centroid()[1];
+    double sum = 0.0, count = 0.0;
+    test::as<2>(*sim).run(test::quiet_run(), [&](const Solver<2>&) {
+      const double settlement = (start - footing->centroid()[1]) / B;
+      if (settlement < 0.05 || settlement > 0.10) return;
+      sum += footing->reactions()[1] / half_width;
+      count += 1;
+    });
+    ASSERT_GT(count, 0.0);
+    error[cells == 16] = sum / count / qu - 1.0;
+    std::printf("rigid footing, %d cells across B: q / q_u over s/B = 0.05-0.10 = %.4f\n", cells,
+                sum / count / qu);
+  }
+  EXPECT_GT(error[1], 0.0);
+  EXPECT_LT(error[1], 0.7 * error[0]);
 }
 
 }  // namespace
