@@ -11,7 +11,8 @@
 //    rotation is that angle.
 //  - A rigid body driven by velocity, displacement and rotation tables (2-D, 3-D): where the
 //    tables put it at every step, to 1e-12; a free one under a force and moment at its
-//    centroid: the box's mass and inertia, and the exact symplectic-Euler motion.
+//    centroid: the box's mass and inertia, and the exact symplectic-Euler motion; a 3-D box
+//    with a held rotation keeps the free rotations' angular momentum and energy.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -291,6 +292,68 @@ void pushed_and_turned() {
 TEST(RigidBody, FreeBodyAcceleratesByTheForceAndMomentAppliedToIt) {
   pushed_and_turned<2>();
   pushed_and_turned<3>();
+}
+
+// A 3-D box of three different sides turning freely about x and y with its rotation about z
+// held (at rate 0), nothing else on it: the held rotation's constraint moment acts about z
+// alone and does no work, so the world angular momentum's x and y components and the kinetic
+// energy of rotation are kept. The body turns about an axis that is not principal, so its
+// world inertia R I0 R^T couples the held rotation to the free ones: the free rotations must
+// solve the free block of I (I_ff dw_f = b_f), not the whole of I with the held part dropped.
+// Over 0.5 s (1.1 rad) at a fixed step of 1e-4 s, L_x, L_y and the energy are kept to 1e-4
+// (measured 2e-5 and 5e-6: the step's first-order error); dropping the held part of the whole
+// solve instead (the error this test was written for) breaks them by 3.6e-2 and 4.8e-2.
+TEST(RigidBody, AHeldRotationLeavesTheFreeOnesTheirMomentumAndEnergy) {
+  const std::string text = test::replace(
+      lone_square<3>("{hold: [x, y, z, rotation_z], angular_velocity: [2, 1, 0]}", 0.5),
+      "box: {min: [0.3, 0.3, 0.3], max: [0.5, 0.5, 0.5]}",
+      "box: {min: [0.25, 0.3, 0.35], max: [0.55, 0.5, 0.45]}");
+  Registry registry;
+  auto sim = test::load(YAML::Load(test::replace(text, "dt: 1.0e-3", "dt: 1.0e-4")), "held.yaml",
+                        registry);
+  auto& solver = test::as<3>(*sim).solver;
+  const auto* box = static_cast<const RigidBody<3>*>(test::condition_named(solver, "square"));
+  ASSERT_NE(box, nullptr);
+  const double m = box->mass(), a = 0.3, b = 0.2, c = 0.1;
+  const double I0[3] = {m * (b * b + c * c) / 12.0, m * (a * a + c * c) / 12.0,
+                        m * (a * a + b * b) / 12.0};
+  // L = R I0 R^T w and 2 E = w . L, R from the recorded rotation vector (Rodrigues)
+  auto momentum_and_energy = [&](double(&L)[3], double& energy) {
+    const double* rv = box->reactions() + 3 + 3 + 3;  // force, moment, position, rotation
+    const double angle = std::sqrt(rv[0] * rv[0] + rv[1] * rv[1] + rv[2] * rv[2]);
+    double k[3] = {0.0, 0.0, 0.0}, R[3][3];
+    if (angle > 0.0)
+      for (int i = 0; i < 3; ++i) k[i] = rv[i] / angle;
+    const double cs = std::cos(angle), sn = std::sin(angle);
+    const double K[3][3] = {{0, -k[2], k[1]}, {k[2], 0, -k[0]}, {-k[1], k[0], 0}};
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j)
+        R[i][j] = (i == j ? cs : 0.0) + sn * K[i][j] + (1.0 - cs) * k[i] * k[j];
+    const auto& w = box->angular_velocity();
+    double body[3];  // R^T w, then I0 R^T w
+    for (int i = 0; i < 3; ++i)
+      body[i] = I0[i] * (R[0][i] * w[0] + R[1][i] * w[1] + R[2][i] * w[2]);
+    energy = 0.0;
+    for (int i = 0; i < 3; ++i) {
+      L[i] = R[i][0] * body[0] + R[i][1] * body[1] + R[i][2] * body[2];
+      energy += 0.5 * w[i] * L[i];
+    }
+  };
+  const double L0[3] = {I0[0] * 2.0, I0[1] * 1.0, 0.0};
+  const double E0 = 0.5 * (I0[0] * 4.0 + I0[1] * 1.0), scale = std::hypot(L0[0], L0[1]);
+  double worst_L = 0.0, worst_E = 0.0, largest_rz = 0.0;
+  test::as<3>(*sim).run(test::quiet_run(), [&](const Solver<3>&) {
+    double L[3], E;
+    momentum_and_energy(L, E);
+    worst_L = std::max({worst_L, std::fabs(L[0] - L0[0]), std::fabs(L[1] - L0[1])});
+    worst_E = std::max(worst_E, std::fabs(E - E0));
+    largest_rz = std::max(largest_rz, std::fabs(box->angular_velocity()[2]));
+  });
+  std::printf("held rotation_z: L_x, L_y kept to %.2e, energy to %.2e (relative); w_z %.1e\n",
+              worst_L / scale, worst_E / E0, largest_rz);
+  EXPECT_EQ(largest_rz, 0.0);
+  EXPECT_LT(worst_L, 1e-4 * scale);
+  EXPECT_LT(worst_E, 1e-4 * E0);
 }
 
 }  // namespace
