@@ -185,6 +185,67 @@ namespace {
 // residual the particles on the plane carry tau / sigma_n = sin(phi) cos(psi) /
 // (1 - sin(phi) sin(psi)) (Davis 1968), for the law's plane-strain phi = 33 deg and psi = 0:
 // 0.5446, within 5 %.
+// The box's residual friction ratio, a ratio of sums over the second half of the travel: the
+// upper half's horizontal reaction (its walls, and a rigid loading plate held with it) over
+// the normal force the contact carries (the load and the soil above, less what the lower
+// half's lip holds up). Also the lip's mean share of that load and, with a rigid plate, its
+// largest tilt [rad].
+struct BoxResidual {
+  double ratio = 0.0, lip_share = 0.0, tilt = 0.0;
+};
+BoxResidual box_residual(const YAML::Node& s, double width, double height) {
+  Registry registry;
+  auto sim = test::load(s, "direct_shear/model.yaml", registry);
+  auto& solver = test::as<2>(*sim).solver;
+  const std::size_t probe = condition(solver, "probe"), lip = condition(solver, "lower_lip");
+  const std::size_t left = condition(solver, "upper_left"),
+                    right = condition(solver, "upper_right");
+  const Condition<2>* plate = nullptr;
+  for (const auto& c : solver.conditions)
+    if (c.name == "plate") plate = c.condition.get();
+  const double travel = width / 3, load = 15696 * width;
+  const double normal = load + 1600 * 9.81 * height / 2 * width;  // load + soil above
+  double force = 0.0, carried = 0.0, lip_share = 0.0, samples = 0.0;
+  BoxResidual out;
+  test::as<2>(*sim).run(test::quiet_run(), [&](const Solver<2>& sv) {
+    if (sv.stage() != 1) return;
+    if (plate) out.tilt = std::max(out.tilt, std::fabs(plate->reactions()[5]));
+    if (std::fabs(sv.conditions[probe]->reactions()[8]) < 0.5 * travel) return;
+    double f = -(sv.conditions[left]->reactions()[0] + sv.conditions[right]->reactions()[0]);
+    if (plate) f += plate->reactions()[0];  // the soil's push on the plate, held with the half
+    force += f;
+    carried += normal - sv.conditions[lip]->reactions()[1];
+    lip_share += sv.conditions[lip]->reactions()[1] / normal;
+    samples += 1;
+  });
+  EXPECT_GT(samples, 100);
+  out.ratio = force / carried;
+  out.lip_share = lip_share / samples;
+  return out;
+}
+
+// Issue 18: the study's loading plate as a free rigid body (vertical and rotation free, held
+// in x with the upper half, Coulomb contact mu = 0.5 with the soil; generate.py --load
+// rigid_plate), Model 30x20: the box's residual F / N within 3 % of the pressure-loaded
+// model's. The plate's ratio scatters by +-2 % between windows of a tenth of the travel (the
+// pressure's by 0.2 %), so the window is the second half of the travel, where both are
+// residual: measured 0.5023 against 0.5024 (-0.04 %); the lower half's lip carries 46 % of the
+// load there (35 % under the pressure), and the plate tilts by up to 0.041 rad.
+TEST(DirectShear, AFreeRigidLoadingPlateGivesThePressureModelsFriction) {
+  const BoxResidual pressure =
+      box_residual(test::read_yaml("share/scenarios/direct_shear/model_30x20.yaml"), 0.3, 0.2);
+  const BoxResidual rigid = box_residual(
+      YAML::LoadFile(generate("direct_shear_rigid_plate", "--model 30x20 --load rigid_plate") +
+                     "/model_30x20.yaml"),
+      0.3, 0.2);
+  std::printf(
+      "Model 30x20, residual box F / N: pressure %.4f, rigid plate %.4f (%+.2f %%); lip share "
+      "%.3f / %.3f; the plate's largest tilt %.4f rad\n",
+      pressure.ratio, rigid.ratio, 100 * (rigid.ratio / pressure.ratio - 1), pressure.lip_share,
+      rigid.lip_share, rigid.tilt);
+  EXPECT_NEAR(rigid.ratio, pressure.ratio, 0.03 * pressure.ratio);
+}
+
 TEST(DirectShear, ResidualOnThePlaneIsDavis) {
   const std::string dir = generate("direct_shear_fine", "--model 30x20 --cell 0.01");
   YAML::Node s = YAML::LoadFile(dir + "/model_30x20.yaml");

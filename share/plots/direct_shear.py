@@ -73,6 +73,8 @@ def shearing_rows(run):
     s = {k: np.array(v) for k, v in read_csv(os.path.join(run, "series.csv")).items()}
     start = s["time"][np.argmax(s["stage"] >= 1)] if np.any(s["stage"] >= 1) else 0.0
     upper = sum(r[k] for k in r if k.startswith("upper_") and k.endswith(".force_x"))
+    if "plate.force_x" in r:  # a rigid loading plate held with the upper half (--load
+        upper = upper - r["plate.force_x"]  # rigid_plate): the soil's push on it is the half's too
     keep = r["time"] > start
     out = {k: v[keep] for k, v in r.items()}
     out["shear_force"] = -upper[keep]

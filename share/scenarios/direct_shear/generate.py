@@ -18,12 +18,16 @@ halves, --gap, a quarter cell by default; the lips lie half the gap off the plan
 half's walls act on its own soil only (the lips on the other half's): they all reach a cell
 past the plane, and the two fields are held apart, in frictionless contact, at the walls'
 nodes only (docs/theory.md, "Velocity fields"). The normal load sigma_n = rho g x 1.0 m is a
-pressure on the top (default) or the seed's loading plate (5 cm thick, density 20 rho). With
+pressure on the top (default) or the seed's loading plate (5 cm thick, density 20 rho): welded
+to the soil as an MPM body (--load plate), or a free rigid body (--load rigid_plate: vertical
+and rotation free, its horizontal held with the upper half, in Coulomb contact with the soil,
+--plate-friction). With
 --refine-plane h_p the grid is graded (grid.refine): cells h_p high in the coarse cells either
 side of the plane, doubling per coarse cell outside them; what is measured in cells at the
 plane (the default gap, the two-field walls' reach past it) is then measured in h_p.
 
-Usage: generate.py [--model 30x20] [--cell 0.02] [--ppc 2] [--load pressure|plate]
+Usage: generate.py [--model 30x20] [--cell 0.02] [--ppc 2] [--load pressure|plate|rigid_plate]
+                   [--plate-friction 0.5]
                    [--cone plane_strain|compression] [--softening] [--geostatic]
                    [--mode constant_pressure|constant_volume] [--drive-ramp 0.01]
                    [--volumetric-strain particle|nodal_average] [--gap 0.005]
@@ -63,7 +67,7 @@ def wall(name, corner, edge, normal, extra=""):
 
 def scenario(model, cell, ppc, load, cone, softening, geostatic=False, mode="constant_pressure",
              drive_ramp=0.01, volumetric_strain="particle", gap=None, fields="one",
-             refine_plane=None):
+             refine_plane=None, plate_friction=0.5):
     w_cm, h_cm = (int(v) for v in model.split("x"))
     W, H = w_cm / 100.0, h_cm / 100.0
     h = cell
@@ -94,7 +98,8 @@ def scenario(model, cell, ppc, load, cone, softening, geostatic=False, mode="con
     y_s = math.ceil((2 * h + H / 2) / h - 1e-9) * h
     y_b = y_s - H / 2  # floor
     y_t = y_s + H / 2  # top of the soil
-    top = y_t + (PLATE_THICKNESS if load == "plate" else 0.0)
+    plated = load in ("plate", "rigid_plate")
+    top = y_t + (PLATE_THICKNESS if plated else 0.0)
     extent_x = x_r + travel + 3 * h
     extent_y = top + 4 * h
     n_cells = round(extent_x / h), round(extent_y / h)
@@ -130,7 +135,7 @@ grid:
 {"volumetric_strain: nodal_average" + chr(10) if volumetric_strain == "nodal_average" else ""}materials:
   - name: sand
 {law}"""
-    if load == "plate":
+    if plated:
         s += (f"  - {{name: plate, law: linear_elastic, density: {fmt(PLATE_DENSITY)}, "
               f"youngs_modulus: 1.0e8, poisson_ratio: 0.2}}\n")
     initial = ""
@@ -148,14 +153,21 @@ grid:
         s += f"""bodies:
   - {{name: specimen, material: sand, particles_per_cell: {ppc}, box: {{min: [{fmt(x_l)}, {fmt(y_b)}], max: [{fmt(x_r)}, {fmt(y_t)}]}}{initial}}}
 """
-    if load == "plate" and mode == "constant_volume":
+    if plated and mode == "constant_volume":
         raise SystemExit("--mode constant_volume holds the top with a wall: use --load pressure")
-    if load == "plate" and geostatic:
+    if plated and geostatic:
         raise SystemExit("--geostatic is for --load pressure (the plate has no initial stress)")
     if load == "plate":
         s += (f"  - {{name: plate, material: plate, particles_per_cell: {ppc}, "
               + ("velocity_field: upper, " if fields == "two" else "")
               + f"box: {{min: [{fmt(x_l)}, {fmt(y_t)}], max: [{fmt(x_r)}, {fmt(top)}]}}}}\n")
+    if load == "rigid_plate":  # held in x with the upper half; the walls do not act on it
+        s += (f"  - {{name: plate, material: plate, particles_per_cell: {ppc}, "
+              f"box: {{min: [{fmt(x_l)}, {fmt(y_t)}], max: [{fmt(x_r)}, {fmt(top)}]}},\n"
+              f"     rigid: {{hold: [x]}}}}\n")
+        s += ("contact:\n"
+              f"  - {{bodies: [plate, {'upper_soil' if fields == 'two' else 'specimen'}], "
+              f"friction: {fmt(plate_friction)}}}\n")
     upper = ", velocity_field: upper" if fields == "two" else ""
     lower = ", velocity_field: lower" if fields == "two" else ""
     s += "conditions:  # in both stages: the upper half, the load, the probe\n"
@@ -227,7 +239,9 @@ def main():
     ap.add_argument("--model", choices=SIZES, help="one model (default: all seven)")
     ap.add_argument("--cell", type=float, default=0.02, help="cell size [m]")
     ap.add_argument("--ppc", type=int, default=2, help="particles per cell per direction")
-    ap.add_argument("--load", choices=["pressure", "plate"], default="pressure")
+    ap.add_argument("--load", choices=["pressure", "plate", "rigid_plate"], default="pressure")
+    ap.add_argument("--plate-friction", type=float, default=0.5,
+                    help="Coulomb coefficient between a rigid plate and the soil")
     ap.add_argument("--cone", choices=["plane_strain", "compression"], default="plane_strain")
     ap.add_argument("--softening", action="store_true", help="peak-to-residual softening")
     ap.add_argument("--mode", choices=["constant_pressure", "constant_volume"],
@@ -258,7 +272,7 @@ def main():
         with open(path, "w") as f:
             f.write(scenario(model, a.cell, a.ppc, a.load, a.cone, a.softening, a.geostatic,
                              a.mode, a.drive_ramp, a.volumetric_strain, a.gap,
-                             a.fields, a.refine_plane))
+                             a.fields, a.refine_plane, a.plate_friction))
         print(path)
 
 
