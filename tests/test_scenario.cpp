@@ -285,7 +285,8 @@ TEST(Scenario, ModelsAboveTheMemoryAreEstimatedNotBuilt) {
 // placed on them, and above that left every condition's node and particle sets to `run`
 // ("# not checked here: the model ... was not built"), exit 0. Each of these mistakes in a
 // model of 1.5e9 particles now ends `check`, under a 1 GB address-space limit, at its line:
-// the conditions check themselves against the bodies' layout, with no particle made.
+// the conditions check themselves against the bodies' layout, with no particle made. A
+// velocity box over the whole grid (2.5e7 nodes) is left to `run`, not selected.
 TEST(Scenario, ConditionsOfModelsAboveTheMemoryAreCheckedWithoutParticles) {
   if (test::address_sanitizer()) GTEST_SKIP() << "AddressSanitizer reserves the address space";
   const std::string dir = test::temporary_directory("too_big_conditions");
@@ -315,6 +316,8 @@ TEST(Scenario, ConditionsOfModelsAboveTheMemoryAreCheckedWithoutParticles) {
        "{type: traction, surface: y_max, traction: [0, -1.0e4], "
        "box_min: [0.2, 0.2], box_max: [0.8, 0.6]}",
        0, "# not checked here: conditions[1] ("},
+      {"velocity_everywhere", "{type: velocity, box_min: [0, 0], box_max: [1, 1], velocity_x: 0}",
+       0, "selects 25010001 nodes, too many to check here"},
       {"plane_below", "{type: shear_plane, plane_y: 0.1, x_min: 0.2, x_max: 0.8}", 2,
        "must have soil above and below it"},
       {"plane_through", "{type: shear_plane, plane_y: 0.4, x_min: 0.2, x_max: 0.8}", 0,
@@ -331,7 +334,7 @@ TEST(Scenario, ConditionsOfModelsAboveTheMemoryAreCheckedWithoutParticles) {
     if (c.exit_code == 2) {  // at the condition's line (the second in the list)
       EXPECT_NE(check.output.find(c.name + std::string(".yaml:9:")), std::string::npos)
           << c.name << ": " << check.output;
-    } else if (std::string(c.message).find("not checked") == std::string::npos) {
+    } else if (std::string(c.message).find("check") == std::string::npos) {  // nothing left
       EXPECT_EQ(check.output.find("# not checked here:"), std::string::npos)
           << c.name << ": " << check.output;
     }

@@ -42,46 +42,66 @@ NodeSelection read_node_selection(const ParameterSet& params, int dimension) {
   return s;
 }
 
-// The nodes of the face, or within the box (to 1e-9 cells), in ascending order. Only the
-// nodes of the face or of the box's index range (one node wider each way, each then tested) are
-// visited: a face of a grid of 10^9 cells costs its own nodes, not the grid's.
+namespace {
+// Per axis, the node indices of the face, or within the box (to 1e-9 cells), ascending: the
+// set is their product. Only the face's or the box's index range (one node wider each way, each
+// then tested) is visited: a face of a grid of 10^9 cells costs its own nodes, not the grid's.
 template <int Dim>
-std::vector<NodeId> select_nodes(const GridGeometry<Dim>& grid, const NodeSelection& s) {
-  std::array<int, Dim> lo{}, hi{};
-  for (int d = 0; d < Dim; ++d) hi[d] = grid.nodes[d] - 1;
+std::array<std::vector<int>, Dim> node_indices(const GridGeometry<Dim>& grid,
+                                               const NodeSelection& s) {
+  std::array<std::vector<int>, Dim> along;
   const double tol = 1e-9 * grid.cell_size;
-  auto inside = [&](const std::array<int, Dim>& ijk) {
-    if (s.face_axis >= 0) return true;  // the range is the face
-    for (int d = 0; d < Dim; ++d) {
-      const double x = grid.node_coordinate(d, ijk[d]);
-      if (!(x >= s.box_min[d] - tol && x <= s.box_max[d] + tol)) return false;
-    }
-    return true;
-  };
-  if (s.face_axis >= 0) {
-    lo[s.face_axis] = hi[s.face_axis] = s.face_upper ? grid.nodes[s.face_axis] - 1 : 0;
-  } else {
-    for (int d = 0; d < Dim; ++d) {
+  for (int d = 0; d < Dim; ++d) {
+    int lo = 0, hi = grid.nodes[d] - 1;
+    if (s.face_axis == d) {
+      lo = hi = s.face_upper ? grid.nodes[d] - 1 : 0;
+    } else if (s.face_axis < 0) {
       // clamped to just outside the grid first: no overflow for any box
       const double below = grid.origin[d] - grid.cell_size, above = grid.upper(d) + grid.cell_size;
       const double a = std::isnan(s.box_min[d]) ? below : std::clamp(s.box_min[d], below, above);
       const double b = std::isnan(s.box_max[d]) ? above : std::clamp(s.box_max[d], below, above);
-      lo[d] = std::max(0, grid.node_at_or_above(d, a, 1e-9) - 1);
-      hi[d] = std::min(grid.nodes[d] - 1, grid.node_at_or_below(d, b, 1e-9) + 1);
-      if (lo[d] > hi[d]) return {};
+      lo = std::max(0, grid.node_at_or_above(d, a, 1e-9) - 1);
+      hi = std::min(grid.nodes[d] - 1, grid.node_at_or_below(d, b, 1e-9) + 1);
+    }
+    for (int i = lo; i <= hi; ++i) {
+      const double x = grid.node_coordinate(d, i);
+      if (s.face_axis >= 0 || (x >= s.box_min[d] - tol && x <= s.box_max[d] + tol))
+        along[d].push_back(i);
     }
   }
+  return along;
+}
+}  // namespace
+
+template <int Dim>
+std::vector<NodeId> select_nodes(const GridGeometry<Dim>& grid, const NodeSelection& s) {
+  const std::array<std::vector<int>, Dim> along = node_indices(grid, s);
+  for (int d = 0; d < Dim; ++d)
+    if (along[d].empty()) return {};
   std::vector<NodeId> nodes;
-  std::array<int, Dim> ijk = lo;
+  nodes.reserve(static_cast<std::size_t>(count_nodes(grid, s)));
+  std::array<std::size_t, Dim> k{};
+  std::array<int, Dim> ijk;
   while (true) {  // axis 0 fastest: ascending node ids
-    if (inside(ijk)) nodes.push_back(grid.flat(ijk));
+    for (int d = 0; d < Dim; ++d) ijk[d] = along[d][k[d]];
+    nodes.push_back(grid.flat(ijk));
     int d = 0;
-    for (; d < Dim && ++ijk[d] > hi[d]; ++d) ijk[d] = lo[d];
+    for (; d < Dim && ++k[d] == along[d].size(); ++d) k[d] = 0;
     if (d == Dim) break;
   }
   return nodes;
 }
 
+template <int Dim>
+Index count_nodes(const GridGeometry<Dim>& grid, const NodeSelection& s) {
+  const std::array<std::vector<int>, Dim> along = node_indices(grid, s);
+  Index count = 1;
+  for (int d = 0; d < Dim; ++d) count *= static_cast<Index>(along[d].size());
+  return count;
+}
+
+template Index count_nodes(const GridGeometry<2>&, const NodeSelection&);
+template Index count_nodes(const GridGeometry<3>&, const NodeSelection&);
 template std::vector<NodeId> select_nodes(const GridGeometry<2>&, const NodeSelection&);
 template std::vector<NodeId> select_nodes(const GridGeometry<3>&, const NodeSelection&);
 

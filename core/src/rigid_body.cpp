@@ -509,7 +509,8 @@ void RigidBody<Dim>::outline_now(std::vector<double>& points, std::vector<std::i
       for (int i = 0; i + 1 < rings; ++i)
         for (int j = 0; j < around; ++j) {
           const int a = i * around + j, b = i * around + (j + 1) % around;
-          for (const int k : {a, b, b + around, a + around}) cells.push_back(k);
+          // counter-clockwise seen from outside: the normals point out
+          for (const int k : {a, a + around, b + around, b}) cells.push_back(k);
         }
     }
   }

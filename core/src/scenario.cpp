@@ -833,6 +833,8 @@ class Builder {
     Index limit = 0;                         // copy_limit
     std::vector<std::string>* skipped = nullptr;
     std::string checking;  // the condition being validated, with its location
+    mutable bool bounds_known_ = false;
+    mutable Vec<Dim> bounds_lo_{}, bounds_hi_{};
 
     Index count_in_box(const Vec<Dim>& lo, const Vec<Dim>& hi) const override {
       Index count = 0;
@@ -868,13 +870,18 @@ class Builder {
       }
     }
     void bounds(Vec<Dim>& lo, Vec<Dim>& hi) const override {
+      if (bounds_known_) {
+        lo = bounds_lo_;
+        hi = bounds_hi_;
+        return;
+      }
       lo.fill(INFINITY);
       hi.fill(-INFINITY);
       for (std::size_t bi = 0; bi < candidate.size(); ++bi) {
         const Candidates<Dim>& c = candidate[bi];
-        std::array<Index, Dim> a, b;
-        c.range(region[bi]->lo, region[bi]->hi, a, b);  // every region lies in its lo, hi
+        std::array<Index, Dim> a{}, b;
         if (region[bi]->kind == Region<Dim>::box) {
+          c.range(region[bi]->lo, region[bi]->hi, a, b);
           for (int d = 0; d < Dim; ++d)
             if (a[d] < b[d]) {
               lo[d] = std::min(lo[d], c.coordinate(d, a[d]));
@@ -882,6 +889,7 @@ class Builder {
             }
           continue;
         }
+        b = c.count;  // every candidate: region.contains, not its bounding box, decides
         c.for_each_in(a, b, *region[bi], [&](const Vec<Dim>& x, const Vec<Dim>&) {
           for (int d = 0; d < Dim; ++d) {
             lo[d] = std::min(lo[d], x[d]);
@@ -890,6 +898,9 @@ class Builder {
           return true;
         });
       }
+      bounds_known_ = true;  // walked once per load
+      bounds_lo_ = lo;
+      bounds_hi_ = hi;
     }
     Index copy_limit() const override { return limit; }
     void not_checked(const std::string& what) const override {
@@ -969,6 +980,17 @@ class Builder {
     }
     body.ramp_time = r.real("ramp_time", 0.0);
     if (!(body.ramp_time >= 0.0)) r.fail("ramp_time", "must be zero (at once) or positive [s]");
+    if (r.has("ramp_time") && !r.has("force") && !r.has("moment"))
+      r.fail("ramp_time", "ramps rigid.force and rigid.moment: give one, or remove ramp_time");
+    // an applied force or moment acts on free degrees of freedom only
+    for (std::size_t k = 0; k < names.size(); ++k) {
+      const bool translation = static_cast<int>(k) < Dim;
+      const double value = translation ? body.applied_force[k] : body.applied_moment[k - Dim];
+      if (value != 0.0 && (body.held[k] || !body.drive[k].empty()))
+        r.fail(translation ? "force" : "moment",
+               "acts on the free degrees of freedom only, and " + names[k] + " is " +
+                   (body.held[k] ? "held" : "driven by rigid.table") + ": give 0 there");
+    }
     if (body.geostatic)
       b.fail("initial_stress", "a rigid body carries no stress: remove initial_stress");
     if (body.velocity_field.empty()) body.velocity_field = body.name;

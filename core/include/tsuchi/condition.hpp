@@ -16,6 +16,7 @@
 #include <cmath>
 #include <cstdint>
 #include <functional>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -151,8 +152,8 @@ class ParticleLayout {
 };
 
 // The layout of particles that exist (conditions made by hand, validated by Solver::initialize):
-// their reference positions and initial half-widths. Above a copy limit of none, nothing is
-// left unchecked.
+// their reference positions and initial half-widths. With the model built there is no copy
+// limit, and nothing is left unchecked.
 template <int Dim>
 class LayoutOfParticles final : public ParticleLayout<Dim> {
  public:
@@ -186,7 +187,7 @@ class LayoutOfParticles final : public ParticleLayout<Dim> {
         hi[d] = std::max(hi[d], P_.reference_position[p * Dim + d]);
       }
   }
-  Index copy_limit() const override { return P_.count; }
+  Index copy_limit() const override { return std::numeric_limits<Index>::max(); }
   void not_checked(const std::string&) const override {}
 
  private:

@@ -24,5 +24,8 @@ NodeSelection read_node_selection(const ParameterSet& params, int dimension);
 
 template <int Dim>
 std::vector<NodeId> select_nodes(const GridGeometry<Dim>& grid, const NodeSelection& selection);
+// How many nodes select_nodes would give, without storing them.
+template <int Dim>
+Index count_nodes(const GridGeometry<Dim>& grid, const NodeSelection& selection);
 
 }  // namespace tsuchi

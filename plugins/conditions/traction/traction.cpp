@@ -56,16 +56,18 @@ class Traction final : public Load<Dim> {
     check_one_layer(loaded);
   }
 
+  // The particles validate counted: those whose initial position lies in the box.
   void initialize(const GridGeometry<Dim>&, const Particles<Dim>& particles) override {
     loaded_.clear();
     for (Index q = 0; q < particles.count; ++q) {
       bool inside = true;
       for (int d = 0; d < Dim; ++d) {
-        const double x = particles.position[q * Dim + d];
+        const double x = particles.reference_position[q * Dim + d];
         inside = inside && x >= box_min_[d] && x <= box_max_[d];
       }
       if (inside) loaded_.push_back(q);
     }
+    if (loaded_.empty()) throw InputError("the traction condition's box holds no particle");
   }
 
   // A loaded particle: its position and half-widths [m].

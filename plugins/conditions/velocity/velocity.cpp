@@ -30,11 +30,23 @@ class VelocityCondition final : public Constraint<Dim> {
                        "velocity condition: give at least one of velocity_x, velocity_y" +
                            std::string(Dim == 3 ? ", velocity_z" : "") + " [m/s]");
   }
-  void validate(const GridGeometry<Dim>& grid, const ParticleLayout<Dim>&) override {
-    nodes_ = select_nodes(grid, selection_);
-    if (nodes_.empty())
+  void validate(const GridGeometry<Dim>& grid, const ParticleLayout<Dim>& layout) override {
+    const Index count = count_nodes(grid, selection_);
+    if (count == 0)
       throw InputError("the velocity condition's " + selection_.description +
                        " selects no grid node; check box_min and box_max against the grid");
+    // a node and its prescribed rows (24 B each, sorted in a copy to find contradictions) cost
+    // about what four particles' copies do
+    const Index rows = count * static_cast<Index>(components_.size());
+    if (rows > layout.copy_limit() / 4) {
+      layout.not_checked("the velocity condition's " + selection_.description + " selects " +
+                         std::to_string(count) +
+                         " nodes, too many to check here against the other conditions' "
+                         "prescriptions");
+      nodes_.clear();
+      return;
+    }
+    nodes_ = select_nodes(grid, selection_);
   }
 
   void emit(const ConstraintView<Dim>& view, ConstraintRows<Dim>& rows) override {

@@ -1,0 +1,13 @@
+# bad input: a rigid body's force pushes along a held degree of freedom
+# exit: 2
+# message: {file}:12:32: bodies[1].rigid.force: acts on the free degrees of freedom only, and y is held: give 0 there
+tsuchi: 1
+grid: {origin: [0, 0], extent: [1, 1], cell_size: 0.1}
+materials:
+  - {name: soil, law: linear_elastic, density: 1800, youngs_modulus: 1.0e7, poisson_ratio: 0.3}
+  - {name: steel, law: linear_elastic, density: 7800, youngs_modulus: 1.0e7, poisson_ratio: 0.3}
+bodies:
+  - {name: ground, material: soil, box: {min: [0.0, 0.0], max: [1.0, 0.2]}}
+  - {name: plate, material: steel, box: {min: [0.2, 0.2], max: [0.4, 0.3]},
+     rigid: {hold: [y], force: [0, -100]}}
+time: {duration: 0.01}

@@ -1,0 +1,13 @@
+# bad input: a rigid body's ramp_time with nothing to ramp
+# exit: 2
+# message: {file}:12:25: bodies[1].rigid.ramp_time: ramps rigid.force and rigid.moment: give one, or remove ramp_time
+tsuchi: 1
+grid: {origin: [0, 0], extent: [1, 1], cell_size: 0.1}
+materials:
+  - {name: soil, law: linear_elastic, density: 1800, youngs_modulus: 1.0e7, poisson_ratio: 0.3}
+  - {name: steel, law: linear_elastic, density: 7800, youngs_modulus: 1.0e7, poisson_ratio: 0.3}
+bodies:
+  - {name: ground, material: soil, box: {min: [0.0, 0.0], max: [1.0, 0.2]}}
+  - {name: plate, material: steel, box: {min: [0.2, 0.2], max: [0.4, 0.3]},
+     rigid: {ramp_time: 0.1}}
+time: {duration: 0.01}
