@@ -684,28 +684,8 @@ class Builder {
       return at[d].empty() ? first[d] + (static_cast<double>(i) + 0.5) * sub[d] : at[d][i];
     }
     double width(int d, Index i) const { return at[d].empty() ? sub[d] : spacing[d][i]; }
-    void get(Index k, Vec<Dim>& x, Vec<Dim>& half, double& volume) const {
-      volume = 1.0;
-      for (int d = 0; d < Dim; ++d) {
-        const Index i = k % count[d];
-        k /= count[d];
-        x[d] = coordinate(d, i);
-        half[d] = 0.5 * width(d, i);
-        volume *= width(d, i);
-      }
-    }
-    // f(x, half, volume) for each candidate inside `region`, in order, until f returns false.
-    template <class F>
-    void for_each_inside(const Region<Dim>& region, F&& f) const {
-      Vec<Dim> x, half;
-      double volume = 0.0;
-      for (Index k = 0; k < total; ++k) {
-        get(k, x, half, volume);
-        if (region.contains(x) && !f(x, half, volume)) return;
-      }
-    }
-    // f(x, half) for each candidate of the index box [a, b) inside `region`, until f returns
-    // false; false then.
+    // f(x, half, volume) for each candidate of the index box [a, b) inside `region`, in order
+    // (the first axis fastest), until f returns false; false then.
     template <class F>
     bool for_each_in(const std::array<Index, Dim>& a, const std::array<Index, Dim>& b,
                      const Region<Dim>& region, F&& f) const {
@@ -714,11 +694,13 @@ class Builder {
       std::array<Index, Dim> i = a;
       Vec<Dim> x, half;
       while (true) {
+        double volume = 1.0;
         for (int d = 0; d < Dim; ++d) {
           x[d] = coordinate(d, i[d]);
           half[d] = 0.5 * width(d, i[d]);
+          volume *= width(d, i[d]);
         }
-        if (region.contains(x) && !f(x, half)) return false;
+        if (region.contains(x) && !f(x, half, volume)) return false;
         int d = 0;  // the next index, the first axis fastest
         while (d < Dim && ++i[d] == b[d]) {
           i[d] = a[d];
@@ -726,6 +708,11 @@ class Builder {
         }
         if (d == Dim) return true;
       }
+    }
+    // The same over every candidate.
+    template <class F>
+    void for_each_inside(const Region<Dim>& region, F&& f) const {
+      for_each_in(std::array<Index, Dim>{}, count, region, std::forward<F>(f));
     }
     // The index box [a, b) of the candidates in the closed box [lo, hi] [m].
     void range(const Vec<Dim>& lo, const Vec<Dim>& hi, std::array<Index, Dim>& a,
@@ -850,7 +837,7 @@ class Builder {
           count += n;
           continue;
         }
-        candidate[bi].for_each_in(a, b, *region[bi], [&](const Vec<Dim>&, const Vec<Dim>&) {
+        candidate[bi].for_each_in(a, b, *region[bi], [&](const Vec<Dim>&, const Vec<Dim>&, double) {
           ++count;
           return true;
         });
@@ -863,10 +850,11 @@ class Builder {
       for (std::size_t bi = 0; bi < candidate.size(); ++bi) {
         std::array<Index, Dim> a, b;
         candidate[bi].range(lo, hi, a, b);
-        candidate[bi].for_each_in(a, b, *region[bi], [&](const Vec<Dim>& x, const Vec<Dim>& l) {
-          f(x, l);
-          return true;
-        });
+        candidate[bi].for_each_in(a, b, *region[bi],
+                                  [&](const Vec<Dim>& x, const Vec<Dim>& l, double) {
+                                    f(x, l);
+                                    return true;
+                                  });
       }
     }
     void bounds(Vec<Dim>& lo, Vec<Dim>& hi) const override {
@@ -890,7 +878,7 @@ class Builder {
           continue;
         }
         b = c.count;  // every candidate: region.contains, not its bounding box, decides
-        c.for_each_in(a, b, *region[bi], [&](const Vec<Dim>& x, const Vec<Dim>&) {
+        c.for_each_in(a, b, *region[bi], [&](const Vec<Dim>& x, const Vec<Dim>&, double) {
           for (int d = 0; d < Dim; ++d) {
             lo[d] = std::min(lo[d], x[d]);
             hi[d] = std::max(hi[d], x[d]);
