@@ -7,14 +7,18 @@
 #include <spdlog/spdlog.h>
 #include <sys/resource.h>
 
+#include <unistd.h>
+
 #include <chrono>
 #include <cmath>
+#include <filesystem>
 #include <iostream>
 #include <memory>
 #include <sstream>
 
 #include "app.hpp"
 #include "reference_kernel.hpp"
+#include "tsuchi/checkpoint.hpp"
 #include "tsuchi/error.hpp"
 #include "tsuchi/scenario.hpp"
 
@@ -54,6 +58,50 @@ std::string scenario_text(long particles, const std::string& shape, const std::s
   return s.str();
 }
 }  // namespace
+
+// A restart checkpoint of the bench problem (the solver's part: particles, conditions, caches):
+// its size per particle and its write and read times per particle, the best of `repeat`, into
+// a temporary folder.
+int bench_checkpoint(const std::string& text, int repeat) {
+  namespace fs = std::filesystem;
+  const fs::path dir =
+      fs::temp_directory_path() / ("tsuchi-bench-checkpoint-" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  const std::string path = (dir / "checkpoint.h5").string();
+  double write = INFINITY, read = INFINITY, bytes = 0.0;
+  Index count = 0;
+  for (int round = 0; round < repeat; ++round) {
+    Registry registry;
+    auto sim = load_scenario_text(text, "bench.yaml", registry);
+    auto& solver = dynamic_cast<SimulationOf<2>&>(*sim).solver;
+    solver.initialize();
+    solver.advance(solver.time_step());
+    count = solver.particles.count;
+    auto start = std::chrono::steady_clock::now();
+    {
+      CheckpointWriter w(path);
+      solver.save_checkpoint(w);
+      w.commit();  // flushed to the disk
+    }
+    write = std::min(
+        write, std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+    bytes = static_cast<double>(fs::file_size(path));
+    Registry again;
+    auto fresh = load_scenario_text(text, "bench.yaml", again);
+    auto& restored = dynamic_cast<SimulationOf<2>&>(*fresh).solver;
+    restored.initialize();
+    start = std::chrono::steady_clock::now();
+    restored.restore_checkpoint(CheckpointReader(path));
+    read = std::min(
+        read, std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+  }
+  fs::remove_all(dir);
+  std::cout << "  checkpoint of " << count << " particles: " << bytes / count << " B/particle ("
+            << bytes / 1048576.0 << " MiB), written in " << 1e9 * write / count << " ns/particle ("
+            << write << " s, fsync included), read in " << 1e9 * read / count << " ns/particle ("
+            << read << " s)\n";
+  return 0;
+}
 
 // Stress updates per second of each law, in batches of 128 points as the solver calls them,
 // from an elastic state (small strain increments inside the yield surface) and a plastic one
@@ -132,7 +180,7 @@ int bench_laws(const std::vector<int>& threads) {
 int bench(const std::vector<std::string>& args) {
   long particles = 140000, steps = 100, repeat = 3;
   std::string shape = "linear", law = "linear_elastic";
-  bool laws = false;
+  bool laws = false, checkpoint = false;
   std::vector<int> threads{1, 2};
   for (std::size_t i = 0; i < args.size(); ++i) {
     if (args[i] == "--particles" && i + 1 < args.size())
@@ -147,6 +195,8 @@ int bench(const std::vector<std::string>& args) {
       law = args[++i];
     else if (args[i] == "--laws")
       laws = true;
+    else if (args[i] == "--checkpoint")
+      checkpoint = true;
     else if (args[i] == "--threads" && i + 1 < args.size()) {
       threads.clear();
       std::stringstream list(args[++i]);
@@ -156,7 +206,7 @@ int bench(const std::vector<std::string>& args) {
       throw InputError("bench: unknown option " + args[i] +
                        " (--particles N, --steps N, --repeat N, --threads 1,2, --shape "
                        "linear|uGIMP|cpGIMP|bspline, --law linear_elastic|drucker_prager, "
-                       "--laws)");
+                       "--laws, --checkpoint)");
     }
   }
   if (particles < 4 || steps < 1 || repeat < 1)
@@ -165,6 +215,11 @@ int bench(const std::vector<std::string>& args) {
   if (law != "linear_elastic" && law != "drucker_prager")
     throw InputError("bench: --law linear_elastic or drucker_prager");
   const std::string text = scenario_text(particles, shape, law);
+  if (checkpoint) {
+    std::cout << "tsuchi bench --checkpoint: 2-D " << law << ", " << shape
+              << " shape functions; the best of " << repeat << "\n";
+    return bench_checkpoint(text, static_cast<int>(repeat));
+  }
   const bool reference = shape == "linear" && law == "linear_elastic";
   std::cout << "tsuchi bench: 2-D " << law << ", " << shape << " shape functions, MUSL, " << repeat
             << " x " << steps << " steps per thread count"

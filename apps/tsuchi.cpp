@@ -1,11 +1,14 @@
 // The `tsuchi` command line: run, check, plugins, bench.
-// Exit codes: 0 success, 2 bad input (scenario, plugin, parameters, usage), 3 the run failed.
+// Exit codes: 0 success, 2 bad input (scenario, plugin, parameters, usage), 3 the run failed,
+// 4 stopped before its end with a checkpoint (a signal, --stop-after-step).
+#include <signal.h>
 #include <spawn.h>
 #include <spdlog/spdlog.h>
 #include <sys/wait.h>
 
 #include <cerrno>
 #include <cmath>
+#include <csignal>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -30,11 +33,14 @@ using namespace tsuchi;
 constexpr const char* kUsage =
     "usage: tsuchi <command> [options]\n"
     "  run FILE [--out DIR] [--overwrite] [--max-steps N] [--max-memory SIZE]\n"
-    "           [--no-scenario-plugins] [--quiet]\n"
+    "           [--restart DIR] [--stop-after-step N] [--no-scenario-plugins] [--quiet]\n"
     "                                   run a scenario, writing HDF5/XDMF fields and CSV series\n"
     "                                   (--overwrite: replace an earlier run's files in DIR;\n"
     "                                   --max-steps: default 1e8; --max-memory: 8G, 512M, ...,\n"
-    "                                   default the free memory)\n"
+    "                                   default the free memory; --restart: continue from the\n"
+    "                                   newest checkpoint in DIR; --stop-after-step: stop there\n"
+    "                                   with a checkpoint. SIGTERM or SIGINT: a checkpoint\n"
+    "                                   after the step under way, then exit 4)\n"
     "  check FILE [--no-scenario-plugins]\n"
     "                                   validate a scenario and print it with every default\n"
     "  --no-scenario-plugins: refuse a plugin_path or a UMAT library the file names (no code\n"
@@ -43,9 +49,11 @@ constexpr const char* kUsage =
     "  element-test FILE [--out DIR] [--no-plot]\n"
     "                                   drive one material point through laboratory paths\n"
     "  bench [--particles N] [--steps N] [--repeat N] [--threads N,M] [--shape NAME]\n"
-    "                                   particle-steps per second of a 2-D elastic problem\n"
+    "        [--checkpoint]             particle-steps per second of a 2-D elastic problem\n"
+    "                                   (--checkpoint: a restart checkpoint's size and times)\n"
     "Plugins are searched in the scenario's plugin_path, then TSUCHI_PLUGIN_PATH, then\n"
-    "<libdir>/tsuchi/plugins. Exit codes: 0 done, 2 bad input, 3 the run failed.\n";
+    "<libdir>/tsuchi/plugins. Exit codes: 0 done, 2 bad input, 3 the run failed, 4 stopped\n"
+    "with a checkpoint (continue it with --restart).\n";
 
 struct UsageError : InputError {
   using InputError::InputError;
@@ -74,10 +82,27 @@ Index parse_count(const std::string& text, const std::string& option) {
   return static_cast<Index>(n);
 }
 
+volatile std::sig_atomic_t stop_signal = 0;  // the signal that asks the run to stop
+extern "C" void ask_to_stop(int signal) {
+  stop_signal = signal;
+}
+
+// SIGTERM and SIGINT stop the run after the step under way, with a checkpoint; a second one
+// acts as if there were no handler (SA_RESETHAND).
+void stop_on_signals() {
+  struct sigaction action {};
+  action.sa_handler = ask_to_stop;
+  sigemptyset(&action.sa_mask);
+  action.sa_flags = SA_RESETHAND;
+  sigaction(SIGTERM, &action, nullptr);
+  sigaction(SIGINT, &action, nullptr);
+}
+
 int run(const std::vector<std::string>& args) {
-  std::string file, out;
+  std::string file, out, restart;
   bool quiet = false, overwrite = false;
-  Index max_steps = kDefaultMaxSteps;
+  Index max_steps = kDefaultMaxSteps, stop_after = 0;
+  int exit_in_checkpoint = 0;
   LoadOptions load;
   for (std::size_t i = 0; i < args.size(); ++i) {
     if (args[i] == "--out" && i + 1 < args.size())
@@ -92,6 +117,12 @@ int run(const std::vector<std::string>& args) {
       max_steps = parse_count(args[++i], "--max-steps");
     else if (args[i] == "--max-memory" && i + 1 < args.size())
       load.max_memory = parse_size(args[++i], "--max-memory");
+    else if (args[i] == "--restart" && i + 1 < args.size())
+      restart = args[++i];
+    else if (args[i] == "--stop-after-step" && i + 1 < args.size())
+      stop_after = parse_count(args[++i], "--stop-after-step");
+    else if (args[i] == "--test-exit-in-checkpoint" && i + 1 < args.size())  // tests only
+      exit_in_checkpoint = static_cast<int>(parse_count(args[++i], "--test-exit-in-checkpoint"));
     else if (!args[i].empty() && args[i][0] == '-')
       throw UsageError("unknown option " + args[i] + " for run");
     else if (file.empty())
@@ -107,10 +138,28 @@ int run(const std::vector<std::string>& args) {
   options.output_directory = out;
   options.overwrite = overwrite;
   options.max_steps = max_steps;
+  options.restart_directory = restart;
+  options.stop_after_step = stop_after;
+  options.exit_in_checkpoint = exit_in_checkpoint;
+  options.stop_requested = &stop_signal;
+  stop_on_signals();
   spdlog::info("running '{}' ({}-D, {} particles, about {} of memory, {} s) into {}", sim->title,
                sim->dimension(), sim->particle_count, format_bytes(sim->memory.total()),
                sim->time.duration, out.empty() ? sim->output.directory : out);
   const RunSummary s = sim->run(options);
+  if (s.stopped) {  // the one line, at every verbosity
+    const std::string dir = std::filesystem::path(s.checkpoint).parent_path().string();
+    std::fprintf(stderr,
+                 "tsuchi: stopped at step %lld, t = %.9g s (%s): checkpoint %s; continue with: "
+                 "tsuchi run %s --restart %s\n",
+                 static_cast<long long>(s.steps), s.time,
+                 stop_signal == SIGTERM  ? "SIGTERM"
+                 : stop_signal == SIGINT ? "SIGINT"
+                                         : "--stop-after-step",
+                 s.checkpoint.empty() ? "none (no output)" : s.checkpoint.c_str(), file.c_str(),
+                 dir.empty() ? "." : dir.c_str());
+    return 4;
+  }
   spdlog::info(
       "done: {} steps to t = {:.6g} s in {:.2f} s ({:.1f} % writing output), peak memory {} "
       "(estimated {}); output in {}",

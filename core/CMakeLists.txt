@@ -1,5 +1,6 @@
 add_library(tsuchi SHARED
   src/binning.cpp
+  src/checkpoint.cpp
   src/constraints.cpp
   src/elasticity.cpp
   src/element_test.cpp

@@ -37,6 +37,7 @@ set(TSUCHI_TESTS
   test_memory
   test_contact
   test_contact_slow
+  test_restart
   test_direct_shear)
 # Labels (ctest -L fast / -L slow): the suites whose cases take seconds to minutes are slow
 # (the direct shear models, the thread-count runs, the footing); every other case is fast.
@@ -58,8 +59,13 @@ foreach(t ${TSUCHI_TESTS})
   gtest_discover_tests(${t} DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "OMP_NUM_THREADS=1"
                        LABELS ${label})
 endforeach()
-target_include_directories(test_output PRIVATE ${HDF5_C_INCLUDE_DIRS})
-target_link_libraries(test_output PRIVATE ${HDF5_C_LIBRARIES})
+add_executable(compare_outputs compare_outputs.cpp)
+target_link_libraries(compare_outputs PRIVATE tsuchi_test_support tsuchi_warnings)
+add_dependencies(test_restart compare_outputs tsuchi_test_layout_probe)
+foreach(t test_output test_restart)
+  target_include_directories(${t} PRIVATE ${HDF5_C_INCLUDE_DIRS})
+  target_link_libraries(${t} PRIVATE ${HDF5_C_LIBRARIES})
+endforeach()
 
 # Fortran UMATs for the umat adapter's test (plugins/laws/umat/test_umat.cpp).
 add_subdirectory(umat)
@@ -79,6 +85,11 @@ add_test(NAME OutOfTree.ExampleLawBuildsAgainstTheInstalledTsuchi
                  ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/out_of_tree)
 
 # docs/plugin-guide.md "Using a UMAT", command by command (gfortran, element tests, a run).
+# seeded SIGKILLs (the seed printed: the time), SIGTERM and a kill inside a checkpoint's write
+add_test(NAME Restart.KilledRunsEndAsTheyWouldHave
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_restart_kill.sh ${PROJECT_BINARY_DIR}
+                 ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/restart_kill)
+
 add_test(NAME UmatGuide.CommandsRunAsWritten
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_umat_guide.sh ${PROJECT_BINARY_DIR}
                  ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/umat_guide)
@@ -91,4 +102,5 @@ add_test(NAME Bench.SmallestCaseRuns
 set_tests_properties(Bench.SmallestCaseRuns PROPERTIES PASS_REGULAR_EXPRESSION "M particle-steps/s"
                      FAIL_REGULAR_EXPRESSION "RESULT DIFFERS")
 set_tests_properties(OutOfTree.ExampleLawBuildsAgainstTheInstalledTsuchi
-                     UmatGuide.CommandsRunAsWritten Bench.SmallestCaseRuns PROPERTIES LABELS slow)
+                     UmatGuide.CommandsRunAsWritten Bench.SmallestCaseRuns
+                     Restart.KilledRunsEndAsTheyWouldHave PROPERTIES LABELS slow)

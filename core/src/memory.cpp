@@ -84,9 +84,9 @@ MemoryEstimate estimate_memory(const ModelSize& s, double program) {
   const int dim = s.dimension;
   MemoryEstimate m;
   // Particles::resize: position, reference position, velocity, l0 (Dim each); mass, volume,
-  // internal energy; stress and strain (6 each); F (Dim x Dim); material (int32). Then the
+  // internal energy; stress and strain (6 each); F (Dim x Dim); material and id (int32). Then the
   // current half-widths (cpGIMP), the velocity field (uint8, several fields) and the state.
-  double per_particle = kDouble * (4 * dim + 3 + 2 * kVoigt + dim * dim) + 4.0;
+  double per_particle = kDouble * (4 * dim + 3 + 2 * kVoigt + dim * dim) + 8.0;
   if (s.current_half_width) per_particle += kDouble * dim;
   if (s.velocity_fields > 1) per_particle += 1.0;
   m.particles = n * per_particle + kDouble * static_cast<double>(s.state_values);

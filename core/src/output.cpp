@@ -15,39 +15,26 @@
 #include <iomanip>
 #include <sstream>
 
+#include "hdf5_file.hpp"
+#include "tsuchi/checkpoint.hpp"
 #include "tsuchi/error.hpp"
 #include "tsuchi/rigid_body.hpp"
 
 namespace tsuchi {
 
 namespace fs = std::filesystem;
+using detail::create_exclusive;
+using detail::H5File;
+using detail::rename_into_place;
 
 namespace {
-
-// Create `tmp` anew (O_CREAT | O_EXCL | O_NOFOLLOW): whatever is at that name already, a
-// leftover of a killed run or a planted link, is unlinked (the link itself, never its target)
-// and the file made fresh; `create` returns a handle or a negative value with errno set.
-template <class Create>
-auto create_exclusive(const std::string& tmp, Create create) {
-  auto handle = create();
-  if (handle < 0 && errno == EEXIST && ::unlink(tmp.c_str()) == 0) handle = create();
-  if (handle < 0)
-    throw RunError("cannot create " + tmp + ": " + std::strerror(errno) +
-                   " (check the output folder's permissions and free space)");
-  return handle;
-}
-
-void rename_into_place(const std::string& tmp, const std::string& path) {
-  std::error_code ec;
-  fs::rename(tmp, path, ec);
-  if (ec) throw RunError("cannot rename " + tmp + " to " + path + ": " + ec.message());
-}
 
 // The files a run writes into its output folder, and their temporary names.
 bool is_run_output(std::string name) {
   if (name.ends_with(".tmp")) name.resize(name.size() - 4);
   if (name == "series.csv" || name == "reactions.csv" || name == "fields.xdmf") return true;
-  return name.size() > 10 && name.starts_with("fields_") && name.ends_with(".h5");
+  return name.size() > 10 && (name.starts_with("fields_") || name.starts_with("checkpoint_")) &&
+         name.ends_with(".h5");
 }
 
 }  // namespace
@@ -127,54 +114,6 @@ GlobalQuantities<Dim> global_quantities(const Particles<Dim>& P) {
 namespace {
 const char* const kVoigtNames[kVoigt] = {"xx", "yy", "zz", "yz", "xz", "xy"};
 
-class H5File {
- public:
-  // A new file (H5F_ACC_EXCL: never through a link or over a file already there).
-  explicit H5File(const std::string& path) {
-    id_ = create_exclusive(path, [&] {
-      errno = 0;
-      const hid_t id = H5Fcreate(path.c_str(), H5F_ACC_EXCL, H5P_DEFAULT, H5P_DEFAULT);
-      if (id < 0 && errno == 0) errno = EEXIST;  // HDF5 may not leave open()'s errno
-      return id;
-    });
-  }
-  ~H5File() {
-    if (id_ >= 0) H5Fclose(id_);
-  }
-  void close() {
-    if (id_ >= 0 && H5Fclose(id_) < 0) throw RunError("closing an HDF5 file failed");
-    id_ = -1;
-  }
-  void write(const std::string& name, const double* data, Index rows, int columns) {
-    write_typed(name, H5T_NATIVE_DOUBLE, H5T_IEEE_F64LE, data, rows, columns);
-  }
-  void write(const std::string& name, const std::int32_t* data, Index rows, int columns = 1) {
-    write_typed(name, H5T_NATIVE_INT32, H5T_STD_I32LE, data, rows, columns);
-  }
-  void attribute(const std::string& name, double value) {
-    hid_t space = H5Screate(H5S_SCALAR);
-    hid_t attr = H5Acreate2(id_, name.c_str(), H5T_IEEE_F64LE, space, H5P_DEFAULT, H5P_DEFAULT);
-    H5Awrite(attr, H5T_NATIVE_DOUBLE, &value);
-    H5Aclose(attr);
-    H5Sclose(space);
-  }
-
- private:
-  void write_typed(const std::string& name, hid_t memtype, hid_t filetype, const void* data,
-                   Index rows, int columns) {
-    hsize_t dims[2] = {static_cast<hsize_t>(rows), static_cast<hsize_t>(columns)};
-    hid_t space = H5Screate_simple(columns == 1 ? 1 : 2, dims, nullptr);
-    hid_t set =
-        H5Dcreate2(id_, name.c_str(), filetype, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
-    const herr_t status =
-        set >= 0 ? H5Dwrite(set, memtype, H5S_ALL, H5S_ALL, H5P_DEFAULT, data) : -1;
-    if (set >= 0) H5Dclose(set);
-    H5Sclose(space);
-    if (status < 0) throw RunError("writing HDF5 dataset " + name + " failed");
-  }
-  hid_t id_ = -1;
-};
-
 // `text` for an XML attribute value: &, < and > escaped (names hold no double quote).
 std::string xml_text(const std::string& text) {
   std::string out;
@@ -203,9 +142,16 @@ void append_csv_row(std::string& text, const std::vector<double>& row) {
 }  // namespace
 
 template <int Dim>
-OutputWriter<Dim>::OutputWriter(std::string directory, const Solver<Dim>& solver, bool overwrite)
+OutputWriter<Dim>::OutputWriter(std::string directory, const Solver<Dim>& solver, bool overwrite,
+                                bool continuing)
     : directory_(std::move(directory)) {
-  prepare_output_directory(directory_, overwrite);
+  if (continuing) {
+    std::error_code ec;
+    fs::create_directories(directory_, ec);
+    if (ec) throw InputError("cannot create output directory " + directory_ + ": " + ec.message());
+  } else {
+    prepare_output_directory(directory_, overwrite);
+  }
   for (std::size_t m = 0; m < solver.materials.size(); ++m)
     for (const auto& v : solver.materials[m].law->state_variables())
       if (std::find(state_names_.begin(), state_names_.end(), v.name) == state_names_.end())
@@ -217,6 +163,98 @@ OutputWriter<Dim>::OutputWriter(std::string directory, const Solver<Dim>& solver
   }
   reaction_impulse_.assign(reaction_columns_.size(), 0.0);
   H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);  // errors are reported by exceptions
+}
+
+template <int Dim>
+void OutputWriter<Dim>::save_checkpoint(CheckpointWriter& w) const {
+  w.put_text("output/directory", directory_);
+  w.put_text("output/series", series_text_);
+  w.put_text("output/reactions", reactions_text_);
+  w.put_text("output/xdmf_grids", xdmf_grids_);
+  w.put_texts("output/rigid_grids", rigid_grids_);
+  w.put_texts("output/rigid_names", rigid_names_);
+  std::vector<std::string> files;
+  std::vector<double> numbers;  // time, step, count per snapshot
+  for (const Snapshot& s : snapshots_) {
+    files.push_back(s.file);
+    numbers.insert(numbers.end(),
+                   {s.time, static_cast<double>(s.step), static_cast<double>(s.count)});
+  }
+  w.put_texts("output/snapshot_files", files);
+  w.put("output/snapshots", numbers);
+  w.put_texts("output/reaction_columns", reaction_columns_);
+  w.put("output/reaction_impulse", reaction_impulse_);
+  w.put("output/reaction_time", reaction_time_);
+}
+
+template <int Dim>
+void OutputWriter<Dim>::restore_checkpoint(const CheckpointReader& r,
+                                           const std::string& from_directory) {
+  series_text_ = r.text("output/series");
+  // reactions.csv by column name: a column of a condition the restart added (with a later
+  // stage) reads nan in the rows before it, one it removed is left out
+  const std::vector<std::string> saved_columns = r.texts("output/reaction_columns");
+  const std::vector<double> saved_impulse = r.doubles("output/reaction_impulse");
+  if (saved_impulse.size() != saved_columns.size())
+    throw InputError("cannot restart from " + r.path() + ": its output state is damaged");
+  std::vector<int> saved_column(reaction_columns_.size(), -1);
+  for (std::size_t c = 0; c < reaction_columns_.size(); ++c) {
+    const auto at = std::find(saved_columns.begin(), saved_columns.end(), reaction_columns_[c]);
+    if (at != saved_columns.end()) saved_column[c] = static_cast<int>(at - saved_columns.begin());
+    reaction_impulse_[c] = saved_column[c] >= 0 ? saved_impulse[saved_column[c]] : 0.0;
+  }
+  reactions_text_ = r.text("output/reactions");
+  if (saved_columns != reaction_columns_) {
+    std::istringstream rows(reactions_text_);
+    std::string row, rebuilt;
+    while (std::getline(rows, row)) {
+      std::vector<std::string> cells;
+      std::istringstream items(row);
+      for (std::string cell; std::getline(items, cell, ',');) cells.push_back(cell);
+      if (cells.size() != saved_columns.size() + 2)
+        throw InputError("cannot restart from " + r.path() + ": its reactions rows are damaged");
+      rebuilt += cells[0] + ',' + cells[1];
+      for (const int k : saved_column)
+        rebuilt += ',' + (k >= 0 ? cells[k + 2] : std::string("nan"));
+      rebuilt += '\n';
+    }
+    reactions_text_ = rebuilt;
+  }
+  xdmf_grids_ = r.text("output/xdmf_grids");
+  rigid_grids_ = r.texts("output/rigid_grids");
+  rigid_names_ = r.texts("output/rigid_names");
+  const std::vector<std::string> files = r.texts("output/snapshot_files");
+  const std::vector<double> numbers = r.doubles("output/snapshots");
+  if (numbers.size() != 3 * files.size())
+    throw InputError("cannot restart from " + r.path() + ": its output state is damaged");
+  snapshots_.clear();
+  for (std::size_t k = 0; k < files.size(); ++k)
+    snapshots_.push_back({files[k], numbers[3 * k], static_cast<Index>(numbers[3 * k + 1]),
+                          static_cast<Index>(numbers[3 * k + 2])});
+  reaction_time_ = r.number("output/reaction_time");
+  std::error_code ec;
+  const bool elsewhere = !fs::equivalent(from_directory, directory_, ec);
+  for (const Snapshot& s : snapshots_) {
+    if (!elsewhere) break;
+    const fs::path from = fs::path(from_directory) / s.file;
+    fs::copy_file(from, fs::path(directory_) / s.file, fs::copy_options::overwrite_existing, ec);
+    if (ec)
+      throw InputError("cannot copy " + from.string() + " into " + directory_ +
+                       " (the fields written before the checkpoint): " + ec.message());
+  }
+  // the fields written after the checkpoint: the run writes them again
+  for (std::size_t k = snapshots_.size();; ++k) {
+    char name[64];
+    std::snprintf(name, sizeof name, "fields_%06lld.h5", static_cast<long long>(k));
+    const fs::path later = fs::path(directory_) / name;
+    if (!fs::exists(later, ec)) break;
+    fs::remove(later, ec);
+  }
+  // the files as they were at the checkpoint: its rows, its snapshots
+  if (rigid_grids_.size() != rigid_names_.size())
+    throw InputError("cannot restart from " + r.path() + ": its output state is damaged");
+  if (!snapshots_.empty()) write_xdmf();
+  flush_series();
 }
 
 template <int Dim>
@@ -331,8 +369,10 @@ void OutputWriter<Dim>::write_fields(const Solver<Dim>& solver) {
     xdmf_grids_ += x.str();
     // each rigid body's outline, a collection of its own
     rigid_grids_.resize(rigid_outlines_.size());
+    rigid_names_.resize(rigid_outlines_.size());
     for (std::size_t b = 0; b < rigid_outlines_.size(); ++b) {
       const RigidOutlineSnapshot& o = rigid_outlines_[b];
+      rigid_names_[b] = o.name;
       const char* topology = Dim == 2 ? "Polygon" : o.corners == 8 ? "Hexahedron" : "Quadrilateral";
       std::ostringstream g;
       g << "   <Grid Name=\"step " << s.step << "\" GridType=\"Uniform\">\n"
@@ -348,19 +388,24 @@ void OutputWriter<Dim>::write_fields(const Solver<Dim>& solver) {
       rigid_grids_[b] += g.str();
     }
   }
+  write_xdmf();
+  flush_series();
+  seconds_writing_ +=
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+template <int Dim>
+void OutputWriter<Dim>::write_xdmf() const {
   std::string xdmf =
       "<?xml version=\"1.0\" ?>\n<Xdmf Version=\"3.0\">\n <Domain>\n"
       "  <Grid Name=\"particles\" GridType=\"Collection\" CollectionType=\"Temporal\">\n" +
       xdmf_grids_ + "  </Grid>\n";
   for (std::size_t b = 0; b < rigid_grids_.size(); ++b)
-    xdmf += "  <Grid Name=\"rigid body " + xml_text(rigid_outlines_[b].name) +
+    xdmf += "  <Grid Name=\"rigid body " + xml_text(rigid_names_[b]) +
             "\" GridType=\"Collection\" CollectionType=\"Temporal\">\n" + rigid_grids_[b] +
             "  </Grid>\n";
   xdmf += " </Domain>\n</Xdmf>\n";
   write_file_atomically((fs::path(directory_) / "fields.xdmf").string(), xdmf);
-  flush_series();
-  seconds_writing_ +=
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
 template <int Dim>

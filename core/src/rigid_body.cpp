@@ -554,7 +554,10 @@ template <int Dim>
 void RigidBody<Dim>::restore_state(const ConditionState& state) {
   auto take = [&](const char* name, double* out, std::size_t n) {
     const auto* v = state.get(name);
-    if (v && v->size() == n) std::copy(v->begin(), v->end(), out);
+    if (!v || v->size() != n)
+      throw InputError(std::string("rigid body: the saved state has no ") + name + " of " +
+                       std::to_string(n) + " values");
+    std::copy(v->begin(), v->end(), out);
   };
   take("position", position_.data(), Dim);
   take("velocity", velocity_.data(), Dim);

@@ -244,6 +244,8 @@ class Builder {
     sim->estimated_dt = estimated_time_step(solver, materials, bodies, sim->time_step_note);
     read_output(top, sim->output, sim->time);
     sim->not_checked = not_checked_;
+    for (const LoadedLibrary& library : registry_.libraries())
+      sim->plugin_libraries.push_back(library.file);
     top.finish({"tsuchi", "title", "dimension", "plugin_path", "scheme", "volumetric_strain",
                 "grid", "shape_function", "materials", "bodies", "contact", "conditions", "stages",
                 "time", "output"});
@@ -1547,7 +1549,10 @@ class Builder {
     if (o.field_interval < 0.0) out.fail("field_interval", "must be zero or positive [s]");
     o.series_interval = out.real("series_interval", t.duration / 1000.0);
     if (o.series_interval < 0.0) out.fail("series_interval", "must be zero or positive [s]");
-    out.finish({"directory", "field_interval", "series_interval"});
+    o.checkpoint_interval = out.real("checkpoint_interval", 0.0);
+    if (o.checkpoint_interval < 0.0)
+      out.fail("checkpoint_interval", "must be zero (none) or positive [s]");
+    out.finish({"directory", "field_interval", "series_interval", "checkpoint_interval"});
     top.resolved()["output"] = out.resolved();
   }
 

@@ -113,6 +113,9 @@ void Solver<Dim>::initialize() {
   strip_begin_.assign(strips + 1, 0);
   bin_counts_.assign(static_cast<std::size_t>(kBinBlocks) * strips, 0);
   sort_particles_by_cell();
+  numbered_particles_ = particles.count;
+  particles.id.resize(particles.count);  // numbered in this order, once
+  for (Index p = 0; p < particles.count; ++p) particles.id[p] = static_cast<std::int32_t>(p);
   size_particle_arrays();
   scratch_threads_ = omp_get_max_threads();
   scratch_.assign(static_cast<std::size_t>(scratch_threads_) * kLawChunk * kScratchPerPoint, 0.0);

@@ -45,6 +45,12 @@ conditions:
 time: {duration: 0.01}
 )";
 
+// tests/scenarios/leaving_the_grid.yaml: a body thrown out of the grid (removed as it leaves,
+// a traction on it) and one that stays (Drucker-Prager, with state variables), 0.1 s.
+inline YAML::Node body_leaving_the_grid() {
+  return read_yaml("tests/scenarios/leaving_the_grid.yaml");
+}
+
 // The message of the InputError that loading scenario `text` (as "case.yaml") raises, or
 // "(no error)".
 std::string error_of(const std::string& text);

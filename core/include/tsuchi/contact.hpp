@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "tsuchi/condition.hpp"
+#include "tsuchi/error.hpp"
 
 namespace tsuchi {
 
@@ -58,7 +59,9 @@ class FieldContact final : public Condition<Dim> {
     state.put("friction_work", {values_[Dim]});
   }
   void restore_state(const ConditionState& state) override {
-    if (const auto* w = state.get("friction_work"); w && w->size() == 1) values_[Dim] = (*w)[0];
+    const auto* w = state.get("friction_work");
+    if (!w || w->size() != 1) throw InputError("contact: the saved state has no friction work");
+    values_[Dim] = (*w)[0];
   }
 
  private:

@@ -54,6 +54,13 @@ class ConstitutiveLaw {
   // K0 = sigma_h / sigma_v at rest, for geostatic initial stresses (bodies' initial_stress)
   // when the scenario gives no k0; NaN: the law implies none, and the scenario must give it.
   virtual double at_rest_earth_pressure() const { return NAN; }
+  // Restart: why a checkpoint cannot hold this law's whole state (it keeps some outside the
+  // particles' state variables, as a UMAT may in SAVE or COMMON data), naming the parameter
+  // that says otherwise; "" when it can (every law that keeps no mutable member).
+  virtual std::string checkpoint_obstacle() const { return ""; }
+  // Files of code the law loaded itself, beyond its plugin (a UMAT's library): a checkpoint
+  // records each by size and a hash of its bytes, and a restart with another is refused.
+  virtual std::vector<std::string> code_files() const { return {}; }
   // True if update() reads the batch's deformation gradients (they cost the core a copy).
   virtual bool needs_deformation_gradient() const { return false; }
   // Update stress and state of the batch. Must be safe to call concurrently on disjoint

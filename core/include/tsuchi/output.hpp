@@ -6,6 +6,7 @@
 #include <utility>
 #include <vector>
 
+#include "tsuchi/checkpoint.hpp"
 #include "tsuchi/solver.hpp"
 
 namespace tsuchi {
@@ -24,9 +25,11 @@ GlobalQuantities<Dim> global_quantities(const Particles<Dim>& particles);
 template <int Dim>
 class OutputWriter {
  public:
-  // Prepares the directory (prepare_output_directory). Nothing is written until the first
+  // Prepares the directory (prepare_output_directory; continuing a run from a checkpoint:
+  // creates it where it is missing and leaves its files). Nothing is written until the first
   // call below.
-  OutputWriter(std::string directory, const Solver<Dim>& solver, bool overwrite = false);
+  OutputWriter(std::string directory, const Solver<Dim>& solver, bool overwrite = false,
+               bool continuing = false);
   void write_fields(const Solver<Dim>& solver);              // fields_NNNNNN.h5 and fields.xdmf
   void record_series(const Solver<Dim>& solver, double dt);  // one row, kept in memory
   // Add the last step's reaction forces times dt (call after every step): the rows of
@@ -34,6 +37,12 @@ class OutputWriter {
   void accumulate_reactions(const Solver<Dim>& solver, double dt);
   void flush_series() const;  // series.csv and reactions.csv
   const std::string& directory() const { return directory_; }
+  // Restart: what the writer keeps (the CSV rows and XDMF entries so far, the snapshots, the
+  // reaction impulses since the last row) into a checkpoint, and back. Restoring removes the
+  // field files of later snapshots (written after the checkpoint) and, where this writer's
+  // folder is not the checkpoint's (`from_directory`), copies its snapshots' files here.
+  void save_checkpoint(CheckpointWriter& checkpoint) const;
+  void restore_checkpoint(const CheckpointReader& checkpoint, const std::string& from_directory);
   // Wall time spent recording series rows and writing files [s] (the performance figures).
   double seconds_writing() const { return seconds_writing_; }
 
@@ -58,7 +67,8 @@ class OutputWriter {
     int corners = 0;
   };
   std::vector<RigidOutlineSnapshot> rigid_outlines_;
-  std::vector<std::string> rigid_grids_;
+  std::vector<std::string> rigid_grids_, rigid_names_;
+  void write_xdmf() const;  // fields.xdmf of the snapshots so far
   std::vector<std::pair<std::size_t, std::size_t>> reaction_counts_;  // (columns, forces)
   std::vector<double> reaction_impulse_;  // per reaction column, since the last row
   double reaction_time_ = 0.0;            // time summed into reaction_impulse_
@@ -70,7 +80,8 @@ class OutputWriter {
 void write_file_atomically(const std::string& path, const std::string& text);
 
 // Create the output directory, or find in it the files of an earlier run (series.csv,
-// reactions.csv, fields.xdmf, fields_*.h5, and their *.tmp left by a stopped run): an
+// reactions.csv, fields.xdmf, fields_*.h5, checkpoint_*.h5, and their *.tmp left by a stopped
+// run): an
 // InputError saying so unless `overwrite`, which removes them (and nothing else) first.
 void prepare_output_directory(const std::string& directory, bool overwrite);
 

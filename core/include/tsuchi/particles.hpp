@@ -33,6 +33,10 @@ struct Particles {
                                         // function keeps l0 (read current_half_width())
   std::vector<double> internal_energy;  // work done on the particle by stress [J]
   std::vector<std::int32_t> material;   // material index (scenario order)
+  // Persistent particle id: the particle's index in the order of the first step (after the
+  // solver's sort by cell). It follows the particle through removals and restarts (and, under
+  // MPI, across ranks); the order of the arrays is that of the ids, removed ones left out.
+  std::vector<std::int32_t> id;
   // Velocity field of each particle (Grid, docs/theory.md): empty while there is one field;
   // velocity_field_names[f] is the name bodies gave field f ("" for bodies that named none).
   std::vector<std::uint8_t> velocity_field;
@@ -56,6 +60,7 @@ struct Particles {
     half_width.clear();  // the solver fills it if the shape function updates it
     internal_energy.assign(n, 0.0);
     material.assign(n, 0);
+    id.clear();              // the solver numbers the particles once it has sorted them
     velocity_field.clear();  // the scenario reader fills it where bodies name velocity fields
   }
   int field_count() const {
@@ -68,22 +73,29 @@ struct Particles {
     return half_width.empty() ? initial_half_width : half_width;
   }
 
-  // Calls f(field, components per particle) for every per-particle array in use (not the state).
+  // Calls f(name, field, components per particle) for every per-particle array in use (not
+  // the state), by the name a checkpoint stores it under.
   template <class F>
   void for_each_field(F&& f) {
-    f(position, Dim);
-    f(reference_position, Dim);
-    f(velocity, Dim);
-    f(mass, 1);
-    f(volume, 1);
-    f(stress, kVoigt);
-    f(strain, kVoigt);
-    f(deformation_gradient, Dim * Dim);
-    f(initial_half_width, Dim);
-    if (!half_width.empty()) f(half_width, Dim);
-    f(internal_energy, 1);
-    f(material, 1);
-    if (!velocity_field.empty()) f(velocity_field, 1);
+    f("position", position, Dim);
+    f("reference_position", reference_position, Dim);
+    f("velocity", velocity, Dim);
+    f("mass", mass, 1);
+    f("volume", volume, 1);
+    f("stress", stress, kVoigt);
+    f("strain", strain, kVoigt);
+    f("deformation_gradient", deformation_gradient, Dim * Dim);
+    f("initial_half_width", initial_half_width, Dim);
+    if (!half_width.empty()) f("half_width", half_width, Dim);
+    f("internal_energy", internal_energy, 1);
+    f("material", material, 1);
+    if (!id.empty()) f("id", id, 1);
+    if (!velocity_field.empty()) f("velocity_field", velocity_field, 1);
+  }
+  template <class F>
+  void for_each_field(F&& f) const {
+    const_cast<Particles*>(this)->for_each_field(
+        [&](const char* name, const auto& field, int components) { f(name, field, components); });
   }
 
   // Put the particles in a new order: particle q becomes old particle order[q]. The order must
@@ -91,7 +103,7 @@ struct Particles {
   // permutation (no copy of a field: the sort at the start sets the peak memory).
   void reorder(const std::vector<Index>& order) {
     std::vector<char> done;
-    for_each_field([&](auto& field, int components) {
+    for_each_field([&](const char*, auto& field, int components) {
       permute_in_place(field.data(), components, order.data(), count, done);
     });
     std::vector<Index> local;
@@ -132,7 +144,7 @@ struct Particles {
         new_index[p] = static_cast<Index>(order.size());
         order.push_back(p);
       }
-    auto apply = [&](auto& field, int components) {
+    auto apply = [&](const char*, auto& field, int components) {
       for (std::size_t q = 0; q < order.size(); ++q)
         for (int c = 0; c < components; ++c)
           field[q * components + c] = field[order[q] * components + c];  // order[q] >= q
@@ -167,7 +179,7 @@ struct Particles {
                   mass.capacity() + volume.capacity() + stress.capacity() + strain.capacity() +
                   deformation_gradient.capacity() + initial_half_width.capacity() +
                   half_width.capacity() + internal_energy.capacity() + state.capacity()) +
-           4.0 * material.capacity() + 1.0 * velocity_field.capacity();
+           4.0 * (material.capacity() + id.capacity()) + 1.0 * velocity_field.capacity();
   }
 };
 

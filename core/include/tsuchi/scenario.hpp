@@ -1,6 +1,7 @@
 #pragma once
 // Scenario files: YAML, `tsuchi: 1`, SI units, every key checked. load_scenario() reads a file,
 // loads the plugins it needs, validates every block against its schema and builds the model.
+#include <csignal>
 #include <functional>
 #include <memory>
 #include <string>
@@ -30,9 +31,10 @@ struct TimeSettings {
 };
 
 struct OutputSettings {
-  std::string directory;         // where results go
-  double field_interval = 0.0;   // [s] between HDF5 field outputs (always at start and end)
-  double series_interval = 0.0;  // [s] between rows of the CSV time series; 0 = every step
+  std::string directory;             // where results go
+  double field_interval = 0.0;       // [s] between HDF5 field outputs (always at start and end)
+  double series_interval = 0.0;      // [s] between rows of the CSV time series; 0 = every step
+  double checkpoint_interval = 0.0;  // [s] between restart checkpoints; 0 = none (but on a stop)
 };
 
 inline constexpr Index kDefaultMaxSteps = 100000000;  // 1e8
@@ -45,6 +47,16 @@ struct RunOptions {
   Index max_steps = kDefaultMaxSteps;
   bool progress = true;  // a progress line on long runs
   bool write_output = true;
+  // Restart: continue from the newest complete checkpoint in this folder (docs/user-guide.md,
+  // "Restart"); its output goes on there unless output_directory names another.
+  std::string restart_directory;
+  // Stop after this step, writing a checkpoint first (0: never): a run in pieces, and tests.
+  Index stop_after_step = 0;
+  // Set (by a signal handler) when the run is to stop: it writes a checkpoint after the step
+  // under way, and returns with RunSummary::stopped.
+  const volatile std::sig_atomic_t* stop_requested = nullptr;
+  // Test hook: the process exits in the middle of writing its n-th checkpoint (0: never).
+  int exit_in_checkpoint = 0;
 };
 
 struct RunSummary {
@@ -53,6 +65,11 @@ struct RunSummary {
   double wall_seconds = 0.0;
   double output_seconds = 0.0;  // of wall_seconds, writing fields and series
   std::string output_directory;
+  bool stopped = false;             // by stop_after_step or stop_requested, before the end
+  std::string checkpoint;           // the last checkpoint written ("" if none)
+  double checkpoint_seconds = 0.0;  // of wall_seconds, writing checkpoints
+  Index checkpoints = 0;            // written by this run
+  Index restarted_at_step = -1;     // the checkpoint's step it continued from (-1: from the start)
 };
 
 // A loaded scenario, whatever its dimension.
@@ -79,6 +96,7 @@ class Simulation {
   // item each (plugins from the scenario's plugin_path it did not load, a model too large to
   // build); empty when everything was.
   std::vector<std::string> not_checked;
+  std::vector<std::string> plugin_libraries;  // the files loaded (a checkpoint names them)
 };
 
 template <int Dim>

@@ -19,6 +19,9 @@
 
 namespace tsuchi {
 
+class CheckpointWriter;
+class CheckpointReader;
+
 // Wall time spent in each phase of the step since the start [s] (for `tsuchi bench`).
 enum Phase : int {
   kShapePhase,
@@ -103,6 +106,17 @@ class Solver {
   bool condition_active(std::size_t c) const {
     return condition_active_.empty() || condition_active_[c];
   }
+
+  // Restart (tsuchi/checkpoint.hpp): the solver's state, conditions' included, into a
+  // checkpoint, and back into the model the same scenario built (after initialize(), which
+  // restore_checkpoint calls where it was not): the particles in the checkpoint's order, the
+  // time as it was accumulated, the stages' clocks and the time-step cache. InputError where the
+  // checkpoint is of another model.
+  void save_checkpoint(CheckpointWriter& checkpoint) const;
+  void restore_checkpoint(const CheckpointReader& checkpoint);
+  // Why no checkpoint can hold this model's whole state (a material whose law keeps state of
+  // its own: ConstitutiveLaw::checkpoint_obstacle); "" when one can.
+  std::string checkpoint_obstacle() const;
 
   // Particles removed so far because they left the grid.
   Index removed_particles() const { return removed_particles_; }
@@ -203,6 +217,7 @@ class Solver {
   std::vector<std::string> chunk_message_;
   std::array<double, kPhaseCount> phase_seconds_{};
   Index removed_particles_ = 0;
+  Index numbered_particles_ = 0;  // the particles at the start (ids 0 ..)
   int stage_ = 0;
   ConstraintSolver<Dim> constraints_;
   std::vector<FieldContact<Dim>*> contacts_;     // the model's contact conditions

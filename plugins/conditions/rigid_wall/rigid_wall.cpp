@@ -165,6 +165,8 @@ class RigidWall final : public Constraint<Dim> {
     std::vector<double> placement(placement_.begin(), placement_.end());
     placement.push_back(placed_ ? 1.0 : 0.0);
     state.put("placement", std::move(placement));
+    // what reactions.csv shows of it while it does not act (its displacement then)
+    state.put("recorded", std::vector<double>(record_.begin(), record_.end()));
     if (!front_only_) return;
     state.put("own_material_pending", {tag_pending_ ? 1.0 : 0.0});
     state.put("own_material", std::vector<double>(front_.begin(), front_.end()));
@@ -176,6 +178,10 @@ class RigidWall final : public Constraint<Dim> {
                        " components; it was saved by another model");
     for (int d = 0; d < Dim; ++d) placement_[d] = (*placement)[d];
     placed_ = (*placement)[Dim] != 0.0;
+    const std::vector<double>* recorded = state.get("recorded");
+    if (!recorded || recorded->size() != record_.size())
+      throw InputError("rigid wall: the saved state has no recorded values");
+    std::copy(recorded->begin(), recorded->end(), record_.begin());
     if (!front_only_) return;
     const std::vector<double>* pending = state.get("own_material_pending");
     const std::vector<double>* own = state.get("own_material");

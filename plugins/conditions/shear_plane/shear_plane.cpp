@@ -144,6 +144,17 @@ class ShearPlane final : public Probe<Dim> {
   }
   const double* reactions() const override { return values_.data(); }
   std::size_t force_count() const override { return 0; }  // values at the row's time
+  // Restart: its last measurement (reactions.csv shows it while the probe does not act).
+  void save_state(ConditionState& state) const override {
+    state.put("measured", std::vector<double>(values_.begin(), values_.end()));
+  }
+  void restore_state(const ConditionState& state) override {
+    const std::vector<double>* measured = state.get("measured");
+    if (!measured || measured->size() != values_.size())
+      throw InputError("shear plane: the saved state has no measurement of " +
+                       std::to_string(values_.size()) + " values");
+    std::copy(measured->begin(), measured->end(), values_.begin());
+  }
 
  private:
   double half_band() const { return 0.5 * band_cells_ * h_; }

@@ -59,6 +59,7 @@ class Traction final : public Load<Dim> {
   // The particles validate counted: those whose initial position lies in the box.
   void initialize(const GridGeometry<Dim>&, const Particles<Dim>& particles) override {
     loaded_.clear();
+    particle_count_ = particles.count;
     for (Index q = 0; q < particles.count; ++q) {
       bool inside = true;
       for (int d = 0; d < Dim; ++d) {
@@ -145,6 +146,8 @@ class Traction final : public Load<Dim> {
     for (const Index q : loaded_)
       if (new_index[q] >= 0) loaded_[kept++] = new_index[q];
     loaded_.resize(kept);
+    particle_count_ =
+        std::count_if(new_index.begin(), new_index.end(), [](Index q) { return q >= 0; });
   }
 
   // Restart: the loaded particles were chosen at the start, from where they were then.
@@ -155,6 +158,10 @@ class Traction final : public Load<Dim> {
     const std::vector<double>* loaded = state.get("loaded_particles");
     if (!loaded) throw InputError("traction: the saved state has no loaded particles");
     loaded_.assign(loaded->begin(), loaded->end());
+    for (const Index p : loaded_)
+      if (p < 0 || p >= particle_count_)
+        throw InputError("traction: a saved loaded particle (" + std::to_string(p) +
+                         ") is not one of the model's " + std::to_string(particle_count_));
   }
 
   std::vector<std::string> reaction_names() const override { return force_component_names<Dim>(); }
@@ -167,6 +174,7 @@ class Traction final : public Load<Dim> {
   int normal_axis_ = 1;
   double normal_sign_ = 1.0;  // +1: the surface faces the positive axis (x_max ...)
   std::vector<Index> loaded_;
+  Index particle_count_ = 0;  // the model's particles
   std::array<double, Dim> reaction_{};
 };
 

@@ -587,3 +587,32 @@ TEST(Umat, RunTimeFailureNamesMaterialLibraryParticleAndStep) {
 }
 
 }  // namespace
+
+// Restart: a UMAT that may keep SAVE or COMMON state cannot be checkpointed, so a run that
+// asks for checkpoints is refused, naming the way out; declared thread_safe, it runs, and a
+// run stopped and restarted ends where the whole run does.
+TEST(Umat, CheckpointsAreRefusedForAUmatThatMayKeepItsOwnState) {
+  const std::string law =
+      "{name: soil, law: umat, density: 2000, library: " + umat_library("elastic") +
+      ", props: [1e6, 0.3]";
+  const std::string dir = test::temporary_directory("umat_restart");
+  const std::string file = dir + "/column.yaml";
+  std::ofstream(file) << column(2, law + "}") << "output: {checkpoint_interval: 0.01}\n";
+  const test::AppResult refused = test::run_app("run " + file + " --out " + dir + "/a --quiet");
+  EXPECT_EQ(refused.exit_code, 2) << refused.output;
+  EXPECT_NE(refused.output.find("thread_safe: true"), std::string::npos) << refused.output;
+  std::ofstream(file) << column(2, law + ", thread_safe: true}")
+                      << "output: {checkpoint_interval: 0.01}\n";
+  const test::AppResult stopped =
+      test::run_app("run " + file + " --out " + dir + "/b --quiet --stop-after-step 20");
+  EXPECT_EQ(stopped.exit_code, 4) << stopped.output;
+  const test::AppResult rest = test::run_app("run " + file + " --restart " + dir + "/b --quiet");
+  EXPECT_EQ(rest.exit_code, 0) << rest.output;
+  const test::AppResult whole = test::run_app("run " + file + " --out " + dir + "/c --quiet");
+  EXPECT_EQ(whole.exit_code, 0) << whole.output;
+  std::ifstream b(dir + "/b/series.csv"), c(dir + "/c/series.csv");
+  const std::string sb((std::istreambuf_iterator<char>(b)), {}),
+      sc((std::istreambuf_iterator<char>(c)), {});
+  EXPECT_FALSE(sb.empty());
+  EXPECT_EQ(sb, sc);
+}

@@ -117,6 +117,18 @@ class Umat final : public ConstitutiveLaw {
   }
   double initial_wave_modulus() const override { return initial_modulus_; }
   bool needs_deformation_gradient() const override { return true; }
+  std::vector<std::string> code_files() const override {
+    Dl_info where{};  // the file the dynamic loader took (a bare name is searched for)
+    if (umat_ && dladdr(reinterpret_cast<void*>(umat_), &where) != 0 && where.dli_fname)
+      return {where.dli_fname};
+    return {library_};
+  }
+  std::string checkpoint_obstacle() const override {
+    return thread_safe_ ? ""
+                        : describe() +
+                              " may keep state in SAVE or COMMON data, which a checkpoint cannot "
+                              "hold; if it keeps none, say so with thread_safe: true";
+  }
 
   void update(MaterialPointBatch& b) const override {
     // one call at a time of every UMAT that is not thread-safe, whichever material (two
