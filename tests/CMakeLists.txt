@@ -38,10 +38,12 @@ set(TSUCHI_TESTS
   test_contact
   test_contact_slow
   test_restart
+  test_restart_slow
   test_direct_shear)
 # Labels (ctest -L fast / -L slow): the suites whose cases take seconds to minutes are slow
 # (the direct shear models, the thread-count runs, the footing); every other case is fast.
-set(TSUCHI_SLOW_TESTS test_direct_shear test_threads test_footing test_contact_slow)
+set(TSUCHI_SLOW_TESTS test_direct_shear test_threads test_footing test_contact_slow
+                      test_restart_slow)
 foreach(t ${TSUCHI_TESTS})
   add_executable(${t} ${t}.cpp)
   target_link_libraries(${t} PRIVATE tsuchi::core tsuchi_test_support tsuchi_warnings
@@ -62,7 +64,7 @@ endforeach()
 add_executable(compare_outputs compare_outputs.cpp)
 target_link_libraries(compare_outputs PRIVATE tsuchi_test_support tsuchi_warnings)
 add_dependencies(test_restart compare_outputs tsuchi_test_layout_probe)
-foreach(t test_output test_restart)
+foreach(t test_output test_restart test_restart_slow)
   target_include_directories(${t} PRIVATE ${HDF5_C_INCLUDE_DIRS})
   target_link_libraries(${t} PRIVATE ${HDF5_C_LIBRARIES})
 endforeach()

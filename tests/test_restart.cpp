@@ -10,7 +10,7 @@
 #include <fstream>
 #include <random>
 
-#include "output_compare.hpp"
+#include "restart_checks.hpp"
 #include "support.hpp"
 #include "tsuchi/checkpoint.hpp"
 #include "tsuchi/error.hpp"
@@ -19,54 +19,6 @@ using namespace tsuchi;
 namespace fs = std::filesystem;
 
 namespace {
-
-std::string joined(const std::vector<std::string>& lines) {
-  std::string s;
-  for (const auto& l : lines) s += l + "\n";
-  return s;
-}
-
-RunSummary run_piece(const YAML::Node& scenario, const std::string& name, const std::string& dir,
-                     Index stop_after, bool restart, int threads = 0) {
-  Registry registry;
-  auto sim = test::load(scenario, name, registry);
-  if (threads > 0) {  // every phase in parallel, whatever the model's size
-    omp_set_num_threads(threads);
-    if (sim->dimension() == 2) test::as<2>(*sim).solver.min_parallel_particles = 1;
-  }
-  RunOptions options = test::quiet_run(dir);
-  options.stop_after_step = stop_after;
-  if (restart) options.restart_directory = dir;
-  const RunSummary s = sim->run(options);
-  omp_set_num_threads(1);
-  return s;
-}
-
-// The run whole, and stopped after each of `stops` and continued: the same output. A stop
-// asked for at `settles`, the step where a stage ends on its energy criterion, is taken after
-// the next step (the next stage's first).
-void expect_seamless(const YAML::Node& scenario, const std::string& name,
-                     const std::vector<Index>& stops, const std::string& tag, int threads_first = 0,
-                     int threads_after = 0, Index settles = -1) {
-  const std::string whole = test::temporary_directory("restart/" + tag + "/whole");
-  const std::string pieces = test::temporary_directory("restart/" + tag + "/pieces");
-  const RunSummary all = run_piece(scenario, name, whole, 0, false);
-  for (std::size_t k = 0; k <= stops.size(); ++k) {
-    const Index stop = k < stops.size() ? stops[k] : 0;
-    const RunSummary s =
-        run_piece(scenario, name, pieces, stop, k > 0, k == 0 ? threads_first : threads_after);
-    if (stop > 0) {
-      ASSERT_TRUE(s.stopped) << "piece " << k << " ran to the end (" << s.steps << " steps)";
-      EXPECT_EQ(s.steps, stop == settles ? stop + 1 : stop);
-      EXPECT_TRUE(fs::exists(fs::path(pieces) / checkpoint_file_name(s.steps)));
-    } else {
-      EXPECT_FALSE(s.stopped);
-      EXPECT_EQ(s.steps, all.steps);
-      EXPECT_EQ(s.time, all.time);  // the time as accumulated
-    }
-  }
-  EXPECT_EQ(joined(test::output_differences(whole, pieces)), "");
-}
 
 YAML::Node verification(const std::string& file) {
   return test::read_yaml("share/scenarios/verification/" + file);
@@ -90,14 +42,14 @@ std::vector<Index> stage_changes(const YAML::Node& scenario, const std::string& 
 
 // A wall-driven compression (rigid_wall's placement as accumulated), stopped twice.
 TEST(Restart, AWallDrivenRunContinuesBitForBit) {
-  expect_seamless(verification("wall_compression.yaml"), "verification/wall_compression.yaml",
-                  {1, 377}, "wall");
+  test::expect_seamless(verification("wall_compression.yaml"), "verification/wall_compression.yaml",
+                        {1, 377}, "wall");
 }
 
 // Two elastic disks in frictional contact (two velocity fields, the contact's friction work).
 TEST(Restart, BodiesInContactContinueBitForBit) {
-  expect_seamless(verification("colliding_disks.yaml"), "verification/colliding_disks.yaml",
-                  {40, 41, 97}, "disks");
+  test::expect_seamless(verification("colliding_disks.yaml"), "verification/colliding_disks.yaml",
+                        {40, 41, 97}, "disks");
 }
 
 // A rigid disk rolling down an MPM incline (the body's position, velocities and rotation),
@@ -107,7 +59,7 @@ TEST(Restart, ARollingRigidBodyContinuesBitForBit) {
   s["time"]["duration"] = 0.05;
   s["output"]["field_interval"] = 0.01;
   s["output"]["series_interval"] = 0.001;
-  expect_seamless(s, "verification/rigid_disk_rolling.yaml", {333, 700}, "rolling");
+  test::expect_seamless(s, "verification/rigid_disk_rolling.yaml", {333, 700}, "rolling");
 }
 
 // The study's direct shear model: stopped mid-consolidation, at the step where consolidation
@@ -121,7 +73,7 @@ TEST(Restart, ADirectShearModelContinuesAcrossItsStages) {
   const Index settled = changes[0];
   std::printf("consolidation settles after step %lld\n", static_cast<long long>(settled));
   ASSERT_GT(settled, 200);
-  expect_seamless(s, name, {settled / 2, settled, settled + 2000}, "shear", 0, 0, settled);
+  test::expect_seamless(s, name, {settled / 2, settled, settled + 2000}, "shear", 0, 0, settled);
 }
 
 // Particles leave the grid and are removed (cpGIMP: their current half-widths compacted too;
@@ -144,7 +96,7 @@ TEST(Restart, ARunThatRemovedParticlesContinuesOnAnotherThreadCount) {
   ASSERT_GT(midway, 0);
   std::printf("%lld particles removed by step %lld\n", static_cast<long long>(removed),
               static_cast<long long>(midway));
-  expect_seamless(s, "verification/test.yaml", {midway, midway + 3}, "removal", 1, 2);
+  test::expect_seamless(s, "verification/test.yaml", {midway, midway + 3}, "removal", 1, 2);
 }
 
 // Checkpoints every so often keep the newest two; one damaged after its rename (a value changed:
@@ -156,8 +108,8 @@ TEST(Restart, ACutCheckpointIsPassedOverForThePreviousOne) {
   const std::string name = "verification/wall_compression.yaml";
   const std::string whole = test::temporary_directory("restart/cut/whole");
   const std::string pieces = test::temporary_directory("restart/cut/pieces");
-  run_piece(s, name, whole, 0, false);
-  const RunSummary first = run_piece(s, name, pieces, 500, false);
+  test::run_piece(s, name, whole, 0, false);
+  const RunSummary first = test::run_piece(s, name, pieces, 500, false);
   ASSERT_TRUE(first.stopped);
   const std::vector<std::string> kept = checkpoint_files(pieces);
   ASSERT_EQ(kept.size(), 2u);  // the one at step 500 and the periodic one before it
@@ -194,7 +146,7 @@ TEST(Restart, ACutCheckpointIsPassedOverForThePreviousOne) {
   const RunSummary rest = sim->run(options);
   EXPECT_LT(rest.restarted_at_step, 500);
   EXPECT_GT(rest.restarted_at_step, 300);
-  EXPECT_EQ(joined(test::output_differences(whole, pieces)), "");
+  EXPECT_EQ(test::joined(test::output_differences(whole, pieces)), "");
 }
 
 // A stop asked for (as the signal handler does) takes effect after the step under way, with a
@@ -226,8 +178,8 @@ TEST(Restart, ALongerDurationIsTakenAndAnotherModelIsRefused) {
   longer["time"]["duration"] = s["time"]["duration"].as<double>() * 1.5;
   const std::string whole = test::temporary_directory("restart/longer/whole");
   const std::string pieces = test::temporary_directory("restart/longer/pieces");
-  run_piece(longer, name, whole, 0, false);
-  run_piece(s, name, pieces, 200, false);
+  test::run_piece(longer, name, whole, 0, false);
+  test::run_piece(s, name, pieces, 200, false);
   YAML::Node stiffer = YAML::Clone(longer);
   stiffer["materials"][0]["youngs_modulus"] = 2.5e7;
   Registry registry;
@@ -242,8 +194,8 @@ TEST(Restart, ALongerDurationIsTakenAndAnotherModelIsRefused) {
     EXPECT_NE(what.find("materials[0].youngs_modulus"), std::string::npos) << what;
     EXPECT_NE(what.find("in the checkpoint, 25000000 now"), std::string::npos) << what;
   }
-  run_piece(longer, name, pieces, 0, true);
-  EXPECT_EQ(joined(test::output_differences(whole, pieces)), "");
+  test::run_piece(longer, name, pieces, 0, true);
+  EXPECT_EQ(test::joined(test::output_differences(whole, pieces)), "");
 }
 
 TEST(Restart, AFolderWithoutACheckpointSaysHowToGetOne) {
@@ -267,13 +219,13 @@ TEST(Restart, AnotherSetOfPluginsIsRefusedByName) {
   const YAML::Node s = verification("wall_compression.yaml");
   const std::string name = "verification/wall_compression.yaml";
   const std::string dir = test::temporary_directory("restart/plugins");
-  run_piece(s, name, dir, 100, false);
+  test::run_piece(s, name, dir, 100, false);
   const char* before = std::getenv("TSUCHI_PLUGIN_PATH");
   const std::string saved = before ? before : "";
   setenv("TSUCHI_PLUGIN_PATH", test::binary_path("tests/plugins/layout_probe").c_str(), 1);
   std::string what = "(no error)";
   try {
-    run_piece(s, name, dir, 0, true);
+    test::run_piece(s, name, dir, 0, true);
   } catch (const InputError& e) {
     what = e.what();
   }
@@ -310,10 +262,10 @@ conditions:
 time: {duration: 0.06, courant: 0.5}
 output: {field_interval: 0.015, series_interval: 0.0005}
 )");
-  expect_seamless(cube, "verification/cube.yaml", {30, 61}, "usf3d");
+  test::expect_seamless(cube, "verification/cube.yaml", {30, 61}, "usf3d");
   YAML::Node usl = verification("wall_compression.yaml");
   usl["scheme"] = "usl";
-  expect_seamless(usl, "verification/wall_compression.yaml", {250}, "usl");
+  test::expect_seamless(usl, "verification/wall_compression.yaml", {250}, "usl");
 }
 
 // A restart into another folder: the fields written before the checkpoint are copied there,
@@ -325,8 +277,8 @@ TEST(Restart, ARestartIntoAnotherFolderEndsTheSame) {
   const std::string whole = test::temporary_directory("restart/moved/whole");
   const std::string first = test::temporary_directory("restart/moved/first");
   const std::string moved = test::temporary_directory("restart/moved/elsewhere");
-  run_piece(s, name, whole, 0, false);
-  run_piece(s, name, first, 600, false);
+  test::run_piece(s, name, whole, 0, false);
+  test::run_piece(s, name, first, 600, false);
   Registry registry;
   auto sim = test::load(s, name, registry);
   RunOptions options = test::quiet_run(whole);
@@ -336,7 +288,7 @@ TEST(Restart, ARestartIntoAnotherFolderEndsTheSame) {
   sim = test::load(s, name, again);
   options.output_directory = moved;
   EXPECT_FALSE(sim->run(options).stopped);
-  EXPECT_EQ(joined(test::output_differences(whole, moved)), "");
+  EXPECT_EQ(test::joined(test::output_differences(whole, moved)), "");
 }
 
 // Output intervals may change: the rows before the checkpoint are kept, later ones come at the
@@ -346,12 +298,12 @@ TEST(Restart, AnotherSeriesIntervalChangesOnlyTheRows) {
   const std::string name = "verification/wall_compression.yaml";
   const std::string whole = test::temporary_directory("restart/interval/whole");
   const std::string pieces = test::temporary_directory("restart/interval/pieces");
-  run_piece(s, name, whole, 0, false);
-  run_piece(s, name, pieces, 400, false);
+  test::run_piece(s, name, whole, 0, false);
+  test::run_piece(s, name, pieces, 400, false);
   YAML::Node denser = YAML::Clone(s);
   denser["output"]["series_interval"] = 0.001;
-  run_piece(denser, name, pieces, 0, true);
-  EXPECT_EQ(joined(test::output_differences(whole, pieces)),
+  test::run_piece(denser, name, pieces, 0, true);
+  EXPECT_EQ(test::joined(test::output_differences(whole, pieces)),
             "series.csv differs\nreactions.csv differs\n");
   std::ifstream a(whole + "/series.csv"), b(pieces + "/series.csv");
   std::vector<std::string> rows_a, rows_b;
@@ -376,11 +328,11 @@ TEST(Restart, AStageAddedLaterRunsAsIfItHadBeenThere) {
   const std::string name = "verification/wall_compression.yaml";
   const std::string whole = test::temporary_directory("restart/stage/whole");
   const std::string pieces = test::temporary_directory("restart/stage/pieces");
-  run_piece(two, name, whole, 0, false);
-  run_piece(one, name, pieces, 300, false);
-  run_piece(two, name, pieces, 0, true);
+  test::run_piece(two, name, whole, 0, false);
+  test::run_piece(one, name, pieces, 300, false);
+  test::run_piece(two, name, pieces, 0, true);
   const std::vector<std::string> d = test::output_differences(whole, pieces);
-  EXPECT_EQ(joined(d), "reactions.csv differs\n");
+  EXPECT_EQ(test::joined(d), "reactions.csv differs\n");
   std::ifstream in(pieces + "/reactions.csv");
   std::string header, row;
   std::getline(in, header);
