@@ -25,7 +25,7 @@ INSTANTIATE_TEST_SUITE_P(Verification, RestartEveryCase,
                                            "colliding_disks", "elastic_column",
                                            "rigid_disk_rolling", "rigid_plate_drag",
                                            "rigid_plate_drag_dp", "sliding_block", "strip_footing",
-                                           "strip_footing_rigid", "vibrating_bar",
+                                           "pile_pullout", "strip_footing_rigid", "vibrating_bar",
                                            "wall_compression"));
 
 // Every verification file is in the list above (or is the study left out).
@@ -34,5 +34,5 @@ TEST(RestartEveryCase, CoversEveryVerificationFile) {
   for (const auto& e :
        std::filesystem::directory_iterator(test::source_path("share/scenarios/verification")))
     files += e.path().extension() == ".yaml";
-  EXPECT_EQ(files, 13u) << "a verification case was added: list it in test_restart_slow.cpp";
+  EXPECT_EQ(files, 14u) << "a verification case was added: list it in test_restart_slow.cpp";
 }
