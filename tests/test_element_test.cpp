@@ -1,7 +1,8 @@
-// `tsuchi element-test` with the drucker_prager plugin: the seed's triaxial tests (t at
-// failure against sigma3 sin(phi) / (1 - sin(phi)) within 1 %), the plastic dilatancy at
-// failure against the flow potential, plane-strain simple shear reaching Davis's ratio,
-// elastic isotropic and oedometric paths exact, and objectivity under a superposed rotation.
+// `tsuchi element-test` with the drucker_prager plugin: the report's triaxial tests
+// (share/element_tests/report_triaxial.yaml; t at failure against sigma3 sin(phi) /
+// (1 - sin(phi)) within 1 %), the plastic dilatancy at failure against the flow potential,
+// plane-strain simple shear reaching Davis's ratio, elastic isotropic and oedometric paths
+// exact, and objectivity under a superposed rotation.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -43,12 +44,12 @@ ElementTestSpec triaxial(double sigma3, double axial, int steps) {
   return s;
 }
 
-TEST(ElementTest, SeedTriaxialFailureStress) {
+TEST(ElementTest, ReportTriaxialFailureStress) {
   // The ready-made input of share/, through the file reader and the CSV writer.
-  const std::string out = test::temporary_directory("seed_triaxial");
+  const std::string out = test::temporary_directory("report_triaxial");
   Registry registry;
   const auto files = run_element_test_file(
-      test::source_path("share/element_tests/seed_triaxial.yaml"), out, registry);
+      test::source_path("share/element_tests/report_triaxial.yaml"), out, registry);
   ASSERT_EQ(files.size(), 3u);
   const double phi = 33.0 * M_PI / 180.0;
   int k = 0;

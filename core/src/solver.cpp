@@ -1,5 +1,6 @@
-// The explicit MPM step, after the seed's equations 2.2.1-60 to 70 (Sulsky et al. 1995, MUSL),
-// with USF and USL as options of the same loop. See docs/theory.md.
+// The explicit MPM step, after equations 2.2.1-60 to 70 of a Japanese research report's section
+// on the MPM simulation of direct box shear (Sulsky et al. 1995, MUSL), with USF and USL as
+// options of the same loop. See docs/theory.md.
 #include "tsuchi/solver.hpp"
 
 #include <omp.h>

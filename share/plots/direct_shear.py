@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Direct shear: plots of one run, or the whole seven-model study.
 
-  direct_shear.py model RUN_DIR SCENARIO   plots of one run (the seed's figures 2.2.1-5 and -6,
+  direct_shear.py model RUN_DIR SCENARIO   plots of one run (the study's figures 2.2.1-5 and -6,
                                            dilatancy, shear-band snapshots) and summary.json
   direct_shear.py compare OUT.png LABEL=RUN_DIR=SCENARIO ...
                                            tau / sigma_n against displacement of several runs
@@ -155,14 +155,14 @@ def plot_model(run, scenario, name):
         ax.plot(r["t"], r[f"probe.tau_{zone}"] / 1e3, style, lw=1, label=zone if zone == "centre" else f"{zone} side")
     ax.plot(r["t"], tau_corrected / 1e3, "g--", lw=1, label="box: reaction / (L - δ)")
     finish(fig, ax, os.path.join(run, "shear_stress_time.png"), "time since shearing began [s]",
-           "shear stress [kN/m²]", f"{name}: shear stress on the shear plane (cf. seed fig. 2.2.1-5)")
+           "shear stress [kN/m²]", f"{name}: shear stress on the shear plane (cf. the study's fig. 2.2.1-5)")
     # figure 2.2.1-6: shear stress against horizontal displacement
     fig, ax = plt.subplots(figsize=(7, 4))
     ax.plot(delta * 1e3, tau_nominal / 1e3, "k-", lw=1, label="box: reaction / L")
     ax.plot(delta * 1e3, tau_corrected / 1e3, "g--", lw=1, label="box: reaction / (L - δ)")
     ax.plot(delta * 1e3, r["probe.tau_plane"] / 1e3, "b:", lw=1, label="particles on the plane (mean)")
     finish(fig, ax, os.path.join(run, "shear_stress_displacement.png"), "horizontal displacement δ [mm]",
-           "shear stress [kN/m²]", f"{name}: shear stress against displacement (cf. seed fig. 2.2.1-6)")
+           "shear stress [kN/m²]", f"{name}: shear stress against displacement (cf. the study's fig. 2.2.1-6)")
     fig, ax = plt.subplots(figsize=(6, 3.5))
     ax.plot(delta * 1e3, r["probe.top_displacement"] * 1e3, "k-")
     finish(fig, ax, os.path.join(run, "dilatancy.png"), "horizontal displacement δ [mm]",

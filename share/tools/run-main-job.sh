@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
-# README command 1: install what is missing, build, and run the main job: the seed study's
-# direct shear Model 30x20 (share/scenarios/direct_shear/model_30x20.yaml), writing HDF5 + XDMF
-# fields, CSV series and reactions, and the seed's figures as PNG under results/.
+# README command 1: install what is missing, build, and run the main job: the direct
+# shear Model 30x20 of a Japanese research report's section on the MPM simulation of direct box
+# shear (share/scenarios/direct_shear/model_30x20.yaml), writing HDF5 + XDMF fields, CSV series
+# and reactions, and the report's figures as PNG under results/.
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 bash share/tools/install-dependencies.sh
@@ -12,5 +13,5 @@ scenario=share/scenarios/direct_shear/model_30x20.yaml
 build/bin/tsuchi run "$scenario" --out "$out" --overwrite  # a rerun replaces the last
 /usr/bin/python3 share/plots/direct_shear.py model "$out" "$scenario"
 /usr/bin/python3 share/plots/plot_run.py "$out"
-echo "main job done: $out/shear_stress_time.png (seed fig. 2.2.1-5), $out/shear_stress_displacement.png"
+echo "main job done: $out/shear_stress_time.png (the report's fig. 2.2.1-5), $out/shear_stress_displacement.png"
 echo "(fig. 2.2.1-6), dilatancy.png, shear_band.png; data: reactions.csv, series.csv, fields.xdmf (ParaView)"

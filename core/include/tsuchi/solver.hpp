@@ -1,6 +1,7 @@
 #pragma once
-// The explicit MPM solver. One step (advance) reads top to bottom like the seed's equations
-// 2.2.1-60 to 70; USF, USL and MUSL (the default) are options of the same loop.
+// The explicit MPM solver. One step (advance) reads top to bottom like equations 2.2.1-60 to 70
+// of the direct box shear report (docs/theory.md); USF, USL and MUSL (the default) are options
+// of the same loop.
 #include <array>
 #include <exception>
 #include <memory>

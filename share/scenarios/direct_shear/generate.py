@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
-"""The direct shear scenarios of the seed's study, from one template.
+"""The direct box shear scenarios of a Japanese research report's MPM study, from one template.
 
-Writes model_<W>x<H>.yaml for the seed's seven specimen sizes (width x height in cm: 30x10,
+Writes model_<W>x<H>.yaml for the study's seven specimen sizes (width x height in cm: 30x10,
 30x20, 30x30, 60x20, 60x60, 90x30, 90x90) into this folder, or one model with --model. The
 files committed here are this script's output with the defaults (a test checks that).
 
@@ -18,7 +18,7 @@ halves, --gap, a quarter cell by default; the lips lie half the gap off the plan
 half's walls act on its own soil only (the lips on the other half's): they all reach a cell
 past the plane, and the two fields are held apart, in frictionless contact, at the walls'
 nodes only (docs/theory.md, "Velocity fields"). The normal load sigma_n = rho g x 1.0 m is a
-pressure on the top (default) or the seed's loading plate (5 cm thick, density 20 rho): welded
+pressure on the top (default) or the study's loading plate (5 cm thick, density 20 rho): welded
 to the soil as an MPM body (--load plate), or a free rigid body (--load rigid_plate: vertical
 and rotation free, its horizontal held with the upper half, in Coulomb contact with the soil,
 --plate-friction). With

@@ -1,4 +1,5 @@
-# A direct shear box (the seed's Model 30x20, coarse) built from rigid walls, in two stages.
+# A direct shear box (the Model 30x20 of a Japanese research report's MPM study of
+# direct box shear, coarse) built from rigid walls, in two stages.
 # Consolidation: gravity and a pressure of rho g x 1.0 m on the top (standing for the loading
 # plate) are ramped on, with local damping, until the kinetic energy is below 1e-4 of the
 # strain energy. Shearing: the lower half (floor, left and right walls, and a lip under the

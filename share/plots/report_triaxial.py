@@ -1,9 +1,10 @@
 #!/usr/bin/env python3
-"""The seed study's triaxial figures from `tsuchi element-test share/element_tests/
-seed_triaxial.yaml`: figure 2.2.1-7, t = (σ1 − σ3)/2 against axial strain on a log axis
-(0.001-0.1), and figure 2.2.1-8, t at failure against s with the line t = s sin 33°, and the
-same failure points against σ3 with t = σ3 sin φ / (1 − sin φ).
-Usage: seed_triaxial.py RESULT_DIRECTORY [FIGURE_DIRECTORY]"""
+"""The triaxial figures of a Japanese research report's section on the MPM simulation of direct
+box shear, from `tsuchi element-test share/element_tests/report_triaxial.yaml`: the report's
+figure 2.2.1-7, t = (σ1 − σ3)/2 against axial strain on a log axis (0.001-0.1), and figure
+2.2.1-8, t at failure against s with the line t = s sin 33°, and the same failure points
+against σ3 with t = σ3 sin φ / (1 − sin φ).
+Usage: report_triaxial.py RESULT_DIRECTORY [FIGURE_DIRECTORY]"""
 import math
 import os
 import sys
@@ -34,7 +35,7 @@ def main(results, figures):
     ax1.grid(alpha=0.3, which="both")
     ax1.legend()
     fig1.tight_layout()
-    fig1.savefig(os.path.join(figures, "seed_triaxial_stress_strain.png"), dpi=110)
+    fig1.savefig(os.path.join(figures, "report_triaxial_stress_strain.png"), dpi=110)
 
     fig2, (a, b) = plt.subplots(1, 2, figsize=(11, 4.2))
     s_line = [0, 80]
@@ -58,7 +59,7 @@ def main(results, figures):
         ax.grid(alpha=0.3)
         ax.legend()
     fig2.tight_layout()
-    fig2.savefig(os.path.join(figures, "seed_triaxial_failure.png"), dpi=110)
+    fig2.savefig(os.path.join(figures, "report_triaxial_failure.png"), dpi=110)
     for kpa, s, t in fails:
         exact = kpa * math.sin(PHI) / (1 - math.sin(PHI))
         print(f"sigma3 = {kpa} kPa: t_f = {t:.3f} kPa, s_f = {s:.3f} kPa, "
