@@ -99,10 +99,16 @@ add_test(NAME UmatGuide.CommandsRunAsWritten
 # Regression guard for the benchmark (issue 8): the smallest case runs once in every CI build
 # and prints its figures; no timing is asserted. It fails if the reference kernel's result
 # depends on the thread count.
+# meshio and ParaView's own XDMF reader on the output (paraview, python3-meshio, xvfb)
+add_test(NAME Readers.MeshioAndParaViewOpenTheFields
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_readers.sh ${PROJECT_BINARY_DIR}
+                 ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/readers)
+
 add_test(NAME Bench.SmallestCaseRuns
          COMMAND $<TARGET_FILE:tsuchi_app> bench --particles 20000 --steps 5 --repeat 2 --threads 1,2)
 set_tests_properties(Bench.SmallestCaseRuns PROPERTIES PASS_REGULAR_EXPRESSION "M particle-steps/s"
                      FAIL_REGULAR_EXPRESSION "RESULT DIFFERS")
 set_tests_properties(OutOfTree.ExampleLawBuildsAgainstTheInstalledTsuchi
                      UmatGuide.CommandsRunAsWritten Bench.SmallestCaseRuns
-                     Restart.KilledRunsEndAsTheyWouldHave PROPERTIES LABELS slow)
+                     Restart.KilledRunsEndAsTheyWouldHave Readers.MeshioAndParaViewOpenTheFields
+                     PROPERTIES LABELS slow)

@@ -55,16 +55,23 @@ TEST(Output, FieldsSeriesAndXdmf) {
   }
   EXPECT_FALSE(fs::exists(dir + "/fields_000005.h5"));
   const std::string last = dir + "/fields_000004.h5";
-  const auto sxx = read_dataset(last, "stress_xx");
+  const auto stress = read_dataset(last, "stress");           // VTK's order: xx, yy, zz, xy, yz, xz
+  const auto F = read_dataset(last, "deformation_gradient");  // 3 x 3, row-major
   const auto x = read_dataset(last, "position");
-  ASSERT_EQ(static_cast<Index>(sxx.size()), P.count);
+  ASSERT_EQ(static_cast<Index>(stress.size()), 6 * P.count);
+  ASSERT_EQ(static_cast<Index>(F.size()), 9 * P.count);
   ASSERT_EQ(static_cast<Index>(x.size()), 3 * P.count);
   // density and half-widths are derived (m / V; l0 where the shape keeps it)
   const auto density = read_dataset(last, "density"), half = read_dataset(last, "half_width");
   ASSERT_EQ(static_cast<Index>(density.size()), P.count);
   ASSERT_EQ(static_cast<Index>(half.size()), 3 * P.count);
   for (Index p = 0; p < P.count; ++p) {
-    EXPECT_EQ(sxx[p], P.stress[p * kVoigt + XX]);
+    const int vtk[6] = {XX, YY, ZZ, XY, YZ, XZ};
+    for (int k = 0; k < 6; ++k) EXPECT_EQ(stress[6 * p + k], P.stress[p * kVoigt + vtk[k]]);
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j)
+        EXPECT_EQ(F[9 * p + 3 * i + j], i < 2 && j < 2 ? P.deformation_gradient[4 * p + 2 * i + j]
+                                                       : (i == j ? 1.0 : 0.0));
     EXPECT_EQ(x[3 * p], P.position[2 * p]);
     EXPECT_EQ(x[3 * p + 2], 0.0);
     EXPECT_EQ(density[p], P.mass[p] / P.volume[p]);
@@ -236,7 +243,7 @@ namespace {
 // Issue 18: a rigid body's outline is in the fields, where the body is: a square driven along
 // x and turned by tables (2-D) has its four corners at X + R(angle)(corner - X0) in the last
 // snapshot, to 1e-12 m, as one polygon; a free sphere (3-D) 16 x 32 quadrilaterals of points
-// at its radius from its centroid. fields.xdmf indexes each outline as a collection of its own.
+// at its radius from its centroid. bodies.xdmf indexes each outline as a collection of its own.
 TEST(Output, RigidBodyOutlinesAreInTheFields) {
   const std::string materials =
       "materials:\n"
@@ -275,9 +282,13 @@ TEST(Output, RigidBodyOutlinesAreInTheFields) {
     const std::string last = dir + "/fields_000002.h5";
     const auto points = read_dataset(last, "rigid_body_0_points");
     const auto cells = read_dataset(last, "rigid_body_0_cells");
-    std::ifstream in(dir + "/fields.xdmf");
+    std::ifstream in(dir + "/bodies.xdmf");
     std::stringstream xdmf;
     xdmf << in.rdbuf();
+    std::ifstream particles_index(dir + "/fields.xdmf");
+    std::stringstream particles;
+    particles << particles_index.rdbuf();
+    EXPECT_EQ(particles.str().find("rigid body"), std::string::npos);  // the particles alone
     if (dim == 2) {
       const auto& solver = test::as<2>(*sim).solver;
       const double* v = test::condition_named(solver, "square")->reactions();
@@ -315,7 +326,7 @@ TEST(Output, RigidBodyOutlinesAreInTheFields) {
       EXPECT_NE(xdmf.str().find("TopologyType=\"Quadrilateral\" NumberOfElements=\"512\""),
                 std::string::npos);
     }
-    // three snapshots of the outline, in their own collection after the particles'
+    // three snapshots of the outline, in its own collection
     const std::string& x = xdmf.str();
     const std::size_t own = x.find("<Grid Name=\"rigid body ");
     ASSERT_NE(own, std::string::npos);

@@ -240,28 +240,7 @@ TEST(Restart, AnotherSetOfPluginsIsRefusedByName) {
 // 3-D (a rigid sphere pressed into an elastic block by a force, under gravity, on a held floor;
 // USF) and USL (the wall-driven block): the schemes' other orders of the step.
 TEST(Restart, ThreeDimensionsAndTheOtherSchemesContinueBitForBit) {
-  const YAML::Node cube = YAML::Load(R"(
-tsuchi: 1
-dimension: 3
-scheme: usf
-grid: {origin: [0, 0, 0], extent: [0.4, 0.4, 0.4], cell_size: 0.05}
-shape_function: gimp
-materials:
-  - {name: soil, law: drucker_prager, density: 1800, youngs_modulus: 2.0e6, poisson_ratio: 0.3,
-     friction_angle: 30, dilatancy_angle: 0, cohesion: 2000}
-  - {name: steel, law: linear_elastic, density: 7800, youngs_modulus: 2.0e11, poisson_ratio: 0.3}
-bodies:
-  - {name: block, material: soil, box: {min: [0.05, 0.05, 0.05], max: [0.35, 0.25, 0.35]}}
-  - {name: ball, material: steel, sphere: {centre: [0.2, 0.3, 0.2], radius: 0.05},
-     rigid: {force: [0, -200, 0]}}
-contact:
-  - {bodies: [block, ball], friction: 0.3}
-conditions:
-  - {type: velocity, face: y_min, velocity_x: 0, velocity_y: 0, velocity_z: 0}
-  - {type: gravity, acceleration: [0, -9.81, 0]}
-time: {duration: 0.06, courant: 0.5}
-output: {field_interval: 0.015, series_interval: 0.0005}
-)");
+  const YAML::Node cube = test::read_yaml("tests/scenarios/ball_on_block_3d.yaml");
   test::expect_seamless(cube, "verification/cube.yaml", {30, 61}, "usf3d");
   YAML::Node usl = verification("wall_compression.yaml");
   usl["scheme"] = "usl";

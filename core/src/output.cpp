@@ -14,6 +14,8 @@
 #include <filesystem>
 #include <iomanip>
 #include <sstream>
+#include <tuple>
+#include <type_traits>
 
 #include "hdf5_file.hpp"
 #include "tsuchi/checkpoint.hpp"
@@ -32,7 +34,9 @@ namespace {
 // The files a run writes into its output folder, and their temporary names.
 bool is_run_output(std::string name) {
   if (name.ends_with(".tmp")) name.resize(name.size() - 4);
-  if (name == "series.csv" || name == "reactions.csv" || name == "fields.xdmf") return true;
+  if (name == "series.csv" || name == "reactions.csv" || name == "fields.xdmf" ||
+      name == "bodies.xdmf")
+    return true;
   return name.size() > 10 && (name.starts_with("fields_") || name.starts_with("checkpoint_")) &&
          name.ends_with(".h5");
 }
@@ -112,7 +116,6 @@ GlobalQuantities<Dim> global_quantities(const Particles<Dim>& P) {
 }
 
 namespace {
-const char* const kVoigtNames[kVoigt] = {"xx", "yy", "zz", "yz", "xz", "xy"};
 
 // `text` for an XML attribute value: &, < and > escaped (names hold no double quote).
 std::string xml_text(const std::string& text) {
@@ -123,6 +126,18 @@ std::string xml_text(const std::string& text) {
            : c == '>' ? "&gt;"
                       : std::string(1, c);
   return out;
+}
+
+// What every output file says of itself: units, signs, strain measure, plane strain.
+template <int Dim>
+std::string conventions() {
+  return std::string(
+             "SI units; stress tension-positive; strains are tensor components (eps_xy, not "
+             "gamma_xy = 2 eps_xy); stress and strain tensors in VTK's symmetric order xx, yy, "
+             "zz, xy, yz, xz; deformation_gradient row-major F_ij") +
+         (Dim == 2 ? "; 2-D plane strain: mass, volume, energy and forces per metre of "
+                     "thickness, z components zero but stress_zz (the out-of-plane stress)"
+                   : "");
 }
 
 std::string csv_number(double v) {
@@ -173,6 +188,7 @@ void OutputWriter<Dim>::save_checkpoint(CheckpointWriter& w) const {
   w.put_text("output/xdmf_grids", xdmf_grids_);
   w.put_texts("output/rigid_grids", rigid_grids_);
   w.put_texts("output/rigid_names", rigid_names_);
+  w.put_text("output/units", units_);
   std::vector<std::string> files;
   std::vector<double> numbers;  // time, step, count per snapshot
   for (const Snapshot& s : snapshots_) {
@@ -223,6 +239,7 @@ void OutputWriter<Dim>::restore_checkpoint(const CheckpointReader& r,
   xdmf_grids_ = r.text("output/xdmf_grids");
   rigid_grids_ = r.texts("output/rigid_grids");
   rigid_names_ = r.texts("output/rigid_names");
+  units_ = r.text("output/units");
   const std::vector<std::string> files = r.texts("output/snapshot_files");
   const std::vector<double> numbers = r.doubles("output/snapshots");
   if (numbers.size() != 3 * files.size())
@@ -269,37 +286,60 @@ void OutputWriter<Dim>::write_fields(const Solver<Dim>& solver) {
     H5File file(path + ".tmp");
     file.attribute("time", solver.time);
     file.attribute("step", static_cast<double>(solver.step));
-    std::vector<double> buffer(n * 3, 0.0);
-    auto padded = [&](const std::vector<double>& v, const char* dataset) {
+    file.attribute("dimension", static_cast<double>(Dim));
+    file.attribute("", "scenario", title_);
+    file.attribute("", "conventions", conventions<Dim>());
+    fields_.clear();
+    // One dataset a field, with its unit as the attribute "units"; the XDMF entry lists them.
+    auto put = [&](const std::string& dataset, const char* kind, int columns, const auto* data,
+                   const std::string& unit) {
+      file.write(dataset, data, n, columns);
+      file.attribute(dataset, "units", unit);
+      fields_.push_back(
+          {dataset, kind, columns, std::is_integral_v<std::remove_cvref_t<decltype(*data)>>, unit});
+    };
+    const bool plane = Dim == 2;  // per metre of thickness
+    std::vector<double> buffer(n * 9, 0.0);
+    auto padded = [&](const std::vector<double>& v, const char* dataset, const char* unit) {
       for (Index p = 0; p < n; ++p)
         for (int d = 0; d < 3; ++d) buffer[p * 3 + d] = d < Dim ? v[p * Dim + d] : 0.0;
-      file.write(dataset, buffer.data(), n, 3);
+      put(dataset, "Vector", 3, buffer.data(), unit);
     };
-    padded(P.position, "position");
-    padded(P.reference_position, "reference_position");
-    padded(P.velocity, "velocity");
-    padded(P.current_half_width(), "half_width");
-    file.write("mass", P.mass.data(), n, 1);
-    file.write("volume", P.volume.data(), n, 1);
+    padded(P.position, "position", "m");
+    padded(P.reference_position, "reference_position", "m");
+    padded(P.velocity, "velocity", "m/s");
+    padded(P.current_half_width(), "half_width", "m");
+    put("mass", "Scalar", 1, P.mass.data(), plane ? "kg/m" : "kg");
+    put("volume", "Scalar", 1, P.volume.data(), plane ? "m^2" : "m^3");
     for (Index p = 0; p < n; ++p) buffer[p] = P.density(p);
-    file.write("density", buffer.data(), n, 1);
-    file.write("internal_energy", P.internal_energy.data(), n, 1);
-    file.write("material", P.material.data(), n);
-    file.write("deformation_gradient", P.deformation_gradient.data(), n, Dim * Dim);
-    buffer.resize(n);
-    for (int k = 0; k < kVoigt; ++k) {
-      for (Index p = 0; p < n; ++p) buffer[p] = P.stress[p * kVoigt + k];
-      file.write(std::string("stress_") + kVoigtNames[k], buffer.data(), n, 1);
-      for (Index p = 0; p < n; ++p) buffer[p] = P.strain[p * kVoigt + k];
-      file.write(std::string("strain_") + kVoigtNames[k], buffer.data(), n, 1);
+    put("density", "Scalar", 1, buffer.data(), "kg/m^3");
+    put("internal_energy", "Scalar", 1, P.internal_energy.data(), plane ? "J/m" : "J");
+    put("material", "Scalar", 1, P.material.data(), "1");
+    if (static_cast<Index>(P.id.size()) == n) put("id", "Scalar", 1, P.id.data(), "1");
+    // F as a 3 x 3 tensor (row-major; F_zz = 1 in plane strain)
+    for (Index p = 0; p < n; ++p)
+      for (int i = 0; i < 3; ++i)
+        for (int j = 0; j < 3; ++j)
+          buffer[p * 9 + i * 3 + j] = i < Dim && j < Dim
+                                          ? P.deformation_gradient[p * Dim * Dim + i * Dim + j]
+                                          : (i == j ? 1.0 : 0.0);
+    put("deformation_gradient", "Tensor", 9, buffer.data(), "1");
+    // stress and strain as symmetric tensors in VTK's order, XX, YY, ZZ, XY, YZ, XZ: ParaView's
+    // XDMF readers pass a Tensor6 on unchanged, and its filters read it so
+    constexpr int kTensor6[6] = {XX, YY, ZZ, XY, YZ, XZ};
+    for (const auto& [values, dataset, unit] :
+         {std::tuple{&P.stress, "stress", "Pa"}, std::tuple{&P.strain, "strain", "1"}}) {
+      for (Index p = 0; p < n; ++p)
+        for (int k = 0; k < 6; ++k) buffer[p * 6 + k] = (*values)[p * kVoigt + kTensor6[k]];
+      put(dataset, "Tensor6", 6, buffer.data(), unit);
     }
     for (Index p = 0; p < n; ++p) {
       const double* s = &P.stress[p * kVoigt];
       buffer[p] = -(s[XX] + s[YY] + s[ZZ]) / 3.0;
     }
-    file.write("pressure", buffer.data(), n, 1);
+    put("pressure", "Scalar", 1, buffer.data(), "Pa");
     for (const std::string& var : state_names_) {
-      std::fill(buffer.begin(), buffer.end(), NAN);  // NaN where the material lacks it
+      std::fill(buffer.begin(), buffer.begin() + n, NAN);  // NaN where the material lacks it
       for (std::size_t m = 0; m < P.materials.size(); ++m) {
         const auto vars = solver.materials[m].law->state_variables();
         for (std::size_t k = 0; k < vars.size(); ++k) {
@@ -309,8 +349,12 @@ void OutputWriter<Dim>::write_fields(const Solver<Dim>& solver) {
             buffer[q] = P.state[r.state_offset + (q - r.begin) * r.state_count + k];
         }
       }
-      file.write("state_" + var, buffer.data(), n, 1);
+      put("state_" + var, "Scalar", 1, buffer.data(), "");
     }
+    // the particles as one vertex cell each (XDMF readers build the cells from this list)
+    std::vector<std::int32_t> vertices(n);
+    for (Index p = 0; p < n; ++p) vertices[p] = static_cast<std::int32_t>(p);
+    file.write("connectivity", vertices.data(), n);
     rigid_outlines_.clear();
     for (const ConditionEntry<Dim>& c : solver.conditions) {
       if (c->kind() != ConditionKind::rigid_body) continue;
@@ -346,25 +390,20 @@ void OutputWriter<Dim>::write_fields(const Solver<Dim>& solver) {
       return d.str();
     };
     x << "   <Grid Name=\"step " << s.step << "\" GridType=\"Uniform\">\n"
-      << "    <Time Value=\"" << std::setprecision(12) << s.time << "\"/>\n"
-      << "    <Topology TopologyType=\"Polyvertex\" NumberOfElements=\"" << s.count << "\"/>\n"
+      << "    <Time Value=\"" << std::setprecision(17) << s.time << "\"/>\n"
+      << "    <Topology TopologyType=\"Polyvertex\" NumberOfElements=\"" << s.count
+      << "\" NodesPerElement=\"1\">" << item("connectivity", 1, "Int", 4) << "</Topology>\n"
       << "    <Geometry GeometryType=\"XYZ\">" << item("position", 3) << "</Geometry>\n";
-    auto attribute = [&](const std::string& dataset, const char* kind, int columns,
-                         const char* type = "Float", int precision = 8) {
-      x << "    <Attribute Name=\"" << dataset << "\" AttributeType=\"" << kind
-        << "\" Center=\"Node\">" << item(dataset, columns, type, precision) << "</Attribute>\n";
-    };
-    attribute("velocity", "Vector", 3);
-    attribute("reference_position", "Vector", 3);
-    attribute("half_width", "Vector", 3);
-    for (const char* f : {"mass", "volume", "density", "internal_energy", "pressure"})
-      attribute(f, "Scalar", 1);
-    attribute("material", "Scalar", 1, "Int", 4);
-    for (int k = 0; k < kVoigt; ++k) {
-      attribute(std::string("stress_") + kVoigtNames[k], "Scalar", 1);
-      attribute(std::string("strain_") + kVoigtNames[k], "Scalar", 1);
+    units_.clear();  // "name: unit; ..." of the particles' arrays
+    for (const FieldEntry& f : fields_)
+      units_ += (units_.empty() ? "" : "; ") + f.name + ": " + (f.unit.empty() ? "?" : f.unit);
+    for (const FieldEntry& f : fields_) {
+      if (f.name == "position") continue;
+      x << "    <Attribute Name=\"" << f.name << "\" AttributeType=\"" << f.kind
+        << "\" Center=\"Node\">"
+        << item(f.name, f.columns, f.integer ? "Int" : "Float", f.integer ? 4 : 8)
+        << "</Attribute>\n";
     }
-    for (const std::string& var : state_names_) attribute("state_" + var, "Scalar", 1);
     x << "   </Grid>\n";
     xdmf_grids_ += x.str();
     // each rigid body's outline, a collection of its own
@@ -376,7 +415,7 @@ void OutputWriter<Dim>::write_fields(const Solver<Dim>& solver) {
       const char* topology = Dim == 2 ? "Polygon" : o.corners == 8 ? "Hexahedron" : "Quadrilateral";
       std::ostringstream g;
       g << "   <Grid Name=\"step " << s.step << "\" GridType=\"Uniform\">\n"
-        << "    <Time Value=\"" << std::setprecision(12) << s.time << "\"/>\n"
+        << "    <Time Value=\"" << std::setprecision(17) << s.time << "\"/>\n"
         << "    <Topology TopologyType=\"" << topology << "\" NumberOfElements=\"" << o.cells
         << "\" NodesPerElement=\"" << o.corners << "\"><DataItem Dimensions=\"" << o.cells << " "
         << o.corners << "\" NumberType=\"Int\" Precision=\"4\" Format=\"HDF\">" << s.file << ":/"
@@ -396,16 +435,26 @@ void OutputWriter<Dim>::write_fields(const Solver<Dim>& solver) {
 
 template <int Dim>
 void OutputWriter<Dim>::write_xdmf() const {
-  std::string xdmf =
-      "<?xml version=\"1.0\" ?>\n<Xdmf Version=\"3.0\">\n <Domain>\n"
-      "  <Grid Name=\"particles\" GridType=\"Collection\" CollectionType=\"Temporal\">\n" +
-      xdmf_grids_ + "  </Grid>\n";
+  // fields.xdmf: the particles alone (ParaView's default reader merges every grid of a file into
+  // one dataset, and meshio reads one collection); bodies.xdmf: each rigid body's outline.
+  std::string head = "<?xml version=\"1.0\" ?>\n<Xdmf Version=\"3.0\">\n <Domain>\n";
+  for (const auto& [name, value] : {std::pair<std::string, std::string>{"scenario", title_},
+                                    {"dimension", std::to_string(Dim)},
+                                    {"conventions", conventions<Dim>()},
+                                    {"units", units_}})
+    head += "  <Information Name=\"" + name + "\" Value=\"" + xml_text(value) + "\"/>\n";
+  const std::string tail = " </Domain>\n</Xdmf>\n";
+  write_file_atomically(
+      (fs::path(directory_) / "fields.xdmf").string(),
+      head + "  <Grid Name=\"particles\" GridType=\"Collection\" CollectionType=\"Temporal\">\n" +
+          xdmf_grids_ + "  </Grid>\n" + tail);
+  if (rigid_grids_.empty()) return;
+  std::string bodies = head;
   for (std::size_t b = 0; b < rigid_grids_.size(); ++b)
-    xdmf += "  <Grid Name=\"rigid body " + xml_text(rigid_names_[b]) +
-            "\" GridType=\"Collection\" CollectionType=\"Temporal\">\n" + rigid_grids_[b] +
-            "  </Grid>\n";
-  xdmf += " </Domain>\n</Xdmf>\n";
-  write_file_atomically((fs::path(directory_) / "fields.xdmf").string(), xdmf);
+    bodies += "  <Grid Name=\"rigid body " + xml_text(rigid_names_[b]) +
+              "\" GridType=\"Collection\" CollectionType=\"Temporal\">\n" + rigid_grids_[b] +
+              "  </Grid>\n";
+  write_file_atomically((fs::path(directory_) / "bodies.xdmf").string(), bodies + tail);
 }
 
 template <int Dim>

@@ -109,8 +109,8 @@ def run_column(tsuchi, work, shape, cells, ratio):
     Y = f["reference_position"][:, 1]
     exact = -RHO * G * (H - Y)
     V0 = f["mass"] / RHO
-    l2 = math.sqrt(np.sum(V0 * (f["stress_yy"] - exact) ** 2) / np.sum(V0)) / (RHO * G * H)
-    return Y, f["stress_yy"], f["position"][:, 1] - Y, l2
+    l2 = math.sqrt(np.sum(V0 * (f["stress"][:, 1] - exact) ** 2) / np.sum(V0)) / (RHO * G * H)
+    return Y, f["stress"][:, 1], f["position"][:, 1] - Y, l2
 
 
 def fitted_order(hs, es):

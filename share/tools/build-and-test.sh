@@ -4,7 +4,7 @@
 # and the fuzzer's deterministic run).
 set -euo pipefail
 cd "$(dirname "$0")/../.."
-bash share/tools/install-dependencies.sh
+bash share/tools/install-dependencies.sh --tests
 cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DTSUCHI_WERROR=ON -DTSUCHI_BUILD_TESTS=ON
 cmake --build build -j "$(nproc)"
 ctest --test-dir build --output-on-failure -j "$(nproc)"

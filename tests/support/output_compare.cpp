@@ -78,7 +78,7 @@ std::vector<std::string> field_files(const fs::path& dir) {
 
 std::vector<std::string> output_differences(const std::string& a, const std::string& b) {
   std::vector<std::string> found;
-  for (const char* name : {"series.csv", "reactions.csv", "fields.xdmf"}) {
+  for (const char* name : {"series.csv", "reactions.csv", "fields.xdmf", "bodies.xdmf"}) {
     const bool in_a = fs::exists(fs::path(a) / name), in_b = fs::exists(fs::path(b) / name);
     if (in_a != in_b)
       found.push_back(std::string(name) + " is in only one of the folders");

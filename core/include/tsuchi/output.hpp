@@ -37,6 +37,8 @@ class OutputWriter {
   void accumulate_reactions(const Solver<Dim>& solver, double dt);
   void flush_series() const;  // series.csv and reactions.csv
   const std::string& directory() const { return directory_; }
+  // The scenario's title, in every field file and in fields.xdmf.
+  void set_title(std::string title) { title_ = std::move(title); }
   // Restart: what the writer keeps (the CSV rows and XDMF entries so far, the snapshots, the
   // reaction impulses since the last row) into a checkpoint, and back. Restoring removes the
   // field files of later snapshots (written after the checkpoint) and, where this writer's
@@ -54,7 +56,17 @@ class OutputWriter {
     Index count;
   };
   std::string directory_;
+  std::string title_;
   std::vector<std::string> state_names_;  // union over materials
+  struct FieldEntry {  // a dataset of the last snapshot, as its XDMF attribute names it
+    std::string name;
+    const char* kind;  // Scalar, Vector, Tensor, Tensor6
+    int columns;
+    bool integer;
+    std::string unit;
+  };
+  std::vector<FieldEntry> fields_;
+  std::string units_;  // of the fields, as fields.xdmf says them
   std::vector<Snapshot> snapshots_;
   std::vector<std::string> reaction_columns_;
   // Each row and each snapshot's XDMF entry is formatted once, when it is recorded; a flush

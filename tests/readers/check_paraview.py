@@ -1,0 +1,64 @@
+"""ParaView (Debian paraview, pvpython under xvfb-run) opens a Tsuchi output folder's
+fields.xdmf with its default reader: the particles as one vertex cell each, at every time every
+array equal to the HDF5 dataset (h5py; the deformation gradient, a non-symmetric tensor, as VTK
+keeps 3 x 3 tensors: column-major), the principal stresses that ParaView computes from the
+stress tensor (its Python Calculator on VTK's symmetric order XX, YY, ZZ, XY, YZ, XZ) equal to
+numpy.linalg.eigvalsh of the stored stresses. (The rigid bodies' outlines, collections of
+their own in fields.xdmf, are not shown by this reader, which takes the last collection: the
+particles'.) Usage: pvpython check_paraview.py OUTPUT_DIR"""
+import os
+import sys
+
+import h5py
+import numpy as np
+from paraview import servermanager
+from paraview.simple import OpenDataFile, PythonCalculator
+from vtk.numpy_interface import dataset_adapter as dsa
+
+out = sys.argv[1]
+reader = OpenDataFile(os.path.join(out, "fields.xdmf"))
+assert reader.GetXMLName().startswith("Xdmf3Reader"), reader.GetXMLName()
+times = reader.TimestepValues
+times = list(times) if isinstance(times, (list, tuple)) or hasattr(times, '__len__') else [times]
+# principal stresses, in ParaView: the 3 x 3 matrix of the six components in VTK's symmetric
+# order (XX, YY, ZZ, XY, YZ, XZ), then VTK's eigenvalue()
+matrix = PythonCalculator(Input=reader, ArrayName="stress_matrix", Expression=(
+    "numpy.stack([stress[:, 0], stress[:, 3], stress[:, 5], stress[:, 3], stress[:, 1], "
+    "stress[:, 4], stress[:, 5], stress[:, 4], stress[:, 2]], axis=1)"))
+principal = PythonCalculator(Input=matrix, ArrayName="principal",
+                             Expression="eigenvalue(stress_matrix)")
+for k, t in enumerate(times):
+    reader.UpdatePipeline(t)
+    data = servermanager.Fetch(reader)
+    blocks = [data] if not data.IsA("vtkMultiBlockDataSet") else [
+        data.GetBlock(b) for b in range(data.GetNumberOfBlocks())]
+    with h5py.File(os.path.join(out, f"fields_{k:06d}.h5")) as f:
+        count = f["position"].shape[0]
+        assert abs(t - f.attrs["time"]) <= 1e-12 * max(1.0, abs(t)), (t, f.attrs["time"])
+        particles = [b for b in blocks if b.GetNumberOfPoints() == count]
+        assert len(particles) == 1, ([b.GetNumberOfPoints() for b in blocks], count)
+        p = particles[0]
+        assert p.GetNumberOfCells() == count, (p.GetNumberOfCells(), count)
+        w = dsa.WrapDataObject(p)
+        assert np.array_equal(np.asarray(w.Points), f["position"][()]), "positions"
+        for name in w.PointData.keys():
+            values = np.asarray(w.PointData[name]).reshape(f[name].shape)
+            if name == "deformation_gradient":
+                values = values.reshape(-1, 3, 3).transpose(0, 2, 1).reshape(f[name].shape)
+            assert np.array_equal(values, f[name][()], equal_nan=f[name].dtype.kind == "f"), name
+        s = f["stress"][()]
+        tensor = np.empty((count, 3, 3))
+        for (i, j), c in {(0, 0): 0, (1, 1): 1, (2, 2): 2, (0, 1): 3, (1, 2): 4, (0, 2): 5}.items():
+            tensor[:, i, j] = tensor[:, j, i] = s[:, c]
+        expected = np.linalg.eigvalsh(tensor)
+    principal.UpdatePipeline(t)
+    computed = servermanager.Fetch(principal)
+    if computed.IsA("vtkMultiBlockDataSet"):
+        computed = [computed.GetBlock(b) for b in range(computed.GetNumberOfBlocks())
+                    if computed.GetBlock(b).GetNumberOfPoints() == count][0]
+    eig = np.sort(np.asarray(dsa.WrapDataObject(computed).PointData["principal"]), axis=1)
+    scale = max(1.0, np.abs(expected).max())
+    assert np.abs(eig - expected).max() <= 1e-9 * scale, np.abs(eig - expected).max() / scale
+    print(f"time {t:.6g}: {count} particles as {count} vertex cells, "
+          f"{len(w.PointData.keys())} arrays as in the HDF5 file, principal stresses as numpy's")
+print(f"ParaView {reader.GetXMLName()}: {len(times)} times")
