@@ -693,3 +693,26 @@ TEST(Scenario, GeostaticInitialStress) {
 }
 
 }  // namespace
+
+// The resolved scenario writes every real as the shortest text that reads back as the same
+// double (issue 20: `check` printed 0.20000000000000001), and it reads back to itself.
+TEST(Scenario, TheResolvedScenarioWritesShortestRealsThatReadBackExactly) {
+  const std::string text = std::string("tsuchi: 1\ntitle: '0.30000000000000004'\ndimension: 2\n") +
+                           "grid: {origin: [0, 0], extent: [1, 1], cell_size: 0.1}\n"
+                           "shape_function: linear\n" +
+                           test::kBlockOnFloor;
+  const std::string with_ratio = test::replace(
+      text, "time: {duration: 0.01}", "time: {duration: 0.2, courant: 0.30000000000000004}");
+  Registry registry;
+  const auto sim = load_scenario_text(with_ratio, "case.yaml", registry, {.build = false});
+  const std::string& r = sim->resolved_yaml;
+  EXPECT_NE(r.find("duration: 0.2\n"), std::string::npos) << r;
+  EXPECT_NE(r.find("courant: 0.30000000000000004\n"), std::string::npos) << r;  // 0.1 + 0.2
+  EXPECT_EQ(sim->title, "0.30000000000000004");  // a string, as given
+  EXPECT_EQ(r.find("0000000001"), std::string::npos) << r;
+  Registry again;
+  const auto reread = load_scenario_text(r, "case.yaml", again, {.build = false});
+  EXPECT_EQ(reread->resolved_yaml, r);
+  EXPECT_EQ(reread->time.courant, 0.1 + 0.2);
+  EXPECT_EQ(reread->title, "0.30000000000000004");
+}

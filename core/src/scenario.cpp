@@ -590,8 +590,8 @@ class Builder {
           r.hi[d] = std::max(r.hi[d], xy[d]);
         }
         YAML::Node point(YAML::NodeType::Sequence);
-        point.push_back(xy[0]);
-        point.push_back(xy[1]);
+        point.push_back(real_node(xy[0]));
+        point.push_back(real_node(xy[1]));
         point.SetStyle(YAML::EmitterStyle::Flow);
         resolved.push_back(point);
       }
@@ -617,7 +617,7 @@ class Builder {
                              material.name + "'");
     } else if (std::isfinite(material.law->at_rest_earth_pressure())) {
       body.k0 = material.law->at_rest_earth_pressure();  // the law's own K0
-      g.resolved()["k0"] = body.k0;
+      g.resolved()["k0"] = real_node(body.k0);
     } else {
       g.fail("k0", "give k0: the law of material '" + material.name +
                        "' implies no coefficient of earth pressure at rest");

@@ -2,6 +2,7 @@
 #include "tsuchi/schema.hpp"
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <sstream>
 
@@ -35,12 +36,18 @@ const char* to_string(ParamType type) {
 namespace {
 std::string number(double v) {
   if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
-  std::ostringstream s;
-  s.precision(15);
-  s << v;
-  return s.str();
+  return shortest_real(v);
 }
 }  // namespace
+
+std::string shortest_real(double value) {
+  char text[64];
+  const bool whole = value == std::floor(value) && std::fabs(value) < 1e16;  // 1000000, not 1e+06
+  const auto [end, error] =
+      whole ? std::to_chars(text, text + sizeof text, value, std::chars_format::fixed)
+            : std::to_chars(text, text + sizeof text, value);
+  return error == std::errc() ? std::string(text, end) : std::to_string(value);
+}
 
 std::string ParameterSpec::range_str() const {
   if (!choices.empty()) {

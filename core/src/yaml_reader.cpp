@@ -159,12 +159,12 @@ double MapReader::real(const std::string& key) {
   const YAML::Node v = node(key);
   double out = 0.0;
   if (!parse_real(v, out)) fail(key, "expected a finite real number, got " + describe(v));
-  resolved_[key] = out;
+  resolved_[key] = real_node(out);
   return out;
 }
 
 double MapReader::real(const std::string& key, double fallback) {
-  return has(key) ? real(key) : (used_.insert(key), resolved_[key] = fallback, fallback);
+  return has(key) ? real(key) : (used_.insert(key), resolved_[key] = real_node(fallback), fallback);
 }
 
 long MapReader::integer(const std::string& key) {
@@ -417,7 +417,7 @@ std::vector<double> MapReader::reals(const std::string& key, std::size_t length)
   if (length && out.size() != length)
     fail(key, "expected " + std::to_string(length) + " numbers, got " + std::to_string(out.size()));
   YAML::Node r(YAML::NodeType::Sequence);
-  for (double x : out) r.push_back(x);
+  for (double x : out) r.push_back(real_node(x));
   r.SetStyle(YAML::EmitterStyle::Flow);
   resolved_[key] = r;
   return out;

@@ -88,6 +88,12 @@ std::string read_input_file(const std::string& file, const std::string& what);
 // yaml-cpp's terser messages.
 YAML::Node parse_yaml(const std::string& text, const std::string& file);
 
+// A real for the resolved scenario: the shortest text that reads back as the same double (0.2;
+// yaml-cpp writes a double with 17 digits, 0.20000000000000001).
+inline YAML::Node real_node(double value) {
+  return YAML::Node(shortest_real(value));
+}
+
 // Scalar conversion with a clear message.
 double as_real(const YAML::Node& node, const std::string& file, const std::string& what);
 

@@ -107,6 +107,8 @@ class ParameterSet {
 };
 
 std::string format_value(const ParamValue& value);  // YAML/JSON-compatible text
+// The shortest decimal text that reads back as exactly `value` (0.2, not 0.20000000000000001).
+std::string shortest_real(double value);
 std::string json_escape(const std::string& text);
 std::string schema_to_json(const Schema& schema, int indent);
 // A Markdown table of the parameters (name, type, unit, default, allowed values, meaning).
