@@ -177,43 +177,14 @@ int bench_laws(const std::vector<int>& threads) {
   return 0;
 }
 
-int bench(const std::vector<std::string>& args) {
-  long particles = 140000, steps = 100, repeat = 3;
-  std::string shape = "linear", law = "linear_elastic";
-  bool laws = false, checkpoint = false;
-  std::vector<int> threads{1, 2};
-  for (std::size_t i = 0; i < args.size(); ++i) {
-    if (args[i] == "--particles" && i + 1 < args.size())
-      particles = std::stol(args[++i]);
-    else if (args[i] == "--steps" && i + 1 < args.size())
-      steps = std::stol(args[++i]);
-    else if (args[i] == "--repeat" && i + 1 < args.size())
-      repeat = std::stol(args[++i]);
-    else if (args[i] == "--shape" && i + 1 < args.size())
-      shape = args[++i];
-    else if (args[i] == "--law" && i + 1 < args.size())
-      law = args[++i];
-    else if (args[i] == "--laws")
-      laws = true;
-    else if (args[i] == "--checkpoint")
-      checkpoint = true;
-    else if (args[i] == "--threads" && i + 1 < args.size()) {
-      threads.clear();
-      std::stringstream list(args[++i]);
-      std::string item;
-      while (std::getline(list, item, ',')) threads.push_back(std::stoi(item));
-    } else {
-      throw InputError("bench: unknown option " + args[i] +
-                       " (--particles N, --steps N, --repeat N, --threads 1,2, --shape "
-                       "linear|uGIMP|cpGIMP|bspline, --law linear_elastic|drucker_prager, "
-                       "--laws, --checkpoint)");
-    }
-  }
-  if (particles < 4 || steps < 1 || repeat < 1)
-    throw InputError("bench: --particles >= 4, --steps >= 1 and --repeat >= 1");
+int bench(const BenchArguments& a) {
+  const long particles = a.particles, steps = a.steps, repeat = a.repeat;
+  const std::string& shape = a.shape;
+  const std::string& law = a.law;
+  const bool laws = a.laws, checkpoint = a.checkpoint;
+  const std::vector<int>& threads = a.threads;
+  if (threads.empty()) throw InputError("bench: --threads needs at least one thread count");
   if (laws) return bench_laws(threads);
-  if (law != "linear_elastic" && law != "drucker_prager")
-    throw InputError("bench: --law linear_elastic or drucker_prager");
   const std::string text = scenario_text(particles, shape, law);
   if (checkpoint) {
     std::cout << "tsuchi bench --checkpoint: 2-D " << law << ", " << shape

@@ -17,7 +17,10 @@
 #include <string>
 #include <vector>
 
+#include <CLI/CLI.hpp>
+
 #include "app.hpp"
+#include "tsuchi/abi.hpp"
 #include "tsuchi/element_test.hpp"
 #include "tsuchi/error.hpp"
 #include "tsuchi/memory.hpp"
@@ -29,31 +32,6 @@ extern char** environ;
 namespace {
 
 using namespace tsuchi;
-
-constexpr const char* kUsage =
-    "usage: tsuchi <command> [options]\n"
-    "  run FILE [--out DIR] [--overwrite] [--max-steps N] [--max-memory SIZE]\n"
-    "           [--restart DIR] [--stop-after-step N] [--no-scenario-plugins] [--quiet]\n"
-    "                                   run a scenario, writing HDF5/XDMF fields and CSV series\n"
-    "                                   (--overwrite: replace an earlier run's files in DIR;\n"
-    "                                   --max-steps: default 1e8; --max-memory: 8G, 512M, ...,\n"
-    "                                   default the free memory; --restart: continue from the\n"
-    "                                   newest checkpoint in DIR; --stop-after-step: stop there\n"
-    "                                   with a checkpoint. SIGTERM or SIGINT: a checkpoint\n"
-    "                                   after the step under way, then exit 4)\n"
-    "  check FILE [--no-scenario-plugins]\n"
-    "                                   validate a scenario and print it with every default\n"
-    "  --no-scenario-plugins: refuse a plugin_path or a UMAT library the file names (no code\n"
-    "                                   from the file is loaded or run)\n"
-    "  plugins [--json | --markdown]    list the plugins found, their files and parameters\n"
-    "  element-test FILE [--out DIR] [--no-plot]\n"
-    "                                   drive one material point through laboratory paths\n"
-    "  bench [--particles N] [--steps N] [--repeat N] [--threads N,M] [--shape NAME]\n"
-    "        [--checkpoint]             particle-steps per second of a 2-D elastic problem\n"
-    "                                   (--checkpoint: a restart checkpoint's size and times)\n"
-    "Plugins are searched in the scenario's plugin_path, then TSUCHI_PLUGIN_PATH, then\n"
-    "<libdir>/tsuchi/plugins. Exit codes: 0 done, 2 bad input, 3 the run failed, 4 stopped\n"
-    "with a checkpoint (continue it with --restart).\n";
 
 struct UsageError : InputError {
   using InputError::InputError;
@@ -83,55 +61,46 @@ Index parse_count(const std::string& text, const std::string& option) {
 }
 
 volatile std::sig_atomic_t stop_signal = 0;  // the signal that asks the run to stop
+
+// SIGTERM or SIGINT stops the run after the step under way, with a checkpoint; the next one of
+// either acts as if there were no handler (it ends the process). Only async-signal-safe calls.
 extern "C" void ask_to_stop(int signal) {
   stop_signal = signal;
+  struct sigaction fallback {};
+  fallback.sa_handler = SIG_DFL;
+  sigemptyset(&fallback.sa_mask);
+  sigaction(SIGTERM, &fallback, nullptr);
+  sigaction(SIGINT, &fallback, nullptr);
 }
 
-// SIGTERM and SIGINT stop the run after the step under way, with a checkpoint; a second one
-// acts as if there were no handler (SA_RESETHAND).
 void stop_on_signals() {
   struct sigaction action {};
   action.sa_handler = ask_to_stop;
   sigemptyset(&action.sa_mask);
-  action.sa_flags = SA_RESETHAND;
+  action.sa_flags = SA_RESTART;  // a write under way goes on
   sigaction(SIGTERM, &action, nullptr);
   sigaction(SIGINT, &action, nullptr);
 }
 
-int run(const std::vector<std::string>& args) {
-  std::string file, out, restart;
-  bool quiet = false, overwrite = false;
-  Index max_steps = kDefaultMaxSteps, stop_after = 0;
-  int exit_in_checkpoint = 0;
+struct RunArguments {
+  std::string file, out, restart, max_steps = "1e8", max_memory, stop_after;
+  bool quiet = false, overwrite = false, no_scenario_plugins = false;
+  int exit_in_checkpoint = 0;  // tests only
+};
+
+int run(const RunArguments& a) {
+  const std::string& file = a.file;
+  const std::string& out = a.out;
   LoadOptions load;
-  for (std::size_t i = 0; i < args.size(); ++i) {
-    if (args[i] == "--out" && i + 1 < args.size())
-      out = args[++i];
-    else if (args[i] == "--quiet")
-      quiet = true;
-    else if (args[i] == "--overwrite")
-      overwrite = true;
-    else if (args[i] == "--no-scenario-plugins")
-      load.scenario_plugins = false;
-    else if (args[i] == "--max-steps" && i + 1 < args.size())
-      max_steps = parse_count(args[++i], "--max-steps");
-    else if (args[i] == "--max-memory" && i + 1 < args.size())
-      load.max_memory = parse_size(args[++i], "--max-memory");
-    else if (args[i] == "--restart" && i + 1 < args.size())
-      restart = args[++i];
-    else if (args[i] == "--stop-after-step" && i + 1 < args.size())
-      stop_after = parse_count(args[++i], "--stop-after-step");
-    else if (args[i] == "--test-exit-in-checkpoint" && i + 1 < args.size())  // tests only
-      exit_in_checkpoint = static_cast<int>(parse_count(args[++i], "--test-exit-in-checkpoint"));
-    else if (!args[i].empty() && args[i][0] == '-')
-      throw UsageError("unknown option " + args[i] + " for run");
-    else if (file.empty())
-      file = args[i];
-    else
-      throw UsageError("run takes one scenario file");
-  }
-  if (file.empty()) throw UsageError("run needs a scenario file: tsuchi run FILE");
-  if (quiet) spdlog::set_level(spdlog::level::warn);
+  load.scenario_plugins = !a.no_scenario_plugins;
+  if (!a.max_memory.empty()) load.max_memory = parse_size(a.max_memory, "--max-memory");
+  const Index max_steps = parse_count(a.max_steps, "--max-steps");
+  const Index stop_after =
+      a.stop_after.empty() ? 0 : parse_count(a.stop_after, "--stop-after-step");
+  const bool overwrite = a.overwrite;
+  const std::string& restart = a.restart;
+  const int exit_in_checkpoint = a.exit_in_checkpoint;
+  if (a.quiet) spdlog::set_level(spdlog::level::warn);  // warnings, errors, the last line
   Registry registry;
   auto sim = load_scenario(file, registry, load);
   RunOptions options;
@@ -160,6 +129,7 @@ int run(const std::vector<std::string>& args) {
                  dir.empty() ? "." : dir.c_str());
     return 4;
   }
+  spdlog::set_level(spdlog::level::info);  // the summary, at every verbosity
   spdlog::info(
       "done: {} steps to t = {:.6g} s in {:.2f} s ({:.1f} % writing output), peak memory {} "
       "(estimated {}); output in {}",
@@ -184,22 +154,7 @@ int run_program(const std::vector<std::string>& argv) {
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
 
-int element_test(const std::vector<std::string>& args) {
-  std::string file, out;
-  bool plot = true;
-  for (std::size_t i = 0; i < args.size(); ++i) {
-    if (args[i] == "--out" && i + 1 < args.size())
-      out = args[++i];
-    else if (args[i] == "--no-plot")
-      plot = false;
-    else if (!args[i].empty() && args[i][0] == '-')
-      throw UsageError("unknown option " + args[i] + " for element-test");
-    else if (file.empty())
-      file = args[i];
-    else
-      throw UsageError("element-test takes one file");
-  }
-  if (file.empty()) throw UsageError("element-test needs a file: tsuchi element-test FILE");
+int element_test(const std::string& file, const std::string& out, bool plot) {
   Registry registry;
   const auto files = run_element_test_file(file, out, registry);
   for (const std::string& csv : files) spdlog::info("wrote {}", csv);
@@ -223,20 +178,9 @@ int element_test(const std::vector<std::string>& args) {
   return 0;
 }
 
-int check(const std::vector<std::string>& args) {
-  std::string file;
+int check(const std::string& file, bool no_scenario_plugins) {
   LoadOptions load;
-  for (const std::string& a : args) {
-    if (a == "--no-scenario-plugins")
-      load.scenario_plugins = false;
-    else if (!a.empty() && a[0] == '-')
-      throw UsageError("unknown option " + a + " for check");
-    else if (file.empty())
-      file = a;
-    else
-      throw UsageError("check takes one scenario file: tsuchi check FILE");
-  }
-  if (file.empty()) throw UsageError("check needs a scenario file: tsuchi check FILE");
+  load.scenario_plugins = !no_scenario_plugins;
   load.build = false;
   Registry registry;
   auto sim = load_scenario(file, registry, load);
@@ -266,16 +210,7 @@ int check(const std::vector<std::string>& args) {
   return 0;
 }
 
-int plugins(const std::vector<std::string>& args) {
-  bool json = false, markdown = false;
-  for (const auto& a : args) {
-    if (a == "--json")
-      json = true;
-    else if (a == "--markdown")
-      markdown = true;
-    else
-      throw UsageError("unknown option " + a + " for plugins");
-  }
+int plugins(bool json, bool markdown) {
   if (json && markdown) throw UsageError("give --json or --markdown, not both");
   Registry registry;
   registry.load_directories(Registry::default_search_path());
@@ -333,28 +268,137 @@ int plugins(const std::vector<std::string>& args) {
   return 0;
 }
 
+std::string version_text() {
+  return std::string("tsuchi ") + TSUCHI_VERSION + " (ABI " + std::to_string(TSUCHI_ABI_VERSION) +
+         ", " + TSUCHI_BUILD_MODE + " build, commit " + TSUCHI_COMMIT + ")";
+}
+
+// The exit code of a command-line error: the line, and where to read more.
+int usage_error(const std::string& what, const CLI::App* command) {
+  std::cerr << "tsuchi: error: " << what << " (see: tsuchi "
+            << (command && command->get_parent() ? command->get_name() + " " : "") << "--help)\n";
+  return 2;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   spdlog::set_pattern("[%H:%M:%S] %v");
-  std::vector<std::string> args(argv + 1, argv + argc);
-  if (args.empty() || args[0] == "-h" || args[0] == "--help" || args[0] == "help") {
-    std::cout << kUsage;
-    return args.empty() ? 2 : 0;
-  }
-  const std::string command = args[0];
-  args.erase(args.begin());
+  CLI::App app{
+      "Tsuchi: the material point method for geomechanics, with plugins.\n"
+      "Exit codes: 0 done, 2 bad input, 3 the run failed, 4 stopped with a checkpoint\n"
+      "(continue it with run --restart). Plugins are searched in the scenario's\n"
+      "plugin_path, then TSUCHI_PLUGIN_PATH, then <libdir>/tsuchi/plugins.",
+      "tsuchi"};
+  app.set_version_flag("--version", version_text(), "the version, ABI, build type and commit");
+  app.require_subcommand(1, 1);
+  int code = 0;
+
+  RunArguments r;
+  CLI::App* run_command =
+      app.add_subcommand("run", "run a scenario, writing HDF5/XDMF fields and CSV series");
+  run_command->add_option("FILE", r.file, "the scenario file")->type_name("FILE")->required();
+  run_command
+      ->add_option("--out", r.out, "the output folder (default: the scenario's output.directory)")
+      ->type_name("DIR");
+  run_command->add_flag("--overwrite", r.overwrite, "replace an earlier run's files in the folder");
+  run_command->add_option("--max-steps", r.max_steps, "the most steps (default 1e8)")
+      ->type_name("N");
+  run_command
+      ->add_option("--max-memory", r.max_memory,
+                   "the most memory: 8G, 512M, ... (default: the memory free)")
+      ->type_name("SIZE");
+  run_command
+      ->add_option("--restart", r.restart, "continue from the newest checkpoint in this folder")
+      ->type_name("DIR");
+  run_command
+      ->add_option("--stop-after-step", r.stop_after,
+                   "stop after this step, with a checkpoint (exit 4)")
+      ->type_name("N");
+  run_command->add_flag("--no-scenario-plugins", r.no_scenario_plugins,
+                        "refuse a plugin_path or a UMAT library the file names");
+  run_command->add_flag("--quiet", r.quiet, "warnings, errors and the final line only");
+  run_command->add_option("--test-exit-in-checkpoint", r.exit_in_checkpoint)->group("");
+  run_command->footer("SIGTERM or SIGINT: a checkpoint after the step under way, then exit 4.");
+  run_command->callback([&] { code = run(r); });
+
+  std::string check_file;
+  bool check_no_plugins = false;
+  CLI::App* check_command = app.add_subcommand(
+      "check", "validate a scenario without building it, and print it with every default");
+  check_command->add_option("FILE", check_file, "the scenario file")->type_name("FILE")->required();
+  check_command->add_flag("--no-scenario-plugins", check_no_plugins,
+                          "refuse a plugin_path or a UMAT library the file names");
+  check_command->callback([&] { code = check(check_file, check_no_plugins); });
+
+  bool json = false, markdown = false;
+  CLI::App* plugins_command =
+      app.add_subcommand("plugins", "list the plugins found, their files and parameters");
+  plugins_command->add_flag("--json", json, "as JSON");
+  plugins_command->add_flag("--markdown", markdown, "as the scenario reference's tables");
+  plugins_command->callback([&] { code = plugins(json, markdown); });
+
+  std::string test_file, test_out;
+  bool no_plot = false;
+  CLI::App* element_command =
+      app.add_subcommand("element-test", "drive one material point through laboratory paths");
+  element_command->add_option("FILE", test_file, "the element-test file")
+      ->type_name("FILE")
+      ->required();
+  element_command->add_option("--out", test_out, "the output folder")->type_name("DIR");
+  element_command->add_flag("--no-plot", no_plot, "no PNG plots");
+  element_command->callback([&] { code = element_test(test_file, test_out, !no_plot); });
+
+  tsuchi::app::BenchArguments b;
+  CLI::App* bench_command =
+      app.add_subcommand("bench", "particle-steps per second of a 2-D block (benchmark)");
+  bench_command->add_option("--particles", b.particles, "about this many particles")
+      ->type_name("N")
+      ->check(CLI::Range(4L, 1000000000L));
+  bench_command->add_option("--steps", b.steps, "steps a round")
+      ->type_name("N")
+      ->check(CLI::PositiveNumber);
+  bench_command->add_option("--repeat", b.repeat, "rounds, the best kept")
+      ->type_name("N")
+      ->check(CLI::PositiveNumber);
+  bench_command->add_option("--threads", b.threads, "thread counts, as 1,2")
+      ->type_name("N,M")
+      ->delimiter(',');
+  bench_command->add_option("--shape", b.shape, "shape functions")
+      ->check(CLI::IsMember({"linear", "uGIMP", "cpGIMP", "bspline"}));
+  bench_command->add_option("--law", b.law, "constitutive law")
+      ->check(CLI::IsMember({"linear_elastic", "drucker_prager"}));
+  bench_command->add_flag("--laws", b.laws, "stress updates per second of each law instead");
+  bench_command->add_flag("--checkpoint", b.checkpoint,
+                          "a restart checkpoint's size and times instead");
+  bench_command->callback([&] { code = tsuchi::app::bench(b); });
+
+  bool known = argc <= 1 || argv[1][0] == '-';
+  for (const CLI::App* c : app.get_subcommands({})) known = known || c->get_name() == argv[1];
+  if (!known)
+    return usage_error(std::string("unknown command '") + excerpt(argv[1]) +
+                           "' (run, check, plugins, element-test, bench)",
+                       nullptr);
   try {
-    if (command == "run") return run(args);
-    if (command == "check") return check(args);
-    if (command == "plugins") return plugins(args);
-    if (command == "bench") return tsuchi::app::bench(args);
-    if (command == "element-test") return element_test(args);
-    throw UsageError("unknown command '" + command +
-                     "' (run, check, plugins, element-test, bench)");
+    app.parse(argc, argv);
+    return code;
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    const CLI::App* command = nullptr;
+    for (const CLI::App* c : app.get_subcommands()) command = c;
+    if (argc <= 1) {
+      std::cerr << app.help();
+      return 2;
+    }
+    return usage_error(e.what(), command);
   } catch (const UsageError& e) {
-    std::cerr << "tsuchi: error: " << e.what() << "\n" << kUsage;
-    return 2;
+    const std::vector<CLI::App*> chosen = app.get_subcommands();
+    return usage_error(e.what(), chosen.empty() ? nullptr : chosen.front());
   } catch (const tsuchi::InputError& e) {
     std::cerr << "tsuchi: error: " << e.what() << "\n";
     return 2;

@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "support.hpp"
+#include "tsuchi/abi.hpp"
 
 namespace {
 
@@ -200,6 +201,41 @@ TEST(PluginLoading, CheckPrintsTheResolvedScenario) {
   EXPECT_NE(r.output.find("no such file: "), std::string::npos) << r.output;
   r = test::run_app("frobnicate");
   EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("unknown command 'frobnicate'"), std::string::npos) << r.output;
+}
+
+// The command line (issue 20: `tsuchi run --help`, `bench --help` and `--version` were errors,
+// and --quiet dropped even the last line): every subcommand has --help, --version says the
+// version, ABI, build type and commit, a bad option is named, and --quiet keeps the summary.
+TEST(PluginLoading, EveryCommandHasHelpAndTheAppItsVersion) {
+  const std::vector<std::pair<std::string, std::string>> commands = {
+      {"run", "--restart"},
+      {"check", "--no-scenario-plugins"},
+      {"plugins", "--json"},
+      {"element-test", "--no-plot"},
+      {"bench", "--particles"}};
+  for (const auto& [command, option] : commands) {
+    const auto r = test::run_app(command + " --help");
+    EXPECT_EQ(r.exit_code, 0) << command << ": " << r.output;
+    EXPECT_NE(r.output.find("Usage: tsuchi " + command), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find(option), std::string::npos) << r.output;
+  }
+  auto r = test::run_app("--version");
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("ABI " + std::to_string(TSUCHI_ABI_VERSION)), std::string::npos)
+      << r.output;
+  EXPECT_NE(r.output.find(" build, commit "), std::string::npos) << r.output;
+  r = test::run_app("run --frobnicate x.yaml");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("--frobnicate"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("tsuchi run --help"), std::string::npos) << r.output;
+  const std::string out = test::temporary_directory("app_quiet");
+  r = test::run_app("run " +
+                    test::source_path("share/scenarios/verification/wall_compression.yaml") +
+                    " --out " + out + " --quiet");
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("done: 954 steps"), std::string::npos) << r.output;
+  EXPECT_EQ(r.output.find("running '"), std::string::npos) << r.output;  // the first line goes
 }
 
 }  // namespace

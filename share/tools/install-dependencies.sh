@@ -5,7 +5,7 @@
 set -euo pipefail
 # clang, libomp-14-dev and libclang-rt-14-dev: the sanitizer and fuzzer build of command 2.
 packages=(cmake make g++ gfortran pkg-config libeigen3-dev libyaml-cpp-dev libspdlog-dev libhdf5-dev
-          libgtest-dev python3 python3-matplotlib python3-numpy python3-h5py python3-yaml
+          libgtest-dev libcli11-dev python3 python3-matplotlib python3-numpy python3-h5py python3-yaml
           clang libomp-14-dev libclang-rt-14-dev)
 if [ "${1:-}" = "--tests" ]; then
   packages+=(paraview python3-paraview xvfb xauth python3-meshio)
