@@ -292,6 +292,8 @@ int main(int argc, char** argv) {
       "tsuchi"};
   app.set_version_flag("--version", version_text(), "the version, ABI, build type and commit");
   app.require_subcommand(1, 1);
+  // an option given twice: the last one counts (as a shell user expects of --out a --out b)
+  app.option_defaults()->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
   int code = 0;
 
   RunArguments r;
@@ -318,7 +320,9 @@ int main(int argc, char** argv) {
   run_command->add_flag("--no-scenario-plugins", r.no_scenario_plugins,
                         "refuse a plugin_path or a UMAT library the file names");
   run_command->add_flag("--quiet", r.quiet, "warnings, errors and the final line only");
-  run_command->add_option("--test-exit-in-checkpoint", r.exit_in_checkpoint)->group("");
+  run_command->add_option("--test-exit-in-checkpoint", r.exit_in_checkpoint)
+      ->group("")
+      ->check(CLI::PositiveNumber);
   run_command->footer("SIGTERM or SIGINT: a checkpoint after the step under way, then exit 4.");
   run_command->callback([&] { code = run(r); });
 
@@ -373,6 +377,10 @@ int main(int argc, char** argv) {
                           "a restart checkpoint's size and times instead");
   bench_command->callback([&] { code = tsuchi::app::bench(b); });
 
+  if (argc == 2 && std::string(argv[1]) == "help") {  // as `tsuchi --help`
+    std::cout << app.help();
+    return 0;
+  }
   bool known = argc <= 1 || argv[1][0] == '-';
   for (const CLI::App* c : app.get_subcommands({})) known = known || c->get_name() == argv[1];
   if (!known)

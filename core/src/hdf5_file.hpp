@@ -108,17 +108,18 @@ class H5File {
     H5Aclose(attr);
     H5Sclose(space);
   }
-  // A text attribute (fixed-length UTF-8 string, as h5py reads it) of the file (`object` "")
-  // or of one of its datasets.
+  // A text attribute (a variable-length UTF-8 string: h5py reads it as a str) of the file
+  // (`object` "") or of one of its datasets.
   void attribute(const std::string& object, const std::string& name, const std::string& text) {
     const hid_t target = object.empty() ? H5Gopen2(id_, "/", H5P_DEFAULT)
                                         : H5Dopen2(id_, object.c_str(), H5P_DEFAULT);
     const hid_t type = H5Tcopy(H5T_C_S1);
-    H5Tset_size(type, std::max<std::size_t>(1, text.size()));
+    H5Tset_size(type, H5T_VARIABLE);
     H5Tset_cset(type, H5T_CSET_UTF8);
     const hid_t space = H5Screate(H5S_SCALAR);
     const hid_t attr = H5Acreate2(target, name.c_str(), type, space, H5P_DEFAULT, H5P_DEFAULT);
-    const herr_t status = attr >= 0 ? H5Awrite(attr, type, text.c_str()) : -1;
+    const char* value = text.c_str();
+    const herr_t status = attr >= 0 ? H5Awrite(attr, type, &value) : -1;
     if (attr >= 0) H5Aclose(attr);
     H5Sclose(space);
     H5Tclose(type);

@@ -117,14 +117,18 @@ GlobalQuantities<Dim> global_quantities(const Particles<Dim>& P) {
 
 namespace {
 
-// `text` for an XML attribute value: &, < and > escaped (names hold no double quote).
+// `text` for an XML attribute value: &, <, >, " escaped, control characters dropped (a
+// scenario's title is free text).
 std::string xml_text(const std::string& text) {
   std::string out;
-  for (const char c : text)
+  for (const char c : text) {
+    if (static_cast<unsigned char>(c) < 0x20 && c != '\t') continue;
     out += c == '&'   ? std::string("&amp;")
            : c == '<' ? "&lt;"
            : c == '>' ? "&gt;"
+           : c == '"' ? "&quot;"
                       : std::string(1, c);
+  }
   return out;
 }
 
@@ -136,7 +140,8 @@ std::string conventions() {
              "gamma_xy = 2 eps_xy); stress and strain tensors in VTK's symmetric order xx, yy, "
              "zz, xy, yz, xz; deformation_gradient row-major F_ij") +
          (Dim == 2 ? "; 2-D plane strain: mass, volume, energy and forces per metre of "
-                     "thickness, z components zero but stress_zz (the out-of-plane stress)"
+                     "thickness; the zz components of stress and strain are the out-of-plane "
+                     "ones (strain_zz 0), F_zz = 1, the other z components 0"
                    : "");
 }
 

@@ -46,7 +46,11 @@ std::string shortest_real(double value) {
   const auto [end, error] =
       whole ? std::to_chars(text, text + sizeof text, value, std::chars_format::fixed)
             : std::to_chars(text, text + sizeof text, value);
-  return error == std::errc() ? std::string(text, end) : std::to_string(value);
+  std::string out = error == std::errc() ? std::string(text, end) : std::to_string(value);
+  // 1e-05 as 1.0e-05: a YAML 1.1 reader (PyYAML) takes a real only with its point
+  if (const auto e = out.find('e'); e != std::string::npos && out.find('.') == std::string::npos)
+    out.insert(e, ".0");
+  return out;
 }
 
 std::string ParameterSpec::range_str() const {

@@ -3,9 +3,8 @@ fields.xdmf with its default reader: the particles as one vertex cell each, at e
 array equal to the HDF5 dataset (h5py; the deformation gradient, a non-symmetric tensor, as VTK
 keeps 3 x 3 tensors: column-major), the principal stresses that ParaView computes from the
 stress tensor (its Python Calculator on VTK's symmetric order XX, YY, ZZ, XY, YZ, XZ) equal to
-numpy.linalg.eigvalsh of the stored stresses. (The rigid bodies' outlines, collections of
-their own in fields.xdmf, are not shown by this reader, which takes the last collection: the
-particles'.) Usage: pvpython check_paraview.py OUTPUT_DIR"""
+numpy.linalg.eigvalsh of the stored stresses; and bodies.xdmf, the rigid bodies' outlines,
+with the points of the HDF5 files. Usage: pvpython check_paraview.py OUTPUT_DIR"""
 import os
 import sys
 
@@ -20,6 +19,12 @@ reader = OpenDataFile(os.path.join(out, "fields.xdmf"))
 assert reader.GetXMLName().startswith("Xdmf3Reader"), reader.GetXMLName()
 times = reader.TimestepValues
 times = list(times) if isinstance(times, (list, tuple)) or hasattr(times, '__len__') else [times]
+reader.UpdatePipeline(times[-1])
+# ParaView names a 6-component array's columns as VTK's symmetric tensor: the order the
+# stress and strain datasets are written in (tests/test_output.cpp checks the writing)
+for tensor in ("stress", "strain"):
+    labels = [reader.PointData[tensor].GetComponentName(k) for k in range(6)]
+    assert labels == ["XX", "YY", "ZZ", "XY", "YZ", "XZ"], (tensor, labels)
 # principal stresses, in ParaView: the 3 x 3 matrix of the six components in VTK's symmetric
 # order (XX, YY, ZZ, XY, YZ, XZ), then VTK's eigenvalue()
 matrix = PythonCalculator(Input=reader, ArrayName="stress_matrix", Expression=(
@@ -41,6 +46,10 @@ for k, t in enumerate(times):
         assert p.GetNumberOfCells() == count, (p.GetNumberOfCells(), count)
         w = dsa.WrapDataObject(p)
         assert np.array_equal(np.asarray(w.Points), f["position"][()]), "positions"
+        shown = sorted(w.PointData.keys())
+        stored = sorted(n for n in f if n not in ("position", "connectivity")
+                        and not n.startswith("rigid_body"))
+        assert shown == stored, (shown, stored)  # every dataset, as an array
         for name in w.PointData.keys():
             values = np.asarray(w.PointData[name]).reshape(f[name].shape)
             if name == "deformation_gradient":
@@ -62,3 +71,18 @@ for k, t in enumerate(times):
     print(f"time {t:.6g}: {count} particles as {count} vertex cells, "
           f"{len(w.PointData.keys())} arrays as in the HDF5 file, principal stresses as numpy's")
 print(f"ParaView {reader.GetXMLName()}: {len(times)} times")
+
+bodies = os.path.join(out, "bodies.xdmf")
+if os.path.exists(bodies):
+    outlines = OpenDataFile(bodies)
+    body_times = outlines.TimestepValues
+    body_times = list(body_times) if hasattr(body_times, "__len__") else [body_times]
+    assert body_times == times, (body_times, times)
+    for k, t in enumerate(body_times):
+        outlines.UpdatePipeline(t)
+        data = servermanager.Fetch(outlines)
+        with h5py.File(os.path.join(out, f"fields_{k:06d}.h5")) as f:
+            stored = np.concatenate([f[n][()] for n in sorted(f) if n.endswith("_points")])
+        assert np.array_equal(np.asarray(dsa.WrapDataObject(data).Points), stored), t
+        assert data.GetNumberOfCells() >= 1
+    print(f"ParaView: bodies.xdmf, the outlines at {len(body_times)} times as in the HDF5 files")

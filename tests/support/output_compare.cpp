@@ -52,8 +52,19 @@ std::vector<std::pair<std::string, std::string>> objects_of(const fs::path& file
     char name[256];
     H5Aget_name(a, sizeof name, name);
     const hid_t type = H5Aget_type(a);
-    out.emplace_back(std::string("@") + name,
-                     bytes_of(type, 1, [&](char* d) { H5Aread(a, type, d); }));
+    if (H5Tis_variable_str(type) > 0) {  // the text, not the pointer HDF5 hands back
+      char* text = nullptr;
+      const hid_t memory = H5Tcopy(H5T_C_S1);
+      H5Tset_size(memory, H5T_VARIABLE);
+      H5Tset_cset(memory, H5Tget_cset(type));
+      H5Aread(a, memory, &text);
+      out.emplace_back(std::string("@") + name, text ? text : "");
+      H5free_memory(text);
+      H5Tclose(memory);
+    } else {
+      out.emplace_back(std::string("@") + name,
+                       bytes_of(type, 1, [&](char* d) { H5Aread(a, type, d); }));
+    }
     H5Tclose(type);
     H5Aclose(a);
   }

@@ -1,5 +1,6 @@
 #pragma once
-// Output: HDF5 particle fields at chosen times with an XDMF index that ParaView opens, and CSV
+// Output: HDF5 particle fields at chosen times with XDMF indexes that ParaView and meshio open
+// (fields.xdmf: the particles; bodies.xdmf: the rigid bodies' outlines), and CSV
 // time series of global quantities and of the conditions' reactions. Every file is written
 // under a temporary name and renamed, so an interrupted run never leaves a corrupt file.
 #include <string>
@@ -30,7 +31,7 @@ class OutputWriter {
   // call below.
   OutputWriter(std::string directory, const Solver<Dim>& solver, bool overwrite = false,
                bool continuing = false);
-  void write_fields(const Solver<Dim>& solver);              // fields_NNNNNN.h5 and fields.xdmf
+  void write_fields(const Solver<Dim>& solver);  // fields_NNNNNN.h5, fields.xdmf, bodies.xdmf
   void record_series(const Solver<Dim>& solver, double dt);  // one row, kept in memory
   // Add the last step's reaction forces times dt (call after every step): the rows of
   // reactions.csv hold the mean force since the previous row.
@@ -80,7 +81,7 @@ class OutputWriter {
   };
   std::vector<RigidOutlineSnapshot> rigid_outlines_;
   std::vector<std::string> rigid_grids_, rigid_names_;
-  void write_xdmf() const;  // fields.xdmf of the snapshots so far
+  void write_xdmf() const;  // fields.xdmf (and bodies.xdmf) of the snapshots so far
   std::vector<std::pair<std::size_t, std::size_t>> reaction_counts_;  // (columns, forces)
   std::vector<double> reaction_impulse_;  // per reaction column, since the last row
   double reaction_time_ = 0.0;            // time summed into reaction_impulse_
