@@ -103,13 +103,13 @@ std::vector<std::string> output_differences(const std::string& a, const std::str
   for (const std::string& f : files) {
     if (!fs::exists(fs::path(b) / f)) continue;
     const auto x = objects_of(fs::path(a) / f), y = objects_of(fs::path(b) / f);
-    for (const auto& [name, data] : x) {
+    for (const auto& object : x) {  // (clang 14 captures no structured binding)
       const auto other =
-          std::find_if(y.begin(), y.end(), [&](const auto& o) { return o.first == name; });
+          std::find_if(y.begin(), y.end(), [&](const auto& o) { return o.first == object.first; });
       if (other == y.end())
-        found.push_back(f + ": " + name + " is missing from the second");
-      else if (other->second != data)
-        found.push_back(f + ": " + name + " differs");
+        found.push_back(f + ": " + object.first + " is missing from the second");
+      else if (other->second != object.second)
+        found.push_back(f + ": " + object.first + " differs");
     }
     if (x.size() != y.size()) found.push_back(f + ": the files hold different datasets");
   }
