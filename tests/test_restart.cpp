@@ -182,36 +182,18 @@ TEST(Restart, ALongerDurationIsTakenAndAnotherModelIsRefused) {
   test::run_piece(s, name, pieces, 200, false);
   YAML::Node stiffer = YAML::Clone(longer);
   stiffer["materials"][0]["youngs_modulus"] = 2.5e7;
-  Registry registry;
-  auto sim = test::load(stiffer, name, registry);
-  RunOptions options = test::quiet_run(pieces);
-  options.restart_directory = pieces;
-  try {
-    sim->run(options);
-    ADD_FAILURE() << "a changed material was taken";
-  } catch (const InputError& e) {
-    const std::string what = e.what();
-    EXPECT_NE(what.find("materials[0].youngs_modulus"), std::string::npos) << what;
-    EXPECT_NE(what.find("in the checkpoint, 25000000 now"), std::string::npos) << what;
-  }
+  const std::string what = test::restart_error(stiffer, name, pieces);
+  EXPECT_NE(what.find("materials[0].youngs_modulus"), std::string::npos) << what;
+  EXPECT_NE(what.find("in the checkpoint, 25000000 now"), std::string::npos) << what;
   test::run_piece(longer, name, pieces, 0, true);
   EXPECT_EQ(test::joined(test::output_differences(whole, pieces)), "");
 }
 
 TEST(Restart, AFolderWithoutACheckpointSaysHowToGetOne) {
   const std::string dir = test::temporary_directory("restart/none");
-  Registry registry;
-  auto sim = test::load(verification("wall_compression.yaml"), "verification/wall_compression.yaml",
-                        registry);
-  RunOptions options = test::quiet_run(dir);
-  options.restart_directory = dir;
-  try {
-    sim->run(options);
-    ADD_FAILURE() << "a restart without a checkpoint ran";
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("output.checkpoint_interval"), std::string::npos)
-        << e.what();
-  }
+  const std::string what = test::restart_error(verification("wall_compression.yaml"),
+                                               "verification/wall_compression.yaml", dir);
+  EXPECT_NE(what.find("output.checkpoint_interval"), std::string::npos) << what;
 }
 
 // A plugin library the first run did not have (or one rebuilt since) is refused by name.
@@ -223,12 +205,7 @@ TEST(Restart, AnotherSetOfPluginsIsRefusedByName) {
   const char* before = std::getenv("TSUCHI_PLUGIN_PATH");
   const std::string saved = before ? before : "";
   setenv("TSUCHI_PLUGIN_PATH", test::binary_path("tests/plugins/layout_probe").c_str(), 1);
-  std::string what = "(no error)";
-  try {
-    test::run_piece(s, name, dir, 0, true);
-  } catch (const InputError& e) {
-    what = e.what();
-  }
+  const std::string what = test::restart_error(s, name, dir);
   if (before)
     setenv("TSUCHI_PLUGIN_PATH", saved.c_str(), 1);
   else

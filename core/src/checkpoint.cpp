@@ -244,6 +244,15 @@ std::string shown(const YAML::Node& node) {
   return excerpt(out.c_str(), 60);
 }
 
+// The keys of two maps, each once: the first's in its order, then those only the second has.
+std::vector<std::string> keys_of(const YAML::Node& then, const YAML::Node& now) {
+  std::vector<std::string> keys;
+  for (const auto& item : then) keys.push_back(item.first.Scalar());
+  for (const auto& item : now)
+    if (!then[item.first.Scalar()]) keys.push_back(item.first.Scalar());
+  return keys;
+}
+
 // The first difference between two blocks: "path: A in the checkpoint, B now"; "" if none.
 std::string first_difference(const YAML::Node& then, const YAML::Node& now,
                              const std::string& path) {
@@ -258,12 +267,10 @@ std::string first_difference(const YAML::Node& then, const YAML::Node& now,
       if (!d.empty()) return d;
     }
   } else if (then.IsMap()) {
-    for (const YAML::Node* from : {&then, &now})  // keys of either, in the checkpoint's order
-      for (const auto& item : *from) {
-        const std::string key = item.first.Scalar();
-        const std::string d = first_difference(then[key], now[key], path + "." + key);
-        if (!d.empty()) return d;
-      }
+    for (const std::string& key : keys_of(then, now)) {
+      const std::string d = first_difference(then[key], now[key], path + "." + key);
+      if (!d.empty()) return d;
+    }
   }
   return "";
 }
@@ -289,28 +296,26 @@ std::string scenario_difference(const std::string& then_text, const std::string&
   const YAML::Node& then = then_root;  // const: looking up a key never adds it
   const YAML::Node& now = now_root;
   if (!then.IsMap() || !now.IsMap()) throw InputError("the checkpoint's scenario is damaged");
-  for (const YAML::Node* root : {&then, &now})
-    for (const auto& item : *root) {
-      const std::string key = item.first.Scalar();
-      std::string d;
-      if (key == "output") continue;  // anything in it may change
-      if (key == "time") {
-        d = first_difference(without(then[key], "duration"), without(now[key], "duration"), key);
-      } else if (key == "stages" && then[key].IsSequence() && now[key].IsSequence()) {
-        for (int k = 0; k <= current_stage && d.empty(); ++k) {  // those begun
-          const std::string at = "stages[" + std::to_string(k) + "]";
-          if (static_cast<std::size_t>(k) >= then[key].size()) break;
-          if (static_cast<std::size_t>(k) >= now[key].size())
-            return at + ": begun in the checkpoint, not given now";
-          d = k < current_stage ? first_difference(then[key][k], now[key][k], at)
-                                : first_difference(without(then[key][k], "duration"),
-                                                   without(now[key][k], "duration"), at);
-        }
-      } else {
-        d = first_difference(then[key], now[key], key);
+  for (const std::string& key : keys_of(then, now)) {
+    std::string d;
+    if (key == "output") continue;  // anything in it may change
+    if (key == "time") {
+      d = first_difference(without(then[key], "duration"), without(now[key], "duration"), key);
+    } else if (key == "stages" && then[key].IsSequence() && now[key].IsSequence()) {
+      for (int k = 0; k <= current_stage && d.empty(); ++k) {  // those begun
+        const std::string at = "stages[" + std::to_string(k) + "]";
+        if (static_cast<std::size_t>(k) >= then[key].size()) break;
+        if (static_cast<std::size_t>(k) >= now[key].size())
+          return at + ": begun in the checkpoint, not given now";
+        d = k < current_stage ? first_difference(then[key][k], now[key][k], at)
+                              : first_difference(without(then[key][k], "duration"),
+                                                 without(now[key][k], "duration"), at);
       }
-      if (!d.empty()) return d;
+    } else {
+      d = first_difference(then[key], now[key], key);
     }
+    if (!d.empty()) return d;
+  }
   return "";
 }
 

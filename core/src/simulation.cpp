@@ -232,6 +232,14 @@ RunSummary SimulationOf<Dim>::run(const RunOptions& options,
                    path, seconds);
   };
 
+  // The summary of a run that ended or stopped (`flush`: the last CSV rewrite's seconds).
+  auto finished = [&](double flush) {
+    summary.steps = solver.step;
+    summary.time = solver.time;
+    summary.wall_seconds = std::chrono::duration<double>(Clock::now() - start).count();
+    if (writer) summary.output_seconds = writer->seconds_writing() + flush;
+    return summary;
+  };
   auto last_report = start;
   try {
     for (; at.stage < stages.size(); ++at.stage, at.stage_begun = false) {
@@ -308,11 +316,7 @@ RunSummary SimulationOf<Dim>::run(const RunOptions& options,
         if (stop) {
           if (writer) writer->flush_series();
           summary.stopped = true;
-          summary.steps = solver.step;
-          summary.time = solver.time;
-          summary.wall_seconds = std::chrono::duration<double>(Clock::now() - start).count();
-          if (writer) summary.output_seconds = writer->seconds_writing();
-          return summary;
+          return finished(0.0);
         }
       }
       if (settled) {
@@ -349,11 +353,7 @@ RunSummary SimulationOf<Dim>::run(const RunOptions& options,
     writer->flush_series();
     final_flush_seconds = std::chrono::duration<double>(Clock::now() - flush_start).count();
   }
-  summary.steps = solver.step;
-  summary.time = solver.time;
-  summary.wall_seconds = std::chrono::duration<double>(Clock::now() - start).count();
-  if (writer) summary.output_seconds = writer->seconds_writing() + final_flush_seconds;
-  return summary;
+  return finished(final_flush_seconds);
 }
 
 template class SimulationOf<2>;

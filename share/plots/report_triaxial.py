@@ -38,23 +38,23 @@ def main(results, figures):
     fig1.savefig(os.path.join(figures, "report_triaxial_stress_strain.png"), dpi=110)
 
     fig2, (a, b) = plt.subplots(1, 2, figsize=(11, 4.2))
-    s_line = [0, 80]
-    a.plot(s_line, [x * math.sin(PHI) for x in s_line], "k-", label="t = s sin 33°")
-    a.plot([f[1] for f in fails], [f[2] for f in fails], "ro", label="simulated failure")
-    a.set_xlim(0, 80)
-    a.set_ylim(0, 40)
-    a.set_xlabel("s = (σ1 + σ3)/2 at failure [kN/m²]")
-    a.set_ylabel("t at failure [kN/m²]")
-    a.set_title("failure envelope in s–t (fig. 2.2.1-8)")
-    c_line = [0, 40]
-    b.plot(c_line, [x * math.sin(PHI) / (1 - math.sin(PHI)) for x in c_line], "k-",
-           label="t = σ3 sin φ / (1 − sin φ)")
-    b.plot([f[0] for f in fails], [f[2] for f in fails], "ro", label="simulated failure")
-    b.set_xlim(0, 40)
-    b.set_ylim(0, 50)
-    b.set_xlabel("initial confining pressure σ3 [kN/m²]")
-    b.set_ylabel("t at failure [kN/m²]")
-    b.set_title("failure against confining pressure (fig. 2.2.1-8 axis)")
+
+    def envelope(ax, line, theory, label, x_of, xmax, ymax, xlabel, title):
+        """The failure line against the simulated failures, one panel."""
+        ax.plot(line, [theory(x) for x in line], "k-", label=label)
+        ax.plot([x_of(f) for f in fails], [f[2] for f in fails], "ro", label="simulated failure")
+        ax.set_xlim(0, xmax)
+        ax.set_ylim(0, ymax)
+        ax.set_xlabel(xlabel)
+        ax.set_ylabel("t at failure [kN/m²]")
+        ax.set_title(title)
+
+    envelope(a, [0, 80], lambda x: x * math.sin(PHI), "t = s sin 33°", lambda f: f[1], 80, 40,
+             "s = (σ1 + σ3)/2 at failure [kN/m²]", "failure envelope in s–t (fig. 2.2.1-8)")
+    envelope(b, [0, 40], lambda x: x * math.sin(PHI) / (1 - math.sin(PHI)),
+             "t = σ3 sin φ / (1 − sin φ)", lambda f: f[0], 40, 50,
+             "initial confining pressure σ3 [kN/m²]",
+             "failure against confining pressure (fig. 2.2.1-8 axis)")
     for ax in (a, b):
         ax.grid(alpha=0.3)
         ax.legend()

@@ -11,6 +11,7 @@
 #include "output_compare.hpp"
 #include "support.hpp"
 #include "tsuchi/checkpoint.hpp"
+#include "tsuchi/error.hpp"
 
 namespace tsuchi::test {
 
@@ -35,6 +36,17 @@ inline RunSummary run_piece(const YAML::Node& scenario, const std::string& name,
   const RunSummary s = sim->run(options);
   omp_set_num_threads(1);
   return s;
+}
+
+// The message of the InputError a restart of `scenario` from `dir` raises, or "(no error)".
+inline std::string restart_error(const YAML::Node& scenario, const std::string& name,
+                                 const std::string& dir) {
+  try {
+    run_piece(scenario, name, dir, 0, true);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "(no error)";
 }
 
 // The run whole, and stopped after each of the steps `stops` gives for the whole run's count of
