@@ -21,6 +21,7 @@ add_library(tsuchi SHARED
   src/solver.cpp
   src/solver_conditions.cpp
   src/stress_update.cpp
+  src/time_function.cpp
   src/velocity_fields.cpp
   src/yaml_reader.cpp)
 add_library(tsuchi::core ALIAS tsuchi)

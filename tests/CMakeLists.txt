@@ -17,6 +17,7 @@ tsuchi_add_plugin(test_layout_probe SOURCES plugins/layout_probe.cpp NO_INSTALL
 
 set(TSUCHI_TESTS
   test_schema
+  test_time_function
   test_scenario
   test_graded_grid
   test_plugin_loading

@@ -32,7 +32,7 @@ TEST(Conditions, PressureOnTheTopOfAColumn) {
     t["surface"] = "y_max";
     t["box_min"] = std::vector<double>{0.0, H - 0.5 * h};
     t["box_max"] = std::vector<double>{2 * h, H};
-    t["ramp_time"] = 2 * period;
+    t["amplitude"]["half_cosine_ramp"] = 2 * period;
     s["conditions"].push_back(t);
     YAML::Node d(YAML::NodeType::Map);
     d["type"] = "local_damping";

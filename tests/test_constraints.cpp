@@ -449,7 +449,7 @@ bodies:
   - {material: soil, box: {min: [0.2, 0.0], max: [0.6, 0.2]}}
 conditions:
   - {type: gravity, acceleration: [)" +
-      exact(g * std::sin(theta)) + ", " + exact(-g * std::cos(theta)) + R"(], ramp_time: 0.1}
+      exact(g * std::sin(theta)) + ", " + exact(-g * std::cos(theta)) + R"(], amplitude: {half_cosine_ramp: 0.1}}
   - {name: floor, type: coulomb_floor, friction_coefficient: )" +
       exact(mu) + R"(}
 time: {duration: 0.3}

@@ -197,11 +197,12 @@ TEST(RigidBody, SpunBodyStaysRigidAndTurnsByRateTimesTime) {
 // angular-velocity table about z (3-D), to 1e-12; its particles turn with it (1e-12 m).
 template <int Dim>
 void driven_by_tables() {
-  const std::string rotation =
-      Dim == 2 ? "rotation: [0, 0.3, 0.2]" : "angular_velocity_z: [1, 4, -2]";
+  const std::string rotation = Dim == 2
+                                   ? "rotation: {time: [0, 0.1, 0.2], value: [0, 0.3, 0.2]}"
+                                   : "angular_velocity_z: {time: [0, 0.1, 0.2], value: [1, 4, -2]}";
   const std::string rigid =
-      "{table: {time: [0, 0.1, 0.2], displacement_x: [0, 0.02, -0.01], "
-      "velocity_y: [0.1, -0.2, 0.3], " +
+      "{drive: {displacement_x: {time: [0, 0.1, 0.2], value: [0, 0.02, -0.01]}, "
+      "velocity_y: {time: [0, 0.1, 0.2], value: [0.1, -0.2, 0.3]}, " +
       rotation + "}}";
   Registry registry;
   auto sim = test::load(YAML::Load(lone_square<Dim>(rigid, 0.3)), "driven.yaml", registry);
@@ -245,6 +246,39 @@ TEST(RigidBody, DrivenBodyIsWhereItsTablesPutIt) {
   driven_by_tables<3>();
 }
 
+// Issue 20 (time functions): the same body driven by expressions in t, x by its displacement
+// 0.02 sin(10 t), y by its velocity 0.1 cos(5 t) (whose integral, by 8-point Gauss-Legendre on
+// 1 ms panels, is 0.02 sin(5 t)): the centroid is where the closed forms put it at every step,
+// to 1e-12 m over 300 steps.
+template <int Dim>
+void driven_by_expressions() {
+  const std::string rigid =
+      "{hold: [" + std::string(Dim == 2 ? "rotation" : "rotation_x, rotation_y, rotation_z") +
+      "], drive: {displacement_x: \"0.02 * sin(10 * t)\", velocity_y: \"0.1 * cos(5 * t)\"}}";
+  Registry registry;
+  auto sim = test::load(YAML::Load(lone_square<Dim>(rigid, 0.3)), "driven.yaml", registry);
+  auto& solver = test::as<Dim>(*sim).solver;
+  const auto* square = test::condition_named(solver, "square");
+  ASSERT_NE(square, nullptr);
+  double worst = 0.0;
+  int steps = 0;
+  test::as<Dim>(*sim).run(test::quiet_run(), [&](const Solver<Dim>& sv) {
+    const double t = sv.time;
+    const double* at = square->reactions() + Dim + (Dim == 2 ? 1 : 3);  // the position
+    worst = std::max({worst, std::fabs(at[0] - (0.4 + 0.02 * std::sin(10.0 * t))),
+                      std::fabs(at[1] - (0.4 + 0.02 * std::sin(5.0 * t)))});
+    ++steps;
+  });
+  std::printf("%d-D driven by expressions: %d steps; centroid off by %.2e m\n", Dim, steps, worst);
+  EXPECT_GE(steps, 299);
+  EXPECT_LT(worst, 1e-12);
+}
+
+TEST(RigidBody, DrivenBodyIsWhereItsExpressionsPutIt) {
+  driven_by_expressions<2>();
+  driven_by_expressions<3>();
+}
+
 // Issue 18: a free rigid square (cube) under a force and a moment at its centroid, nothing
 // else on it. Its inertia from its particles is the box's, m (a^2 + b^2) / 12 (m a^2 / 6 for
 // the cube); symplectic Euler at a fixed step gives x_n = x_0 + (F / m) dt^2 n (n + 1) / 2 and
@@ -259,8 +293,8 @@ void pushed_and_turned() {
   const double I = Dim == 2 ? m * 2.0 * side * side / 12.0 : m * side * side / 6.0;
   const double F[3] = {4.0, -2.0, 1.0}, M = 0.5, dt = 1e-3;
   for (const double ramp : {0.0, 0.1}) {
-    const std::string rigid =
-        "{force: " + force + ", moment: " + moment + ", ramp_time: " + std::to_string(ramp) + "}";
+    const std::string rigid = "{force: " + force + ", moment: " + moment +
+                              ", amplitude: {half_cosine_ramp: " + std::to_string(ramp) + "}}";
     Registry registry;
     auto sim = test::load(YAML::Load(lone_square<Dim>(rigid, 0.2)), "pushed.yaml", registry);
     auto& solver = test::as<Dim>(*sim).solver;

@@ -57,7 +57,7 @@ template <int Dim>
 InclineResult run_incline(double mu, double ramp, double duration, double fit_from) {
   YAML::Node s = test::read_yaml("share/scenarios/verification/block_on_incline.yaml");
   s["contact"][0]["friction"] = mu;
-  s["conditions"][1]["ramp_time"] = ramp;
+  s["conditions"][1]["amplitude"]["half_cosine_ramp"] = ramp;
   s["time"]["duration"] = duration;
   s.remove("output");
   if (Dim == 3) {

@@ -54,7 +54,7 @@ ColumnResult run_column(int cells, double load_ratio, const std::string& shape =
   // Ramp over thirty first-mode periods, 4 H0 / c, then hold one more: the residual
   // oscillation is then about 1.5e-4 rho0 g H0 (after ten periods it was 1.4e-3).
   const double period = 4.0 * kHeight / std::sqrt(youngs / kDensity);
-  s["conditions"][3]["ramp_time"] = 30.0 * period;
+  s["conditions"][3]["amplitude"]["half_cosine_ramp"] = 30.0 * period;
   s["time"]["duration"] = 31.0 * period;
   s["output"]["directory"] = test::temporary_directory("column_" + shape + std::to_string(cells) +
                                                        "_" + std::to_string(refine));
@@ -210,7 +210,7 @@ TEST(ElasticColumn, LocalDampingBringsTheColumnToRest) {
     s["grid"]["extent"][1] = kHeight + 4 * h;
     s["bodies"][0]["box"]["max"][0] = 2 * h;
     s["materials"][0]["youngs_modulus"] = youngs;
-    s["conditions"][3]["ramp_time"] = 0.0;  // gravity at once
+    s["conditions"][3]["amplitude"]["half_cosine_ramp"] = 0.0;  // gravity at once
     if (damped) {
       YAML::Node d(YAML::NodeType::Map);
       d["type"] = "local_damping";

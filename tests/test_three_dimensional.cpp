@@ -28,8 +28,8 @@ TEST(ThreeDimensional, ElasticColumnUnderSelfWeight) {
        << "  - {type: velocity, face: x_max, velocity_x: 0}\n"
        << "  - {type: velocity, face: z_min, velocity_z: 0}\n"
        << "  - {type: velocity, face: z_max, velocity_z: 0}\n"
-       << "  - {type: gravity, acceleration: [0, " << -g << ", 0], ramp_time: " << 10 * period
-       << "}\n"
+       << "  - {type: gravity, acceleration: [0, " << -g
+       << ", 0], amplitude: {half_cosine_ramp: " << 10 * period << "}}\n"
        << "time: {duration: " << 11 * period << ", courant: 0.5}\n";
   Registry registry;
   auto sim = load_scenario_text(text.str(), test::source_path("tests/column3d.yaml"), registry);

@@ -11,12 +11,25 @@
 namespace tsuchi {
 
 struct Expression::Node {
-  enum Kind { number, var_x, var_y, var_z, add, sub, mul, div, pow, neg, func } kind = number;
+  enum Kind {
+    number,
+    var_x,
+    var_y,
+    var_z,
+    var_t,
+    add,
+    sub,
+    mul,
+    div,
+    pow,
+    neg,
+    func
+  } kind = number;
   double value = 0.0;
   double (*fn)(double) = nullptr;
   std::shared_ptr<const Node> a, b;
 
-  double eval(double x, double y, double z) const {
+  double eval(double x, double y, double z, double t) const {
     switch (kind) {
       case number:
         return value;
@@ -26,20 +39,22 @@ struct Expression::Node {
         return y;
       case var_z:
         return z;
+      case var_t:
+        return t;
       case add:
-        return a->eval(x, y, z) + b->eval(x, y, z);
+        return a->eval(x, y, z, t) + b->eval(x, y, z, t);
       case sub:
-        return a->eval(x, y, z) - b->eval(x, y, z);
+        return a->eval(x, y, z, t) - b->eval(x, y, z, t);
       case mul:
-        return a->eval(x, y, z) * b->eval(x, y, z);
+        return a->eval(x, y, z, t) * b->eval(x, y, z, t);
       case div:
-        return a->eval(x, y, z) / b->eval(x, y, z);
+        return a->eval(x, y, z, t) / b->eval(x, y, z, t);
       case pow:
-        return std::pow(a->eval(x, y, z), b->eval(x, y, z));
+        return std::pow(a->eval(x, y, z, t), b->eval(x, y, z, t));
       case neg:
-        return -a->eval(x, y, z);
+        return -a->eval(x, y, z, t);
       case func:
-        return fn(a->eval(x, y, z));
+        return fn(a->eval(x, y, z, t));
     }
     return 0.0;
   }
@@ -58,7 +73,8 @@ NodePtr make(Expression::Node::Kind kind, NodePtr a = nullptr, NodePtr b = nullp
 
 class Parser {
  public:
-  explicit Parser(const std::string& text) : s_(text) {
+  Parser(const std::string& text, Expression::Variables variables)
+      : s_(text), time_(variables == Expression::Variables::time) {
     if (text.size() > 2000) fail("longer than 2000 characters");
   }
   NodePtr parse() {
@@ -157,9 +173,10 @@ class Parser {
       while (i_ < s_.size() && (std::isalnum(static_cast<unsigned char>(s_[i_])) || s_[i_] == '_'))
         ++i_;
       const std::string name = s_.substr(start, i_ - start);
-      if (name == "x") return make(Expression::Node::var_x);
-      if (name == "y") return make(Expression::Node::var_y);
-      if (name == "z") return make(Expression::Node::var_z);
+      if (!time_ && name == "x") return make(Expression::Node::var_x);
+      if (!time_ && name == "y") return make(Expression::Node::var_y);
+      if (!time_ && name == "z") return make(Expression::Node::var_z);
+      if (time_ && name == "t") return make(Expression::Node::var_t);
       if (name == "pi") {
         auto n = std::make_shared<Expression::Node>();
         n->value = M_PI;
@@ -186,20 +203,26 @@ class Parser {
         return n;
       }
       i_ = start;
-      fail("unknown name '" + name + "' (known: x, y, z, pi, sin, cos, tan, exp, log, sqrt, abs)");
+      fail("unknown name '" + name + "' (known: " + (time_ ? "t" : "x, y, z") +
+           ", pi, sin, cos, tan, exp, log, sqrt, abs)" +
+           (time_ && (name == "x" || name == "y" || name == "z")
+                ? "; a function of time depends on t only"
+            : !time_ && name == "t" ? "; this is a field in space, of x, y, z only"
+                                    : ""));
     }
     fail("unexpected '" + std::string(1, c) + "'");
   }
 
   const std::string& s_;
+  bool time_;  // of t, not of x, y, z
   std::size_t i_ = 0;
   int depth_ = 0;  // how deeply unary() is nested now (bounds the recursion)
 };
 }  // namespace
 
-Expression Expression::parse(const std::string& text) {
+Expression Expression::parse(const std::string& text, Variables variables) {
   Expression e;
-  e.root_ = Parser(text).parse();
+  e.root_ = Parser(text, variables).parse();
   return e;
 }
 
@@ -212,7 +235,11 @@ Expression Expression::constant(double value) {
 }
 
 double Expression::operator()(double x, double y, double z) const {
-  return root_->eval(x, y, z);
+  return root_->eval(x, y, z, 0.0);
+}
+
+double Expression::at_time(double t) const {
+  return root_->eval(0.0, 0.0, 0.0, t);
 }
 
 namespace {
@@ -237,7 +264,7 @@ bool Expression::uses_z() const {
 }
 
 bool Expression::is_constant() const {
-  return !has_node(root_.get(), {Node::var_x, Node::var_y, Node::var_z});
+  return !has_node(root_.get(), {Node::var_x, Node::var_y, Node::var_z, Node::var_t});
 }
 
 }  // namespace tsuchi

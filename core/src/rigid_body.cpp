@@ -314,12 +314,12 @@ void RigidBody<Dim>::world_inertia(double (&I)[3][3]) const {
 }
 
 template <int Dim>
-void RigidBody<Dim>::drive(int dof, TimeTable table, bool displacement) {
-  drive_[dof] = {std::move(table), displacement};
+void RigidBody<Dim>::drive(int dof, TimeFunction function, bool displacement) {
+  drive_[dof] = {true, std::move(function), displacement};
   held_[dof] = true;
   const Drive& d = drive_[dof];
-  // the rate at t = 0: a velocity table's first value, a displacement table's first slope
-  const double start = displacement ? d.table.slope_after(0.0) : d.table.value(0.0);
+  // the rate at t = 0: a velocity's value, a displacement's slope
+  const double start = displacement ? d.function.slope_after(0.0) : d.function.value(0.0);
   if (dof < Dim)
     velocity_[dof] = start;
   else
@@ -328,10 +328,10 @@ void RigidBody<Dim>::drive(int dof, TimeTable table, bool displacement) {
 
 template <int Dim>
 void RigidBody<Dim>::apply(const Vec<Dim>& force, const std::array<double, kRotations>& moment,
-                           double ramp_time) {
+                           TimeFunction amplitude) {
   applied_force_ = force;
   applied_moment_ = moment;
-  ramp_time_ = ramp_time;
+  amplitude_ = std::move(amplitude);
 }
 
 template <int Dim>
@@ -355,7 +355,7 @@ void RigidBody<Dim>::begin_step(const Grid<Dim>& grid, double time, double dt) {
     cross(r, f, rf);
     for (int k = 0; k < 3; ++k) moment[k] += rf[k];
   }
-  const double factor = half_cosine_ramp(time + 0.5 * dt, ramp_time_);
+  const double factor = amplitude_.value(time + 0.5 * dt);
   for (int d = 0; d < Dim; ++d) force[d] += factor * applied_force_[d];
   if constexpr (Dim == 2)
     moment[2] += factor * applied_moment_[0];
@@ -377,9 +377,9 @@ void RigidBody<Dim>::begin_step(const Grid<Dim>& grid, double time, double dt) {
     solve_free(I, rhs, dw);
     for (int k = 0; k < 3; ++k) angular_velocity_[k] += dw[k];
   }
-  // driven: the table's displacement over the step, as a velocity
+  // driven: the function's displacement over the step, as a velocity
   for (int k = 0; k < Dim + kRotations; ++k) {
-    if (drive_[k].table.empty()) continue;
+    if (!drive_[k].driven) continue;
     const double rate = (drive_[k].at(time + dt) - drive_[k].at(time)) / dt;
     if (k < Dim)
       velocity_[k] = rate;

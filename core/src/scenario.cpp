@@ -10,7 +10,7 @@
 #include <sstream>
 
 #include "tsuchi/expression.hpp"
-#include "tsuchi/time_table.hpp"
+#include "tsuchi/time_function.hpp"
 #include "yaml_reader.hpp"
 
 namespace tsuchi {
@@ -92,13 +92,14 @@ struct BodySpec {
   std::array<bool, Dim == 2 ? 3 : 6> held{};
   std::array<double, Dim == 2 ? 1 : 3> angular_velocity{};
   SourceLocation rigid_where;
-  // rigid.table: per degree of freedom, a velocity or displacement table (empty: none)
-  std::array<TimeTable, Dim == 2 ? 3 : 6> drive;
+  // rigid.drive: per degree of freedom, a time function of velocity or displacement
+  std::array<bool, Dim == 2 ? 3 : 6> driven{};
+  std::array<TimeFunction, Dim == 2 ? 3 : 6> drive;
   std::array<bool, Dim == 2 ? 3 : 6> drive_displacement{};
-  // rigid.force, rigid.moment, rigid.ramp_time: applied at the centroid
+  // rigid.force, rigid.moment, rigid.amplitude: applied at the centroid
   Vec<Dim> applied_force{};
   std::array<double, Dim == 2 ? 1 : 3> applied_moment{};
-  double ramp_time = 0.0;
+  TimeFunction amplitude = TimeFunction::constant(1.0);
 };
 
 // An entry of the scenario's `contact` list: two bodies (indices) and their friction.
@@ -958,7 +959,7 @@ class Builder {
                                                   ".velocity: a rigid body's velocity is one "
                                                   "vector (numbers, not expressions of x, y, z); "
                                                   "give its rotation as rigid.angular_velocity");
-    if (r.has("table")) read_rigid_table<Dim>(r, body);
+    if (r.has("drive")) read_rigid_drive<Dim>(r, body);
     if (r.has("force")) {
       const std::vector<double> f = r.reals("force", Dim);
       for (int d = 0; d < Dim; ++d) body.applied_force[d] = f[d];
@@ -968,36 +969,34 @@ class Builder {
           Dim == 2 ? std::vector<double>{r.real("moment")} : r.reals("moment", 3);
       for (int k = 0; k < rotations; ++k) body.applied_moment[k] = m[k];
     }
-    body.ramp_time = r.real("ramp_time", 0.0);
-    if (!(body.ramp_time >= 0.0)) r.fail("ramp_time", "must be zero (at once) or positive [s]");
-    if (r.has("ramp_time") && !r.has("force") && !r.has("moment"))
-      r.fail("ramp_time", "ramps rigid.force and rigid.moment: give one, or remove ramp_time");
+    if (r.has("amplitude")) {
+      if (!r.has("force") && !r.has("moment"))
+        r.fail("amplitude", "scales rigid.force and rigid.moment: give one, or remove amplitude");
+      body.amplitude = r.time_function("amplitude");
+    }
     // an applied force or moment acts on free degrees of freedom only
     for (std::size_t k = 0; k < names.size(); ++k) {
       const bool translation = static_cast<int>(k) < Dim;
       const double value = translation ? body.applied_force[k] : body.applied_moment[k - Dim];
-      if (value != 0.0 && (body.held[k] || !body.drive[k].empty()))
+      if (value != 0.0 && (body.held[k] || body.driven[k]))
         r.fail(translation ? "force" : "moment",
                "acts on the free degrees of freedom only, and " + names[k] + " is " +
-                   (body.held[k] ? "held" : "driven by rigid.table") + ": give 0 there");
+                   (body.held[k] ? "held" : "driven by rigid.drive") + ": give 0 there");
     }
     if (body.geostatic)
       b.fail("initial_stress", "a rigid body carries no stress: remove initial_stress");
     if (body.velocity_field.empty()) body.velocity_field = body.name;
-    r.finish({"hold", "angular_velocity", "table", "force", "moment", "ramp_time"});
+    r.finish({"hold", "angular_velocity", "drive", "force", "moment", "amplitude"});
     b.resolved()["rigid"] = r.resolved();
     b.resolved()["velocity_field"] = body.velocity_field;
   }
 
-  // rigid.table: `time` [s] and, per degree of freedom it drives, its velocity (velocity_x ...,
-  // angular_velocity(_x ...)) or its displacement from the start (displacement_x ..., rotation
-  // (_x ...)) at those times [m/s, rad/s; m, rad]. A driven degree of freedom is held.
+  // rigid.drive: per degree of freedom it drives, a time function of its velocity
+  // (velocity_x ..., angular_velocity(_x ...)) [m/s, rad/s] or of its displacement from the
+  // start (displacement_x ..., rotation(_x ...)) [m, rad]. A driven degree of freedom is held.
   template <int Dim>
-  void read_rigid_table(MapReader& r, BodySpec<Dim>& body) {
-    MapReader t(r.node("table"), file_, r.context() + ".table");
-    const std::vector<double> time = t.reals("time", 0);
-    const std::string wrong = TimeTable::check_times(time);
-    if (!wrong.empty()) t.fail("time", wrong);
+  void read_rigid_drive(MapReader& r, BodySpec<Dim>& body) {
+    MapReader t(r.node("drive"), file_, r.context() + ".drive");
     std::vector<std::string> velocity_keys, displacement_keys;
     for (int d = 0; d < Dim; ++d) {
       velocity_keys.push_back(std::string("velocity_") + "xyz"[d]);
@@ -1012,11 +1011,14 @@ class Builder {
         displacement_keys.push_back(std::string("rotation") + a);
       }
     }
-    std::vector<std::string> known = {"time"};
-    bool any = false;
+    std::vector<std::string> known;
     for (std::size_t k = 0; k < velocity_keys.size(); ++k) {
       known.push_back(velocity_keys[k]);
       known.push_back(displacement_keys[k]);
+    }
+    t.only(known);
+    bool any = false;
+    for (std::size_t k = 0; k < velocity_keys.size(); ++k) {
       const bool by_velocity = t.has(velocity_keys[k]),
                  by_displacement = t.has(displacement_keys[k]);
       if (by_velocity && by_displacement)
@@ -1025,10 +1027,8 @@ class Builder {
       if (!by_velocity && !by_displacement) continue;
       any = true;
       const std::string& key = by_velocity ? velocity_keys[k] : displacement_keys[k];
-      const std::vector<double> value = t.reals(key, 0);
-      if (value.size() != time.size())
-        t.fail(key, "needs one value per entry of time (" + std::to_string(time.size()) + ")");
-      body.drive[k] = TimeTable(time, value);
+      body.driven[k] = true;
+      body.drive[k] = t.time_function(key);
       body.drive_displacement[k] = by_displacement;
       if (by_displacement && body.drive[k].value(0.0) != 0.0)
         t.fail(key, "the displacement at t = 0 must be 0: the body starts where its region is");
@@ -1040,12 +1040,11 @@ class Builder {
                         (d < Dim ? "velocity" : "rigid.angular_velocity") +
                         " also sets; give its motion in one place");
     }
-    t.finish(known);
     if (!any)
-      t.fail("time",
-             "the table drives no degree of freedom: add velocity_x, displacement_x, "
-             "... (one value per time)");
-    r.resolved()["table"] = t.resolved();
+      r.fail("drive",
+             "drives no degree of freedom: give velocity_x, displacement_x, ... (each a time "
+             "function)");
+    r.resolved()["drive"] = t.resolved();
   }
 
   // The scenario's `contact` list: pairs of bodies in frictional contact (docs/theory.md,
@@ -1226,9 +1225,9 @@ class Builder {
       auto rigid = std::make_unique<RigidBody<Dim>>(body_field[bi], outline, body.held, velocity,
                                                     body.angular_velocity);
       for (std::size_t k = 0; k < body.drive.size(); ++k)
-        if (!body.drive[k].empty())
+        if (body.driven[k])
           rigid->drive(static_cast<int>(k), body.drive[k], body.drive_displacement[k]);
-      rigid->apply(body.applied_force, body.applied_moment, body.ramp_time);
+      rigid->apply(body.applied_force, body.applied_moment, body.amplitude);
       if (options_.build) rigid->initialize(solver.grid.geometry, solver.particles);
       solver.conditions.push_back({name, std::move(rigid), -1});
       condition_where_.push_back(body.rigid_where);

@@ -29,6 +29,10 @@ const char* to_string(ParamType type) {
       return "string";
     case ParamType::real_list:
       return "list of reals";
+    case ParamType::time_function:
+      return "time function";
+    case ParamType::time_function_list:
+      return "list of time functions";
   }
   return "?";
 }
@@ -125,6 +129,15 @@ ParameterSpec spec_of(const std::string& name, ParamType type, const std::string
 }
 }  // namespace
 
+Schema::Entry Schema::time_function(const std::string& name, const std::string& unit,
+                                    const std::string& doc) {
+  return add(spec_of(name, ParamType::time_function, unit, doc));
+}
+Schema::Entry Schema::time_function_list(const std::string& name, const std::string& unit,
+                                         const std::string& doc) {
+  return add(spec_of(name, ParamType::time_function_list, unit, doc));
+}
+
 Schema::Entry Schema::real(const std::string& name, const std::string& unit,
                            const std::string& doc) {
   return add(spec_of(name, ParamType::real, unit, doc));
@@ -188,6 +201,16 @@ const std::vector<double>& ParameterSet::real_list(const std::string& name) cons
   if (auto* l = std::get_if<std::vector<double>>(&v)) return *l;
   fail(name, "is not a list of reals");
 }
+const TimeFunction& ParameterSet::time_function(const std::string& name) const {
+  const ParamValue& v = get(name);
+  if (auto* f = std::get_if<TimeFunction>(&v)) return *f;
+  fail(name, "is not a time function");
+}
+const std::vector<TimeFunction>& ParameterSet::time_function_list(const std::string& name) const {
+  const ParamValue& v = get(name);
+  if (auto* l = std::get_if<std::vector<TimeFunction>>(&v)) return *l;
+  fail(name, "is not a list of time functions");
+}
 const SourceLocation& ParameterSet::where(const std::string& name) const {
   auto it = where_.find(name);
   return it == where_.end() ? block_location : it->second;
@@ -219,18 +242,45 @@ std::string json_escape(const std::string& text) {
   return out;
 }
 
+namespace {
+std::string real_text(double v) {
+  if (std::isinf(v)) return v > 0 ? "\"inf\"" : "\"-inf\"";
+  return number(v);
+}
+std::string reals_text(const std::vector<double>& v) {
+  std::string s = "[";
+  for (std::size_t i = 0; i < v.size(); ++i) s += (i ? ", " : "") + real_text(v[i]);
+  return s + "]";
+}
+}  // namespace
+
+std::string format_time_function(const TimeFunction& f) {
+  switch (f.kind()) {
+    case TimeFunction::Kind::constant:
+      return real_text(f.constant_value());
+    case TimeFunction::Kind::table:
+      return "{\"time\": " + reals_text(f.table_time()) +
+             ", \"value\": " + reals_text(f.table_value()) + "}";
+    case TimeFunction::Kind::half_cosine_ramp:
+      return "{\"half_cosine_ramp\": " + real_text(f.ramp_duration()) +
+             ", \"value\": " + real_text(f.constant_value()) + "}";
+    case TimeFunction::Kind::expression:
+      return "\"" + json_escape(f.expression_text()) + "\"";
+  }
+  return "0";
+}
+
 std::string format_value(const ParamValue& value) {
   struct Visitor {
-    std::string operator()(double v) const {
-      if (std::isinf(v)) return v > 0 ? "\"inf\"" : "\"-inf\"";
-      return number(v);
-    }
+    std::string operator()(double v) const { return real_text(v); }
     std::string operator()(long v) const { return std::to_string(v); }
     std::string operator()(bool v) const { return v ? "true" : "false"; }
     std::string operator()(const std::string& v) const { return "\"" + json_escape(v) + "\""; }
-    std::string operator()(const std::vector<double>& v) const {
+    std::string operator()(const std::vector<double>& v) const { return reals_text(v); }
+    std::string operator()(const TimeFunction& f) const { return format_time_function(f); }
+    std::string operator()(const std::vector<TimeFunction>& v) const {
       std::string s = "[";
-      for (std::size_t i = 0; i < v.size(); ++i) s += (i ? ", " : "") + number(v[i]);
+      for (std::size_t i = 0; i < v.size(); ++i) s += (i ? ", " : "") + format_time_function(v[i]);
       return s + "]";
     }
   };
@@ -259,7 +309,8 @@ std::string schema_to_json(const Schema& schema, int indent) {
         out << (i ? ", " : "") << "\"" << json_escape(s.choices[i]) << "\"";
       out << "]";
     }
-    if (s.type == ParamType::real_list && s.list_length != 0)
+    if ((s.type == ParamType::real_list || s.type == ParamType::time_function_list) &&
+        s.list_length != 0)
       out << ", \"length\": "
           << (s.list_length < 0 ? "\"dimension\"" : std::to_string(s.list_length));
     out << ", \"doc\": \"" << json_escape(s.doc) << "\"}";
@@ -310,9 +361,9 @@ std::string schema_to_markdown(const Schema& schema) {
                                  : p.optional    ? "optional"
                                                  : "required";
     std::string type = to_string(p.type);
-    if (p.type == ParamType::real_list && p.list_length == -1) type += " of Dim";
-    if (p.type == ParamType::real_list && p.list_length > 0)
-      type += " of " + std::to_string(p.list_length);
+    const bool list = p.type == ParamType::real_list || p.type == ParamType::time_function_list;
+    if (list && p.list_length == -1) type += " of Dim";
+    if (list && p.list_length > 0) type += " of " + std::to_string(p.list_length);
     std::string range = p.range_str();
     for (std::size_t k = 0; (k = range.find('|', k)) != std::string::npos; k += 2)
       range.replace(k, 1, "\\|");

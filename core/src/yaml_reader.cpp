@@ -6,6 +6,7 @@
 #include <fstream>
 #include <limits>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 
 #include <yaml-cpp/depthguard.h>
@@ -423,6 +424,87 @@ std::vector<double> MapReader::reals(const std::string& key, std::size_t length)
   return out;
 }
 
+namespace {
+const char* const kTimeFunctionForms =
+    "a time function is a number, an expression in t such as \"0.002 * sin(2 * pi * 5 * t)\", "
+    "a table {time: [0, 1], value: [0, 1]} or a ramp {half_cosine_ramp: 0.02, value: 1}";
+
+TimeFunction read_time_function(const YAML::Node& v, const std::string& file,
+                                const std::string& what) {
+  if (v.IsScalar()) {
+    double x = 0.0;
+    if (parse_real(v, x)) return TimeFunction::constant(x);
+    TimeFunction f;
+    try {
+      f = TimeFunction::expression(v.Scalar());
+    } catch (const std::invalid_argument& e) {
+      throw InputError(location_of(v, file),
+                       what + ": " + e.what() + " (" + kTimeFunctionForms + ")");
+    }
+    if (!std::isfinite(f.value(0.0)))
+      throw InputError(location_of(v, file), what + ": the expression is " +
+                                                 shortest_real(f.value(0.0)) +
+                                                 " at t = 0; it must be finite from t = 0 on");
+    return f;
+  }
+  if (!v.IsMap())
+    throw InputError(location_of(v, file), what + ": expected a time function, got " + describe(v) +
+                                               "; " + kTimeFunctionForms);
+  MapReader m(v, file, what);
+  if (m.has("half_cosine_ramp")) {
+    m.only({"half_cosine_ramp", "value"});
+    const double duration = m.real("half_cosine_ramp");
+    if (!(duration >= 0.0))
+      m.fail("half_cosine_ramp", "the ramp's duration must be 0 (at once) or positive [s]");
+    return TimeFunction::half_cosine_ramp(duration, m.real("value", 1.0));
+  }
+  if (m.has("time")) {
+    m.only({"time", "value"});
+    const std::vector<double> time = m.reals("time", 0);
+    const std::string wrong = TimeTable::check_times(time);
+    if (!wrong.empty()) m.fail("time", wrong);
+    if (!m.has("value")) m.missing("value", "one value per time");
+    const std::vector<double> value = m.reals("value", 0);
+    if (value.size() != time.size())
+      m.fail("value", "needs one value per entry of time (" + std::to_string(time.size()) +
+                          "), got " + std::to_string(value.size()));
+    return TimeFunction::table(time, value);
+  }
+  throw InputError(location_of(v, file), what + ": this mapping has neither time nor " +
+                                             "half_cosine_ramp; " + kTimeFunctionForms);
+}
+
+YAML::Node time_function_node(const std::string& text) {
+  YAML::Node n = YAML::Load(text);
+  if (n.IsMap() || n.IsSequence()) n.SetStyle(YAML::EmitterStyle::Flow);  // and what it holds
+  return n;
+}
+}  // namespace
+
+TimeFunction MapReader::time_function(const std::string& key) {
+  const TimeFunction f = read_time_function(node(key), file_, context_ + "." + key);
+  resolved_[key] = time_function_node(format_time_function(f));
+  return f;
+}
+
+std::vector<TimeFunction> MapReader::time_functions(const std::string& key, std::size_t length) {
+  const YAML::Node v = node(key);
+  if (!v.IsSequence())
+    fail(key,
+         "expected a list of time functions, one per component, such as [0, \"0.01 * t\"]; "
+         "got " +
+             describe(v));
+  std::vector<TimeFunction> out;
+  for (std::size_t k = 0; k < v.size(); ++k)
+    out.push_back(
+        read_time_function(v[k], file_, context_ + "." + key + "[" + std::to_string(k) + "]"));
+  if (length && out.size() != length)
+    fail(key, "expected " + std::to_string(length) + " time functions, got " +
+                  std::to_string(out.size()));
+  resolved_[key] = time_function_node(format_value(out));
+  return out;
+}
+
 std::vector<std::string> MapReader::strings(const std::string& key) {
   const YAML::Node v = optional_node(key);
   std::vector<std::string> out;
@@ -518,6 +600,9 @@ ParameterSet read_parameters(MapReader& block, const Schema& schema, int dimensi
         throw InputError(block.where(), block.context() + ": " + plugin + " needs parameter '" +
                                             spec.name + "'" + unit + ": " + spec.doc);
       ParamValue v = *spec.default_value;
+      if (auto* functions = std::get_if<std::vector<TimeFunction>>(&v))
+        if (spec.list_length < 0 && functions->size() == 1)
+          functions->assign(dimension, functions->front());
       if (auto* list = std::get_if<std::vector<double>>(&v)) {
         if (spec.list_length < 0 && list->size() == 1) list->assign(dimension, list->front());
         const std::size_t want = spec.list_length < 0 ? dimension : spec.list_length;
@@ -527,7 +612,7 @@ ParameterSet read_parameters(MapReader& block, const Schema& schema, int dimensi
       }
       set.set(spec.name, v, block.where());
       block.mark_used(spec.name);
-      block.resolved()[spec.name] = YAML::Load(format_value(v));
+      block.resolved()[spec.name] = time_function_node(format_value(v));
       continue;
     }
     const std::string range = spec.range_str();
@@ -542,6 +627,16 @@ ParameterSet read_parameters(MapReader& block, const Schema& schema, int dimensi
         block.fail(spec.name, m.str());
       }
     };
+    // a number, a table's values or a ramp's final value (an expression is not checked)
+    auto check_time_function_range = [&](const TimeFunction& f) {
+      if (f.kind() == TimeFunction::Kind::table)
+        for (double x : f.table_value()) check_range(x);
+      else if (f.kind() != TimeFunction::Kind::expression)
+        check_range(f.constant_value());
+    };
+    // of a list: -1 is the problem's dimension, 0 any
+    const std::size_t length = spec.list_length < 0 ? static_cast<std::size_t>(dimension)
+                                                    : static_cast<std::size_t>(spec.list_length);
     switch (spec.type) {
       case ParamType::real: {
         const double x = block.real(spec.name);
@@ -576,11 +671,20 @@ ParameterSet read_parameters(MapReader& block, const Schema& schema, int dimensi
         break;
       }
       case ParamType::real_list: {
-        const std::size_t length = spec.list_length < 0
-                                       ? static_cast<std::size_t>(dimension)
-                                       : static_cast<std::size_t>(spec.list_length);
         const std::vector<double> list = block.reals(spec.name, length);
         for (double x : list) check_range(x);
+        set.set(spec.name, list, block.where(spec.name));
+        break;
+      }
+      case ParamType::time_function: {
+        const TimeFunction f = block.time_function(spec.name);
+        check_time_function_range(f);
+        set.set(spec.name, f, block.where(spec.name));
+        break;
+      }
+      case ParamType::time_function_list: {
+        const std::vector<TimeFunction> list = block.time_functions(spec.name, length);
+        for (const TimeFunction& f : list) check_time_function_range(f);
         set.set(spec.name, list, block.where(spec.name));
         break;
       }

@@ -43,6 +43,10 @@ class MapReader {
   std::string name(const std::string& key, const std::string& fallback);
   std::vector<double> reals(const std::string& key, std::size_t length);  // 0 = any
   std::vector<std::string> strings(const std::string& key);               // optional, [] default
+  // A time function (tsuchi/time_function.hpp): a number, an expression in t, a table
+  // {time, value} or a ramp {half_cosine_ramp, value}; a list of them, `length` long (0 = any).
+  TimeFunction time_function(const std::string& key);
+  std::vector<TimeFunction> time_functions(const std::string& key, std::size_t length);
   YAML::Node node(const std::string& key);                                // required
   YAML::Node optional_node(const std::string& key);  // undefined (false) when absent
 

@@ -36,7 +36,7 @@ def run(tsuchi, out, cells, shape, volumetric):
         s = yaml.safe_load(f)
     half_width = s["conditions"][3]["edge"][0]
     cohesion = s["materials"][0]["cohesion"]
-    speed = -s["conditions"][3]["table_velocity_y"][-1]
+    speed = -s["conditions"][3]["velocity"][1]["value"][-1]
     density = s["materials"][0]["density"]
     box = s["bodies"][0]["box"]
     soil_mass = density * (box["max"][0] - box["min"][0]) * (box["max"][1] - box["min"][1])

@@ -97,7 +97,7 @@ def run_column(tsuchi, work, shape, cells, ratio):
         s["grid"]["extent"] = [2 * h, H + 4 * h]
         s["bodies"][0]["box"]["max"] = [2 * h, H]
         s["materials"][0]["youngs_modulus"] = E
-        s["conditions"][3]["ramp_time"] = 30 * period
+        s["conditions"][3]["amplitude"] = {"half_cosine_ramp": 30 * period}
         s["time"]["duration"] = 31 * period
         s["output"]["field_interval"] = 0
         s["shape_function"] = {"type": "gimp", "variant": shape} if "GIMP" in shape else shape
@@ -266,7 +266,7 @@ def contact(tsuchi, work, figures):
     for mu, ramp, style in ((0.3, 0.0, "k-"), (0.7, 0.2, "b-")):
         def edit(s, mu=mu, ramp=ramp):
             s["contact"][0]["friction"] = mu
-            s["conditions"][1]["ramp_time"] = ramp
+            s["conditions"][1]["amplitude"] = {"half_cosine_ramp": ramp}
             s["time"]["duration"] = 0.5
             s["output"] = {"field_interval": 0.01, "series_interval": 0.002}
 

@@ -97,21 +97,16 @@ std::vector<std::string> force_component_names() {
   return names;
 }
 
-// Fraction of a load at time t when it rises from zero with a half-cosine over ramp_time
-// (1 at once when ramp_time <= 0).
-inline double half_cosine_ramp(double t, double ramp_time) {
-  if (ramp_time <= 0.0 || t >= ramp_time) return 1.0;
-  return 0.5 * (1.0 - std::cos(3.14159265358979323846 * t / ramp_time));
-}
-
-// Declares `ramp_time` [s] (>= 0, default 0: at once) for a load that rises with
-// half_cosine_ramp; `what` names the load in the doc line.
-inline void add_ramp_time_parameter(Schema& schema, const std::string& what) {
+// Declares `amplitude` (a time function, default 1: at once and constant) that a load's
+// nominal value is multiplied by, as in Abaqus' *AMPLITUDE; {half_cosine_ramp: 0.02} raises it
+// from zero without a shock. `what` names the load in the doc line.
+inline void add_amplitude_parameter(Schema& schema, const std::string& what) {
   schema
-      .real("ramp_time", "s",
-            "time over which " + what + " rises from zero (half-cosine); 0 = at once")
-      .at_least(0.0)
-      .fallback(0.0);
+      .time_function("amplitude", "1",
+                     "factor on " + what +
+                         " in time, e.g. {half_cosine_ramp: 0.02} to raise it "
+                         "from zero; 1 = at once")
+      .fallback(TimeFunction::constant(1.0));
 }
 
 // contact: between two bodies' velocity fields, made by the core from the scenario's `contact`

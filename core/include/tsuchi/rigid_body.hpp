@@ -7,7 +7,7 @@
 // there), with the normal of the body's exact outline, and its impulses, with the loads' nodal
 // forces on the body's field, drive the body's free degrees of freedom. A held degree of
 // freedom keeps its initial velocity (a body driven at a constant velocity or rate), or follows
-// a table of velocity or displacement in time; a free one answers to the contacts, the loads
+// time functions of velocity or displacement; a free one answers to the contacts, the loads
 // and a force and moment applied at the centroid.
 // The body is a condition of kind `rigid_body`, so that reactions.csv records it.
 #include <array>
@@ -16,7 +16,7 @@
 #include <vector>
 
 #include "tsuchi/condition.hpp"
-#include "tsuchi/time_table.hpp"
+#include "tsuchi/time_function.hpp"
 
 namespace tsuchi {
 
@@ -58,14 +58,16 @@ class RigidBody final : public Condition<Dim> {
 
   ConditionKind kind() const override { return ConditionKind::rigid_body; }
   int field() const { return field_; }
-  // Degree of freedom `dof` (translations along x, y(, z), then rotations) follows a table from
-  // the start: of its velocity [m/s, rad/s], or with `displacement` of its displacement from
-  // where it starts [m, rad] (0 at t = 0). It is held; over each step it moves by the table's
-  // displacement over the step, exactly. Its initial velocity becomes the table's at t = 0.
-  void drive(int dof, TimeTable table, bool displacement);
+  // Degree of freedom `dof` (translations along x, y(, z), then rotations) follows a time
+  // function from the start: its velocity [m/s, rad/s], or with `displacement` its
+  // displacement from where it starts [m, rad] (0 at t = 0). It is held; over each step it
+  // moves by the function's displacement over the step, exactly for a constant, a table or a
+  // ramp. Its initial velocity becomes the function's rate at t = 0.
+  void drive(int dof, TimeFunction function, bool displacement);
   // A force [N; N/m in 2-D] and moment [N m; N m/m in 2-D] acting at the centroid on the free
-  // degrees of freedom, rising over ramp_time [s] (half-cosine; 0: at once).
-  void apply(const Vec<Dim>& force, const std::array<double, kRotations>& moment, double ramp_time);
+  // degrees of freedom, times `amplitude` at mid-step.
+  void apply(const Vec<Dim>& force, const std::array<double, kRotations>& moment,
+             TimeFunction amplitude);
   void initialize(const GridGeometry<Dim>& grid, const Particles<Dim>& particles) override;
 
   // For the core, once per step:
@@ -133,14 +135,15 @@ class RigidBody final : public Condition<Dim> {
   std::array<double, kRotations> angular_impulse_{};
   std::vector<double> values_ = std::vector<double>(2 * (Dim + kRotations), 0.0);
   struct Drive {
-    TimeTable table;
+    bool driven = false;
+    TimeFunction function;
     bool displacement = false;
-    double at(double t) const { return displacement ? table.value(t) : table.integral(t); }
+    double at(double t) const { return displacement ? function.value(t) : function.integral(t); }
   };
-  std::array<Drive, Dim + kRotations> drive_;  // empty tables: not driven
+  std::array<Drive, Dim + kRotations> drive_;
   Vec<Dim> applied_force_{};
   std::array<double, kRotations> applied_moment_{};
-  double ramp_time_ = 0.0;
+  TimeFunction amplitude_ = TimeFunction::constant(1.0);
 };
 
 }  // namespace tsuchi

@@ -10,13 +10,25 @@
 #include <vector>
 
 #include "tsuchi/error.hpp"
+#include "tsuchi/time_function.hpp"
 
 namespace tsuchi {
 
-enum class ParamType { real, integer, boolean, string, real_list };
+// time_function: f(t) as a number, a table, a half-cosine ramp or an expression in t
+// (tsuchi/time_function.hpp); time_function_list: one per component, like a real_list.
+enum class ParamType {
+  real,
+  integer,
+  boolean,
+  string,
+  real_list,
+  time_function,
+  time_function_list
+};
 const char* to_string(ParamType type);
 
-using ParamValue = std::variant<double, long, bool, std::string, std::vector<double>>;
+using ParamValue = std::variant<double, long, bool, std::string, std::vector<double>, TimeFunction,
+                                std::vector<TimeFunction>>;
 
 struct ParameterSpec {
   std::string name;
@@ -30,7 +42,8 @@ struct ParameterSpec {
   bool min_inclusive = true;
   bool max_inclusive = true;
   std::vector<std::string> choices;  // allowed strings (empty = any)
-  int list_length = 0;               // required length of a real_list (0 = any, -1 = dimension)
+  int list_length = 0;      // required length of a real_list or time_function_list (0 = any,
+                            // -1 = dimension)
   bool loads_code = false;  // a library the plugin loads and runs (a UMAT's): refused where the
                             // scenario's own libraries are (--no-scenario-plugins)
 
@@ -64,6 +77,10 @@ class Schema {
   Entry boolean(const std::string& name, const std::string& doc);
   Entry string(const std::string& name, const std::string& doc);
   Entry real_list(const std::string& name, const std::string& unit, const std::string& doc);
+  // `unit`: of the function's values (a velocity's m/s, "1" for an amplitude).
+  Entry time_function(const std::string& name, const std::string& unit, const std::string& doc);
+  Entry time_function_list(const std::string& name, const std::string& unit,
+                           const std::string& doc);
 
   const std::vector<ParameterSpec>& specs() const { return specs_; }
   const ParameterSpec* find(const std::string& name) const;
@@ -84,6 +101,8 @@ class ParameterSet {
   bool boolean(const std::string& name) const;
   const std::string& string(const std::string& name) const;
   const std::vector<double>& real_list(const std::string& name) const;
+  const TimeFunction& time_function(const std::string& name) const;
+  const std::vector<TimeFunction>& time_function_list(const std::string& name) const;
   bool has(const std::string& name) const { return values_.count(name) != 0; }
 
   // Location of the value (or of the block, for defaults): for errors raised by plugins.
@@ -107,6 +126,9 @@ class ParameterSet {
 };
 
 std::string format_value(const ParamValue& value);  // YAML/JSON-compatible text
+// A time function as the scenario writes it: 0.001, {"time": [...], "value": [...]},
+// {"half_cosine_ramp": 0.02, "value": 1}, "0.002 * sin(t)"; YAML/JSON-compatible text.
+std::string format_time_function(const TimeFunction& f);
 // The shortest decimal text that reads back as exactly `value` (0.2, not 0.20000000000000001).
 std::string shortest_real(double value);
 std::string json_escape(const std::string& text);

@@ -1,6 +1,6 @@
 #pragma once
 // A piecewise-linear function of time, given at strictly increasing times and held at its end
-// values outside them: the velocity or displacement history of a driven wall or rigid body.
+// values outside them: the table kind of a time function (tsuchi/time_function.hpp).
 // Its integral from t = 0 is exact for the table, so that a boundary driven by velocities
 // is where their integral puts it at every step, whatever the step.
 #include <algorithm>
@@ -28,6 +28,8 @@ class TimeTable {
   }
 
   bool empty() const { return time_.empty(); }
+  const std::vector<double>& times() const { return time_; }
+  const std::vector<double>& values() const { return value_; }
   double value(double t) const {
     const std::vector<double>& T = time_;
     const std::vector<double>& V = value_;

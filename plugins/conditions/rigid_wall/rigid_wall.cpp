@@ -14,7 +14,6 @@
 
 #include "tsuchi/abi.hpp"
 #include "tsuchi/registry.hpp"
-#include "tsuchi/time_table.hpp"
 
 namespace {
 
@@ -73,7 +72,8 @@ class RigidWall final : public Constraint<Dim> {
     if (rule_ != ContactRule::coulomb && friction_ > 0.0)
       p.fail("friction_coefficient", "is used only with contact: coulomb");
 
-    read_velocity(p);
+    const std::vector<TimeFunction>& velocity = p.time_function_list("velocity");
+    std::copy_n(velocity.begin(), Dim, velocity_history_.begin());
   }
   void validate(const GridGeometry<Dim>& grid, const ParticleLayout<Dim>& layout) override {
     field_ = -1;
@@ -205,44 +205,11 @@ class RigidWall final : public Constraint<Dim> {
     return s + ")";
   }
 
-  void read_velocity(const ParameterSet& p) {
-    const char* table_names[3] = {"table_velocity_x", "table_velocity_y", "table_velocity_z"};
-    if (!p.has("table_time")) {
-      if (p.has("velocity")) {
-        const auto& v = p.real_list("velocity");
-        for (int d = 0; d < Dim; ++d) constant_velocity_[d] = v[d];
-      }
-      for (int d = 0; d < 3; ++d)
-        if (p.has(table_names[d])) p.fail(table_names[d], "needs table_time");
-      return;
-    }
-    if (p.has("velocity"))
-      p.fail("velocity", "give either velocity (constant) or table_time with table_velocity_*");
-    const std::vector<double>& time = p.real_list("table_time");
-    const std::string wrong = TimeTable::check_times(time);
-    if (!wrong.empty()) p.fail("table_time", wrong);
-    for (int d = 0; d < 3; ++d) {
-      if (d >= Dim) {
-        if (p.has(table_names[d])) p.fail(table_names[d], "does not exist in 2-D");
-        continue;
-      }
-      // a missing component is 0
-      const std::vector<double> velocity = p.has(table_names[d])
-                                               ? p.real_list(table_names[d])
-                                               : std::vector<double>(time.size(), 0.0);
-      if (velocity.size() != time.size())
-        p.fail(table_names[d],
-               "needs one value per entry of table_time (" + std::to_string(time.size()) + ")");
-      table_[d] = TimeTable(time, velocity);
-    }
-  }
-
-  // Displacement of the wall from t = 0 to t: the integral of its velocity (exact for the
-  // piecewise-linear table, held at its end values outside it).
+  // Displacement of the wall from t = 0 to t: the integral of its velocity (exact for a
+  // constant, a table or a ramp).
   Vec<Dim> displacement(double t) const {
     Vec<Dim> u{};
-    for (int d = 0; d < Dim; ++d)
-      u[d] = table_[d].empty() ? constant_velocity_[d] * t : table_[d].integral(t);
+    for (int d = 0; d < Dim; ++d) u[d] = velocity_history_[d].integral(t);
     return u;
   }
 
@@ -408,8 +375,7 @@ class RigidWall final : public Constraint<Dim> {
   ContactRule rule_ = ContactRule::frictionless;
   double friction_ = 0.0;
   double ahead_ = 0.5;  // nodes in front of the wall closer than this [cells] are claimed
-  Vec<Dim> constant_velocity_{};
-  std::array<TimeTable, Dim> table_;  // velocity per axis [m/s]; empty: constant_velocity_
+  std::array<TimeFunction, Dim> velocity_history_;  // per axis [m/s]
   // This step:
   Vec<Dim> position_{}, velocity_{};  // of the corner at t + dt; mean velocity over the step
   std::array<double, 3 * Dim>
@@ -462,13 +428,11 @@ Schema schema() {
            "act only on the material of the bodies that name this velocity field (the "
            "field is then held apart at the wall's nodes; docs/theory.md); default: on all")
       .optional();
-  s.real_list("velocity", "m/s", "constant wall velocity (default 0: a fixed wall)")
+  s.time_function_list("velocity", "m/s",
+                       "wall velocity, a time function per axis, e.g. "
+                       "[{time: [0, 0.1], value: [0, 0.001]}, 0] (default 0: a fixed wall)")
       .length(-1)
-      .optional();
-  s.real_list("table_time", "s", "or: times of a piecewise-linear velocity table").optional();
-  s.real_list("table_velocity_x", "m/s", "x velocity at table_time (default 0)").optional();
-  s.real_list("table_velocity_y", "m/s", "y velocity at table_time (default 0)").optional();
-  s.real_list("table_velocity_z", "m/s", "z velocity at table_time (3-D; default 0)").optional();
+      .fallback(std::vector<TimeFunction>{TimeFunction::constant(0.0)});
   return s;
 }
 

@@ -195,9 +195,9 @@ conditions:
   - {name: floor, type: rigid_wall, corner: [0, 0.04], edge: [0.24, 0], normal: [0, 1]}
   - {name: left, type: rigid_wall, corner: [0.04, 0], edge: [0, 0.24], normal: [1, 0]}
   - {name: right, type: rigid_wall, corner: [0.20, 0], edge: [0, 0.24], normal: [-1, 0]}
-  - {name: gravity, type: gravity, acceleration: [0, -9.81], ramp_time: 0.02}
+  - {name: gravity, type: gravity, acceleration: [0, -9.81], amplitude: {half_cosine_ramp: 0.02}}
   - {name: pressure, type: traction, traction: [0, -10.0e3], surface: y_max,
-     box_min: [0.04, 0.195], box_max: [0.20, 0.20], ramp_time: 0.02}
+     box_min: [0.04, 0.195], box_max: [0.20, 0.20], amplitude: {half_cosine_ramp: 0.02}}
   - {name: damping, type: local_damping, coefficient: 0.8, end_time: 0.2}
 time: {duration: 0.22, courant: 0.5}
 output: {series_interval: 0.01}
@@ -404,8 +404,13 @@ time: {duration: 0.45, courant: 0.5}
     }
     times.push_back(1.0);
     speeds.push_back(a * (1.0 - T / 2));
-    s["conditions"][1]["table_time"] = times;
-    s["conditions"][1]["table_velocity_x"] = speeds;
+    YAML::Node table;
+    table["time"] = times;
+    table["value"] = speeds;
+    YAML::Node velocity(YAML::NodeType::Sequence);
+    velocity.push_back(table);
+    velocity.push_back(0.0);
+    s["conditions"][1]["velocity"] = velocity;
     s["conditions"][1]["reach_ahead"] = reach_ahead;
     Registry registry;
     std::unique_ptr<Simulation> sim;
@@ -630,9 +635,11 @@ TEST(RigidWall, BehindFrontMaterialHoldsOnlyTheWallsOwnMaterial) {
             "normal: [-1, 0], behind: " +
             behind +
             "}\n"
-            "  - {name: gravity, type: gravity, acceleration: [0, -9.81], ramp_time: 0.02}\n"
+            "  - {name: gravity, type: gravity, acceleration: [0, -9.81], amplitude: "
+            "{half_cosine_ramp: 0.02}}\n"
             "  - {name: pressure, type: traction, traction: [0, -10.0e3], surface: y_max,\n"
-            "     box_min: [0.04, 0.195], box_max: [0.20, 0.20], ramp_time: 0.02}\n"
+            "     box_min: [0.04, 0.195], box_max: [0.20, 0.20], amplitude: {half_cosine_ramp: "
+            "0.02}}\n"
             "time: {duration: 0.1, courant: 0.5}\n");
     s["shape_function"] = "gimp";
     Registry registry;
@@ -1008,9 +1015,9 @@ conditions:
                       upper + R"(}
   - {name: upper_right, type: rigid_wall, corner: [0.2, 0.1], edge: [0, 0.14], normal: [-1, 0])" +
                       upper + R"(}
-  - {name: gravity, type: gravity, acceleration: [0, -9.81], ramp_time: 0.02}
+  - {name: gravity, type: gravity, acceleration: [0, -9.81], amplitude: {half_cosine_ramp: 0.02}}
   - {name: pressure, type: traction, traction: [0, -10.0e3], surface: y_max,
-     box_min: [0.04, 0.195], box_max: [0.20, 0.20], ramp_time: 0.02}
+     box_min: [0.04, 0.195], box_max: [0.20, 0.20], amplitude: {half_cosine_ramp: 0.02}}
   - {name: damping, type: local_damping, coefficient: 0.8, end_time: 0.2}
 time: {duration: 0.22, courant: 0.5}
 )");

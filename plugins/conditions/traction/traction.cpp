@@ -2,8 +2,9 @@
 // surface (eq. 61b's boundary term): the particles inside a box each carry the force t A_p,
 // A_p the particle's face area normal to `surface` (in 2-D the face length per unit
 // thickness, from the current half-widths: 2 l_p), spread to the nodes with the particle's
-// shape functions at its face, f_i += N_i(x_p + l_p n) t A_p. Constant, or ramped from zero
-// with a half-cosine over ramp_time. Reaction: the total force applied [N; N/m in 2-D].
+// shape functions at its face, f_i += N_i(x_p + l_p n) t A_p. Times an amplitude in time
+// (a time function at mid-step: {half_cosine_ramp: T} raises it from zero). Reaction: the total
+// force applied [N; N/m in 2-D].
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -20,7 +21,7 @@ using namespace tsuchi;
 template <int Dim>
 class Traction final : public Load<Dim> {
  public:
-  explicit Traction(const ParameterSet& p) : ramp_(p.real("ramp_time")) {
+  explicit Traction(const ParameterSet& p) : amplitude_(p.time_function("amplitude")) {
     const auto& lo = p.real_list("box_min");
     const auto& hi = p.real_list("box_max");
     for (int d = 0; d < Dim; ++d) {
@@ -111,7 +112,7 @@ class Traction final : public Load<Dim> {
 
   void add_forces(const LoadView<Dim>& view) override {
     const double t = view.context.time + 0.5 * view.context.dt;
-    const double factor = half_cosine_ramp(t, ramp_);
+    const double factor = amplitude_.value(t);
     const Particles<Dim>& P = view.particles;
     const StencilTable<Dim>& st = view.stencils;
     const int S = st.nodes_per_particle;
@@ -169,7 +170,7 @@ class Traction final : public Load<Dim> {
 
  private:
   Vec<Dim> box_min_{}, box_max_{};
-  double ramp_;
+  TimeFunction amplitude_;
   std::array<double, Dim> traction_{};
   int normal_axis_ = 1;
   double normal_sign_ = 1.0;  // +1: the surface faces the positive axis (x_max ...)
@@ -186,7 +187,7 @@ Schema schema() {
       .one_of({"x_min", "x_max", "y_min", "y_max", "z_min", "z_max"});
   s.real_list("box_min", "m", "lower corner of the box holding the surface particles").length(-1);
   s.real_list("box_max", "m", "upper corner of that box").length(-1);
-  add_ramp_time_parameter(s, "the traction");
+  add_amplitude_parameter(s, "the traction");
   return s;
 }
 
@@ -194,6 +195,7 @@ Schema schema() {
 
 TSUCHI_PLUGIN("traction", registry) {
   registry.add_condition<Traction>(
-      "traction", "Surface traction on the particles of a body's boundary, optionally ramped",
+      "traction",
+      "Surface traction on the particles of a body's boundary, times an amplitude in time",
       schema());
 }

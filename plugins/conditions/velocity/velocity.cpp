@@ -1,5 +1,8 @@
 // `velocity`: prescribe velocity components on a node set (a grid face or a box): fixed
-// supports (value 0), rollers (one component) or a driven boundary. A constraint: it asks the
+// supports (value 0), rollers (one component) or a driven boundary, each component a time
+// function (a number, a table, a ramp or an expression in t): over a step from t to t + dt
+// the nodes move at the function's mean over the step, so that the boundary is where the
+// function's integral puts it whatever the step. A constraint: it asks the
 // core to fix the components of its nodes each step, and the core imposes them wherever the
 // scheme needs them (docs/theory.md, "Constraints"). Reaction: the force the constraint
 // applied in the grid update, summed over its nodes.
@@ -22,7 +25,7 @@ class VelocityCondition final : public Constraint<Dim> {
     for (int d = 0; d < 3; ++d) {
       if (!p.has(names[d])) continue;
       if (d >= Dim) p.fail(names[d], "does not exist in 2-D");
-      value_[d] = p.real(names[d]);
+      value_[d] = p.time_function(names[d]);
       components_.push_back(d);
     }
     if (components_.empty())
@@ -50,11 +53,17 @@ class VelocityCondition final : public Constraint<Dim> {
   }
 
   void emit(const ConstraintView<Dim>& view, ConstraintRows<Dim>& rows) override {
-    emit_fixed(view.grid.geometry, rows);
-  }
-  void emit_fixed(const GridGeometry<Dim>&, ConstraintRows<Dim>& rows) const override {
+    const double t = view.context.time, dt = view.context.dt;
+    std::array<double, 3> v{};
+    for (const int d : components_) v[d] = value_[d].mean(t, t + dt);
     for (const NodeId n : nodes_)
-      for (const int d : components_) rows.fix(n, d, value_[d]);
+      for (const int d : components_) rows.fix(n, d, v[d]);
+  }
+  // the constant components (a varying one is checked against the others in each step)
+  void emit_fixed(const GridGeometry<Dim>&, ConstraintRows<Dim>& rows) const override {
+    for (const int d : components_)
+      if (value_[d].is_constant())
+        for (const NodeId n : nodes_) rows.fix(n, d, value_[d].constant_value());
   }
   void record(const double* force) override { std::copy_n(force, Dim, reaction_.begin()); }
   void set_active(bool active) override {
@@ -67,7 +76,7 @@ class VelocityCondition final : public Constraint<Dim> {
  private:
   NodeSelection selection_;
   std::vector<int> components_;
-  std::array<double, 3> value_{};
+  std::array<TimeFunction, 3> value_{};  // [m/s]
   std::vector<NodeId> nodes_;
   std::array<double, 3> reaction_{};
 };
@@ -75,9 +84,10 @@ class VelocityCondition final : public Constraint<Dim> {
 Schema schema() {
   Schema s;
   add_node_set_parameters(s);
-  s.real("velocity_x", "m/s", "prescribed x velocity of the selected nodes").optional();
-  s.real("velocity_y", "m/s", "prescribed y velocity of the selected nodes").optional();
-  s.real("velocity_z", "m/s", "prescribed z velocity of the selected nodes (3-D)").optional();
+  s.time_function("velocity_x", "m/s", "prescribed x velocity of the selected nodes").optional();
+  s.time_function("velocity_y", "m/s", "prescribed y velocity of the selected nodes").optional();
+  s.time_function("velocity_z", "m/s", "prescribed z velocity of the selected nodes (3-D)")
+      .optional();
   return s;
 }
 

@@ -15,6 +15,6 @@ bodies:
 conditions:
   - {name: base, type: velocity, face: y_min, velocity_x: 0, velocity_y: 0}
   - {name: symmetry, type: velocity, face: x_min, velocity_x: 0}
-  - {name: gravity, type: gravity, acceleration: [0, -9.81], ramp_time: 0.1}
+  - {name: gravity, type: gravity, acceleration: [0, -9.81], amplitude: {half_cosine_ramp: 0.1}}
 time: {duration: 1.0, courant: 0.5}
 output: {field_interval: 0.25, series_interval: 0.01}

@@ -113,7 +113,7 @@ def scenario(model, cell, ppc, load, cone, softening, geostatic=False, mode="con
         away = math.floor((y_t - 1e-9) / h) - round((y_s + h) / h) + 1
         top_cell = h / 2 ** max(0, k - away)
     ramp = 0.0 if geostatic else 0.05  # with geostatic stresses the loads act at once
-    drive = f", table_time: [0, {fmt(drive_ramp)}], table_velocity_x: [0, {fmt(speed)}]"
+    drive = f", velocity: [{{time: [0, {fmt(drive_ramp)}], value: [0, {fmt(speed)}]}}, 0]"
     law = (f"    law: drucker_prager\n    density: {fmt(DENSITY)}\n"
            f"    youngs_modulus: {fmt(YOUNGS_MODULUS)}\n    poisson_ratio: {fmt(POISSON_RATIO)}\n"
            f"    friction_angle: {fmt(FRICTION_ANGLE)}\n    dilatancy_angle: 0\n    cohesion: 0\n"
@@ -189,11 +189,13 @@ grid:
     # The lips start half a cell beyond the specimen's ends, so that at rest they hold no node
     # of the specimen's corners (the soil there rests on soil, not on the box).
     s += wall("upper_lip", [x_r + h / 2, y_s + gap / 2], [travel + 2 * h, 0], [0, -1], lower)[4:]
-    s += f"  - {{name: gravity, type: gravity, acceleration: [0, {fmt(-G)}], ramp_time: {fmt(ramp)}}}\n"
+    s += (f"  - {{name: gravity, type: gravity, acceleration: [0, {fmt(-G)}], "
+          f"amplitude: {{half_cosine_ramp: {fmt(ramp)}}}}}\n")
     pressure = ""
     if load == "pressure":
         pressure = (f"  - {{name: pressure, type: traction, traction: [0, {fmt(-NORMAL_STRESS)}], surface: y_max,\n"
-                    f"     box_min: [{fmt(x_l)}, {fmt(y_t - top_cell / ppc)}], box_max: [{fmt(x_r)}, {fmt(y_t)}], ramp_time: {fmt(ramp)}}}\n")
+                    f"     box_min: [{fmt(x_l)}, {fmt(y_t - top_cell / ppc)}], box_max: [{fmt(x_r)}, {fmt(y_t)}], "
+                    f"amplitude: {{half_cosine_ramp: {fmt(ramp)}}}}}\n")
     if mode == "constant_pressure":
         s += pressure
     s += (f"  - {{name: probe, type: shear_plane, plane_y: {fmt(y_s)}, x_min: {fmt(x_l)}, "

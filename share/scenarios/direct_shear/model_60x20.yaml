@@ -25,9 +25,9 @@ conditions:  # in both stages: the upper half, the load, the probe
   - {name: upper_left, type: rigid_wall, corner: [0.04, 0.14], edge: [0, 0.18], normal: [1, 0]}
   - {name: upper_right, type: rigid_wall, corner: [0.64, 0.1425], edge: [0, 0.1775], normal: [-1, 0], behind: front_material}
   - {name: upper_lip, type: rigid_wall, corner: [0.65, 0.1425], edge: [0.24, 0], normal: [0, -1]}
-  - {name: gravity, type: gravity, acceleration: [0, -9.81], ramp_time: 0.05}
+  - {name: gravity, type: gravity, acceleration: [0, -9.81], amplitude: {half_cosine_ramp: 0.05}}
   - {name: pressure, type: traction, traction: [0, -15696], surface: y_max,
-     box_min: [0.04, 0.23], box_max: [0.64, 0.24], ramp_time: 0.05}
+     box_min: [0.04, 0.23], box_max: [0.64, 0.24], amplitude: {half_cosine_ramp: 0.05}}
   - {name: probe, type: shear_plane, plane_y: 0.14, x_min: 0.04, x_max: 0.64}
 stages:
   - name: consolidation  # the lower half held, damped, until at rest
@@ -43,9 +43,9 @@ stages:
   - name: shearing  # the lower half driven, undamped
     duration: 0.5
     conditions:
-      - {name: lower_floor, type: rigid_wall, corner: [0, 0.04], edge: [0.88, 0], normal: [0, 1], contact: no_slip, table_time: [0, 0.01], table_velocity_x: [0, 0.4]}
-      - {name: lower_left, type: rigid_wall, corner: [0.04, 0.04], edge: [0, 0.0975], normal: [1, 0], table_time: [0, 0.01], table_velocity_x: [0, 0.4]}
-      - {name: lower_right, type: rigid_wall, corner: [0.64, 0.04], edge: [0, 0.1], normal: [-1, 0], table_time: [0, 0.01], table_velocity_x: [0, 0.4]}
-      - {name: lower_lip, type: rigid_wall, corner: [-0.2, 0.1375], edge: [0.23, 0], normal: [0, 1], table_time: [0, 0.01], table_velocity_x: [0, 0.4]}
+      - {name: lower_floor, type: rigid_wall, corner: [0, 0.04], edge: [0.88, 0], normal: [0, 1], contact: no_slip, velocity: [{time: [0, 0.01], value: [0, 0.4]}, 0]}
+      - {name: lower_left, type: rigid_wall, corner: [0.04, 0.04], edge: [0, 0.0975], normal: [1, 0], velocity: [{time: [0, 0.01], value: [0, 0.4]}, 0]}
+      - {name: lower_right, type: rigid_wall, corner: [0.64, 0.04], edge: [0, 0.1], normal: [-1, 0], velocity: [{time: [0, 0.01], value: [0, 0.4]}, 0]}
+      - {name: lower_lip, type: rigid_wall, corner: [-0.2, 0.1375], edge: [0.23, 0], normal: [0, 1], velocity: [{time: [0, 0.01], value: [0, 0.4]}, 0]}
 time: {courant: 0.5}
 output: {field_interval: 0.05, series_interval: 0.002}

@@ -33,9 +33,9 @@ conditions:  # in both stages
   - {name: upper_left, type: rigid_wall, corner: [0.1, 0.1425], edge: [0, 0.1575], normal: [1, 0]}
   - {name: upper_right, type: rigid_wall, corner: [0.4, 0.1425], edge: [0, 0.1575], normal: [-1, 0]}
   - {name: upper_lip, type: rigid_wall, corner: [0.4, 0.1425], edge: [0.2, 0], normal: [0, -1]}
-  - {name: gravity, type: gravity, acceleration: [0, -9.81], ramp_time: 0.05}
+  - {name: gravity, type: gravity, acceleration: [0, -9.81], amplitude: {half_cosine_ramp: 0.05}}
   - {name: pressure, type: traction, traction: [0, -15696], surface: y_max,
-     box_min: [0.1, 0.235], box_max: [0.4, 0.24], ramp_time: 0.05}
+     box_min: [0.1, 0.235], box_max: [0.4, 0.24], amplitude: {half_cosine_ramp: 0.05}}
   - {name: probe, type: shear_plane, plane_y: 0.14, x_min: 0.1, x_max: 0.4}
 stages:
   - name: consolidation
@@ -52,12 +52,12 @@ stages:
     duration: 0.5
     conditions:  # the lower half driven: 0.2 m/s, reached 0.01 s into the stage
       - {name: lower_floor, type: rigid_wall, corner: [0.0, 0.04], edge: [0.5, 0], normal: [0, 1],
-         contact: no_slip, table_time: [0, 0.01], table_velocity_x: [0, 0.2]}
+         contact: no_slip, velocity: [{time: [0, 0.01], value: [0, 0.2]}, 0]}
       - {name: lower_left, type: rigid_wall, corner: [0.1, 0.04], edge: [0, 0.0975], normal: [1, 0],
-         table_time: [0, 0.01], table_velocity_x: [0, 0.2]}
+         velocity: [{time: [0, 0.01], value: [0, 0.2]}, 0]}
       - {name: lower_right, type: rigid_wall, corner: [0.4, 0.04], edge: [0, 0.0975], normal: [-1, 0],
-         table_time: [0, 0.01], table_velocity_x: [0, 0.2]}
+         velocity: [{time: [0, 0.01], value: [0, 0.2]}, 0]}
       - {name: lower_lip, type: rigid_wall, corner: [0.0, 0.1375], edge: [0.1, 0], normal: [0, 1],
-         table_time: [0, 0.01], table_velocity_x: [0, 0.2]}
+         velocity: [{time: [0, 0.01], value: [0, 0.2]}, 0]}
 time: {courant: 0.5}
 output: {field_interval: 0.05, series_interval: 0.002}

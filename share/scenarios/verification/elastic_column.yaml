@@ -21,7 +21,7 @@ conditions:
   - {name: right, type: velocity, face: x_max, velocity_x: 0}
   # first-mode period 4 H0 / sqrt(E / rho0) = 0.0404 s; ramp over thirty of them (the
   # residual oscillation after a ramp of ten was 1.4e-3 rho0 g H0, docs/validation.md)
-  - {name: gravity, type: gravity, acceleration: [0, -9.81], ramp_time: 1.212}
+  - {name: gravity, type: gravity, acceleration: [0, -9.81], amplitude: {half_cosine_ramp: 1.212}}
 time:
   duration: 1.252
   courant: 0.5

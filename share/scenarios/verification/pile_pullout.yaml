@@ -21,7 +21,7 @@ bodies:
   - name: pile
     material: steel
     box: {min: [0.28, 0.2], max: [0.32, 0.65]}
-    rigid: {hold: [x, rotation], table: {time: [0, 0.05, 0.1], velocity_y: [0, 0, 0.01]}}
+    rigid: {hold: [x, rotation], drive: {velocity_y: {time: [0, 0.05, 0.1], value: [0, 0, 0.01]}}}
 contact:
   - {bodies: [pile, ground], friction: 0.3}
 conditions:

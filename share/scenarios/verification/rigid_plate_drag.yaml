@@ -21,6 +21,6 @@ contact:
   - {bodies: [plate, block], friction: 0.3}
 conditions:
   - {name: base, type: velocity, face: y_min, velocity_x: 0, velocity_y: 0}
-  - {name: gravity, type: gravity, acceleration: [0, -9.81], ramp_time: 0.05}
+  - {name: gravity, type: gravity, acceleration: [0, -9.81], amplitude: {half_cosine_ramp: 0.05}}
 time: {duration: 0.2}
 output: {field_interval: 0.1, series_interval: 0.005}

@@ -20,8 +20,8 @@ bodies:
   - name: plate
     material: steel
     box: {min: [0.15, 0.05], max: [0.35, 0.06]}
-    rigid: {hold: [rotation], force: [0, -1000], ramp_time: 0.05,
-            table: {time: [0, 0.1, 0.15], velocity_x: [0, 0, 0.05]}}
+    rigid: {hold: [rotation], force: [0, -1000], amplitude: {half_cosine_ramp: 0.05},
+            drive: {velocity_x: {time: [0, 0.1, 0.15], value: [0, 0, 0.05]}}}
 contact:
   - {bodies: [plate, layer], friction: 0.3}
 conditions:

@@ -19,6 +19,6 @@ conditions:
   - {name: axis, type: velocity, face: x_min, velocity_x: 0}
   - {name: side, type: velocity, face: x_max, velocity_x: 0}
   - {name: footing, type: rigid_wall, corner: [0, 1.5], edge: [0.5, 0], normal: [0, -1],
-     table_time: [0, 0.05], table_velocity_y: [0, -0.1]}
+     velocity: [0, {time: [0, 0.05], value: [0, -0.1]}]}
 time: {duration: 1.025, courant: 0.5}   # to a settlement of 0.1 B
 output: {field_interval: 0.1, series_interval: 0.005}

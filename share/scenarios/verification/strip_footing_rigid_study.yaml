@@ -20,7 +20,7 @@ bodies:
   - name: footing
     material: steel
     box: {min: [0, 3.0], max: [0.5, 3.0625]}   # two cells thick
-    rigid: {hold: [x, rotation], table: {time: [0, 0.5], velocity_y: [0, -0.01]}}
+    rigid: {hold: [x, rotation], drive: {velocity_y: {time: [0, 0.5], value: [0, -0.01]}}}
 contact:
   - {bodies: [footing, soil], friction: 0}
 conditions:

@@ -22,7 +22,6 @@ conditions:
     corner: [0.24, 0]
     edge: [0, 0.2]
     normal: [-1, 0]
-    table_time: [0, 0.12, 1]
-    table_velocity_x: [0, -0.005, -0.005]
+    velocity: [{time: [0, 0.12, 1], value: [0, -0.005, -0.005]}, 0]
 time: {duration: 0.26, courant: 0.5}
 output: {field_interval: 0.13, series_interval: 0.002}

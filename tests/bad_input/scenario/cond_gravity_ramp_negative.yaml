@@ -1,6 +1,6 @@
-# bad input: a gravity ramp_time of -1 s
+# bad input: a gravity ramp of -1 s
 # exit: 2
-# message: {file}:12:58: conditions[0].ramp_time: value -1 is out of range; ramp_time [s] must be in [0, inf) (time over
+# message: {file}:12:77: conditions[0].amplitude.half_cosine_ramp: the ramp's duration must be 0 (at once) or positive [s]
 tsuchi: 1
 grid: {origin: [0, 0], extent: [1, 1], cell_size: 0.1}
 materials:
@@ -9,4 +9,4 @@ bodies:
   - {material: soil, box: {min: [0.2, 0.2], max: [0.8, 0.6]}}
 time: {duration: 0.01}
 conditions:
-  - {type: gravity, acceleration: [0, -9.81], ramp_time: -1}
+  - {type: gravity, acceleration: [0, -9.81], amplitude: {half_cosine_ramp: -1}}

@@ -1,6 +1,6 @@
-# bad input: a rigid body's ramp_time is negative
+# bad input: a rigid body's force ramped over -1 s
 # exit: 2
-# message: {file}:12:41: bodies[1].rigid.ramp_time: must be zero (at once) or positive [s]
+# message: {file}:12:60: bodies[1].rigid.amplitude.half_cosine_ramp: the ramp's duration must be 0 (at once) or positive [s]
 tsuchi: 1
 grid: {origin: [0, 0], extent: [1, 1], cell_size: 0.1}
 materials:
@@ -9,5 +9,5 @@ materials:
 bodies:
   - {name: ground, material: soil, box: {min: [0.0, 0.0], max: [1.0, 0.2]}}
   - {name: plate, material: steel, box: {min: [0.2, 0.2], max: [0.4, 0.3]},
-     rigid: {force: [0, -1], ramp_time: -1}}
+     rigid: {force: [0, -1], amplitude: {half_cosine_ramp: -1}}}
 time: {duration: 0.01}

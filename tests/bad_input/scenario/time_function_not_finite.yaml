@@ -1,6 +1,6 @@
-# bad input: a rigid body's displacement table does not start at 0
+# bad input: a velocity expression that is -inf at t = 0
 # exit: 2
-# message: {file}:12:52: bodies[1].rigid.table.displacement_y: the displacement at t = 0 must be 0: the body starts where its region is
+# message: {file}:12:34: bodies[1].rigid.drive.velocity_y: the expression is -inf at t = 0; it must be finite from t = 0 on
 tsuchi: 1
 grid: {origin: [0, 0], extent: [1, 1], cell_size: 0.1}
 materials:
@@ -9,5 +9,5 @@ materials:
 bodies:
   - {name: ground, material: soil, box: {min: [0.0, 0.0], max: [1.0, 0.2]}}
   - {name: plate, material: steel, box: {min: [0.2, 0.2], max: [0.4, 0.3]},
-     rigid: {table: {time: [0, 1], displacement_y: [0.01, 0.02]}}}
+     rigid: {drive: {velocity_y: "log(t)"}}}
 time: {duration: 0.01}

@@ -1,6 +1,6 @@
-# bad input: a rigid body's velocity and its table both set its x motion
+# bad input: a rigid body's displacement that is not 0 at t = 0
 # exit: 2
-# message: {file}:12:48: bodies[1].rigid.table.velocity_x: drives a degree of freedom that the body's velocity also sets; give its motion in one place
+# message: {file}:12:38: bodies[1].rigid.drive.displacement_y: the displacement at t = 0 must be 0: the body starts where its region is
 tsuchi: 1
 grid: {origin: [0, 0], extent: [1, 1], cell_size: 0.1}
 materials:
@@ -8,6 +8,6 @@ materials:
   - {name: steel, law: linear_elastic, density: 7800, youngs_modulus: 1.0e7, poisson_ratio: 0.3}
 bodies:
   - {name: ground, material: soil, box: {min: [0.0, 0.0], max: [1.0, 0.2]}}
-  - {name: plate, material: steel, box: {min: [0.2, 0.2], max: [0.4, 0.3]}, velocity: [0.1, 0],
-     rigid: {table: {time: [0, 1], velocity_x: [0, 1]}}}
+  - {name: plate, material: steel, box: {min: [0.2, 0.2], max: [0.4, 0.3]},
+     rigid: {drive: {displacement_y: "0.01 + 0.02 * t"}}}
 time: {duration: 0.01}

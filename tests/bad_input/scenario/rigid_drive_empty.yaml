@@ -1,6 +1,6 @@
-# bad input: a 2-D rigid body's table names velocity_z
+# bad input: a rigid body's drive that drives nothing
 # exit: 2
-# message: {file}:12:36: bodies[1].rigid.table: unknown key 'velocity_z'; did you mean 'velocity_x'? Allowed keys: time, velocity_x, displacement_x, velocity_y, displacement_y, angular_velocity, rotation
+# message: {file}:12:21: bodies[1].rigid.drive: drives no degree of freedom: give velocity_x, displacement_x, ... (each a time function)
 tsuchi: 1
 grid: {origin: [0, 0], extent: [1, 1], cell_size: 0.1}
 materials:
@@ -9,5 +9,5 @@ materials:
 bodies:
   - {name: ground, material: soil, box: {min: [0.0, 0.0], max: [1.0, 0.2]}}
   - {name: plate, material: steel, box: {min: [0.2, 0.2], max: [0.4, 0.3]},
-     rigid: {table: {time: [0, 1], velocity_z: [0, 1]}}}
+     rigid: {drive: {}}}
 time: {duration: 0.01}

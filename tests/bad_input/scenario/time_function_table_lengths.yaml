@@ -1,6 +1,6 @@
-# bad input: a rigid body's table has fewer values than times
+# bad input: a time function's table with 3 times and 2 values
 # exit: 2
-# message: {file}:12:51: bodies[1].rigid.table.velocity_y: needs one value per entry of time (3)
+# message: {file}:12:59: bodies[1].rigid.drive.velocity_y.value: needs one value per entry of time (3), got 2
 tsuchi: 1
 grid: {origin: [0, 0], extent: [1, 1], cell_size: 0.1}
 materials:
@@ -9,5 +9,5 @@ materials:
 bodies:
   - {name: ground, material: soil, box: {min: [0.0, 0.0], max: [1.0, 0.2]}}
   - {name: plate, material: steel, box: {min: [0.2, 0.2], max: [0.4, 0.3]},
-     rigid: {table: {time: [0, 1, 2], velocity_y: [0, 1]}}}
+     rigid: {drive: {velocity_y: {time: [0, 1, 2], value: [0, 1]}}}}
 time: {duration: 0.01}

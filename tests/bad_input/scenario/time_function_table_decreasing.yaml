@@ -1,6 +1,6 @@
-# bad input: a rigid body's ramp_time with nothing to ramp
+# bad input: a time function's table whose times decrease
 # exit: 2
-# message: {file}:12:25: bodies[1].rigid.ramp_time: ramps rigid.force and rigid.moment: give one, or remove ramp_time
+# message: {file}:12:39: bodies[1].rigid.drive.rotation.time: must increase strictly [s]
 tsuchi: 1
 grid: {origin: [0, 0], extent: [1, 1], cell_size: 0.1}
 materials:
@@ -9,5 +9,5 @@ materials:
 bodies:
   - {name: ground, material: soil, box: {min: [0.0, 0.0], max: [1.0, 0.2]}}
   - {name: plate, material: steel, box: {min: [0.2, 0.2], max: [0.4, 0.3]},
-     rigid: {ramp_time: 0.1}}
+     rigid: {drive: {rotation: {time: [0, 2, 1], value: [0, 0.1, 0.2]}}}}
 time: {duration: 0.01}

@@ -1,6 +1,6 @@
-# bad input: a rigid body's table times go back
+# bad input: a rigid body's velocity and its drive both set its x motion
 # exit: 2
-# message: {file}:12:28: bodies[1].rigid.table.time: must increase strictly [s]
+# message: {file}:12:34: bodies[1].rigid.drive.velocity_x: drives a degree of freedom that the body's velocity also sets; give its motion in one place
 tsuchi: 1
 grid: {origin: [0, 0], extent: [1, 1], cell_size: 0.1}
 materials:
@@ -8,6 +8,6 @@ materials:
   - {name: steel, law: linear_elastic, density: 7800, youngs_modulus: 1.0e7, poisson_ratio: 0.3}
 bodies:
   - {name: ground, material: soil, box: {min: [0.0, 0.0], max: [1.0, 0.2]}}
-  - {name: plate, material: steel, box: {min: [0.2, 0.2], max: [0.4, 0.3]},
-     rigid: {table: {time: [0, 2, 1], rotation: [0, 0.1, 0.2]}}}
+  - {name: plate, material: steel, box: {min: [0.2, 0.2], max: [0.4, 0.3]}, velocity: [0.1, 0],
+     rigid: {drive: {velocity_x: {time: [0, 1], value: [0, 1]}}}}
 time: {duration: 0.01}

@@ -1,6 +1,6 @@
-# bad input: a rigid body's table gives both the velocity and the displacement of x
+# bad input: a rigid body's amplitude with nothing to scale
 # exit: 2
-# message: {file}:12:72: bodies[1].rigid.table.displacement_x: give either velocity_x or displacement_x, not both
+# message: {file}:12:25: bodies[1].rigid.amplitude: scales rigid.force and rigid.moment: give one, or remove amplitude
 tsuchi: 1
 grid: {origin: [0, 0], extent: [1, 1], cell_size: 0.1}
 materials:
@@ -9,5 +9,5 @@ materials:
 bodies:
   - {name: ground, material: soil, box: {min: [0.0, 0.0], max: [1.0, 0.2]}}
   - {name: plate, material: steel, box: {min: [0.2, 0.2], max: [0.4, 0.3]},
-     rigid: {table: {time: [0, 1], velocity_x: [0, 1], displacement_x: [0, 1]}}}
+     rigid: {amplitude: {half_cosine_ramp: 0.1}}}
 time: {duration: 0.01}

@@ -1,6 +1,6 @@
-# bad input: a rigid body's table drives nothing
+# bad input: a ramp with a misspelt key
 # exit: 2
-# message: {file}:12:28: bodies[1].rigid.table.time: the table drives no degree of freedom: add velocity_x, displacement_x, ... (one value per time)
+# message: {file}:12:58: bodies[1].rigid.drive.velocity_y: unknown key 'valu'; did you mean 'value'? Allowed keys: half_cosine_ramp, value
 tsuchi: 1
 grid: {origin: [0, 0], extent: [1, 1], cell_size: 0.1}
 materials:
@@ -9,5 +9,5 @@ materials:
 bodies:
   - {name: ground, material: soil, box: {min: [0.0, 0.0], max: [1.0, 0.2]}}
   - {name: plate, material: steel, box: {min: [0.2, 0.2], max: [0.4, 0.3]},
-     rigid: {table: {time: [0, 1]}}}
+     rigid: {drive: {velocity_y: {half_cosine_ramp: 0.1, valu: 1}}}}
 time: {duration: 0.01}

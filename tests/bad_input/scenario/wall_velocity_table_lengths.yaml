@@ -1,6 +1,6 @@
-# bad input: a wall velocity table with 3 times and 2 velocities
+# bad input: a wall velocity table with 3 times and 2 values
 # exit: 2
-# message: {file}:13:53: parameter 'table_velocity_y' needs one value per entry of table_time (3)
+# message: {file}:13:51: conditions[0].velocity[1].value: needs one value per entry of time (3), got 2
 tsuchi: 1
 grid: {origin: [0, 0], extent: [1, 1], cell_size: 0.1}
 materials:
@@ -10,4 +10,4 @@ bodies:
 time: {duration: 0.01}
 conditions:
   - {type: rigid_wall, corner: [0, 0.1], edge: [1, 0], normal: [0, 1],
-     table_time: [0, 0.01, 0.02], table_velocity_y: [0, 0.1]}
+     velocity: [0, {time: [0, 0.01, 0.02], value: [0, 0.1]}]}

@@ -1,0 +1,13 @@
+# bad input: a 2-D rigid body driven along z
+# exit: 2
+# message: {file}:12:22: bodies[1].rigid.drive: unknown key 'velocity_z'; did you mean 'velocity_x'? Allowed keys: velocity_x, displacement_x, velocity_y, displacement_y, angular_velocity, rotation
+tsuchi: 1
+grid: {origin: [0, 0], extent: [1, 1], cell_size: 0.1}
+materials:
+  - {name: soil, law: linear_elastic, density: 1800, youngs_modulus: 1.0e7, poisson_ratio: 0.3}
+  - {name: steel, law: linear_elastic, density: 7800, youngs_modulus: 1.0e7, poisson_ratio: 0.3}
+bodies:
+  - {name: ground, material: soil, box: {min: [0.0, 0.0], max: [1.0, 0.2]}}
+  - {name: plate, material: steel, box: {min: [0.2, 0.2], max: [0.4, 0.3]},
+     rigid: {drive: {velocity_z: 1}}}
+time: {duration: 0.01}
