@@ -8,6 +8,8 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <map>
+#include <regex>
 #include <sstream>
 
 #include "body_sums.hpp"
@@ -130,7 +132,7 @@ TEST(Output, ReactionsAreIntervalMeans) {
   std::ifstream csv(dir + "/reactions.csv");
   std::string line;
   std::getline(csv, line);
-  ASSERT_EQ(line.rfind("time,step,floor.force_x,floor.force_y,floor.normal", 0), 0u) << line;
+  ASSERT_EQ(line.rfind("time,step,floor_force_x,floor_force_y,floor_normal", 0), 0u) << line;
   double previous_time = 0.0, csv_impulse = 0.0, worst = 0.0;
   int rows = 0;
   while (std::getline(csv, line)) {
@@ -139,16 +141,61 @@ TEST(Output, ReactionsAreIntervalMeans) {
     for (std::string cell; std::getline(row, cell, ',');) v.push_back(std::stod(cell));
     const Index step = static_cast<Index>(v[1]);
     if (step == 0) continue;
-    csv_impulse += v[3] * (times[step - 1] - previous_time);  // floor.force_y
+    csv_impulse += v[3] * (times[step - 1] - previous_time);  // floor_force_y
     previous_time = times[step - 1];
     worst = std::max(worst, std::fabs(csv_impulse - impulse[step - 1]));
-    EXPECT_DOUBLE_EQ(v[6], displacement[step - 1]);  // floor.displacement_x: as it is (0)
+    EXPECT_DOUBLE_EQ(v[6], displacement[step - 1]);  // floor_displacement_x: as it is (0)
     ++rows;
   }
   std::printf("%d rows; worst running-impulse difference %.3e of %.3e N s/m\n", rows, worst,
               impulse.back());
   EXPECT_GE(rows, 10);
   EXPECT_LE(worst, 1e-8 * impulse.back());  // the CSV's 10 significant digits
+}
+
+// Issue 20: every CSV column name is ASCII letters, digits and '_' (numpy.genfromtxt(names=True)
+// keeps it as it is; tests/python/check_results.py asks numpy itself), and each file's CSVW
+// sidecar <file>-metadata.json gives every column, in the header's order, a unit: in 2-D the
+// energies and the floor's forces per metre of thickness, its displacement in metres.
+TEST(Output, EveryCsvColumnHasAPlainNameAndAUnitInItsSidecar) {
+  YAML::Node s = test::read_yaml("share/scenarios/verification/sliding_block.yaml");
+  s["time"]["duration"] = 0.01;
+  Registry registry;
+  auto sim = test::load(s, "verification/sliding_block.yaml", registry);
+  const std::string dir = test::temporary_directory("output_csv_units");
+  test::as<2>(*sim).run(test::quiet_run(dir));
+  const std::regex column(
+      R"re(\{"name": "([^"]*)", "titles": "([^"]*)", "datatype": "(double|integer)", )re"
+      R"re("schema:unitText": "([^"]*)", "dc:description": "([^"]+)"\})re");
+  std::map<std::string, std::string> units;
+  for (const char* csv_file : {"series.csv", "reactions.csv"}) {
+    const std::string file = csv_file;
+    std::ifstream csv(dir + "/" + file);
+    std::string header;
+    std::getline(csv, header);
+    std::ifstream in(dir + "/" + file + "-metadata.json");
+    std::stringstream text;
+    text << in.rdbuf();
+    const std::string meta = text.str();
+    EXPECT_NE(meta.find("\"@context\": \"http://www.w3.org/ns/csvw\""), std::string::npos);
+    EXPECT_NE(meta.find("\"url\": \"" + file + "\""), std::string::npos) << meta;
+    std::string described;
+    for (auto it = std::sregex_iterator(meta.begin(), meta.end(), column);
+         it != std::sregex_iterator(); ++it) {
+      const std::string name = (*it)[1];
+      described += (described.empty() ? "" : ",") + name;
+      EXPECT_EQ(column_name(name), name);
+      EXPECT_EQ((*it)[2].str(), name);
+      EXPECT_FALSE((*it)[4].str().empty()) << file << ": " << name << " has no unit";
+      units[name] = (*it)[4];
+    }
+    EXPECT_EQ(described, header) << file;
+  }
+  EXPECT_EQ(units["time"], "s");
+  EXPECT_EQ(units["step"], "1");
+  EXPECT_EQ(units["kinetic_energy"], "J/m");
+  EXPECT_EQ(units["floor_force_x"], "N/m");
+  EXPECT_EQ(units["floor_displacement_x"], "m");
 }
 
 // Issue 17: a reused output folder kept the snapshots of the earlier run silently (61 after a

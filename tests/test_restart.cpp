@@ -293,6 +293,6 @@ TEST(Restart, AStageAddedLaterRunsAsIfItHadBeenThere) {
   std::string header, row;
   std::getline(in, header);
   std::getline(in, row);
-  EXPECT_NE(header.find("calm."), std::string::npos) << header;
+  EXPECT_NE(header.find("calm_"), std::string::npos) << header;
   EXPECT_NE(row.find("nan"), std::string::npos) << row;
 }

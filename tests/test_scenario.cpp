@@ -80,6 +80,29 @@ TEST(Scenario, NamesThatWouldBreakTheCsvColumnsAreRefused) {
             "(no error)");
 }
 
+// Issue 20: reactions.csv names a column <condition>_<value>, every character of the condition's
+// name but a letter, digit or '_' as '_' (numpy.genfromtxt(names=True) keeps such names). Two
+// conditions that would give one column its name are refused where the later one is given.
+TEST(Scenario, ConditionsThatWouldShareAReactionColumnAreRefused) {
+  const std::string clash =
+      error_of(replace(kGood, "  - {type: velocity, face: y_min, velocity_y: 0}\n",
+                       "  - {name: left-wall, type: velocity, face: x_min, velocity_x: 0}\n"
+                       "  - {name: left_wall, type: velocity, face: y_min, velocity_y: 0}\n"));
+  EXPECT_NE(clash.find("case.yaml:9:"), std::string::npos) << clash;
+  EXPECT_NE(clash.find("condition 'left_wall' (constraint) and condition 'left-wall' both give "
+                       "the reactions.csv column 'left_wall_force_x'"),
+            std::string::npos)
+      << clash;
+  Registry registry;
+  auto sim = load_scenario_text(replace(kGood, "{type: velocity, face: y_min",
+                                        "{name: floor-1.b, type: velocity, face: y_min"),
+                                "case.yaml", registry);
+  const auto columns = reaction_columns(test::as<2>(*sim).solver.conditions);
+  ASSERT_EQ(columns.size(), 2u);
+  EXPECT_EQ(columns[0].name, "floor_1_b_force_x");
+  EXPECT_EQ(columns[1].unit, "N/m");  // 2-D: per metre of thickness
+}
+
 // Issue 17: `time: {dt: 1e-300}` passed `check` and the run never ended (its ETA a 300-digit
 // number). The run is refused before it starts when its first time step says it would take
 // more than the limit of steps, and stopped when it reaches the limit anyway.

@@ -80,7 +80,7 @@ TEST(ShearBox, ReactionsOfTheTwoHalves) {
       const double v = std::stod(cell);
       const std::string& c = columns[k];
       if (c == "time") time = v;
-      const bool fx = c.size() > 8 && c.compare(c.size() - 8, 8, ".force_x") == 0;
+      const bool fx = c.size() > 8 && c.compare(c.size() - 8, 8, "_force_x") == 0;
       if (fx && c.rfind("upper_", 0) == 0) upper += v;
       if (fx && c.rfind("lower_", 0) == 0) lower += v;
     }

@@ -302,6 +302,25 @@ std::vector<std::string> run_element_test_file(const std::string& file, const st
   top.finish({"tsuchi", "title", "plugin_path", "material", "tests", "output"});
   fs::create_directories(directory);
   const auto vars = law->state_variables();
+  // The columns of each test's CSV, as its sidecar <name>.csv-metadata.json describes them.
+  std::vector<CsvColumn> columns{
+      {"step", "1", "increment number (0: the initial state)", "integer"}};
+  for (const char* c : kComponents)
+    columns.push_back({std::string("strain_") + c, "1",
+                       std::string("total strain ") + c + " (tensor shear component)"});
+  for (const char* c : kComponents)
+    columns.push_back(
+        {std::string("stress_") + c, "Pa", std::string("stress ") + c + " (tension positive)"});
+  columns.push_back({"p", "Pa", "mean stress -tr(sigma)/3 (compression positive)"});
+  columns.push_back({"q", "Pa", "deviatoric stress sqrt(3 J2)"});
+  columns.push_back({"s", "Pa", "(sigma1 + sigma3)/2 of the principal compressions"});
+  columns.push_back({"t", "Pa", "(sigma1 - sigma3)/2 of the principal compressions"});
+  columns.push_back({"axial_strain", "1", "-strain_yy (compression positive)"});
+  columns.push_back({"volumetric_strain", "1", "-tr(strain) (compression positive)"});
+  for (const auto& v : vars)
+    columns.push_back({v.name, v.unit, "state variable of law '" + law_name + "': " + v.doc});
+  std::string header;
+  for (const CsvColumn& c : columns) header += (header.empty() ? "" : ",") + c.name;
   std::vector<std::string> written;
   for (const ElementTestSpec& spec : specs) {
     std::vector<ElementRecord> records;
@@ -312,12 +331,7 @@ std::vector<std::string> run_element_test_file(const std::string& file, const st
                      "': " + e.what());
     }
     std::ostringstream csv;
-    csv << "step";
-    for (const char* c : kComponents) csv << ",strain_" << c;
-    for (const char* c : kComponents) csv << ",stress_" << c;
-    csv << ",p,q,s,t,axial_strain,volumetric_strain";
-    for (const auto& v : vars) csv << "," << v.name;
-    csv << "\n";
+    csv << header << "\n";
     for (std::size_t r = 0; r < records.size(); ++r) {
       const ElementRecord& e = records[r];
       // Compression-positive summary quantities, as laboratories report them.
@@ -336,6 +350,11 @@ std::vector<std::string> run_element_test_file(const std::string& file, const st
     }
     const std::string path = (fs::path(directory) / (spec.name + ".csv")).string();
     write_file_atomically(path, csv.str());
+    write_file_atomically(path + "-metadata.json",
+                          csv_metadata(spec.name + ".csv",
+                                       "element test '" + spec.name + "' (" + spec.path +
+                                           ") of material '" + material_name + "'",
+                                       columns));
     written.push_back(path);
   }
   return written;

@@ -13,6 +13,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <iomanip>
+#include <map>
 #include <sstream>
 #include <tuple>
 #include <type_traits>
@@ -21,6 +22,7 @@
 #include "tsuchi/checkpoint.hpp"
 #include "tsuchi/error.hpp"
 #include "tsuchi/rigid_body.hpp"
+#include "tsuchi/schema.hpp"
 
 namespace tsuchi {
 
@@ -34,14 +36,81 @@ namespace {
 // The files a run writes into its output folder, and their temporary names.
 bool is_run_output(std::string name) {
   if (name.ends_with(".tmp")) name.resize(name.size() - 4);
-  if (name == "series.csv" || name == "reactions.csv" || name == "fields.xdmf" ||
-      name == "bodies.xdmf")
+  if (name == "series.csv" || name == "reactions.csv" || name == "series.csv-metadata.json" ||
+      name == "reactions.csv-metadata.json" || name == "fields.xdmf" || name == "bodies.xdmf")
     return true;
   return name.size() > 10 && (name.starts_with("fields_") || name.starts_with("checkpoint_")) &&
          name.ends_with(".h5");
 }
 
 }  // namespace
+
+std::string column_name(const std::string& name) {
+  std::string out;
+  for (const char c : name) {
+    const auto u = static_cast<unsigned char>(c);
+    if ((u & 0xC0) == 0x80) continue;  // a UTF-8 continuation byte: its character has its '_'
+    const bool keep =
+        (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_';
+    out += keep ? c : '_';
+  }
+  return out;
+}
+
+std::string csv_metadata(const std::string& csv_file, const std::string& title,
+                         const std::vector<CsvColumn>& columns) {
+  std::ostringstream j;
+  j << "{\n \"@context\": \"http://www.w3.org/ns/csvw\",\n \"url\": \"" << json_escape(csv_file)
+    << "\",\n \"dc:title\": \"" << json_escape(title)
+    << "\",\n \"dialect\": {\"header\": true},\n \"tableSchema\": {\n  \"null\": [\"nan\", "
+       "\"-nan\"],\n  \"columns\": [";
+  for (std::size_t k = 0; k < columns.size(); ++k) {
+    const CsvColumn& c = columns[k];
+    j << (k ? "," : "") << "\n   {\"name\": \"" << json_escape(c.name) << "\", \"titles\": \""
+      << json_escape(c.name) << "\", \"datatype\": \"" << json_escape(c.datatype)
+      << "\", \"schema:unitText\": \"" << json_escape(c.unit) << "\", \"dc:description\": \""
+      << json_escape(c.description) << "\"}";
+  }
+  j << "\n  ]\n }\n}\n";
+  return j.str();
+}
+
+template <int Dim>
+std::vector<CsvColumn> reaction_columns(const std::vector<ConditionEntry<Dim>>& conditions,
+                                        std::size_t* clash) {
+  std::vector<CsvColumn> columns;
+  std::map<std::string, std::size_t> owner;  // the condition of each column, by name
+  for (std::size_t c = 0; c < conditions.size(); ++c) {
+    const ConditionEntry<Dim>& entry = conditions[c];
+    const std::vector<std::string> names = entry->reaction_names();
+    const std::vector<std::string> units = entry->reaction_units();
+    const std::size_t forces = entry->force_count();
+    const std::string what =
+        std::string("condition '") + entry.name + "' (" + to_string(entry->kind()) + ")";
+    if (clash) *clash = c;
+    if (units.size() != names.size())
+      throw InputError(what + " gives " + std::to_string(names.size()) + " reaction names and " +
+                       std::to_string(units.size()) +
+                       " units: its plugin must give one unit a name (reaction_units)");
+    for (std::size_t k = 0; k < names.size(); ++k) {
+      if (names[k].empty() || column_name(names[k]) != names[k])
+        throw InputError(what + " reports a value named '" + names[k] +
+                         "': its plugin must name its values with ASCII letters, digits and '_'");
+      CsvColumn column{column_name(entry.name) + "_" + names[k], units[k],
+                       names[k] + " of " + what +
+                           (k < forces ? ": the mean over the interval since the previous row"
+                                       : ": at the row's time")};
+      const auto [at, added] = owner.emplace(column.name, c);
+      if (!added)
+        throw InputError(what + " and condition '" + conditions[at->second].name +
+                         "' both give the reactions.csv column '" + column.name +
+                         "' (<condition>_<value>, every character of the name but a letter, "
+                         "digit or '_' written as '_'): rename one");
+      columns.push_back(std::move(column));
+    }
+  }
+  return columns;
+}
 
 void write_file_atomically(const std::string& path, const std::string& text) {
   const std::string tmp = path + ".tmp";
@@ -151,11 +220,11 @@ std::string csv_number(double v) {
   return s.str();
 }
 
-// One CSV line of `row` appended to `text`.
+// One CSV line of `row` appended to `text`; its second value, the step, as an integer.
 void append_csv_row(std::string& text, const std::vector<double>& row) {
   for (std::size_t k = 0; k < row.size(); ++k) {
     if (k) text += ',';
-    text += csv_number(row[k]);
+    text += k == 1 ? std::to_string(static_cast<long long>(row[k])) : csv_number(row[k]);
   }
   text += '\n';
 }
@@ -173,12 +242,20 @@ OutputWriter<Dim>::OutputWriter(std::string directory, const Solver<Dim>& solver
     prepare_output_directory(directory_, overwrite);
   }
   for (std::size_t m = 0; m < solver.materials.size(); ++m)
-    for (const auto& v : solver.materials[m].law->state_variables())
-      if (std::find(state_names_.begin(), state_names_.end(), v.name) == state_names_.end())
+    for (const auto& v : solver.materials[m].law->state_variables()) {
+      const auto at = std::find(state_names_.begin(), state_names_.end(), v.name);
+      if (at == state_names_.end()) {
         state_names_.push_back(v.name);
+        state_units_.push_back(v.unit);
+      } else if (state_units_[at - state_names_.begin()].empty()) {
+        state_units_[at - state_names_.begin()] = v.unit;
+      }
+    }
+  reaction_meta_ = reaction_columns(solver.conditions);
+  for (const CsvColumn& c : reaction_meta_) reaction_columns_.push_back(c.name);
   for (std::size_t c = 0; c < solver.conditions.size(); ++c) {
     const auto names = solver.conditions[c]->reaction_names();
-    for (const auto& r : names) reaction_columns_.push_back(solver.conditions[c].name + "." + r);
+    for (const auto& r : names) legacy_columns_.push_back(solver.conditions[c].name + "." + r);
     reaction_counts_.push_back({names.size(), solver.conditions[c]->force_count()});
   }
   reaction_impulse_.assign(reaction_columns_.size(), 0.0);
@@ -220,7 +297,9 @@ void OutputWriter<Dim>::restore_checkpoint(const CheckpointReader& r,
     throw InputError("cannot restart from " + r.path() + ": its output state is damaged");
   std::vector<int> saved_column(reaction_columns_.size(), -1);
   for (std::size_t c = 0; c < reaction_columns_.size(); ++c) {
-    const auto at = std::find(saved_columns.begin(), saved_columns.end(), reaction_columns_[c]);
+    auto at = std::find(saved_columns.begin(), saved_columns.end(), reaction_columns_[c]);
+    if (at == saved_columns.end())  // a checkpoint of an earlier Tsuchi: <condition>.<value>
+      at = std::find(saved_columns.begin(), saved_columns.end(), legacy_columns_[c]);
     if (at != saved_columns.end()) saved_column[c] = static_cast<int>(at - saved_columns.begin());
     reaction_impulse_[c] = saved_column[c] >= 0 ? saved_impulse[saved_column[c]] : 0.0;
   }
@@ -343,7 +422,8 @@ void OutputWriter<Dim>::write_fields(const Solver<Dim>& solver) {
       buffer[p] = -(s[XX] + s[YY] + s[ZZ]) / 3.0;
     }
     put("pressure", "Scalar", 1, buffer.data(), "Pa");
-    for (const std::string& var : state_names_) {
+    for (std::size_t v = 0; v < state_names_.size(); ++v) {
+      const std::string& var = state_names_[v];
       std::fill(buffer.begin(), buffer.begin() + n, NAN);  // NaN where the material lacks it
       for (std::size_t m = 0; m < P.materials.size(); ++m) {
         const auto vars = solver.materials[m].law->state_variables();
@@ -354,7 +434,7 @@ void OutputWriter<Dim>::write_fields(const Solver<Dim>& solver) {
             buffer[q] = P.state[r.state_offset + (q - r.begin) * r.state_count + k];
         }
       }
-      put("state_" + var, "Scalar", 1, buffer.data(), "");
+      put("state_" + var, "Scalar", 1, buffer.data(), state_units_[v]);
     }
     // the particles as one vertex cell each (XDMF readers build the cells from this list)
     std::vector<std::int32_t> vertices(n);
@@ -505,22 +585,53 @@ void OutputWriter<Dim>::accumulate_reactions(const Solver<Dim>& solver, double d
   reaction_time_ += dt;
 }
 
+namespace {
+
+// The columns of series.csv (the order of record_series' rows).
+template <int Dim>
+std::vector<CsvColumn> series_columns() {
+  const bool plane = Dim == 2;  // per metre of thickness
+  std::vector<CsvColumn> c{
+      {"time", "s", "simulated time", "double"},
+      {"step", "1", "steps done", "integer"},
+      {"dt", "s", "the last step's time step", "double"},
+      {"kinetic_energy", plane ? "J/m" : "J", "sum of m v^2 / 2 over the particles", "double"},
+      {"internal_energy", plane ? "J/m" : "J", "stress work stored or dissipated in the particles",
+       "double"},
+      {"total_energy", plane ? "J/m" : "J", "kinetic_energy + internal_energy", "double"},
+      {"mass", plane ? "kg/m" : "kg", "mass of the particles", "double"}};
+  for (int d = 0; d < Dim; ++d)
+    c.push_back({std::string("momentum_") + "xyz"[d], plane ? "kg m/s/m" : "kg m/s",
+                 std::string("sum of m v_") + "xyz"[d] + " over the particles", "double"});
+  c.push_back(
+      {"stage", "1", "index of the stage under way in `stages` (0 without stages)", "integer"});
+  return c;
+}
+
+// The CSV header line of `columns`.
+std::string csv_header(const std::vector<CsvColumn>& columns) {
+  std::string line;
+  for (const CsvColumn& c : columns) line += (line.empty() ? "" : ",") + c.name;
+  return line + "\n";
+}
+
+}  // namespace
+
 template <int Dim>
 void OutputWriter<Dim>::flush_series() const {
-  std::ostringstream s;
-  s << "time,step,dt,kinetic_energy,internal_energy,total_energy,mass";
-  for (int d = 0; d < Dim; ++d)
-    s << ",momentum_"
-      << "xyz"[d];
-  s << ",stage\n";
-  write_file_atomically((fs::path(directory_) / "series.csv").string(), s.str() + series_text_);
+  const fs::path dir(directory_);
+  const std::vector<CsvColumn> series = series_columns<Dim>();
+  const std::string what = title_.empty() ? std::string() : title_ + ": ";
+  write_file_atomically((dir / "series.csv").string(), csv_header(series) + series_text_);
+  write_file_atomically((dir / "series.csv-metadata.json").string(),
+                        csv_metadata("series.csv", what + "global quantities", series));
   if (reaction_columns_.empty()) return;
-  std::ostringstream r;
-  r << "time,step";
-  for (const auto& c : reaction_columns_) r << "," << c;
-  r << "\n";
-  write_file_atomically((fs::path(directory_) / "reactions.csv").string(),
-                        r.str() + reactions_text_);
+  std::vector<CsvColumn> reactions(series.begin(), series.begin() + 2);  // time, step
+  reactions.insert(reactions.end(), reaction_meta_.begin(), reaction_meta_.end());
+  write_file_atomically((dir / "reactions.csv").string(), csv_header(reactions) + reactions_text_);
+  write_file_atomically(
+      (dir / "reactions.csv-metadata.json").string(),
+      csv_metadata("reactions.csv", what + "the conditions' reactions", reactions));
 }
 
 template struct GlobalQuantities<2>;
@@ -529,5 +640,9 @@ template GlobalQuantities<2> global_quantities(const Particles<2>&);
 template GlobalQuantities<3> global_quantities(const Particles<3>&);
 template class OutputWriter<2>;
 template class OutputWriter<3>;
+template std::vector<CsvColumn> reaction_columns(const std::vector<ConditionEntry<2>>&,
+                                                 std::size_t*);
+template std::vector<CsvColumn> reaction_columns(const std::vector<ConditionEntry<3>>&,
+                                                 std::size_t*);
 
 }  // namespace tsuchi

@@ -541,6 +541,15 @@ std::vector<std::string> RigidBody<Dim>::reaction_names() const {
 }
 
 template <int Dim>
+std::vector<std::string> RigidBody<Dim>::reaction_units() const {
+  std::vector<std::string> units(Dim, force_unit<Dim>());
+  units.insert(units.end(), kRotations, Dim == 2 ? "N m/m" : "N m");
+  units.insert(units.end(), Dim, "m");
+  units.insert(units.end(), kRotations, "rad");
+  return units;
+}
+
+template <int Dim>
 void RigidBody<Dim>::save_state(ConditionState& state) const {
   state.put("position", std::vector<double>(position_.begin(), position_.end()));
   state.put("velocity", std::vector<double>(velocity_.begin(), velocity_.end()));

@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "tsuchi/expression.hpp"
+#include "tsuchi/output.hpp"
 #include "tsuchi/time_function.hpp"
 #include "yaml_reader.hpp"
 
@@ -238,6 +239,7 @@ class Builder {
     read_stages<Dim>(top, solver, layout, sim->time.stages);
     std::vector<Candidates<Dim>>().swap(layout.candidate);  // nothing more to hold
     add_contacts<Dim>(solver, contacts, bodies);
+    check_reaction_columns<Dim>(solver);
     check_prescriptions<Dim>(solver, static_cast<int>(sim->time.stages.size()));
     read_time(top, sim->time);
     solver.courant = sim->time.courant;
@@ -1457,6 +1459,19 @@ class Builder {
       }
     }
     top.resolved()["conditions"] = resolved;
+  }
+
+  // reactions.csv names its columns <condition>_<value>: two conditions that would give one
+  // column are refused here, at the later one, rather than when the output starts.
+  template <int Dim>
+  void check_reaction_columns(const Solver<Dim>& solver) {
+    std::size_t clash = 0;
+    try {
+      reaction_columns(solver.conditions, &clash);
+    } catch (const InputError& e) {
+      if (clash < condition_where_.size()) throw InputError(condition_where_[clash], e.what());
+      throw;
+    }
   }
 
   // Conditions that act together (those of every stage with those of each stage) must not

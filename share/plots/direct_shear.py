@@ -72,9 +72,9 @@ def shearing_rows(run):
     r = {k: np.array(v) for k, v in read_csv(os.path.join(run, "reactions.csv")).items()}
     s = {k: np.array(v) for k, v in read_csv(os.path.join(run, "series.csv")).items()}
     start = s["time"][np.argmax(s["stage"] >= 1)] if np.any(s["stage"] >= 1) else 0.0
-    upper = sum(r[k] for k in r if k.startswith("upper_") and k.endswith(".force_x"))
-    if "plate.force_x" in r:  # a rigid loading plate held with the upper half (--load
-        upper = upper - r["plate.force_x"]  # rigid_plate): the soil's push on it is the half's too
+    upper = sum(r[k] for k in r if k.startswith("upper_") and k.endswith("_force_x"))
+    if "plate_force_x" in r:  # a rigid loading plate held with the upper half (--load
+        upper = upper - r["plate_force_x"]  # rigid_plate): the soil's push on it is the half's too
     keep = r["time"] > start
     out = {k: v[keep] for k, v in r.items()}
     out["shear_force"] = -upper[keep]
@@ -107,16 +107,16 @@ def band_thickness(run, scenario):
 def analyse(run, scenario):
     geo = geometry(scenario)
     r = shearing_rows(run)
-    delta = np.abs(r["probe.displacement"])
+    delta = np.abs(r["probe_displacement"])
     if geo["constant_volume"]:  # the normal stress is what the held top carries
-        r["sigma_n"] = (r["top.normal"] + geo["above"]) / geo["L"]
+        r["sigma_n"] = (r["top_normal"] + geo["above"]) / geo["L"]
     else:
         r["sigma_n"] = np.full_like(delta, geo["sigma_n"])
     ratio = r["shear_force"] / (geo["L"] - delta) / r["sigma_n"]
     # the box's own friction ratio: shear force over the normal force the contact carries, the
     # load and the soil above less what the lower half's lip holds up (the upper soil resting
     # on it as the halves part)
-    lip = r.get("lower_lip.force_y", np.zeros_like(delta))
+    lip = r.get("lower_lip_force_y", np.zeros_like(delta))
     smooth = np.convolve(ratio, np.ones(5) / 5, mode="same")
     travel = delta[-1]
     late = delta >= 0.8 * travel
@@ -130,14 +130,14 @@ def analyse(run, scenario):
         "residual_ratio_contact": float(np.sum(r["shear_force"][late]) /
                                         np.sum(r["sigma_n"][late] * geo["L"] - lip[late])),
         "lip_share_residual": float(np.mean(lip[late] / (r["sigma_n"][late] * geo["L"]))),
-        "plane_ratio_residual": float(np.sum(r["probe.tau_plane"][late]) / np.sum(r["probe.sigma_n_plane"][late])),
+        "plane_ratio_residual": float(np.sum(r["probe_tau_plane"][late]) / np.sum(r["probe_sigma_n_plane"][late])),
         # the residual check as stresses: the box's tau = F / (L - delta) over the particles'
         # mean tau on the contact
         "residual_box_over_plane": float(np.mean(r["shear_force"][late] / (geo["L"] - delta[late])) /
-                                         np.mean(r["probe.tau_plane"][late])),
-        "dilation_mm": float(r["probe.top_displacement"][-1] * 1e3),
+                                         np.mean(r["probe_tau_plane"][late])),
+        "dilation_mm": float(r["probe_top_displacement"][-1] * 1e3),
         "travel_mm": float(travel * 1e3),
-        "energy_ratio_max": float(np.nanmax(r["probe.energy_ratio"])),
+        "energy_ratio_max": float(np.nanmax(r["probe_energy_ratio"])),
         "sigma_n_kPa": float(r["sigma_n"][-1]) / 1e3,
         "band_thickness_mm": band_thickness(run, scenario) * 1e3,
     }
@@ -146,13 +146,13 @@ def analyse(run, scenario):
 def plot_model(run, scenario, name):
     geo, r, summary = analyse(run, scenario)
     L = geo["L"]
-    delta = np.abs(r["probe.displacement"])
+    delta = np.abs(r["probe_displacement"])
     tau_nominal = r["shear_force"] / L
     tau_corrected = r["shear_force"] / (L - delta)
     # figure 2.2.1-5: shear stress on the plane against time, left / centre / right
     fig, ax = plt.subplots(figsize=(7, 4))
     for zone, style in (("left", "b-"), ("centre", "k-"), ("right", "r-")):
-        ax.plot(r["t"], r[f"probe.tau_{zone}"] / 1e3, style, lw=1, label=zone if zone == "centre" else f"{zone} side")
+        ax.plot(r["t"], r[f"probe_tau_{zone}"] / 1e3, style, lw=1, label=zone if zone == "centre" else f"{zone} side")
     ax.plot(r["t"], tau_corrected / 1e3, "g--", lw=1, label="box: reaction / (L - δ)")
     finish(fig, ax, os.path.join(run, "shear_stress_time.png"), "time since shearing began [s]",
            "shear stress [kN/m²]", f"{name}: shear stress on the shear plane (cf. the study's fig. 2.2.1-5)")
@@ -160,11 +160,11 @@ def plot_model(run, scenario, name):
     fig, ax = plt.subplots(figsize=(7, 4))
     ax.plot(delta * 1e3, tau_nominal / 1e3, "k-", lw=1, label="box: reaction / L")
     ax.plot(delta * 1e3, tau_corrected / 1e3, "g--", lw=1, label="box: reaction / (L - δ)")
-    ax.plot(delta * 1e3, r["probe.tau_plane"] / 1e3, "b:", lw=1, label="particles on the plane (mean)")
+    ax.plot(delta * 1e3, r["probe_tau_plane"] / 1e3, "b:", lw=1, label="particles on the plane (mean)")
     finish(fig, ax, os.path.join(run, "shear_stress_displacement.png"), "horizontal displacement δ [mm]",
            "shear stress [kN/m²]", f"{name}: shear stress against displacement (cf. the study's fig. 2.2.1-6)")
     fig, ax = plt.subplots(figsize=(6, 3.5))
-    ax.plot(delta * 1e3, r["probe.top_displacement"] * 1e3, "k-")
+    ax.plot(delta * 1e3, r["probe_top_displacement"] * 1e3, "k-")
     finish(fig, ax, os.path.join(run, "dilatancy.png"), "horizontal displacement δ [mm]",
            "vertical displacement of the top [mm]", f"{name}: dilatancy (up is positive)", legend=False)
     # shear band: particles coloured by equivalent plastic strain
@@ -227,7 +227,7 @@ def study(args):
         run = os.path.join(out, f"model_{m}")
         geo, r, s = plot_model(run, os.path.join(scen, f"model_{m}.yaml"), f"Model {m}")
         rows.append((m, s))
-        d = np.abs(r["probe.displacement"])
+        d = np.abs(r["probe_displacement"])
         ax.plot(d / geo["L"], r["shear_force"] / (geo["L"] - d) / r["sigma_n"], lw=1, label=f"Model {m}")
     finish(fig, ax, os.path.join(out, "size_comparison.png"), "horizontal displacement / width δ/L",
            "τ / σn (area-corrected τ)", "direct shear, seven specimen sizes")
@@ -268,7 +268,7 @@ def compare(out, runs, walls=None):
         lines = [lines[0] + " wall time |", lines[1] + " --- |"]
     for label, run, scenario in runs:
         geo, r, s = analyse(run, scenario)
-        d = np.abs(r["probe.displacement"])
+        d = np.abs(r["probe_displacement"])
         ax.plot(d * 1e3, r["shear_force"] / (geo["L"] - d) / r["sigma_n"], lw=1, label=label)
         lines.append(table_row(label, s, f" {walls[label]:.1f} s |" if walls else ""))
     finish(fig, ax, out, "horizontal displacement δ [mm]", "τ / σn (area-corrected τ)")
@@ -321,7 +321,7 @@ def normal_stress_plot(out, runs):
     fig, ax = plt.subplots(figsize=(8, 4.5))
     for label, run, scenario in runs:
         geo, r, s = analyse(run, scenario)
-        ax.plot(np.abs(r["probe.displacement"]) * 1e3, r["sigma_n"] / 1e3, lw=1, label=label)
+        ax.plot(np.abs(r["probe_displacement"]) * 1e3, r["sigma_n"] / 1e3, lw=1, label=label)
     start = float(analyse(runs[0][1], runs[0][2])[1]["sigma_n"][0])
     ax.axhline(start / 1e3, color="k", ls="--", lw=0.8,
                label=f"σn when shearing starts, {start / 1e3:.1f} kPa")
@@ -360,7 +360,7 @@ def variants(args):
     lines += ["", "σn on the contact under constant volume:", ""]
     for label, run, scenario in volume + volume_refined:
         geo, r, _ = analyse(run, scenario)
-        d = np.abs(r["probe.displacement"])
+        d = np.abs(r["probe_displacement"])
         at = [float(r["sigma_n"][np.argmin(np.abs(d - x))]) / 1e3 for x in (0.002, 0.01, 0.05)]
         lines.append(f"- {label}: {float(r['sigma_n'][0]) / 1e3:.1f} kPa at the start, "
                      f"{at[0]:.1f} at δ = 2 mm, {at[1]:.1f} at 10 mm, {at[2]:.1f} at 50 mm, "

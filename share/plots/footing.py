@@ -55,8 +55,8 @@ def run(tsuchi, out, cells, shape, volumetric):
     r = {k: np.array(v) for k, v in read_csv(os.path.join(folder, "reactions.csv")).items()}
     series = read_csv(os.path.join(folder, "series.csv"))
     B = 2 * half_width
-    settlement = -r["footing.displacement_y"] / B
-    q = -r["footing.force_y"] / half_width / cohesion
+    settlement = -r["footing_displacement_y"] / B
+    q = -r["footing_force_y"] / half_width / cohesion
     window = 0.02
     means = [float(np.mean(q[(settlement >= a) & (settlement < a + window)]))
              for a in np.arange(0.02, 0.1 - 1e-12, window)]
@@ -82,14 +82,14 @@ def main():
         ax.plot(r["s"], r["q"], lw=0.6, label=r["label"])
     ax.axhline(PRANDTL, color="k", ls="--", lw=0.8, label="Prandtl, 2 + π")
     ax.set_ylim(0, 1.5 * PRANDTL)
-    finish(fig, ax, os.path.join(a.out, "footing.png"), "settlement s / B", "q / c_u")
+    finish(fig, ax, os.path.join(a.out, "footing_png"), "settlement s / B", "q / c_u")
     lines = ["| run | q / c_u in windows of 0.02 B from s/B = 0.02 | largest jump / q_u | "
              "max kinetic energy / (M v² / 2) |", "| --- | --- | --- | --- |"]
     for r in runs:
         windows = ", ".join(f"{w:.3f}" for w in r["windows"])
         lines.append(f"| {r['label']} | {windows} | {100 * r['jump']:.1f} % | "
                      f"{r['kinetic'] / r['bound']:.2f} {r['failed']} |")
-    with open(os.path.join(a.out, "footing.md"), "w") as f:
+    with open(os.path.join(a.out, "footing_md"), "w") as f:
         f.write("\n".join(lines) + "\n")
     print("\n".join(lines))
     print(f"footing: figure and table in {a.out}")

@@ -246,14 +246,14 @@ def walls(tsuchi, work, figures):
     a.grid(alpha=0.3)
     out, rc, err = run_variant(tsuchi, work, "wall_compression", "wall_compression.yaml", lambda s: None)
     r = {k: np.array(v) for k, v in read_csv(os.path.join(out, "reactions.csv")).items()}
-    delta = -r["driven_wall.displacement_x"]
+    delta = -r["driven_wall_displacement_x"]
     E, nu, L, H = 1.0e6, 0.3, 0.2, 0.1
-    b.plot(delta * 1e3, r["driven_wall.normal"], "k-", lw=0.8, label="driven wall")
-    b.plot(delta * 1e3, r["fixed_wall.normal"], "b--", lw=0.8, label="fixed wall")
+    b.plot(delta * 1e3, r["driven_wall_normal"], "k-", lw=0.8, label="driven wall")
+    b.plot(delta * 1e3, r["fixed_wall_normal"], "b--", lw=0.8, label="fixed wall")
     b.plot(delta * 1e3, E / (1 - nu**2) * delta / L * H, "r:", lw=2, label="E/(1-nu^2) delta/L H")
     finish(fig, b, os.path.join(figures, "rigid_walls.png"), "wall displacement [mm]", "normal reaction [N/m]",
            "elastic block squeezed by a driven wall")
-    end = r["driven_wall.normal"][-1] / (E / (1 - nu**2) * delta[-1] / L * H) - 1
+    end = r["driven_wall_normal"][-1] / (E / (1 - nu**2) * delta[-1] / L * H) - 1
     lines.append(f"| driven wall | reaction at delta = {delta[-1] * 1e3:.2f} mm | {100 * end:+.2f} % of theory |")
     return lines
 
@@ -281,7 +281,7 @@ def contact(tsuchi, work, figures):
         a.plot(t, v, style + "o", ms=3, label=f"Tsuchi, mu = {mu}")
         r = {k: np.array(x) for k, x in read_csv(os.path.join(out, "reactions.csv")).items()}
         keep = r["time"] > 0.05
-        ratio = -r["contact_block_incline.force_x"][keep] / r["contact_block_incline.force_y"][keep]
+        ratio = -r["contact_block_incline_force_x"][keep] / r["contact_block_incline_force_y"][keep]
         b.plot(r["time"][keep], ratio, style, lw=0.8, label=f"mu = {mu}")
         lines.append(f"| mu = {mu} | v at 0.5 s {v[-1]:.4f} m/s | F_t/F_n {np.median(ratio):.4f} (median) |")
     tt = np.linspace(0, 0.5, 100)

@@ -63,6 +63,14 @@ class LayoutProbe final : public Probe<Dim> {
     }
     return names;
   }
+  std::vector<std::string> reaction_units() const override {  // counts, then positions
+    std::vector<std::string> units;
+    for (int source = 0; source < 2; ++source) {
+      units.insert(units.end(), 2, "1");
+      units.insert(units.end(), 4 * Dim, "m");
+    }
+    return units;
+  }
   const double* reactions() const override { return values_.data(); }
   std::size_t force_count() const override { return 0; }
 

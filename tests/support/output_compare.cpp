@@ -89,7 +89,8 @@ std::vector<std::string> field_files(const fs::path& dir) {
 
 std::vector<std::string> output_differences(const std::string& a, const std::string& b) {
   std::vector<std::string> found;
-  for (const char* name : {"series.csv", "reactions.csv", "fields.xdmf", "bodies.xdmf"}) {
+  for (const char* name : {"series.csv", "reactions.csv", "series.csv-metadata.json",
+                           "reactions.csv-metadata.json", "fields.xdmf", "bodies.xdmf"}) {
     const bool in_a = fs::exists(fs::path(a) / name), in_b = fs::exists(fs::path(b) / name);
     if (in_a != in_b)
       found.push_back(std::string(name) + " is in only one of the folders");

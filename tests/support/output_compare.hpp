@@ -1,7 +1,7 @@
 #pragma once
-// Two runs' output folders compared as a restart must leave them: series.csv, reactions.csv
-// and fields.xdmf byte for byte, and every dataset and attribute of every fields_*.h5 bit for
-// bit (the files' bytes differ: HDF5 records object times).
+// Two runs' output folders compared as a restart must leave them: series.csv, reactions.csv,
+// their -metadata.json sidecars, fields.xdmf and bodies.xdmf byte for byte, and every dataset and
+// attribute of every fields_*.h5 bit for bit (the files' bytes differ: HDF5 records object times).
 #include <string>
 #include <vector>
 

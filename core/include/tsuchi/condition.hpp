@@ -96,6 +96,12 @@ std::vector<std::string> force_component_names() {
   for (int d = 0; d < Dim; ++d) names.push_back(std::string("force_") + "xyz"[d]);
   return names;
 }
+// The unit of a force a condition reports: N in 3-D, N/m in 2-D (plane strain: per metre of
+// thickness).
+template <int Dim>
+std::string force_unit() {
+  return Dim == 2 ? "N/m" : "N";
+}
 
 // Declares `amplitude` (a time function, default 1: at once and constant) that a load's
 // nominal value is multiplied by, as in Abaqus' *AMPLITUDE; {half_cosine_ramp: 0.02} raises it
@@ -227,6 +233,15 @@ class Condition {
   // values for the last step (reaction_names().size() of them) [N; N/m in 2-D for forces].
   virtual std::vector<std::string> reaction_names() const { return {}; }
   virtual const double* reactions() const { return nullptr; }
+  // The SI unit of each of those values, one per name, as reactions.csv-metadata.json gives
+  // it ("N", "N/m", "m", "Pa", "rad"; "1" for a pure number). The default: the force_count()
+  // leading values are forces (force_unit<Dim>()), the others have no unit declared ("");
+  // override it where a value is not a force.
+  virtual std::vector<std::string> reaction_units() const {
+    std::vector<std::string> units(reaction_names().size());
+    std::fill_n(units.begin(), std::min(force_count(), units.size()), force_unit<Dim>());
+    return units;
+  }
   // How many of the leading values are forces. reactions.csv writes forces averaged over the
   // interval since its previous row (impulse / time); the others (a wall's displacement) as
   // they are at the row's time.

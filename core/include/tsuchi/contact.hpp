@@ -53,6 +53,11 @@ class FieldContact final : public Condition<Dim> {
     names.push_back("friction_work");
     return names;
   }
+  std::vector<std::string> reaction_units() const override {
+    std::vector<std::string> units(Dim, force_unit<Dim>());
+    units.push_back(Dim == 2 ? "J/m" : "J");
+    return units;
+  }
   const double* reactions() const override { return values_; }
   std::size_t force_count() const override { return Dim; }
   void save_state(ConditionState& state) const override {

@@ -16,6 +16,7 @@ struct StateVariable {
   std::string name;
   double initial_value = 0.0;
   std::string doc;
+  std::string unit{};  // SI ("1" for a pure number; "" where the law cannot say, as a UMAT's)
 };
 
 struct MaterialPointBatch {

@@ -1,7 +1,8 @@
 #pragma once
 // Output: HDF5 particle fields at chosen times with XDMF indexes that ParaView and meshio open
 // (fields.xdmf: the particles; bodies.xdmf: the rigid bodies' outlines), and CSV
-// time series of global quantities and of the conditions' reactions. Every file is written
+// time series of global quantities and of the conditions' reactions, each with a CSVW
+// sidecar (<file>-metadata.json: every column's unit and meaning). Every file is written
 // under a temporary name and renamed, so an interrupted run never leaves a corrupt file.
 #include <string>
 #include <utility>
@@ -11,6 +12,30 @@
 #include "tsuchi/solver.hpp"
 
 namespace tsuchi {
+
+// A column of a CSV file, as its sidecar describes it.
+struct CsvColumn {
+  std::string name;                 // in the header: ASCII letters, digits and '_'
+  std::string unit;                 // SI; "1" for a pure number, "" where none is declared
+  std::string description;          // one line
+  std::string datatype = "double";  // the CSVW datatype: "double" or "integer"
+};
+// The W3C "CSV on the Web" metadata of the CSV file `csv_file` (its name beside the sidecar,
+// which is `csv_file` + "-metadata.json"): its title and every column's name, datatype, unit
+// (schema:unitText) and description (dc:description), as JSON text.
+std::string csv_metadata(const std::string& csv_file, const std::string& title,
+                         const std::vector<CsvColumn>& columns);
+// `name` as part of a CSV column name: every character but an ASCII letter, digit or '_'
+// becomes '_' (one for each UTF-8 character), so that numpy.genfromtxt(names=True) and
+// pandas keep it as it is.
+std::string column_name(const std::string& name);
+// The columns of reactions.csv after time and step: <condition>_<reaction> for each value each
+// condition reports, with its unit. Throws InputError where two would have one name (and sets
+// `clash` to the index of the later condition), where a reaction's name is not a column name
+// or where a condition gives a unit count other than its name count.
+template <int Dim>
+std::vector<CsvColumn> reaction_columns(const std::vector<ConditionEntry<Dim>>& conditions,
+                                        std::size_t* clash = nullptr);
 
 // Global quantities of the current state (sums taken in particle order: deterministic).
 template <int Dim>
@@ -36,7 +61,9 @@ class OutputWriter {
   // Add the last step's reaction forces times dt (call after every step): the rows of
   // reactions.csv hold the mean force since the previous row.
   void accumulate_reactions(const Solver<Dim>& solver, double dt);
-  void flush_series() const;  // series.csv and reactions.csv
+  // series.csv and reactions.csv, and their sidecars series.csv-metadata.json and
+  // reactions.csv-metadata.json
+  void flush_series() const;
   const std::string& directory() const { return directory_; }
   // The scenario's title, in every field file and in fields.xdmf.
   void set_title(std::string title) { title_ = std::move(title); }
@@ -59,6 +86,7 @@ class OutputWriter {
   std::string directory_;
   std::string title_;
   std::vector<std::string> state_names_;  // union over materials
+  std::vector<std::string> state_units_;  // of each: the first law's that declares a unit
   struct FieldEntry {  // a dataset of the last snapshot, as its XDMF attribute names it
     std::string name;
     const char* kind;  // Scalar, Vector, Tensor, Tensor6
@@ -70,6 +98,9 @@ class OutputWriter {
   std::string units_;  // of the fields, as fields.xdmf says them
   std::vector<Snapshot> snapshots_;
   std::vector<std::string> reaction_columns_;
+  std::vector<CsvColumn> reaction_meta_;  // the same columns, with units
+  // their names as earlier Tsuchi wrote them into checkpoints: <condition>.<value>
+  std::vector<std::string> legacy_columns_;
   // Each row and each snapshot's XDMF entry is formatted once, when it is recorded; a flush
   // writes the text so far (a rewrite that formats nothing again).
   std::string series_text_, reactions_text_, xdmf_grids_;
@@ -93,9 +124,9 @@ class OutputWriter {
 void write_file_atomically(const std::string& path, const std::string& text);
 
 // Create the output directory, or find in it the files of an earlier run (series.csv,
-// reactions.csv, fields.xdmf, fields_*.h5, checkpoint_*.h5, and their *.tmp left by a stopped
-// run): an
-// InputError saying so unless `overwrite`, which removes them (and nothing else) first.
+// reactions.csv and their -metadata.json sidecars, fields.xdmf, bodies.xdmf, fields_*.h5,
+// checkpoint_*.h5, and their *.tmp left by a stopped run): an InputError saying so unless
+// `overwrite`, which removes them (and nothing else) first.
 void prepare_output_directory(const std::string& directory, bool overwrite);
 
 }  // namespace tsuchi

@@ -103,6 +103,7 @@ class RigidBody final : public Condition<Dim> {
   // position_x, ... of the centroid [m] and the rotation (2-D: angle [rad]; 3-D: the rotation
   // vector, axis times angle [rad]).
   std::vector<std::string> reaction_names() const override;
+  std::vector<std::string> reaction_units() const override;  // N, N m, m, rad; per metre in 2-D
   const double* reactions() const override { return values_.data(); }
   std::size_t force_count() const override { return Dim + kRotations; }
   void save_state(ConditionState& state) const override;

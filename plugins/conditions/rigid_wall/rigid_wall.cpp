@@ -147,6 +147,11 @@ class RigidWall final : public Constraint<Dim> {
     for (int d = 0; d < Dim; ++d) names.push_back(std::string("displacement_") + "xyz"[d]);
     return names;
   }
+  std::vector<std::string> reaction_units() const override {
+    std::vector<std::string> units(2 * Dim, force_unit<Dim>());  // then the displacement
+    units.insert(units.end(), Dim, "m");
+    return units;
+  }
   const double* reactions() const override { return record_.data(); }
   void renumber_particles(const std::vector<Index>& new_index) override {
     if (front_.empty()) return;

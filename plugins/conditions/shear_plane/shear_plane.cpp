@@ -142,6 +142,11 @@ class ShearPlane final : public Probe<Dim> {
             "tau_right",    "sigma_n_right",    "tau_plane",   "sigma_n_plane",
             "displacement", "top_displacement", "energy_ratio"};
   }
+  std::vector<std::string> reaction_units() const override {
+    std::vector<std::string> units(8, "Pa");  // the band stresses
+    for (const char* u : {"m", "m", "1"}) units.push_back(u);
+    return units;
+  }
   const double* reactions() const override { return values_.data(); }
   std::size_t force_count() const override { return 0; }  // values at the row's time
   // Restart: its last measurement (reactions.csv shows it while the probe does not act).

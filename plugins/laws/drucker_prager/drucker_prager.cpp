@@ -105,9 +105,9 @@ class DruckerPrager final : public ConstitutiveLaw {
   }
 
   std::vector<StateVariable> state_variables() const override {
-    return {{"equivalent_plastic_strain", 0.0, "sqrt(2/3 e_p:e_p), accumulated"},
-            {"volumetric_plastic_strain", 0.0, "tr(eps_p), accumulated (dilation positive)"},
-            {"yield_state", 0.0, "last update: 0 elastic, 1 cone, 2 apex, 3 tension cut-off"}};
+    return {{"equivalent_plastic_strain", 0.0, "sqrt(2/3 e_p:e_p), accumulated", "1"},
+            {"volumetric_plastic_strain", 0.0, "tr(eps_p), accumulated (dilation positive)", "1"},
+            {"yield_state", 0.0, "last update: 0 elastic, 1 cone, 2 apex, 3 tension cut-off", "1"}};
   }
   double initial_wave_modulus() const override { return bulk_ + 4.0 * shear_ / 3.0; }
   // Jaky (1944): K0 = 1 - sin(phi), with the peak friction angle.

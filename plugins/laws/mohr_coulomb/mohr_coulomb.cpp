@@ -54,11 +54,12 @@ class MohrCoulomb final : public ConstitutiveLaw {
   }
 
   std::vector<StateVariable> state_variables() const override {
-    return {{"equivalent_plastic_strain", 0.0, "sqrt(2/3 e_p:e_p), accumulated"},
-            {"volumetric_plastic_strain", 0.0, "tr(eps_p), accumulated (dilation positive)"},
+    return {{"equivalent_plastic_strain", 0.0, "sqrt(2/3 e_p:e_p), accumulated", "1"},
+            {"volumetric_plastic_strain", 0.0, "tr(eps_p), accumulated (dilation positive)", "1"},
             {"yield_state", 0.0,
              "last update: 0 elastic, 1 plane, 2 compression edge (s1 = s2), 3 extension edge "
-             "(s2 = s3), 4 apex, 5 tension cut-off, 6 corner of both"}};
+             "(s2 = s3), 4 apex, 5 tension cut-off, 6 corner of both",
+             "1"}};
   }
   double initial_wave_modulus() const override { return bulk_ + 4.0 * shear_ / 3.0; }
   // Jaky (1944): K0 = 1 - sin(phi).

@@ -112,7 +112,7 @@ class Umat final : public ConstitutiveLaw {
     std::vector<StateVariable> vars;
     for (int k = 0; k < state_count_; ++k)
       vars.push_back({"statev_" + std::to_string(k + 1), initial_state_[k],
-                      "STATEV(" + std::to_string(k + 1) + ") of the UMAT"});
+                      "STATEV(" + std::to_string(k + 1) + ") of the UMAT", ""});  // unit unknown
     return vars;
   }
   double initial_wave_modulus() const override { return initial_modulus_; }

@@ -20,7 +20,7 @@ class UndrainedClay final : public ConstitutiveLaw {
         strength_(p.real("undrained_shear_strength")) {}
 
   std::vector<StateVariable> state_variables() const override {
-    return {{"equivalent_plastic_strain", 0.0, "sqrt(2/3 e_p:e_p), accumulated"}};
+    return {{"equivalent_plastic_strain", 0.0, "sqrt(2/3 e_p:e_p), accumulated", "1"}};
   }
   double initial_wave_modulus() const override { return bulk_ + 4.0 * shear_ / 3.0; }
 
