@@ -101,3 +101,33 @@ install(FILES ${PROJECT_BINARY_DIR}/TsuchiConfig.cmake ${PROJECT_BINARY_DIR}/Tsu
   share/cmake/TsuchiPlugin.cmake DESTINATION ${TSUCHI_CMAKE_DIR})
 install(DIRECTORY share/plots DESTINATION ${CMAKE_INSTALL_DATADIR}/tsuchi
   FILES_MATCHING PATTERN "*.py")
+
+# The Python package `tsuchi` (share/python/tsuchi: reads result folders with numpy and h5py)
+# into a site directory of python3 under the prefix, so that `import tsuchi` works after
+# `cmake --install` (Debian, prefix /usr/local: lib/python3.11/dist-packages); for a prefix
+# python3 does not search, the standard lib/pythonX.Y/site-packages, to put on PYTHONPATH.
+# -DTSUCHI_PYTHON_INSTALL_DIR=DIR (relative to the prefix) chooses another. A copy goes to
+# share/tsuchi/python beside the plot scripts, which import it from there in any prefix.
+if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+  # the python3 the plot scripts, the app and the tests run (not one a PATH puts first)
+  set(Python3_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "python3 whose site directory gets tsuchi")
+endif()
+find_package(Python3 COMPONENTS Interpreter)
+if(NOT DEFINED TSUCHI_PYTHON_INSTALL_DIR)
+  set(TSUCHI_PYTHON_INSTALL_DIR ${CMAKE_INSTALL_DATADIR}/tsuchi/python)
+  if(Python3_Interpreter_FOUND)
+    execute_process(COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/share/cmake/python_site_dir.py
+                            ${CMAKE_INSTALL_PREFIX}
+                    OUTPUT_VARIABLE site OUTPUT_STRIP_TRAILING_WHITESPACE RESULT_VARIABLE failed)
+    if(NOT failed AND site)
+      set(TSUCHI_PYTHON_INSTALL_DIR ${site})
+    endif()
+  endif()
+endif()
+message(STATUS "Python package tsuchi installs into <prefix>/${TSUCHI_PYTHON_INSTALL_DIR}")
+set(python_dirs ${TSUCHI_PYTHON_INSTALL_DIR} ${CMAKE_INSTALL_DATADIR}/tsuchi/python)
+list(REMOVE_DUPLICATES python_dirs)
+foreach(dir IN LISTS python_dirs)
+  install(DIRECTORY share/python/tsuchi DESTINATION ${dir}
+    FILES_MATCHING PATTERN "*.py" PATTERN "__pycache__" EXCLUDE)
+endforeach()

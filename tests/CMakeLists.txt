@@ -105,6 +105,13 @@ add_test(NAME Readers.MeshioAndParaViewOpenTheFields
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_readers.sh ${PROJECT_BINARY_DIR}
                  ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/readers)
 
+# The Python package share/python/tsuchi on 2-D and 3-D runs and on element tests, against the
+# files it reads (csv, h5py): values, units, genfromtxt names, errors, `cmake --install`.
+add_test(NAME Python.ResultsPackageReadsEveryOutput
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/python/check_results.py
+                 ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/python_results)
+set_tests_properties(Python.ResultsPackageReadsEveryOutput PROPERTIES LABELS fast)
+
 add_test(NAME Bench.SmallestCaseRuns
          COMMAND $<TARGET_FILE:tsuchi_app> bench --particles 20000 --steps 5 --repeat 2 --threads 1,2)
 set_tests_properties(Bench.SmallestCaseRuns PROPERTIES PASS_REGULAR_EXPRESSION "M particle-steps/s"

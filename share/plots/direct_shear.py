@@ -23,7 +23,6 @@ area-corrected tau.
 Band stresses (left, centre, right of the plane) come from the `shear_plane` probe.
 """
 import argparse
-import glob
 import json
 import os
 import subprocess
@@ -33,7 +32,7 @@ import time
 import matplotlib
 import numpy as np
 import yaml
-from tsuchi_plots import finish, particle_snapshot, read_csv
+from tsuchi_plots import finish, particle_snapshot, tsuchi
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
@@ -69,8 +68,8 @@ def geometry(scenario):
 
 
 def shearing_rows(run):
-    r = {k: np.array(v) for k, v in read_csv(os.path.join(run, "reactions.csv")).items()}
-    s = {k: np.array(v) for k, v in read_csv(os.path.join(run, "series.csv")).items()}
+    result = tsuchi.open(run)
+    r, s = dict(result.reactions), result.series
     start = s["time"][np.argmax(s["stage"] >= 1)] if np.any(s["stage"] >= 1) else 0.0
     upper = sum(r[k] for k in r if k.startswith("upper_") and k.endswith("_force_x"))
     if "plate_force_x" in r:  # a rigid loading plate held with the upper half (--load
@@ -88,12 +87,9 @@ def band_thickness(run, scenario):
     with open(scenario) as f:
         s = yaml.safe_load(f)
     probe = next(c for c in s["conditions"] if c["name"] == "probe")
-    files = sorted(glob.glob(os.path.join(run, "fields_*.h5")))
-    import h5py
-
-    with h5py.File(files[-1], "r") as h5:
-        x = h5["position"][:]
-        e = np.nan_to_num(h5["state_equivalent_plastic_strain"][:])
+    result = tsuchi.open(run)
+    x = result.field("position", index=-1)
+    e = np.nan_to_num(result.field("state_equivalent_plastic_strain", index=-1))
     L = probe["x_max"] - probe["x_min"]
     mid = (x[:, 0] > probe["x_min"] + L / 3) & (x[:, 0] < probe["x_max"] - L / 3)
     if not np.any(mid) or e[mid].max() <= 0:
@@ -168,11 +164,12 @@ def plot_model(run, scenario, name):
     finish(fig, ax, os.path.join(run, "dilatancy.png"), "horizontal displacement δ [mm]",
            "vertical displacement of the top [mm]", f"{name}: dilatancy (up is positive)", legend=False)
     # shear band: particles coloured by equivalent plastic strain
-    files = sorted(glob.glob(os.path.join(run, "fields_*.h5")))
-    picks = [files[len(files) // 3], files[2 * len(files) // 3], files[-1]] if len(files) >= 3 else files
+    result = tsuchi.open(run)
+    n = len(result.times)
+    picks = [n // 3, 2 * n // 3, n - 1] if n >= 3 else list(range(n))
     fig, axes = plt.subplots(1, len(picks), figsize=(4.5 * len(picks), 3.2), squeeze=False)
-    for ax, f in zip(axes[0], picks):
-        particle_snapshot(fig, ax, f, "state_equivalent_plastic_strain", "equivalent plastic strain",
+    for ax, k in zip(axes[0], picks):
+        particle_snapshot(fig, ax, result, k, "state_equivalent_plastic_strain", "equivalent plastic strain",
                           "viridis", vmin=0.0, vmax=1.0)
     fig.tight_layout()
     fig.savefig(os.path.join(run, "shear_band.png"), dpi=110)
@@ -186,7 +183,7 @@ def env_threads(jobs):
     return os.environ.get("OMP_NUM_THREADS", str(max(1, (os.cpu_count() or 1) // jobs)))
 
 
-def run_all(tsuchi, runs, jobs):
+def run_all(app, runs, jobs):
     """Runs [(name, scenario, out_dir)] `jobs` at a time; returns {name: wall seconds}. Each run
     gets its share of the cores (OMP_NUM_THREADS, unless set): more threads than cores make
     OpenMP's barriers spin against each other."""
@@ -197,7 +194,7 @@ def run_all(tsuchi, runs, jobs):
         while pending and len(running) < jobs:
             name, scenario, out = pending.pop(0)
             log = open(out.rstrip("/") + ".log", "w")
-            p = subprocess.Popen([tsuchi, "run", scenario, "--out", out, "--quiet", "--overwrite"], stdout=log,
+            p = subprocess.Popen([app, "run", scenario, "--out", out, "--quiet", "--overwrite"], stdout=log,
                                  stderr=subprocess.STDOUT, env=env)
             running.append((name, out, p, time.time()))
         time.sleep(0.2)
@@ -213,12 +210,12 @@ def run_all(tsuchi, runs, jobs):
 
 
 def study(args):
-    tsuchi = os.path.abspath(args.tsuchi)
+    app = os.path.abspath(args.tsuchi)
     out = os.path.abspath(args.out)
     os.makedirs(out, exist_ok=True)
     scen = os.path.abspath(args.scenarios)
     start = time.time()
-    run_all(tsuchi, [(f"model {m}", os.path.join(scen, f"model_{m}.yaml"), os.path.join(out, f"model_{m}"))
+    run_all(app, [(f"model {m}", os.path.join(scen, f"model_{m}.yaml"), os.path.join(out, f"model_{m}"))
                      for m in SIZES], args.jobs)
     wall = time.time() - start
     rows = []
@@ -330,7 +327,7 @@ def normal_stress_plot(out, runs):
 
 
 def variants(args):
-    tsuchi = os.path.abspath(args.tsuchi)
+    app = os.path.abspath(args.tsuchi)
     out = os.path.abspath(args.out)
     runs = []
     for k, (label, options) in enumerate(VARIANTS + GRID + FIELDS + REFINED):
@@ -340,7 +337,7 @@ def variants(args):
         model = options.split()[1]
         runs.append((label, os.path.join(folder, f"model_{model}.yaml"), os.path.join(folder, "out")))
     first = len(VARIANTS) + len(GRID) + len(FIELDS)  # the graded grids' runs are the longest:
-    walls = run_all(tsuchi, runs[first:] + runs[:first], args.jobs)  # start them first
+    walls = run_all(app, runs[first:] + runs[:first], args.jobs)  # start them first
     done = [(label, run, scenario) for label, scenario, run in runs]
     lines = compare(os.path.join(out, "variants_30x20.png"), done[:len(VARIANTS)], walls)
     lines += ["", "30 cm models on finer grids (30x20 above):", ""]

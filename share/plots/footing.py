@@ -20,7 +20,7 @@ import subprocess
 import matplotlib
 import numpy as np
 import yaml
-from tsuchi_plots import finish, read_csv
+from tsuchi_plots import finish, tsuchi
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
@@ -31,7 +31,7 @@ SHAPES = {"linear": "linear", "uGIMP": {"type": "gimp", "variant": "uGIMP"},
 PRANDTL = 2.0 + math.pi
 
 
-def run(tsuchi, out, cells, shape, volumetric):
+def run(app, out, cells, shape, volumetric):
     with open(os.path.join(ROOT, "share", "scenarios", "verification", "strip_footing.yaml")) as f:
         s = yaml.safe_load(f)
     half_width = s["conditions"][3]["edge"][0]
@@ -50,10 +50,10 @@ def run(tsuchi, out, cells, shape, volumetric):
     with open(scenario, "w") as f:
         yaml.safe_dump(s, f)
     folder = os.path.join(out, name)
-    done = subprocess.run([tsuchi, "run", scenario, "--out", folder, "--quiet", "--overwrite"],
+    done = subprocess.run([app, "run", scenario, "--out", folder, "--quiet", "--overwrite"],
                           capture_output=True, text=True)
-    r = {k: np.array(v) for k, v in read_csv(os.path.join(folder, "reactions.csv")).items()}
-    series = read_csv(os.path.join(folder, "series.csv"))
+    result = tsuchi.open(folder)
+    r, series = result.reactions, result.series
     B = 2 * half_width
     settlement = -r["footing_displacement_y"] / B
     q = -r["footing_force_y"] / half_width / cohesion
@@ -82,14 +82,14 @@ def main():
         ax.plot(r["s"], r["q"], lw=0.6, label=r["label"])
     ax.axhline(PRANDTL, color="k", ls="--", lw=0.8, label="Prandtl, 2 + π")
     ax.set_ylim(0, 1.5 * PRANDTL)
-    finish(fig, ax, os.path.join(a.out, "footing_png"), "settlement s / B", "q / c_u")
+    finish(fig, ax, os.path.join(a.out, "footing.png"), "settlement s / B", "q / c_u")
     lines = ["| run | q / c_u in windows of 0.02 B from s/B = 0.02 | largest jump / q_u | "
              "max kinetic energy / (M v² / 2) |", "| --- | --- | --- | --- |"]
     for r in runs:
         windows = ", ".join(f"{w:.3f}" for w in r["windows"])
         lines.append(f"| {r['label']} | {windows} | {100 * r['jump']:.1f} % | "
                      f"{r['kinetic'] / r['bound']:.2f} {r['failed']} |")
-    with open(os.path.join(a.out, "footing_md"), "w") as f:
+    with open(os.path.join(a.out, "footing.md"), "w") as f:
         f.write("\n".join(lines) + "\n")
     print("\n".join(lines))
     print(f"footing: figure and table in {a.out}")

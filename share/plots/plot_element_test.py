@@ -1,30 +1,29 @@
 #!/usr/bin/env python3
-"""Plots of `tsuchi element-test` results: for every <test>.csv in a directory, the
+"""Plots of `tsuchi element-test` results: for every test of a result directory, the
 stress-strain curve (q and t against axial strain), the stress path in p-q and in s-t.
 Compression-positive p, q, s, t as in the CSV. Usage: plot_element_test.py RESULT_DIRECTORY"""
-import glob
 import os
 import sys
 
 import matplotlib
-from tsuchi_plots import read_csv
+from tsuchi_plots import tsuchi
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
 
-
 def main(directory):
-    files = sorted(glob.glob(os.path.join(directory, "*.csv")))
-    if not files:
-        sys.exit(f"plot_element_test: no CSV files in {directory}")
+    try:
+        tests = tsuchi.open(directory)
+    except (FileNotFoundError, ValueError) as e:
+        sys.exit(f"plot_element_test: {e}")
+    if not isinstance(tests, tsuchi.ElementTests):
+        sys.exit(f"plot_element_test: {directory} holds a run, not element tests")
     fig, (a1, a2, a3) = plt.subplots(1, 3, figsize=(15, 4.2))
-    for f in files:
-        d = read_csv(f)
-        name = os.path.splitext(os.path.basename(f))[0]
-        a1.plot(d["axial_strain"], [q / 1e3 for q in d["q"]], label=name)
-        a2.plot([p / 1e3 for p in d["p"]], [q / 1e3 for q in d["q"]], label=name)
-        a3.plot([s / 1e3 for s in d["s"]], [t / 1e3 for t in d["t"]], label=name)
+    for name, d in tests.items():
+        a1.plot(d["axial_strain"], d["q"] / 1e3, label=name)
+        a2.plot(d["p"] / 1e3, d["q"] / 1e3, label=name)
+        a3.plot(d["s"] / 1e3, d["t"] / 1e3, label=name)
     a1.set_xlabel("axial strain (compression positive)")
     a1.set_ylabel("q = √(3 J2) [kPa]")
     a2.set_xlabel("p = −tr σ / 3 [kPa]")

@@ -10,7 +10,7 @@ import os
 import sys
 
 import matplotlib
-from tsuchi_plots import read_csv
+from tsuchi_plots import tsuchi
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
@@ -23,9 +23,10 @@ def main(results, figures):
     os.makedirs(figures, exist_ok=True)
     fig1, ax1 = plt.subplots(figsize=(6, 4.2))
     fails = []
+    tests = tsuchi.open(results)
     for kpa in (10, 20, 30):
-        d = read_csv(os.path.join(results, f"triaxial_{kpa}kPa.csv"))
-        ax1.semilogx(d["axial_strain"][1:], [t / 1e3 for t in d["t"][1:]], label=f"σ3 = {kpa} kPa")
+        d = tests[f"triaxial_{kpa}kPa"]
+        ax1.semilogx(d["axial_strain"][1:], d["t"][1:] / 1e3, label=f"σ3 = {kpa} kPa")
         fails.append((kpa, d["s"][-1] / 1e3, d["t"][-1] / 1e3))
     ax1.set_xlim(1e-3, 1e-1)
     ax1.set_ylim(0, 40)

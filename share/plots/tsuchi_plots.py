@@ -1,12 +1,15 @@
-"""Helpers shared by the plotting scripts."""
-import csv
+"""Helpers shared by the plotting scripts, and the `tsuchi` package they read results with:
+`from tsuchi_plots import tsuchi` imports it from the source tree's share/python when the
+script runs from the source tree, and as installed (`cmake --install`) otherwise."""
+import os
+import sys
 
+_SOURCE_TREE = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "python")
+if os.path.isfile(os.path.join(_SOURCE_TREE, "tsuchi", "__init__.py")):
+    sys.path.insert(0, os.path.normpath(_SOURCE_TREE))
+import tsuchi  # noqa: E402
 
-def read_csv(path):
-    """A CSV file with a header row, as a dict of column name -> list of floats."""
-    with open(path, newline="") as f:
-        rows = list(csv.DictReader(f))
-    return {k: [float(r[k]) for r in rows] for k in rows[0]}
+__all__ = ["tsuchi", "finish", "particle_snapshot"]
 
 
 def finish(fig, ax, path, xlabel, ylabel, title=None, legend=True):
@@ -25,15 +28,14 @@ def finish(fig, ax, path, xlabel, ylabel, title=None, legend=True):
     plt.close(fig)
 
 
-def particle_snapshot(fig, ax, h5path, field, label, cmap, vmin=None, vmax=None):
-    """Particles of one HDF5 field file, coloured by `field`; returns the time."""
-    import h5py
+def particle_snapshot(fig, ax, run, index, field, label, cmap, vmin=None, vmax=None):
+    """The particles of field output `index` of `run` (a tsuchi.Run), coloured by `field`;
+    returns the output's time."""
     import numpy as np
 
-    with h5py.File(h5path, "r") as h5:
-        x = h5["position"][:]
-        c = np.nan_to_num(h5[field][:])
-        t = h5.attrs["time"]
+    x = run.field("position", index=index)
+    c = np.nan_to_num(run.field(field, index=index))
+    t = run.times[index]
     sc = ax.scatter(x[:, 0], x[:, 1], c=c, s=3, cmap=cmap, vmin=vmin, vmax=vmax)
     ax.set_aspect("equal")
     ax.set_title(f"t = {t:.3g} s", fontsize=9)

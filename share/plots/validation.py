@@ -3,17 +3,15 @@
 docs/validation.md: the vibrating bar, the elastic column and the colliding disks.
 Usage: validation.py [TSUCHI_BINARY] [FIGURE_DIRECTORY]
 (defaults: build/bin/tsuchi and docs/figures; work files go to build/validation)."""
-import glob
 import math
 import os
 import subprocess
 import sys
 
-import h5py
 import matplotlib
 import numpy as np
 import yaml
-from tsuchi_plots import finish, read_csv
+from tsuchi_plots import finish, tsuchi
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
@@ -22,7 +20,7 @@ ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__)
 SCENARIOS = os.path.join(ROOT, "share", "scenarios", "verification")
 
 
-def run_variant(tsuchi, work, name, base, edit):
+def run_variant(app, work, name, base, edit):
     with open(os.path.join(SCENARIOS, base)) as f:
         s = yaml.safe_load(f)
     edit(s)
@@ -31,21 +29,20 @@ def run_variant(tsuchi, work, name, base, edit):
     with open(path, "w") as f:
         yaml.safe_dump(s, f, sort_keys=False)
     out = os.path.join(work, name)
-    r = subprocess.run([tsuchi, "run", path, "--out", out, "--quiet", "--overwrite"], capture_output=True, text=True)
+    r = subprocess.run([app, "run", path, "--out", out, "--quiet", "--overwrite"], capture_output=True, text=True)
     return out, r.returncode, r.stderr.strip()
 
 
 def series(out):
-    return {k: np.array(v) for k, v in read_csv(os.path.join(out, "series.csv")).items()}
+    return tsuchi.open(out).series
 
 
 def last_fields(out):
-    name = sorted(glob.glob(os.path.join(out, "fields_*.h5")))[-1]
-    with h5py.File(name, "r") as h5:
-        return {k: h5[k][:] for k in h5.keys()}
+    run = tsuchi.open(out)
+    return {name: run.field(name, index=-1) for name in run.fields(index=-1)}
 
 
-def bar(tsuchi, work, figures):
+def bar(app, work, figures):
     L, E, rho, v0 = 25.0, 100.0, 1.0, 0.1
     w = math.pi / (2 * L) * math.sqrt(E / rho)
     fig, (a1, a2) = plt.subplots(1, 2, figsize=(11, 4))
@@ -60,7 +57,7 @@ def bar(tsuchi, work, figures):
             s["grid"]["extent"] = [L + 5 * h, h]
             s["bodies"][0]["box"]["max"] = [L, h]
 
-        out, rc, err = run_variant(tsuchi, work, f"bar_{cells}", "vibrating_bar.yaml", edit)
+        out, rc, err = run_variant(app, work, f"bar_{cells}", "vibrating_bar.yaml", edit)
         s = series(out)
         v = s["momentum_x"] / s["mass"]
         e = np.abs(v - 2 * v0 / math.pi * np.cos(w * s["time"])) / v0
@@ -85,7 +82,7 @@ SHAPES = ("linear", "uGIMP", "cpGIMP", "bspline")
 H, RHO, G = 1.0, 1000.0, 9.81
 
 
-def run_column(tsuchi, work, shape, cells, ratio):
+def run_column(app, work, shape, cells, ratio):
     """The elastic column (two cells wide) at one resolution and load; returns the reference
     heights, sigma_yy, vertical displacement and the L2 error of sigma_yy / rho0 g H0."""
     h = H / cells
@@ -102,7 +99,7 @@ def run_column(tsuchi, work, shape, cells, ratio):
         s["output"]["field_interval"] = 0
         s["shape_function"] = {"type": "gimp", "variant": shape} if "GIMP" in shape else shape
 
-    out, rc, err = run_variant(tsuchi, work, f"column_{shape}_{ratio}_{cells}", "elastic_column.yaml", edit)
+    out, rc, err = run_variant(app, work, f"column_{shape}_{ratio}_{cells}", "elastic_column.yaml", edit)
     if rc != 0:
         raise RuntimeError(f"column {shape} {cells} {ratio}: {err}")
     f = last_fields(out)
@@ -117,11 +114,11 @@ def fitted_order(hs, es):
     return np.polyfit(np.log(hs), np.log(es), 1)[0]
 
 
-def column(tsuchi, work, figures):
+def column(app, work, figures):
     results = {}
     for ratio in (0.001, 0.01, 0.2):
         for cells in ((16, 32, 64) if ratio == 0.001 else (32,)):
-            results[(ratio, cells)] = run_column(tsuchi, work, "linear", cells, ratio)
+            results[(ratio, cells)] = run_column(app, work, "linear", cells, ratio)
     fig, axes = plt.subplots(1, 3, figsize=(14, 4.2))
     yy = np.linspace(0, H, 50)
     for ax, ratio in zip(axes[:2], (0.001, 0.2)):
@@ -149,14 +146,14 @@ def column(tsuchi, work, figures):
     return lines, order
 
 
-def shape_study(tsuchi, work, figures):
+def shape_study(app, work, figures):
     """Convergence of sigma_yy with each shape function at two loads (the GIMP issue)."""
     cells_list = (8, 16, 32, 64, 128)
     hs = np.array([1.0 / c for c in cells_list])
     errors = {}
     for ratio in (0.01, 0.2):
         for shape in SHAPES:
-            errors[(shape, ratio)] = np.array([run_column(tsuchi, work, shape, c, ratio)[3] for c in cells_list])
+            errors[(shape, ratio)] = np.array([run_column(app, work, shape, c, ratio)[3] for c in cells_list])
     fig, axes = plt.subplots(1, 2, figsize=(11, 4.2))
     table = ["| shape | ρ0gH0/E | " + " | ".join(f"{c} cells" for c in cells_list) +
              " | order 16–64 | order 8–128 |", "|" + " --- |" * (len(cells_list) + 4)]
@@ -180,7 +177,7 @@ def shape_study(tsuchi, work, figures):
     fig, axes = plt.subplots(1, 4, figsize=(15, 4.2), sharey=True)
     yy = np.linspace(0, H, 50)
     for ax, shape in zip(axes, SHAPES):
-        Y, syy, _, l2 = run_column(tsuchi, work, shape, 32, 0.2)
+        Y, syy, _, l2 = run_column(app, work, shape, 32, 0.2)
         ax.plot(-(H - yy) / H, yy, "k", label="exact")
         ax.plot(syy / (RHO * G * H), Y, ".", ms=4, label=f"{shape}, L2 {l2:.3g}")
         ax.set_title(f"{shape}, 32 cells, ρ0gH0/E = 0.2")
@@ -196,18 +193,18 @@ def shape_study(tsuchi, work, figures):
     disp = ["| shape | cells | max \\|u − u_exact\\| / u_top |"]
     for shape in SHAPES:
         for cells in (16, 64):
-            Y, _, u, _ = run_column(tsuchi, work, shape, cells, 1e-4)
+            Y, _, u, _ = run_column(app, work, shape, cells, 1e-4)
             exact = -(1e-4 / H) * (H * Y - 0.5 * Y * Y)
             disp.append(f"| {shape} | {cells} | {np.max(np.abs(u - exact)) / (0.5e-4 * H):.3g} |")
     return table, disp
-def disks(tsuchi, work, figures):
+def disks(app, work, figures):
     fig, ax = plt.subplots(figsize=(7, 4))
     lines = []
     for scheme, style in (("musl", "k-"), ("usf", "b--"), ("usl", "r:")):
         def edit(s, scheme=scheme):
             s["scheme"] = scheme
 
-        out, rc, err = run_variant(tsuchi, work, f"disks_{scheme}", "colliding_disks.yaml", edit)
+        out, rc, err = run_variant(app, work, f"disks_{scheme}", "colliding_disks.yaml", edit)
         s = series(out)
         e0 = s["total_energy"][0]
         ax.plot(s["time"], s["total_energy"] / e0, style, label=f"{scheme.upper()} total")
@@ -222,7 +219,7 @@ def disks(tsuchi, work, figures):
     return lines
 
 
-def walls(tsuchi, work, figures):
+def walls(app, work, figures):
     """Rigid walls: the sliding block (Coulomb and frictionless) and the driven wall."""
     fig, (a, b) = plt.subplots(1, 2, figsize=(10, 4))
     mu, g, v0 = 0.3, 9.81, 1.0
@@ -234,7 +231,7 @@ def walls(tsuchi, work, figures):
                 del s["conditions"][0]["friction_coefficient"]
                 s["time"]["duration"] = 0.3
 
-        out, rc, err = run_variant(tsuchi, work, f"sliding_{contact}", "sliding_block.yaml", edit)
+        out, rc, err = run_variant(app, work, f"sliding_{contact}", "sliding_block.yaml", edit)
         s = series(out)
         a.plot(s["time"], s["momentum_x"] / s["mass"], style, label=f"Tsuchi, {contact}")
     t = np.linspace(0, 0.5, 200)
@@ -244,8 +241,8 @@ def walls(tsuchi, work, figures):
     a.set_title("block on a floor, mu = 0.3")
     a.legend(fontsize=8)
     a.grid(alpha=0.3)
-    out, rc, err = run_variant(tsuchi, work, "wall_compression", "wall_compression.yaml", lambda s: None)
-    r = {k: np.array(v) for k, v in read_csv(os.path.join(out, "reactions.csv")).items()}
+    out, rc, err = run_variant(app, work, "wall_compression", "wall_compression.yaml", lambda s: None)
+    r = tsuchi.open(out).reactions
     delta = -r["driven_wall_displacement_x"]
     E, nu, L, H = 1.0e6, 0.3, 0.2, 0.1
     b.plot(delta * 1e3, r["driven_wall_normal"], "k-", lw=0.8, label="driven wall")
@@ -258,7 +255,7 @@ def walls(tsuchi, work, figures):
     return lines
 
 
-def contact(tsuchi, work, figures):
+def contact(app, work, figures):
     """Contact between MPM bodies: the block on the incline, mu = 0.3 (slides) and 0.7 (sticks)."""
     fig, (a, b) = plt.subplots(1, 2, figsize=(10, 4))
     g, theta = 9.81, math.radians(30)
@@ -270,16 +267,15 @@ def contact(tsuchi, work, figures):
             s["time"]["duration"] = 0.5
             s["output"] = {"field_interval": 0.01, "series_interval": 0.002}
 
-        out, rc, err = run_variant(tsuchi, work, f"incline_mu{mu}", "block_on_incline.yaml", edit)
-        t, v = [], []
-        for name in sorted(glob.glob(os.path.join(out, "fields_*.h5"))):
-            with h5py.File(name, "r") as h5:
-                block = h5["reference_position"][:, 1] > 0.1
-                m = h5["mass"][:][block]
-                t.append(h5.attrs["time"])
-                v.append(np.sum(m * h5["velocity"][:, 0][block]) / np.sum(m))
+        out, rc, err = run_variant(app, work, f"incline_mu{mu}", "block_on_incline.yaml", edit)
+        run = tsuchi.open(out)
+        t, v = run.times, []
+        for k in range(len(t)):
+            block = run.field("reference_position", index=k)[:, 1] > 0.1
+            m = run.field("mass", index=k)[block]
+            v.append(np.sum(m * run.field("velocity", index=k)[:, 0][block]) / np.sum(m))
         a.plot(t, v, style + "o", ms=3, label=f"Tsuchi, mu = {mu}")
-        r = {k: np.array(x) for k, x in read_csv(os.path.join(out, "reactions.csv")).items()}
+        r = run.reactions
         keep = r["time"] > 0.05
         ratio = -r["contact_block_incline_force_x"][keep] / r["contact_block_incline_force_y"][keep]
         b.plot(r["time"][keep], ratio, style, lw=0.8, label=f"mu = {mu}")
@@ -299,26 +295,26 @@ def contact(tsuchi, work, figures):
 
 
 def main():
-    tsuchi = os.path.abspath(sys.argv[1] if len(sys.argv) > 1 else os.path.join(ROOT, "build", "bin", "tsuchi"))
+    app = os.path.abspath(sys.argv[1] if len(sys.argv) > 1 else os.path.join(ROOT, "build", "bin", "tsuchi"))
     figures = os.path.abspath(sys.argv[2] if len(sys.argv) > 2 else os.path.join(ROOT, "docs", "figures"))
     work = os.path.join(ROOT, "build", "validation")
     os.makedirs(figures, exist_ok=True)
     print("vibrating bar: | cells | h | max error / v0 |")
-    print("\n".join(bar(tsuchi, work, figures)))
-    lines, order = column(tsuchi, work, figures)
+    print("\n".join(bar(app, work, figures)))
+    lines, order = column(app, work, figures)
     print(f"elastic column: | rho0gH0/E | cells | L2 error / rho0gH0 |  (order {order:.3f})")
     print("\n".join(lines))
-    table, disp = shape_study(tsuchi, work, figures)
+    table, disp = shape_study(app, work, figures)
     print("shape study: L2 error of sigma_yy / rho0 g H0")
     print("\n".join(table))
     print("displacements at rho0 g H0 / E = 1e-4:")
     print("\n".join(disp))
     print("colliding disks: | scheme | total energy change | run |")
-    print("\n".join(disks(tsuchi, work, figures)))
+    print("\n".join(disks(app, work, figures)))
     print("rigid walls:")
-    print("\n".join(walls(tsuchi, work, figures)))
+    print("\n".join(walls(app, work, figures)))
     print("contact between bodies:")
-    print("\n".join(contact(tsuchi, work, figures)))
+    print("\n".join(contact(app, work, figures)))
     print(f"figures in {figures}")
 
 
