@@ -14,6 +14,7 @@ add_library(tsuchi SHARED
   src/registry.cpp
   src/rigid_body.cpp
   src/scenario.cpp
+  src/scenario_schema.cpp
   src/shared_library.cpp
   src/schema.cpp
   src/shape_functions.cpp

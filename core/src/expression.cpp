@@ -223,6 +223,7 @@ class Parser {
 Expression Expression::parse(const std::string& text, Variables variables) {
   Expression e;
   e.root_ = Parser(text, variables).parse();
+  e.text_ = text;
   return e;
 }
 

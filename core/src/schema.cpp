@@ -33,6 +33,22 @@ const char* to_string(ParamType type) {
       return "time function";
     case ParamType::time_function_list:
       return "list of time functions";
+    case ParamType::string_list:
+      return "list of strings";
+    case ParamType::expression_list:
+      return "list of numbers or expressions";
+    case ParamType::rotation:
+      return "rotation";
+    case ParamType::points:
+      return "list of points";
+    case ParamType::block:
+      return "mapping";
+    case ParamType::block_list:
+      return "list of mappings";
+    case ParamType::plugin:
+      return "plugin";
+    case ParamType::plugin_list:
+      return "list of plugins";
   }
   return "?";
 }
@@ -111,6 +127,24 @@ Schema::Entry& Schema::Entry::loads_code() {
   return *this;
 }
 
+Schema::Entry& Schema::Entry::is_name() {
+  spec().names_something = true;
+  return *this;
+}
+
+Schema::Entry& Schema::Entry::only_in(int dimension) {
+  spec().dimension = dimension;
+  return *this;
+}
+
+void Schema::exactly_one_of(std::vector<std::string> names, const std::string& doc) {
+  groups_.push_back({std::move(names), true, doc});
+}
+
+void Schema::at_most_one_of(std::vector<std::string> names, const std::string& doc) {
+  groups_.push_back({std::move(names), false, doc});
+}
+
 Schema::Entry Schema::add(ParameterSpec spec) {
   for (const auto& s : specs_)
     if (s.name == spec.name) throw InputError("parameter '" + spec.name + "' is declared twice");
@@ -128,6 +162,53 @@ ParameterSpec spec_of(const std::string& name, ParamType type, const std::string
   return spec;
 }
 }  // namespace
+
+Schema::Entry Schema::string_list(const std::string& name, const std::string& doc) {
+  return add(spec_of(name, ParamType::string_list, "", doc));
+}
+Schema::Entry Schema::expression_list(const std::string& name, const std::string& unit,
+                                      const std::string& doc) {
+  return add(spec_of(name, ParamType::expression_list, unit, doc));
+}
+Schema::Entry Schema::rotation(const std::string& name, const std::string& unit,
+                               const std::string& doc) {
+  return add(spec_of(name, ParamType::rotation, unit, doc));
+}
+Schema::Entry Schema::points(const std::string& name, const std::string& unit,
+                             const std::string& doc) {
+  return add(spec_of(name, ParamType::points, unit, doc));
+}
+namespace {
+ParameterSpec nested_spec(const std::string& name, ParamType type, Schema keys,
+                          const std::string& doc) {
+  ParameterSpec spec;
+  spec.name = name;
+  spec.type = type;
+  spec.doc = doc;
+  spec.nested = std::make_shared<const Schema>(std::move(keys));
+  return spec;
+}
+}  // namespace
+Schema::Entry Schema::block(const std::string& name, Schema keys, const std::string& doc) {
+  return add(nested_spec(name, ParamType::block, std::move(keys), doc));
+}
+Schema::Entry Schema::block_list(const std::string& name, Schema keys, const std::string& doc) {
+  return add(nested_spec(name, ParamType::block_list, std::move(keys), doc));
+}
+Schema::Entry Schema::plugin(const std::string& name, const std::string& kind,
+                             const std::string& key, Schema common, const std::string& doc) {
+  ParameterSpec spec = nested_spec(name, ParamType::plugin, std::move(common), doc);
+  spec.plugin_kind = kind;
+  spec.plugin_key = key;
+  return add(std::move(spec));
+}
+Schema::Entry Schema::plugin_list(const std::string& name, const std::string& kind,
+                                  const std::string& key, Schema common, const std::string& doc) {
+  ParameterSpec spec = nested_spec(name, ParamType::plugin_list, std::move(common), doc);
+  spec.plugin_kind = kind;
+  spec.plugin_key = key;
+  return add(std::move(spec));
+}
 
 Schema::Entry Schema::time_function(const std::string& name, const std::string& unit,
                                     const std::string& doc) {
@@ -211,6 +292,16 @@ const std::vector<TimeFunction>& ParameterSet::time_function_list(const std::str
   if (auto* l = std::get_if<std::vector<TimeFunction>>(&v)) return *l;
   fail(name, "is not a list of time functions");
 }
+const std::vector<std::string>& ParameterSet::string_list(const std::string& name) const {
+  const ParamValue& v = get(name);
+  if (auto* l = std::get_if<std::vector<std::string>>(&v)) return *l;
+  fail(name, "is not a list of strings");
+}
+const std::vector<Expression>& ParameterSet::expression_list(const std::string& name) const {
+  const ParamValue& v = get(name);
+  if (auto* l = std::get_if<std::vector<Expression>>(&v)) return *l;
+  fail(name, "is not a list of expressions");
+}
 const SourceLocation& ParameterSet::where(const std::string& name) const {
   auto it = where_.find(name);
   return it == where_.end() ? block_location : it->second;
@@ -278,6 +369,19 @@ std::string format_value(const ParamValue& value) {
     std::string operator()(const std::string& v) const { return "\"" + json_escape(v) + "\""; }
     std::string operator()(const std::vector<double>& v) const { return reals_text(v); }
     std::string operator()(const TimeFunction& f) const { return format_time_function(f); }
+    std::string operator()(const std::vector<std::string>& v) const {
+      std::string s = "[";
+      for (std::size_t i = 0; i < v.size(); ++i)
+        s += (i ? ", \"" : "\"") + json_escape(v[i]) + "\"";
+      return s + "]";
+    }
+    std::string operator()(const std::vector<Expression>& v) const {
+      std::string s = "[";
+      for (std::size_t i = 0; i < v.size(); ++i)
+        s += (i ? ", " : "") + (v[i].text().empty() ? real_text(v[i](0.0, 0.0, 0.0))
+                                                    : "\"" + json_escape(v[i].text()) + "\"");
+      return s + "]";
+    }
     std::string operator()(const std::vector<TimeFunction>& v) const {
       std::string s = "[";
       for (std::size_t i = 0; i < v.size(); ++i) s += (i ? ", " : "") + format_time_function(v[i]);
@@ -361,14 +465,25 @@ std::string schema_to_markdown(const Schema& schema) {
                                  : p.optional    ? "optional"
                                                  : "required";
     std::string type = to_string(p.type);
-    const bool list = p.type == ParamType::real_list || p.type == ParamType::time_function_list;
+    if (p.names_something) type = "name";
+    if (p.type == ParamType::plugin || p.type == ParamType::plugin_list)
+      type += " (`" + p.plugin_key + "`)";
+    const bool list = p.type == ParamType::real_list || p.type == ParamType::time_function_list ||
+                      p.type == ParamType::string_list || p.type == ParamType::expression_list;
     if (list && p.list_length == -1) type += " of Dim";
     if (list && p.list_length > 0) type += " of " + std::to_string(p.list_length);
+    if (p.dimension) type += ", " + std::to_string(p.dimension) + "-D only";
     std::string range = p.range_str();
     for (std::size_t k = 0; (k = range.find('|', k)) != std::string::npos; k += 2)
       range.replace(k, 1, "\\|");
     s << "| `" << p.name << "` | " << type << " | " << (p.unit.empty() ? "" : p.unit) << " | "
       << fallback << " | " << range << " | " << p.doc << " |\n";
+  }
+  for (const Schema::KeyGroup& g : schema.groups()) {
+    s << "\n" << (g.required ? "Exactly" : "At most") << " one of ";
+    for (std::size_t k = 0; k < g.names.size(); ++k)
+      s << (k ? ", " : "") << "`" << g.names[k] << "`";
+    s << ": " << g.doc << ".\n";
   }
   return s.str();
 }

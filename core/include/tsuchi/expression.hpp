@@ -19,11 +19,13 @@ class Expression {
   double at_time(double t) const;                         // of the time
   bool uses_z() const;       // whether z appears in it (a 2-D model has no z)
   bool is_constant() const;  // whether none of x, y, z, t does
+  const std::string& text() const { return text_; }  // as parsed ("" for constant())
 
   struct Node;
 
  private:
   std::shared_ptr<const Node> root_;
+  std::string text_;
 };
 
 }  // namespace tsuchi

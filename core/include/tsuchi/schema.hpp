@@ -4,18 +4,30 @@
 // and hands the plugin a ParameterSet; `tsuchi plugins` and `tsuchi check` print the schemas.
 #include <limits>
 #include <map>
+#include <memory>
 #include <optional>
 #include <string>
 #include <variant>
 #include <vector>
 
 #include "tsuchi/error.hpp"
+#include "tsuchi/expression.hpp"
 #include "tsuchi/time_function.hpp"
 
 namespace tsuchi {
 
 // time_function: f(t) as a number, a table, a half-cosine ramp or an expression in t
 // (tsuchi/time_function.hpp); time_function_list: one per component, like a real_list.
+// The scenario's own blocks (tsuchi/scenario_schema.hpp) also use:
+//   string_list      a list of strings (one string alone: a list of one)
+//   expression_list  Dim numbers or expressions of x, y, z (tsuchi/expression.hpp)
+//   rotation         2-D: a real (about z); 3-D: a list of 3 reals
+//   points           a list of [x, y] points (held flat: x0, y0, x1, y1, ...)
+//   block            a mapping with keys of its own (`nested`), read by its owner
+//   block_list       a list of such mappings
+//   plugin           a plugin's block: its name alone, or a mapping with `plugin_key` naming it,
+//                    the keys of `nested` that every such block has, and the plugin's own
+//   plugin_list      a list of plugin blocks
 enum class ParamType {
   real,
   integer,
@@ -23,12 +35,23 @@ enum class ParamType {
   string,
   real_list,
   time_function,
-  time_function_list
+  time_function_list,
+  string_list,
+  expression_list,
+  rotation,
+  points,
+  block,
+  block_list,
+  plugin,
+  plugin_list
 };
 const char* to_string(ParamType type);
 
-using ParamValue = std::variant<double, long, bool, std::string, std::vector<double>, TimeFunction,
-                                std::vector<TimeFunction>>;
+using ParamValue =
+    std::variant<double, long, bool, std::string, std::vector<double>, TimeFunction,
+                 std::vector<TimeFunction>, std::vector<std::string>, std::vector<Expression>>;
+
+class Schema;
 
 struct ParameterSpec {
   std::string name;
@@ -46,6 +69,11 @@ struct ParameterSpec {
                             // -1 = dimension)
   bool loads_code = false;  // a library the plugin loads and runs (a UMAT's): refused where the
                             // scenario's own libraries are (--no-scenario-plugins)
+  bool names_something = false;  // a string that names something (is_name())
+  int dimension = 0;             // 2 or 3: the key exists in that dimension only (0: in both)
+  std::shared_ptr<const Schema> nested;  // block(_list): its keys; plugin(_list): the common keys
+  std::string plugin_kind;               // plugin(_list): "law", "shape function", "condition"
+  std::string plugin_key;                // plugin(_list): the key that names the plugin
 
   std::string range_str() const;  // "[0, inf)", "one of: a, b", ...
 };
@@ -65,6 +93,9 @@ class Schema {
     Entry& length(int n);  // for real_list; -1 = the problem's dimension
     Entry& optional();     // may be left out, with no default
     Entry& loads_code();   // names a library whose code the plugin runs (see ParameterSpec)
+    Entry& is_name();      // a name: 1 to 100 characters, no comma, double quote or control
+                           // character, no space at either end
+    Entry& only_in(int dimension);  // the key exists in 2-D or in 3-D only
 
    private:
     ParameterSpec& spec() { return specs_[index_]; }
@@ -82,12 +113,36 @@ class Schema {
   Entry time_function_list(const std::string& name, const std::string& unit,
                            const std::string& doc);
 
+  Entry string_list(const std::string& name, const std::string& doc);
+  Entry expression_list(const std::string& name, const std::string& unit, const std::string& doc);
+  Entry rotation(const std::string& name, const std::string& unit, const std::string& doc);
+  Entry points(const std::string& name, const std::string& unit, const std::string& doc);
+  Entry block(const std::string& name, Schema keys, const std::string& doc);
+  Entry block_list(const std::string& name, Schema keys, const std::string& doc);
+  // `kind` in messages and docs ("constitutive law"); `key` names the plugin in its block.
+  Entry plugin(const std::string& name, const std::string& kind, const std::string& key,
+               Schema common, const std::string& doc);
+  Entry plugin_list(const std::string& name, const std::string& kind, const std::string& key,
+                    Schema common, const std::string& doc);
+
+  // Keys of which a block gives exactly one (`required`) or at most one: the region of a body,
+  // a time step given as dt or courant. Each name is a key of this schema.
+  struct KeyGroup {
+    std::vector<std::string> names;
+    bool required = false;
+    std::string doc;  // what the keys are, for the message: "the region to fill"
+  };
+  void exactly_one_of(std::vector<std::string> names, const std::string& doc);
+  void at_most_one_of(std::vector<std::string> names, const std::string& doc);
+
   const std::vector<ParameterSpec>& specs() const { return specs_; }
+  const std::vector<KeyGroup>& groups() const { return groups_; }
   const ParameterSpec* find(const std::string& name) const;
 
  private:
   Entry add(ParameterSpec spec);
   std::vector<ParameterSpec> specs_;
+  std::vector<KeyGroup> groups_;
 };
 
 // Validated parameter values for one plugin instance. Look-ups by name happen when objects are
@@ -103,6 +158,8 @@ class ParameterSet {
   const std::vector<double>& real_list(const std::string& name) const;
   const TimeFunction& time_function(const std::string& name) const;
   const std::vector<TimeFunction>& time_function_list(const std::string& name) const;
+  const std::vector<std::string>& string_list(const std::string& name) const;
+  const std::vector<Expression>& expression_list(const std::string& name) const;
   bool has(const std::string& name) const { return values_.count(name) != 0; }
 
   // Location of the value (or of the block, for defaults): for errors raised by plugins.
