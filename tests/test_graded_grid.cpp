@@ -198,7 +198,7 @@ TEST(GradedGrid, ErrorsNameTheBandAndTheFix) {
       {"    - {axis: y, from: 0.4, to: 0.5, cell_size: 0.03}", "halved a whole number of times"},
       {"    - {axis: y, from: 0.4, to: 1.5, cell_size: 0.025}", "must lie within the grid"},
       {"    - {axis: y, from: 0.5, to: 0.4, cell_size: 0.025}", "from < to"},
-      {"    - {axis: z, from: 0.4, to: 0.5, cell_size: 0.025}", "expected one of: x, y"},
+      {"    - {axis: z, from: 0.4, to: 0.5, cell_size: 0.025}", "no axis z; give x or y"},
       {"    - {from: 0.4, to: 0.5, cell_size: 0.025}", "axis"},
       {"    - {axis: y, from: 0.4, to: 0.5, cell: 0.025}", "cell_size"},
       {"    {axis: y}", "expected a list of bands"},

@@ -11,6 +11,7 @@
 
 #include "tsuchi/expression.hpp"
 #include "tsuchi/output.hpp"
+#include "tsuchi/scenario_schema.hpp"
 #include "tsuchi/time_function.hpp"
 #include "yaml_reader.hpp"
 
@@ -131,14 +132,28 @@ class Builder {
 
   std::unique_ptr<Simulation> build() {
     MapReader top(root_, file_, "scenario");
-    const long version = top.integer("tsuchi");
-    if (version != kScenarioVersion)
-      top.fail("tsuchi", "this Tsuchi reads scenario version " + std::to_string(kScenarioVersion) +
-                             ", the file says " + std::to_string(version));
-    title_ = top.string("title", fs::path(file_).stem().string());
-    const long dimension = top.integer("dimension", 2);
-    if (dimension != 2 && dimension != 3) top.fail("dimension", "must be 2 (plane strain) or 3");
-    dimension_ = static_cast<int>(dimension);
+    if (top.has("tsuchi")) {  // the version first: a later one may have other keys
+      const long version = top.integer("tsuchi");
+      if (version != kScenarioVersion)
+        top.fail("tsuchi", "this Tsuchi reads scenario version " +
+                               std::to_string(kScenarioVersion) + ", the file says " +
+                               std::to_string(version));
+    }
+    if (top.has("dimension")) {
+      const long dimension = top.integer("dimension");
+      if (dimension != 2 && dimension != 3) top.fail("dimension", "must be 2 (plane strain) or 3");
+    }
+    if (top.has("volumetric_strain") && top.node("volumetric_strain").IsScalar() &&
+        top.node("volumetric_strain").Scalar() == "cell_average")
+      top.fail("volumetric_strain",
+               "cell_average was replaced by nodal_average: averaging over a cell's particles "
+               "was unstable with linear, cpGIMP and B-spline shapes (docs/theory.md)");
+    const ParameterSet p = read_block(top, scenario_schema(), BlockReading{});
+    title_ = p.has("title") ? p.string("title") : fs::path(file_).stem().string();
+    top.resolved()["title"] = title_;
+    dimension_ = static_cast<int>(p.integer("dimension"));
+    scheme_ = p.string("scheme");
+    volumetric_strain_ = p.string("volumetric_strain");
     load_plugins(top);
     if (dimension_ == 2) return build_dim<2>(top);
     return build_dim<3>(top);
@@ -219,13 +234,8 @@ class Builder {
     Solver<Dim>& solver = sim->solver;
     sim->file = file_;
     sim->title = title_;
-    solver.scheme = read_scheme(top);
-    if (top.has("volumetric_strain") && top.string("volumetric_strain") == "cell_average")
-      top.fail("volumetric_strain",
-               "cell_average was replaced by nodal_average: averaging over a cell's particles "
-               "was unstable with linear, cpGIMP and B-spline shapes (docs/theory.md)");
-    solver.volumetric_strain = top.choice("volumetric_strain", {"particle", "nodal_average"},
-                                          "particle") == "nodal_average"
+    solver.scheme = scheme_ == "usf" ? Scheme::usf : scheme_ == "usl" ? Scheme::usl : Scheme::musl;
+    solver.volumetric_strain = volumetric_strain_ == "nodal_average"
                                    ? VolumetricStrain::nodal_average
                                    : VolumetricStrain::particle;
     read_grid<Dim>(top, solver.grid.geometry, solver.remove_leaving_particles);
@@ -241,19 +251,17 @@ class Builder {
     add_contacts<Dim>(solver, contacts, bodies);
     check_reaction_columns<Dim>(solver);
     check_prescriptions<Dim>(solver, static_cast<int>(sim->time.stages.size()));
-    read_time(top, sim->time);
+    read_time<Dim>(top, sim->time);
     solver.courant = sim->time.courant;
     solver.fixed_dt = sim->time.dt;
     sim->estimated_dt = estimated_time_step(solver, materials, bodies, sim->time_step_note);
-    read_output(top, sim->output, sim->time);
+    read_output<Dim>(top, sim->output, sim->time);
     sim->not_checked = not_checked_;
     for (const LoadedLibrary& library : registry_.libraries())
       sim->plugin_libraries.push_back(library.file);
-    top.finish({"tsuchi", "title", "dimension", "plugin_path", "scheme", "volumetric_strain",
-                "grid", "shape_function", "materials", "bodies", "contact", "conditions", "stages",
-                "time", "output"});
+    top.finish();
     YAML::Emitter out;
-    out << top.resolved();
+    out << in_schema_order(top.resolved(), scenario_schema());
     sim->resolved_yaml = std::string(out.c_str()) + "\n";
     return sim;
   }
@@ -292,19 +300,54 @@ class Builder {
     return speed > 0.0 ? solver.courant * solver.grid.geometry.smallest_cell_size() / speed : NAN;
   }
 
-  Scheme read_scheme(MapReader& top) {
-    const std::string s = top.choice("scheme", {"musl", "usl", "usf"}, "musl");
-    return s == "usf" ? Scheme::usf : s == "usl" ? Scheme::usl : Scheme::musl;
+  // `resolved` with its keys in the order `schema` declares them (a plugin block: its plugin's
+  // key first, then the common keys, then its parameters as read), nested blocks likewise: so
+  // that `check` prints a scenario that reads back to the same text.
+  static YAML::Node in_schema_order(const YAML::Node& resolved, const Schema& schema,
+                                    const std::string& plugin_key = "") {
+    if (!resolved.IsMap()) return resolved;
+    YAML::Node out(YAML::NodeType::Map);
+    out.SetStyle(resolved.Style());
+    auto nested = [](const YAML::Node& value, const ParameterSpec& spec) {
+      const bool list = spec.type == ParamType::block_list || spec.type == ParamType::plugin_list;
+      const std::string key = spec.type == ParamType::plugin || spec.type == ParamType::plugin_list
+                                  ? spec.plugin_key
+                                  : "";
+      if (!list) return in_schema_order(value, *spec.nested, key);
+      if (!value.IsSequence()) return value;
+      YAML::Node items(YAML::NodeType::Sequence);
+      for (const auto& item : value) items.push_back(in_schema_order(item, *spec.nested, key));
+      return items;
+    };
+    if (!plugin_key.empty() && resolved[plugin_key]) out[plugin_key] = resolved[plugin_key];
+    for (const ParameterSpec& spec : schema.specs()) {
+      const YAML::Node value = resolved[spec.name];
+      if (!value) continue;
+      out[spec.name] = spec.nested ? nested(value, spec) : value;
+    }
+    for (const auto& kv : resolved)
+      if (!out[kv.first.Scalar()]) out[kv.first.Scalar()] = kv.second;
+    return out;
+  }
+
+  // The scenario's own block at `path` (tsuchi/scenario_schema.hpp), checked and with its
+  // defaults filled in, in this problem's dimension.
+  template <int Dim>
+  ParameterSet core_block(MapReader& block, const std::string& path, bool other_keys = false) {
+    BlockReading how;
+    how.dimension = Dim;
+    how.other_keys = other_keys;
+    return read_block(block, scenario_block(path), how);
   }
 
   template <int Dim>
   void read_grid(MapReader& top, GridGeometry<Dim>& g, bool& remove_leaving) {
     MapReader grid(top.node("grid"), file_, "grid");
+    const ParameterSet p = core_block<Dim>(grid, "grid");
     grid_where_ = grid.where("cell_size");
-    const auto origin = grid.reals("origin", Dim);
-    const auto extent = grid.reals("extent", Dim);
-    g.cell_size = grid.real("cell_size");
-    if (!(g.cell_size > 0.0)) grid.fail("cell_size", "must be positive [m]");
+    const auto& origin = p.real_list("origin");
+    const auto& extent = p.real_list("extent");
+    g.cell_size = p.real("cell_size");
     for (int d = 0; d < Dim; ++d) {
       g.origin[d] = origin[d];
       const double n = extent[d] / g.cell_size;
@@ -325,8 +368,7 @@ class Builder {
     for (int d = 0; d < Dim; ++d) nodes *= g.nodes[d];
     if (nodes > 2.0e9) grid.fail("cell_size", "the grid would have more than 2e9 nodes");
     // Node ids are 32-bit (NodeId); 2e9 < 2^31 - 1.
-    remove_leaving = grid.choice("leaving_particles", {"stop", "remove"}, "stop") == "remove";
-    grid.finish({"origin", "extent", "cell_size", "refine", "leaving_particles"});
+    remove_leaving = p.string("leaving_particles") == "remove";
     top.resolved()["grid"] = grid.resolved();
   }
 
@@ -350,16 +392,17 @@ class Builder {
     YAML::Node resolved(YAML::NodeType::Sequence);
     for (std::size_t i = 0; i < list.size(); ++i) {
       MapReader band(list[i], file_, "grid.refine[" + std::to_string(i) + "]");
-      if (!band.has("axis")) band.missing("axis", "give the axis the band lies across");
-      const std::string axis = band.choice("axis", axes, axes[0]);
+      const ParameterSet p = core_block<Dim>(band, "grid.refine");
+      const std::string axis = p.string("axis");
       const int d = static_cast<int>(std::find(axes.begin(), axes.end(), axis) - axes.begin());
-      const double from = band.real("from"), to = band.real("to");
+      if (d >= Dim) band.fail("axis", "a 2-D grid has no axis z; give x or y");
+      const double from = p.real("from"), to = p.real("to");
       const double lo = g.origin[d], hi = g.origin[d] + g.cells[d] * g.cell_size;
       if (!(from >= lo - 1e-9 * g.cell_size && to <= hi + 1e-9 * g.cell_size && from < to))
         band.fail("from", "the band [from, to] must lie within the grid, from " +
                               std::to_string(lo) + " to " + std::to_string(hi) + " m along " +
                               axis + ", with from < to");
-      const double fine = band.real("cell_size");
+      const double fine = p.real("cell_size");
       const double ratio = g.cell_size / fine;
       const int k = static_cast<int>(std::lround(std::log2(std::max(ratio, 1.0))));
       if (!(fine > 0.0) || k < 1 || k > 20 || std::fabs(std::ldexp(1.0, k) - ratio) > 1e-6 * ratio)
@@ -376,7 +419,6 @@ class Builder {
         const int away = std::max({0, first - c, c - (last - 1)});
         level[d][c] = std::max(level[d][c], k - away);
       }
-      band.finish({"axis", "from", "to", "cell_size"});
       resolved.push_back(band.resolved());
     }
     double nodes = 1.0;  // before the node rows are built
@@ -468,15 +510,16 @@ class Builder {
     for (std::size_t i = 0; i < list.size(); ++i) {
       MapReader m(list[i], file_, "materials[" + std::to_string(i) + "]");
       MaterialSpec spec;
-      spec.name = m.name("name");
-      for (const auto& other : materials)
-        if (other.name == spec.name)
-          m.fail("name", "material '" + spec.name + "' is defined twice");
       const std::string law = m.string("law");
       const PluginEntry* plugin =
           find_plugin(PluginKind::law, law, m.where("law"), "materials[" + std::to_string(i) + "]");
-      spec.density = m.real("density");
-      if (!(spec.density > 0.0)) m.fail("density", "must be positive [kg/m^3]");
+      const ParameterSet common = dimension_ == 2 ? core_block<2>(m, "materials", true)
+                                                  : core_block<3>(m, "materials", true);
+      spec.name = common.string("name");
+      for (const auto& other : materials)
+        if (other.name == spec.name)
+          m.fail("name", "material '" + spec.name + "' is defined twice");
+      spec.density = common.real("density");
       if (!plugin) {  // its law is not checked; the material's name and density are
         resolved.push_back(list[i]);
         materials.push_back(std::move(spec));
@@ -506,12 +549,14 @@ class Builder {
     for (std::size_t i = 0; i < list.size(); ++i) {
       const std::string context = "bodies[" + std::to_string(i) + "]";
       MapReader b(list[i], file_, context);
+      const ParameterSet p = core_block<Dim>(b, "bodies");
       BodySpec<Dim> body;
       body.where = b.where();
-      body.name = b.name("name", "body" + std::to_string(i));
+      body.name = p.has("name") ? p.string("name") : "body" + std::to_string(i);
+      b.resolved()["name"] = body.name;
       for (const auto& other : bodies)
         if (other.name == body.name) b.fail("name", "body name '" + body.name + "' is used twice");
-      const std::string material = b.string("material");
+      const std::string material = p.string("material");
       std::vector<std::string> names;
       for (const auto& m : materials) names.push_back(m.name);
       auto it = std::find(names.begin(), names.end(), material);
@@ -524,17 +569,12 @@ class Builder {
                                " Materials: " + all);
       }
       body.material = static_cast<int>(it - names.begin());
-      const long per_cell = b.integer("particles_per_cell", 2);
-      if (per_cell < 1 || per_cell > 16)
-        b.fail("particles_per_cell", "must be 1 to 16 (particles per cell in each direction)");
-      body.particles_per_cell = static_cast<int>(per_cell);
-      if (b.has("velocity_field")) body.velocity_field = b.name("velocity_field");
+      body.particles_per_cell = static_cast<int>(p.integer("particles_per_cell"));
+      if (p.has("velocity_field")) body.velocity_field = p.string("velocity_field");
       read_region<Dim>(b, body.region);
-      read_velocity<Dim>(b, body);
+      read_velocity<Dim>(b, p, body);
       read_initial_stress<Dim>(b, body, materials[body.material]);
       if (b.has("rigid")) read_rigid<Dim>(b, body);
-      b.finish({"name", "material", "particles_per_cell", "velocity_field", "box", "circle",
-                "sphere", "polygon", "velocity", "initial_stress", "rigid"});
       resolved.push_back(b.resolved());
       bodies.push_back(std::move(body));
     }
@@ -542,66 +582,47 @@ class Builder {
     return bodies;
   }
 
+  // The body's region: exactly one of box, circle (sphere in 3-D) and polygon (2-D), the
+  // schema's key group.
   template <int Dim>
   void read_region(MapReader& b, Region<Dim>& r) {
-    const char* ball = Dim == 2 ? "circle" : "sphere";
-    const int count = int(b.has("box")) + int(b.has(ball)) + int(Dim == 2 && b.has("polygon"));
-    if (count != 1)
-      throw InputError(b.where(), b.context() + ": give exactly one of box, " + ball +
-                                      (Dim == 2 ? ", polygon" : "") + " (the region to fill)");
     if (b.has("box")) {
       MapReader box(b.node("box"), file_, b.context() + ".box");
-      box.only({"min", "max"});
+      const ParameterSet p = core_block<Dim>(box, "bodies.box");
       r.kind = Region<Dim>::box;
-      r.lo = to_vec<Dim>(box.reals("min", Dim));
-      r.hi = to_vec<Dim>(box.reals("max", Dim));
+      r.lo = to_vec<Dim>(p.real_list("min"));
+      r.hi = to_vec<Dim>(p.real_list("max"));
       for (int d = 0; d < Dim; ++d)
         if (!(r.hi[d] > r.lo[d])) box.fail("max", "every component must exceed min's");
-      box.finish({"min", "max"});
       b.resolved()["box"] = box.resolved();
-    } else if (b.has(ball)) {
+    } else if (const char* ball = Dim == 2 ? "circle" : "sphere"; b.has(ball)) {
       MapReader c(b.node(ball), file_, b.context() + "." + ball);
+      const ParameterSet p = core_block<Dim>(c, std::string("bodies.") + ball);
       r.kind = Region<Dim>::ball;
-      r.centre = to_vec<Dim>(c.reals("centre", Dim));
-      r.radius = c.real("radius");
-      if (!(r.radius > 0.0)) c.fail("radius", "must be positive [m]");
+      r.centre = to_vec<Dim>(p.real_list("centre"));
+      r.radius = p.real("radius");
       for (int d = 0; d < Dim; ++d) {
         r.lo[d] = r.centre[d] - r.radius;
         r.hi[d] = r.centre[d] + r.radius;
       }
-      c.finish({"centre", "radius"});
       b.resolved()[ball] = c.resolved();
     } else {
-      MapReader p(b.node("polygon"), file_, b.context() + ".polygon");
+      MapReader polygon(b.node("polygon"), file_, b.context() + ".polygon");
+      const ParameterSet p = core_block<Dim>(polygon, "bodies.polygon");
       r.kind = Region<Dim>::polygon;
-      const YAML::Node vs = p.node("vertices");
-      if (!vs.IsSequence() || vs.size() < 3)
-        p.fail("vertices", "expected a list of at least three [x, y] points");
-      YAML::Node resolved(YAML::NodeType::Sequence);
+      const std::vector<double>& xy = p.real_list("vertices");
       for (int d = 0; d < Dim; ++d) {
         r.lo[d] = INFINITY;
         r.hi[d] = -INFINITY;
       }
-      for (const auto& v : vs) {
-        if (!v.IsSequence() || v.size() != 2)
-          throw InputError(location_of(v, file_), p.context() + ".vertices: expected [x, y]");
-        const std::array<double, 2> xy{as_real(v[0], file_, p.context() + ".vertices"),
-                                       as_real(v[1], file_, p.context() + ".vertices")};
-        r.vertices.push_back(xy);
+      for (std::size_t k = 0; k + 1 < xy.size(); k += 2) {
+        r.vertices.push_back({xy[k], xy[k + 1]});
         for (int d = 0; d < 2; ++d) {
-          r.lo[d] = std::min(r.lo[d], xy[d]);
-          r.hi[d] = std::max(r.hi[d], xy[d]);
+          r.lo[d] = std::min(r.lo[d], xy[k + d]);
+          r.hi[d] = std::max(r.hi[d], xy[k + d]);
         }
-        YAML::Node point(YAML::NodeType::Sequence);
-        point.push_back(real_node(xy[0]));
-        point.push_back(real_node(xy[1]));
-        point.SetStyle(YAML::EmitterStyle::Flow);
-        resolved.push_back(point);
       }
-      p.finish({"vertices"});
-      YAML::Node out(YAML::NodeType::Map);
-      out["vertices"] = resolved;
-      b.resolved()["polygon"] = out;
+      b.resolved()["polygon"] = polygon.resolved();
     }
   }
 
@@ -610,11 +631,10 @@ class Builder {
     const YAML::Node node = b.optional_node("initial_stress");
     if (!node) return;
     MapReader g(node, file_, b.context() + ".initial_stress");
-    const std::string type = g.choice("type", {"geostatic"}, "geostatic");
-    (void)type;
-    body.geostatic = true;
-    if (g.has("k0")) {
-      body.k0 = g.real("k0");
+    const ParameterSet p = core_block<Dim>(g, "bodies.initial_stress");
+    body.geostatic = true;  // the one type
+    if (p.has("k0")) {
+      body.k0 = p.real("k0");
     } else if (!material.law) {  // a law check did not load: its K0 is the run's to find
       not_checked_.push_back(b.context() + ".initial_stress: k0 from the law of material '" +
                              material.name + "'");
@@ -625,52 +645,41 @@ class Builder {
       g.fail("k0", "give k0: the law of material '" + material.name +
                        "' implies no coefficient of earth pressure at rest");
     }
-    if (!(body.k0 >= 0.0))
+    if (!(body.k0 >= 0.0))  // the law's
       g.fail("k0", "must be zero or positive (the horizontal stresses are k0 times the vertical)");
-    body.surface = g.real("surface");  // the top of the body (or of the soil above it) [m]
+    body.surface = p.real("surface");  // the top of the body (or of the soil above it) [m]
     if (!(body.surface > body.region.lo[1]))
       g.fail("surface", "y = " + std::to_string(body.surface) +
                             " m lies at or below the whole body (its lowest point is at y = " +
                             std::to_string(body.region.lo[1]) +
                             " m): every particle would start unstressed; give the height of the "
                             "ground surface above it");
-    body.surcharge = g.real("surcharge", 0.0);
-    if (body.surcharge < 0.0) g.fail("surcharge", "must be zero or positive: a pressure [Pa]");
-    body.gravity = g.real("gravity", 9.81);
-    if (body.gravity < 0.0) g.fail("gravity", "must be zero or positive [m/s^2], acting along -y");
-    g.finish({"type", "k0", "surface", "surcharge", "gravity"});
+    body.surcharge = p.real("surcharge");
+    body.gravity = p.real("gravity");
     b.resolved()["initial_stress"] = g.resolved();
   }
 
+  // The body's initial velocity: numbers or expressions of x, y (and z in 3-D).
   template <int Dim>
-  void read_velocity(MapReader& b, BodySpec<Dim>& body) {
+  void read_velocity(MapReader& b, const ParameterSet& p, BodySpec<Dim>& body) {
     for (int d = 0; d < Dim; ++d) body.velocity[d] = Expression::constant(0.0);
-    const YAML::Node v = b.optional_node("velocity");
-    YAML::Node resolved(YAML::NodeType::Sequence);
-    resolved.SetStyle(YAML::EmitterStyle::Flow);
-    if (v) {
-      body.velocity_where = location_of(v, file_);
-      if (!v.IsSequence() || v.size() != static_cast<std::size_t>(Dim))
-        b.fail("velocity", "expected " + std::to_string(Dim) +
-                               " components, numbers or expressions of x, y, z [m/s]");
-      for (int d = 0; d < Dim; ++d) {
-        const YAML::Node c = v[d];
-        if (!c.IsScalar())
-          throw InputError(location_of(c, file_),
-                           b.context() + ".velocity: expected a number or an expression");
-        try {
-          body.velocity[d] = Expression::parse(c.Scalar());
-          if (Dim == 2 && body.velocity[d].uses_z())
-            throw std::invalid_argument("'z' is the third coordinate, which a 2-D model has not");
-        } catch (const std::exception& e) {
-          throw InputError(location_of(c, file_), b.context() + ".velocity: " + e.what());
-        }
-        resolved.push_back(c.Scalar());
-      }
-    } else {
+    if (!p.has("velocity")) {
+      YAML::Node resolved(YAML::NodeType::Sequence);
+      resolved.SetStyle(YAML::EmitterStyle::Flow);
       for (int d = 0; d < Dim; ++d) resolved.push_back(0.0);
+      b.resolved()["velocity"] = resolved;
+      return;
     }
-    b.resolved()["velocity"] = resolved;
+    body.velocity_where = b.where("velocity");
+    const std::vector<Expression>& v = p.expression_list("velocity");
+    for (int d = 0; d < Dim; ++d) {
+      if (Dim == 2 && v[d].uses_z())
+        throw InputError(location_of(b.node("velocity")[d], file_),
+                         b.context() +
+                             ".velocity: 'z' is the third coordinate, which a 2-D "
+                             "model has not");
+      body.velocity[d] = v[d];
+    }
   }
 
   // Along each axis, the candidate coordinates of a body's particles: n per cell of the cells
@@ -930,13 +939,15 @@ class Builder {
     const YAML::Node node = b.optional_node("rigid");
     MapReader r(node.IsNull() ? YAML::Node(YAML::NodeType::Map) : node, file_,
                 b.context() + ".rigid");
+    const ParameterSet p = core_block<Dim>(r, "bodies.rigid");
     std::vector<std::string> names;
     for (int d = 0; d < Dim; ++d) names.push_back(axis_name(d));
     if (Dim == 2)
       names.push_back("rotation");
     else
       for (const char* a : {"rotation_x", "rotation_y", "rotation_z"}) names.push_back(a);
-    for (const std::string& h : r.strings("hold")) {
+    for (const std::string& h :
+         p.has("hold") ? p.string_list("hold") : std::vector<std::string>{}) {
       const auto it = std::find(names.begin(), names.end(), h);
       if (it == names.end()) {
         std::string all;
@@ -947,14 +958,9 @@ class Builder {
       body.held[it - names.begin()] = true;
     }
     const int rotations = Dim == 2 ? 1 : 3;
-    if (r.has("angular_velocity")) {
-      const std::vector<double> w = Dim == 2 ? std::vector<double>{r.real("angular_velocity")}
-                                             : r.reals("angular_velocity", 3);
-      for (int k = 0; k < rotations; ++k) {
-        if (!std::isfinite(w[k])) r.fail("angular_velocity", "must be finite [rad/s]");
-        body.angular_velocity[k] = w[k];
-      }
-    }
+    if (p.has("angular_velocity"))
+      for (int k = 0; k < rotations; ++k)
+        body.angular_velocity[k] = p.real_list("angular_velocity")[k];
     for (int d = 0; d < Dim; ++d)
       if (!body.velocity[d].is_constant())
         throw InputError(body.velocity_where, b.context() +
@@ -962,19 +968,14 @@ class Builder {
                                                   "vector (numbers, not expressions of x, y, z); "
                                                   "give its rotation as rigid.angular_velocity");
     if (r.has("drive")) read_rigid_drive<Dim>(r, body);
-    if (r.has("force")) {
-      const std::vector<double> f = r.reals("force", Dim);
-      for (int d = 0; d < Dim; ++d) body.applied_force[d] = f[d];
-    }
-    if (r.has("moment")) {
-      const std::vector<double> m =
-          Dim == 2 ? std::vector<double>{r.real("moment")} : r.reals("moment", 3);
-      for (int k = 0; k < rotations; ++k) body.applied_moment[k] = m[k];
-    }
-    if (r.has("amplitude")) {
-      if (!r.has("force") && !r.has("moment"))
+    if (p.has("force"))
+      for (int d = 0; d < Dim; ++d) body.applied_force[d] = p.real_list("force")[d];
+    if (p.has("moment"))
+      for (int k = 0; k < rotations; ++k) body.applied_moment[k] = p.real_list("moment")[k];
+    if (p.has("amplitude")) {
+      if (!p.has("force") && !p.has("moment"))
         r.fail("amplitude", "scales rigid.force and rigid.moment: give one, or remove amplitude");
-      body.amplitude = r.time_function("amplitude");
+      body.amplitude = p.time_function("amplitude");
     }
     // an applied force or moment acts on free degrees of freedom only
     for (std::size_t k = 0; k < names.size(); ++k) {
@@ -988,7 +989,6 @@ class Builder {
     if (body.geostatic)
       b.fail("initial_stress", "a rigid body carries no stress: remove initial_stress");
     if (body.velocity_field.empty()) body.velocity_field = body.name;
-    r.finish({"hold", "angular_velocity", "drive", "force", "moment", "amplitude"});
     b.resolved()["rigid"] = r.resolved();
     b.resolved()["velocity_field"] = body.velocity_field;
   }
@@ -999,6 +999,7 @@ class Builder {
   template <int Dim>
   void read_rigid_drive(MapReader& r, BodySpec<Dim>& body) {
     MapReader t(r.node("drive"), file_, r.context() + ".drive");
+    const ParameterSet p = core_block<Dim>(t, "bodies.rigid.drive");
     std::vector<std::string> velocity_keys, displacement_keys;
     for (int d = 0; d < Dim; ++d) {
       velocity_keys.push_back(std::string("velocity_") + "xyz"[d]);
@@ -1013,24 +1014,15 @@ class Builder {
         displacement_keys.push_back(std::string("rotation") + a);
       }
     }
-    std::vector<std::string> known;
-    for (std::size_t k = 0; k < velocity_keys.size(); ++k) {
-      known.push_back(velocity_keys[k]);
-      known.push_back(displacement_keys[k]);
-    }
-    t.only(known);
     bool any = false;
     for (std::size_t k = 0; k < velocity_keys.size(); ++k) {
-      const bool by_velocity = t.has(velocity_keys[k]),
-                 by_displacement = t.has(displacement_keys[k]);
-      if (by_velocity && by_displacement)
-        t.fail(displacement_keys[k],
-               "give either " + velocity_keys[k] + " or " + displacement_keys[k] + ", not both");
-      if (!by_velocity && !by_displacement) continue;
+      // at most one of the two: the schema's key group
+      const bool by_displacement = p.has(displacement_keys[k]);
+      if (!p.has(velocity_keys[k]) && !by_displacement) continue;
       any = true;
-      const std::string& key = by_velocity ? velocity_keys[k] : displacement_keys[k];
+      const std::string& key = by_displacement ? displacement_keys[k] : velocity_keys[k];
       body.driven[k] = true;
-      body.drive[k] = t.time_function(key);
+      body.drive[k] = p.time_function(key);
       body.drive_displacement[k] = by_displacement;
       if (by_displacement && body.drive[k].value(0.0) != 0.0)
         t.fail(key, "the displacement at t = 0 must be 0: the body starts where its region is");
@@ -1062,14 +1054,11 @@ class Builder {
     YAML::Node resolved(YAML::NodeType::Sequence);
     for (std::size_t i = 0; i < list.size(); ++i) {
       MapReader c(list[i], file_, "contact[" + std::to_string(i) + "]");
+      const ParameterSet p = core_block<Dim>(c, "contact");
       ContactSpec spec;
       spec.where = c.where();
-      if (!c.has("bodies")) c.missing("bodies", "the two bodies in contact, e.g. [block, slope]");
       spec.bodies_where = c.where("bodies");
-      const std::vector<std::string> names = c.strings("bodies");
-      if (names.size() != 2)
-        c.fail("bodies", "expected the names of two bodies, e.g. [block, slope]; got " +
-                             std::to_string(names.size()));
+      const std::vector<std::string>& names = p.string_list("bodies");
       for (int k = 0; k < 2; ++k) {
         auto it = std::find_if(bodies.begin(), bodies.end(),
                                [&](const BodySpec<Dim>& b) { return b.name == names[k]; });
@@ -1089,29 +1078,20 @@ class Builder {
             (other.body[0] == spec.body[1] && other.body[1] == spec.body[0]))
           c.fail("bodies", "bodies '" + names[0] + "' and '" + names[1] +
                                "' are already in contact (" + other.name + ")");
-      if (!c.has("friction"))
-        c.missing("friction", "the Coulomb friction coefficient mu; 0 for frictionless contact");
-      spec.friction = c.real("friction");
-      if (!(spec.friction >= 0.0) || !std::isfinite(spec.friction))
-        c.fail("friction", "must be a finite number >= 0 (the Coulomb coefficient mu)");
-      if (c.has("normal_from")) {
-        const std::string from = c.name("normal_from");
+      spec.friction = p.real("friction");
+      if (p.has("normal_from")) {
+        const std::string& from = p.string("normal_from");
         if (from != names[0] && from != names[1])
           c.fail("normal_from", "must be one of the pair's bodies, '" + names[0] + "' or '" +
                                     names[1] + "'; got '" + from + "'");
         spec.normal_from = from == names[0] ? spec.body[0] : spec.body[1];
       }
-      const long reach = c.integer("normal_smoothing", 3);
-      if (reach < 0 || reach > 5)
-        c.fail("normal_smoothing",
-               "must be 0 to 5 (cells each way over which the normal is "
-               "averaged; 3 is the default)");
-      spec.normal_reach = static_cast<int>(reach);
-      spec.name = c.name("name", "contact_" + names[0] + "_" + names[1]);
+      spec.normal_reach = static_cast<int>(p.integer("normal_smoothing"));
+      spec.name = p.has("name") ? p.string("name") : "contact_" + names[0] + "_" + names[1];
+      c.resolved()["name"] = spec.name;
       for (const ContactSpec& other : contacts)
         if (other.name == spec.name)
           c.fail("name", "contact name '" + spec.name + "' is used twice");
-      c.finish({"bodies", "friction", "normal_from", "normal_smoothing", "name"});
       resolved.push_back(c.resolved());
       contacts.push_back(spec);
     }
@@ -1436,7 +1416,10 @@ class Builder {
           continue;
         }
         const PluginEntry& e = *plugin;
-        const std::string name = block->name("name", e.name + std::to_string(i));
+        const ParameterSet common = core_block<Dim>(*block, "conditions", true);
+        const std::string name =
+            common.has("name") ? common.string("name") : e.name + std::to_string(i);
+        block->resolved()["name"] = name;
         for (const auto& other : solver.conditions)
           if (other.name == name)
             block->fail("name", "condition name '" + name + "' is used twice" +
@@ -1508,65 +1491,61 @@ class Builder {
     for (std::size_t i = 0; i < list.size(); ++i) {
       const std::string context = "stages[" + std::to_string(i) + "]";
       MapReader stage(list[i], file_, context);
+      const ParameterSet p = core_block<Dim>(stage, "stages");
       StageSettings st;
-      st.name = stage.name("name", "stage" + std::to_string(i));
+      st.name = p.has("name") ? p.string("name") : "stage" + std::to_string(i);
+      stage.resolved()["name"] = st.name;
       for (const auto& other : stages)
         if (other.name == st.name) stage.fail("name", "stage name '" + st.name + "' is used twice");
-      st.duration = stage.real("duration");
-      if (!(st.duration > 0.0)) stage.fail("duration", "must be positive [s]");
-      st.min_duration = stage.real("min_duration", 0.0);
-      if (!(st.min_duration >= 0.0 && st.min_duration <= st.duration))
+      st.duration = p.real("duration");
+      st.min_duration = p.real("min_duration");
+      if (!(st.min_duration <= st.duration))
         stage.fail("min_duration", "must lie between 0 and the stage's duration [s]");
-      st.energy_ratio = stage.real("energy_ratio", 0.0);
-      if (!(st.energy_ratio >= 0.0))
-        stage.fail("energy_ratio",
-                   "must be zero (off) or positive: the stage ends once the "
-                   "kinetic energy is below this fraction of the strain energy");
+      st.energy_ratio = p.real("energy_ratio");
       read_conditions<Dim>(stage, solver, layout, static_cast<int>(i), context + ".");
-      stage.finish({"name", "duration", "min_duration", "energy_ratio", "conditions"});
       resolved.push_back(stage.resolved());
       stages.push_back(st);
     }
     top.resolved()["stages"] = resolved;
   }
 
+  template <int Dim>
   void read_time(MapReader& top, TimeSettings& t) {
     MapReader time(top.node("time"), file_, "time");
+    const ParameterSet p = core_block<Dim>(time, "time");
     if (t.stages.empty()) {
-      t.duration = time.real("duration");
-      if (!(t.duration > 0.0)) time.fail("duration", "must be positive [s]");
+      if (!p.has("duration")) time.missing("duration", "the end time [s]");
+      t.duration = p.real("duration");
     } else {
-      if (time.has("duration"))
+      if (p.has("duration"))
         time.fail("duration", "with stages, each stage has its own duration; remove this one");
       t.duration = 0.0;
       for (const auto& st : t.stages) t.duration += st.duration;
     }
-    if (time.has("dt") && time.has("courant"))
-      time.fail("dt", "give either dt (a fixed time step) or courant (automatic), not both");
-    if (time.has("dt")) {
-      t.dt = time.real("dt");
-      if (!(t.dt > 0.0)) time.fail("dt", "must be positive [s]");
+    if (p.has("dt")) {  // or courant: the schema's key group
+      t.dt = p.real("dt");
     } else {
-      t.courant = time.real("courant", 0.5);
-      if (!(t.courant > 0.0 && t.courant <= 1.0)) time.fail("courant", "must be in (0, 1]");
+      t.courant = p.has("courant") ? p.real("courant") : 0.5;
+      time.resolved()["courant"] = real_node(t.courant);
     }
-    time.finish({"duration", "dt", "courant"});
     top.resolved()["time"] = time.resolved();
   }
 
+  template <int Dim>
   void read_output(MapReader& top, OutputSettings& o, const TimeSettings& t) {
     const YAML::Node given = top.optional_node("output");
     const YAML::Node node = given ? given : YAML::Node(YAML::NodeType::Map);
     MapReader out(node, file_, "output");
-    o.directory = out.string("directory", (fs::path("results") / fs::path(file_).stem()).string());
-    o.field_interval = out.real("field_interval", t.duration / 10.0);
-    if (o.field_interval < 0.0) out.fail("field_interval", "must be zero or positive [s]");
-    o.series_interval = out.real("series_interval", t.duration / 1000.0);
-    if (o.series_interval < 0.0) out.fail("series_interval", "must be zero or positive [s]");
-    o.checkpoint_interval = out.real("checkpoint_interval", 0.0);
-    if (o.checkpoint_interval < 0.0)
-      out.fail("checkpoint_interval", "must be zero (none) or positive [s]");
-    out.finish({"directory", "field_interval", "series_interval", "checkpoint_interval"});
+    const ParameterSet p = core_block<Dim>(out, "output");
+    // the defaults that depend on the file and the duration
+    o.directory = p.has("directory") ? p.string("directory")
+                                     : (fs::path("results") / fs::path(file_).stem()).string();
+    o.field_interval = p.has("field_interval") ? p.real("field_interval") : t.duration / 10.0;
+    o.series_interval = p.has("series_interval") ? p.real("series_interval") : t.duration / 1000.0;
+    o.checkpoint_interval = p.real("checkpoint_interval");
+    out.resolved()["directory"] = o.directory;
+    out.resolved()["field_interval"] = real_node(o.field_interval);
+    out.resolved()["series_interval"] = real_node(o.series_interval);
     top.resolved()["output"] = out.resolved();
   }
 
@@ -1582,6 +1561,7 @@ class Builder {
   int fastest_body_ = -1;
   std::string title_;
   int dimension_ = 2;
+  std::string scheme_, volumetric_strain_;
 };
 
 }  // namespace

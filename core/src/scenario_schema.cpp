@@ -76,8 +76,7 @@ Schema body_schema() {
                                      " from the start in time (0 at t = 0)");
     u.optional();
     if (d.dimension) u.only_in(d.dimension);
-    drive.at_most_one_of({d.velocity, d.displacement},
-                         std::string("the motion of ") + d.velocity + "'s degree of freedom");
+    drive.at_most_one_of({d.velocity, d.displacement}, "one degree of freedom's motion");
   }
 
   rigid

@@ -473,11 +473,14 @@ std::string schema_to_markdown(const Schema& schema) {
     if (list && p.list_length == -1) type += " of Dim";
     if (list && p.list_length > 0) type += " of " + std::to_string(p.list_length);
     if (p.dimension) type += ", " + std::to_string(p.dimension) + "-D only";
-    std::string range = p.range_str();
-    for (std::size_t k = 0; (k = range.find('|', k)) != std::string::npos; k += 2)
-      range.replace(k, 1, "\\|");
+    // a '|' in a cell would end it
+    auto cell = [](std::string text) {
+      for (std::size_t k = 0; (k = text.find('|', k)) != std::string::npos; k += 2)
+        text.replace(k, 1, "\\|");
+      return text;
+    };
     s << "| `" << p.name << "` | " << type << " | " << (p.unit.empty() ? "" : p.unit) << " | "
-      << fallback << " | " << range << " | " << p.doc << " |\n";
+      << fallback << " | " << cell(p.range_str()) << " | " << cell(p.doc) << " |\n";
   }
   for (const Schema::KeyGroup& g : schema.groups()) {
     s << "\n" << (g.required ? "Exactly" : "At most") << " one of ";

@@ -567,38 +567,142 @@ void MapReader::finish(const std::vector<std::string>& allowed_in) const {
   }
 }
 
-ParameterSet read_parameters(MapReader& block, const Schema& schema, int dimension,
-                             const std::string& plugin, bool allow_code) {
-  ParameterSet set;
-  set.block_location = block.where();
-  set.dimension = dimension;
+namespace {
+
+bool exists_in(const ParameterSpec& spec, int dimension) {
+  return spec.dimension == 0 || dimension == 0 || spec.dimension == dimension;
+}
+
+// The keys of `block` that the schema does not name (or names for the other dimension): an
+// error naming the nearest key, before anything is read, so that a misspelt key is never
+// reported as a missing one.
+void refuse_unknown_keys(MapReader& block, const Schema& schema, const BlockReading& how) {
   std::vector<std::string> names;
-  for (const auto& s : schema.specs()) names.push_back(s.name);
-  // Unknown keys first: a misspelt parameter must not be reported as a missing one.
+  for (const auto& s : schema.specs())
+    if (exists_in(s, how.dimension)) names.push_back(s.name);
   for (const std::string& key : block.unused_keys()) {
-    if (schema.find(key)) continue;
+    const ParameterSpec* spec = schema.find(key);
+    if (spec && !exists_in(*spec, how.dimension))
+      block.fail(key, "exists in " + std::to_string(spec->dimension) + "-D only; this is a " +
+                          std::to_string(how.dimension) + "-D scenario");
+    if (spec || how.other_keys) continue;
+    if (how.plugin.empty()) block.only(names);  // at the key, with the nearest and the list
     const std::string nearest = nearest_name(key, names);
     std::string list;
     for (std::size_t i = 0; i < names.size(); ++i) list += (i ? ", " : "") + names[i];
     throw InputError(block.where(key),
-                     block.context() + ": " + plugin + " has no parameter '" + key + "'" +
+                     block.context() + ": " + how.plugin + " has no parameter '" + key + "'" +
                          (nearest.empty() ? "" : "; did you mean '" + nearest + "'?") +
                          " Its parameters: " + (list.empty() ? "none" : list) +
                          " (see `tsuchi plugins`)");
   }
+}
+
+// A key group given wrongly: none of an exactly-one group, or two of any.
+void check_groups(MapReader& block, const Schema& schema, int dimension) {
+  for (const Schema::KeyGroup& g : schema.groups()) {
+    std::vector<std::string> valid, given;
+    for (const std::string& name : g.names) {
+      const ParameterSpec* spec = schema.find(name);
+      if (spec && !exists_in(*spec, dimension)) continue;
+      valid.push_back(name);
+      if (block.has(name)) given.push_back(name);
+    }
+    std::string list;
+    for (std::size_t k = 0; k < valid.size(); ++k)
+      list += (k == 0 ? "" : k + 1 == valid.size() ? " or " : ", ") + valid[k];
+    if (g.required && given.empty())
+      throw InputError(block.where(),
+                       block.context() + ": give one of " + list + " (" + g.doc + ")");
+    if (given.size() > 1)
+      block.fail(given[1], (valid.size() == 2 ? "give either " + list + ", not both"
+                                              : "give only one of " + list + ", not both " +
+                                                    given[0] + " and " + given[1]) +
+                               " (" + g.doc + ")");
+  }
+}
+
+// Dim numbers or expressions of x, y, z, as given.
+std::vector<Expression> read_expressions(MapReader& block, const ParameterSpec& spec,
+                                         std::size_t length) {
+  const YAML::Node v = block.node(spec.name);
+  const std::string unit = spec.unit.empty() ? "" : " [" + spec.unit + "]";
+  if (!v.IsSequence() || (length && v.size() != length))
+    block.fail(spec.name, "expected " + std::to_string(length) +
+                              " components, numbers or expressions of x, y, z" + unit);
+  std::vector<Expression> out;
+  YAML::Node resolved(YAML::NodeType::Sequence);
+  resolved.SetStyle(YAML::EmitterStyle::Flow);
+  for (const auto& c : v) {
+    if (!c.IsScalar())
+      throw InputError(location_of(c, block.file()),
+                       block.context() + "." + spec.name + ": expected a number or an expression");
+    try {
+      out.push_back(Expression::parse(c.Scalar()));
+    } catch (const std::invalid_argument& e) {
+      throw InputError(location_of(c, block.file()),
+                       block.context() + "." + spec.name + ": " + e.what());
+    }
+    double x = 0.0;
+    if (parse_real(c, x))
+      resolved.push_back(real_node(x));
+    else
+      resolved.push_back(c.Scalar());
+  }
+  block.resolved()[spec.name] = resolved;
+  return out;
+}
+
+// A list of [x, y] points, held flat.
+std::vector<double> read_points(MapReader& block, const ParameterSpec& spec) {
+  const YAML::Node vs = block.node(spec.name);
+  if (!vs.IsSequence() || vs.size() < 3)
+    block.fail(spec.name, "expected a list of at least three [x, y] points");
+  std::vector<double> out;
+  YAML::Node resolved(YAML::NodeType::Sequence);
+  const std::string what = block.context() + "." + spec.name;
+  for (const auto& v : vs) {
+    if (!v.IsSequence() || v.size() != 2)
+      throw InputError(location_of(v, block.file()), what + ": expected [x, y]");
+    YAML::Node point(YAML::NodeType::Sequence);
+    for (int d = 0; d < 2; ++d) {
+      out.push_back(as_real(v[d], block.file(), what));
+      point.push_back(real_node(out.back()));
+    }
+    point.SetStyle(YAML::EmitterStyle::Flow);
+    resolved.push_back(point);
+  }
+  block.resolved()[spec.name] = resolved;
+  return out;
+}
+
+}  // namespace
+
+ParameterSet read_block(MapReader& block, const Schema& schema, const BlockReading& how) {
+  ParameterSet set;
+  set.block_location = block.where();
+  set.dimension = how.dimension;
+  const int dimension = how.dimension;
+  refuse_unknown_keys(block, schema, how);
+  check_groups(block, schema, dimension);
   for (const ParameterSpec& spec : schema.specs()) {
+    if (!exists_in(spec, dimension)) continue;
     const std::string unit = spec.unit.empty() || spec.unit == "1" ? "" : " [" + spec.unit + "]";
-    if (spec.loads_code && !allow_code && block.has(spec.name))
+    if (spec.loads_code && !how.allow_code && block.has(spec.name))
       throw InputError(block.where(spec.name),
-                       block.context() + ": " + plugin + " would load and run the library that '" +
-                           spec.name +
+                       block.context() + ": " + how.plugin +
+                           " would load and run the library that '" + spec.name +
                            "' names; --no-scenario-plugins refuses the code a scenario brings "
                            "(leave the option out to run it, once you trust the library)");
+    const bool nested = spec.type == ParamType::block || spec.type == ParamType::block_list ||
+                        spec.type == ParamType::plugin || spec.type == ParamType::plugin_list;
     if (!block.has(spec.name)) {
-      if (spec.optional) continue;
-      if (!spec.default_value)
-        throw InputError(block.where(), block.context() + ": " + plugin + " needs parameter '" +
+      if (spec.optional || nested) continue;  // a nested block: the owner's to fill or ask for
+      if (!spec.default_value) {
+        if (how.plugin.empty()) block.missing(spec.name, spec.doc + unit);
+        throw InputError(block.where(), block.context() + ": " + how.plugin + " needs parameter '" +
                                             spec.name + "'" + unit + ": " + spec.doc);
+      }
       ParamValue v = *spec.default_value;
       if (auto* functions = std::get_if<std::vector<TimeFunction>>(&v))
         if (spec.list_length < 0 && functions->size() == 1)
@@ -607,12 +711,16 @@ ParameterSet read_parameters(MapReader& block, const Schema& schema, int dimensi
         if (spec.list_length < 0 && list->size() == 1) list->assign(dimension, list->front());
         const std::size_t want = spec.list_length < 0 ? dimension : spec.list_length;
         if (spec.list_length != 0 && list->size() != want)
-          throw InputError(block.where(), plugin + ": the default of '" + spec.name +
+          throw InputError(block.where(), how.plugin + ": the default of '" + spec.name +
                                               "' has the wrong length (a bug in the plugin)");
       }
       set.set(spec.name, v, block.where());
       block.mark_used(spec.name);
       block.resolved()[spec.name] = time_function_node(format_value(v));
+      continue;
+    }
+    if (nested) {  // read by the block's owner, with spec.nested
+      block.mark_used(spec.name);
       continue;
     }
     const std::string range = spec.range_str();
@@ -660,13 +768,14 @@ ParameterSet read_parameters(MapReader& block, const Schema& schema, int dimensi
       }
       case ParamType::string: {
         std::string s;
-        if (spec.choices.empty()) {
-          s = block.string(spec.name);
-        } else {
+        if (!spec.choices.empty())
           s = block.choice(
               spec.name, spec.choices,
               std::get<std::string>(spec.default_value.value_or(ParamValue(spec.choices.front()))));
-        }
+        else if (spec.names_something)
+          s = block.name(spec.name);
+        else
+          s = block.string(spec.name);
         set.set(spec.name, s, block.where(spec.name));
         break;
       }
@@ -688,9 +797,45 @@ ParameterSet read_parameters(MapReader& block, const Schema& schema, int dimensi
         set.set(spec.name, list, block.where(spec.name));
         break;
       }
+      case ParamType::string_list: {
+        const std::vector<std::string> list = block.strings(spec.name);
+        if (length && list.size() != length)
+          block.fail(spec.name, "expected " + std::to_string(length) + " names, got " +
+                                    std::to_string(list.size()) + " (" + spec.doc + ")");
+        set.set(spec.name, list, block.where(spec.name));
+        break;
+      }
+      case ParamType::expression_list:
+        set.set(spec.name, read_expressions(block, spec, length), block.where(spec.name));
+        break;
+      case ParamType::rotation: {
+        // 2-D: about z, a number; 3-D: a vector
+        const std::vector<double> w =
+            dimension == 2 ? std::vector<double>{block.real(spec.name)} : block.reals(spec.name, 3);
+        for (double x : w) check_range(x);
+        set.set(spec.name, w, block.where(spec.name));
+        break;
+      }
+      case ParamType::points:
+        set.set(spec.name, read_points(block, spec), block.where(spec.name));
+        break;
+      case ParamType::block:
+      case ParamType::block_list:
+      case ParamType::plugin:
+      case ParamType::plugin_list:
+        break;  // read by the owner (above)
     }
   }
   return set;
+}
+
+ParameterSet read_parameters(MapReader& block, const Schema& schema, int dimension,
+                             const std::string& plugin, bool allow_code) {
+  BlockReading how;
+  how.dimension = dimension;
+  how.plugin = plugin;
+  how.allow_code = allow_code;
+  return read_block(block, schema, how);
 }
 
 }  // namespace tsuchi

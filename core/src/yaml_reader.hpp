@@ -77,6 +77,24 @@ class MapReader {
   YAML::Node resolved_;
 };
 
+// How read_block reads a block: the problem's dimension (0: either; lists of length -1 and
+// keys of one dimension), `plugin` (its description, "constitutive law 'x'", for messages and
+// --no-scenario-plugins; "" for the scenario's own blocks), `other_keys` (leave keys the schema
+// does not name to a later reading: a plugin block's common keys are read before the
+// plugin's own), `allow_code` (false: a parameter that names a library to run is refused).
+struct BlockReading {
+  int dimension = 0;
+  std::string plugin;
+  bool other_keys = false;
+  bool allow_code = true;
+};
+
+// Validate the unread keys of `block` against `schema`: unknown keys first (with the nearest
+// name), keys of the other dimension, key groups, then each value's type and range; fills in
+// defaults, all recorded in block.resolved(). Nested blocks (block, block_list, plugin,
+// plugin_list) are left to the caller, who reads them with their own schema.
+ParameterSet read_block(MapReader& block, const Schema& schema, const BlockReading& how);
+
 // Validate the unread keys of `block` against a plugin's schema; fill in defaults. Records
 // the resolved values in block.resolved(). `dimension` resolves lists of length "dimension".
 // `allow_code` false: a parameter that names a library to run (loads_code) is refused.

@@ -72,8 +72,8 @@ struct ParameterSpec {
   bool names_something = false;  // a string that names something (is_name())
   int dimension = 0;             // 2 or 3: the key exists in that dimension only (0: in both)
   std::shared_ptr<const Schema> nested;  // block(_list): its keys; plugin(_list): the common keys
-  std::string plugin_kind;               // plugin(_list): "law", "shape function", "condition"
-  std::string plugin_key;                // plugin(_list): the key that names the plugin
+  std::string plugin_kind;  // plugin(_list): key_of(PluginKind): "law", "shape", "condition"
+  std::string plugin_key;   // plugin(_list): the key that names the plugin
 
   std::string range_str() const;  // "[0, inf)", "one of: a, b", ...
 };
@@ -119,7 +119,8 @@ class Schema {
   Entry points(const std::string& name, const std::string& unit, const std::string& doc);
   Entry block(const std::string& name, Schema keys, const std::string& doc);
   Entry block_list(const std::string& name, Schema keys, const std::string& doc);
-  // `kind` in messages and docs ("constitutive law"); `key` names the plugin in its block.
+  // `kind`: key_of(PluginKind) ("law", "shape", "condition"); `key` names the plugin in its
+  // block.
   Entry plugin(const std::string& name, const std::string& kind, const std::string& key,
                Schema common, const std::string& doc);
   Entry plugin_list(const std::string& name, const std::string& kind, const std::string& key,

@@ -1,6 +1,6 @@
 # bad input: a circle of radius -0.2
 # exit: 2
-# message: {file}:9:59: bodies[0].circle.radius: must be positive [m]
+# message: {file}:9:59: bodies[0].circle.radius: value -0.2 is out of range; radius [m] must be in (0, inf) (the radius)
 tsuchi: 1
 grid: {origin: [0, 0], extent: [1, 1], cell_size: 0.1}
 materials:

@@ -1,6 +1,6 @@
 # bad input: a body with no region (box, circle or polygon)
 # exit: 2
-# message: {file}:9:5: bodies[0]: give exactly one of box, circle, polygon (the region to fill)
+# message: {file}:9:5: bodies[0]: give one of box, circle or polygon (the region to fill)
 tsuchi: 1
 grid: {origin: [0, 0], extent: [1, 1], cell_size: 0.1}
 materials:

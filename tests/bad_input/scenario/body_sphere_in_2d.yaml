@@ -1,6 +1,6 @@
 # bad input: a sphere in a 2-D scenario
 # exit: 2
-# message: {file}:9:5: bodies[0]: give exactly one of box, circle, polygon (the region to fill)
+# message: {file}:9:30: bodies[0].sphere: exists in 3-D only; this is a 2-D scenario
 tsuchi: 1
 grid: {origin: [0, 0], extent: [1, 1], cell_size: 0.1}
 materials:

@@ -1,6 +1,6 @@
 # bad input: a body with both a box and a circle
 # exit: 2
-# message: {file}:9:5: bodies[0]: give exactly one of box, circle, polygon (the region to fill)
+# message: {file}:9:71: bodies[0].circle: give only one of box, circle or polygon, not both box and circle (the region to fill)
 tsuchi: 1
 grid: {origin: [0, 0], extent: [1, 1], cell_size: 0.1}
 materials:

@@ -1,6 +1,6 @@
 # bad input: a cell size of zero
 # exit: 2
-# message: {file}:5:51: grid.cell_size: must be positive [m]
+# message: {file}:5:51: grid.cell_size: value 0 is out of range; cell_size [m] must be in (0, inf) (h: square (cubic) cells; the coarse cell size where refine grades the grid)
 tsuchi: 1
 grid: {origin: [0, 0], extent: [1, 1], cell_size: 0}
 materials:

@@ -1,6 +1,6 @@
 # bad input: a negative friction coefficient
 # exit: 2
-# message: {file}:12:32: contact[0].friction: must be a finite number >= 0
+# message: {file}:12:32: contact[0].friction: value -0.3 is out of range; friction must be in [0, inf) (Coulomb's coefficient mu between them; 0 = frictionless)
 tsuchi: 1
 grid: {origin: [0, 0], extent: [1, 1], cell_size: 0.1}
 materials:

@@ -1,6 +1,6 @@
 # bad input: a normal smoothing of 50 cells
 # exit: 2
-# message: {file}:12:55: contact[0].normal_smoothing: must be 0 to 5
+# message: {file}:12:55: contact[0].normal_smoothing: value 50 is out of range; normal_smoothing must be in [0, 5] (nodes each way over which that body's mass gradient is summed for the normal)
 tsuchi: 1
 grid: {origin: [0, 0], extent: [1, 1], cell_size: 0.1}
 materials:

@@ -1,6 +1,6 @@
 # bad input: a contact that names one body
 # exit: 2
-# message: {file}:12:14: contact[0].bodies: expected the names of two bodies
+# message: {file}:12:14: contact[0].bodies: expected 2 names, got 1 (the two bodies in contact)
 tsuchi: 1
 grid: {origin: [0, 0], extent: [1, 1], cell_size: 0.1}
 materials:

@@ -1,6 +1,6 @@
 # bad input: a geostatic gravity of -9.81 (the sign of an acceleration vector)
 # exit: 2
-# message: {file}:9:120: bodies[0].initial_stress.gravity: must be zero or positive [m/s^2], acting along -y
+# message: {file}:9:120: bodies[0].initial_stress.gravity: value -9.81 is out of range; gravity [m/s^2] must be in [0, inf) (g, acting along -y)
 tsuchi: 1
 grid: {origin: [0, 0], extent: [1, 1], cell_size: 0.1}
 materials:

@@ -1,6 +1,6 @@
 # bad input: a geostatic k0 of -0.5
 # exit: 2
-# message: {file}:9:115: bodies[0].initial_stress.k0: must be zero or positive (the horizontal stresses are k0 times the
+# message: {file}:9:115: bodies[0].initial_stress.k0: value -0.5 is out of range; k0 must be in [0, inf) (horizontal over vertical stress; default: the body's law's K0 (1 - sin phi for drucker_prager and mohr_coulomb, nu / (1 - nu) for linear_elastic))
 tsuchi: 1
 grid: {origin: [0, 0], extent: [1, 1], cell_size: 0.1}
 materials:

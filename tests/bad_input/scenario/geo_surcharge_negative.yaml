@@ -1,6 +1,6 @@
 # bad input: a geostatic surcharge of -10 kPa (a pull on the surface)
 # exit: 2
-# message: {file}:9:122: bodies[0].initial_stress.surcharge: must be zero or positive: a pressure [Pa]
+# message: {file}:9:122: bodies[0].initial_stress.surcharge: value -10000 is out of range; surcharge [Pa] must be in [0, inf) (q, a pressure on the surface)
 tsuchi: 1
 grid: {origin: [0, 0], extent: [1, 1], cell_size: 0.1}
 materials:

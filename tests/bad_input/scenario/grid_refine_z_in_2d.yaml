@@ -1,7 +1,6 @@
 # bad input: a refine band across z in 2-D
 # exit: 2
-# message: {file}:10:19: grid.refine[0].axis: 'z' is not allowed
-# message: expected one of: x, y
+# message: {file}:9:19: grid.refine[0].axis: a 2-D grid has no axis z; give x or y
 tsuchi: 1
 grid:
   origin: [0, 0]

@@ -1,6 +1,6 @@
 # bad input: a 2-D rigid body driven along z
 # exit: 2
-# message: {file}:12:22: bodies[1].rigid.drive: unknown key 'velocity_z'; did you mean 'velocity_x'? Allowed keys: velocity_x, displacement_x, velocity_y, displacement_y, angular_velocity, rotation
+# message: {file}:12:34: bodies[1].rigid.drive.velocity_z: exists in 3-D only; this is a 2-D scenario
 tsuchi: 1
 grid: {origin: [0, 0], extent: [1, 1], cell_size: 0.1}
 materials:

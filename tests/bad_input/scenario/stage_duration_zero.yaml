@@ -1,6 +1,6 @@
 # bad input: a stage of zero duration
 # exit: 2
-# message: {file}:11:30: stages[0].duration: must be positive [s]
+# message: {file}:11:30: stages[0].duration: value 0 is out of range; duration [s] must be in (0, inf) (the longest the stage runs)
 tsuchi: 1
 grid: {origin: [0, 0], extent: [1, 1], cell_size: 0.1}
 materials:

@@ -1,6 +1,6 @@
 # bad input: both a fixed dt and a courant number
 # exit: 2
-# message: {file}:10:28: time.dt: give either dt (a fixed time step) or courant (automatic), not both
+# message: {file}:10:45: time.courant: give either dt or courant, not both (the time step: a fixed dt, or courant for an automatic one)
 tsuchi: 1
 grid: {origin: [0, 0], extent: [1, 1], cell_size: 0.1}
 materials:

@@ -1,6 +1,6 @@
 # bad input: a negative dt
 # exit: 2
-# message: {file}:10:28: time.dt: must be positive [s]
+# message: {file}:10:28: time.dt: value -1e-05 is out of range; dt [s] must be in (0, inf) (a fixed time step instead of courant)
 tsuchi: 1
 grid: {origin: [0, 0], extent: [1, 1], cell_size: 0.1}
 materials:

@@ -1,6 +1,6 @@
 # bad input: a duration of zero
 # exit: 2
-# message: {file}:10:18: time.duration: must be positive [s]
+# message: {file}:10:18: time.duration: value 0 is out of range; duration [s] must be in (0, inf) (end time (not with stages: each has its own))
 tsuchi: 1
 grid: {origin: [0, 0], extent: [1, 1], cell_size: 0.1}
 materials:

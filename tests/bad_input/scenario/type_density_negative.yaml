@@ -1,6 +1,6 @@
 # bad input: density -1800
 # exit: 2
-# message: {file}:7:48: materials[0].density: must be positive [kg/m^3]
+# message: {file}:7:48: materials[0].density: value -1800 is out of range; density [kg/m^3] must be in (0, inf) (initial density rho0)
 tsuchi: 1
 grid: {origin: [0, 0], extent: [1, 1], cell_size: 0.1}
 materials:

@@ -1,6 +1,6 @@
 # bad input: a negative field_interval
 # exit: 2
-# message: {file}:11:26: output.field_interval: must be zero or positive [s]
+# message: {file}:11:26: output.field_interval: value -0.001 is out of range; field_interval [s] must be in [0, inf) (HDF5 fields every this much simulated time, and at the start and the end; 0 = start and end only; default duration / 10)
 tsuchi: 1
 grid: {origin: [0, 0], extent: [1, 1], cell_size: 0.1}
 materials:

@@ -1,6 +1,6 @@
 # bad input: particles_per_cell 17 (above the limit of 16)
 # exit: 2
-# message: {file}:9:42: bodies[0].particles_per_cell: must be 1 to 16 (particles per cell in each direction)
+# message: {file}:9:42: bodies[0].particles_per_cell: value 17 is out of range; particles_per_cell must be in [1, 16] (n: particles per cell in each direction)
 tsuchi: 1
 grid: {origin: [0, 0], extent: [1, 1], cell_size: 0.1}
 materials:

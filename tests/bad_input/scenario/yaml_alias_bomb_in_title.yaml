@@ -1,15 +1,15 @@
-# bad input: an alias bomb (10^7 leaves) used as the title: located at the key that uses the alias, not at the anchor
+# bad input: an alias bomb (10^7 leaves) used as the title, its anchors in plugin_path (read after the title): located at the key that uses the alias, not at the anchor
 # exit: 2
-# message: {file}:13:1:
-# message: scenario.title: expected a string, got a list
+# message: {file}:13:1: scenario.title: expected a string, got a list
 tsuchi: 1
-a: &a ["lol", "lol", "lol", "lol", "lol", "lol", "lol", "lol", "lol", "lol"]
-b: &b [*a, *a, *a, *a, *a, *a, *a, *a, *a, *a]
-c: &c [*b, *b, *b, *b, *b, *b, *b, *b, *b, *b]
-d: &d [*c, *c, *c, *c, *c, *c, *c, *c, *c, *c]
-e: &e [*d, *d, *d, *d, *d, *d, *d, *d, *d, *d]
-f: &f [*e, *e, *e, *e, *e, *e, *e, *e, *e, *e]
-g: &g [*f, *f, *f, *f, *f, *f, *f, *f, *f, *f]
+plugin_path:
+  - &a ["lol", "lol", "lol", "lol", "lol", "lol", "lol", "lol", "lol", "lol"]
+  - &b [*a, *a, *a, *a, *a, *a, *a, *a, *a, *a]
+  - &c [*b, *b, *b, *b, *b, *b, *b, *b, *b, *b]
+  - &d [*c, *c, *c, *c, *c, *c, *c, *c, *c, *c]
+  - &e [*d, *d, *d, *d, *d, *d, *d, *d, *d, *d]
+  - &f [*e, *e, *e, *e, *e, *e, *e, *e, *e, *e]
+  - &g [*f, *f, *f, *f, *f, *f, *f, *f, *f, *f]
 title: *g
 grid: {origin: [0, 0], extent: [1, 1], cell_size: 0.1}
 materials:
