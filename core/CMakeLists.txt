@@ -7,6 +7,7 @@ add_library(tsuchi SHARED
   src/expression.cpp
   src/g2p.cpp
   src/grid_update.cpp
+  src/json_schema.cpp
   src/memory.cpp
   src/node_set.cpp
   src/output.cpp
