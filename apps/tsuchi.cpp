@@ -1,4 +1,4 @@
-// The `tsuchi` command line: run, check, plugins, bench.
+// The `tsuchi` command line: run, check, plugins, schema, element-test, bench.
 // Exit codes: 0 success, 2 bad input (scenario, plugin, parameters, usage), 3 the run failed,
 // 4 stopped before its end with a checkpoint (a signal, --stop-after-step).
 #include <signal.h>
@@ -6,6 +6,7 @@
 #include <spdlog/spdlog.h>
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <csignal>
@@ -26,6 +27,7 @@
 #include "tsuchi/memory.hpp"
 #include "tsuchi/registry.hpp"
 #include "tsuchi/scenario.hpp"
+#include "tsuchi/scenario_schema.hpp"
 
 extern char** environ;
 
@@ -268,6 +270,41 @@ int plugins(bool json, bool markdown) {
   return 0;
 }
 
+struct SchemaArguments {
+  std::string block;
+  bool json_schema = false, markdown = false, list = false;
+};
+
+// The scenario's schema: a JSON Schema with the plugins found (as `plugins` finds them), a
+// block's table of the scenario reference, or the blocks' paths.
+int schema(const SchemaArguments& a) {
+  if (a.json_schema + a.markdown + a.list != 1)
+    throw UsageError("give one of --json-schema, --markdown [BLOCK] or --list");
+  if (!a.block.empty() && !a.markdown) throw UsageError("BLOCK goes with --markdown");
+  if (a.json_schema) {
+    Registry registry;
+    registry.load_directories(Registry::default_search_path());
+    std::cout << scenario_json_schema(registry);
+    return 0;
+  }
+  std::vector<std::string> paths = scenario_block_paths();
+  paths.erase(paths.begin());  // "": the top level
+  if (a.list) {
+    for (const std::string& p : paths) std::cout << p << "\n";
+    return 0;
+  }
+  if (!a.block.empty() && std::find(paths.begin(), paths.end(), a.block) == paths.end()) {
+    const std::string nearest = nearest_name(a.block, paths);
+    std::string list;
+    for (const std::string& p : paths) list += (list.empty() ? "" : ", ") + p;
+    throw UsageError("the scenario has no block '" + excerpt(a.block) + "'" +
+                     (nearest.empty() ? "" : " (did you mean '" + nearest + "'?)") +
+                     "; its blocks: " + list);
+  }
+  std::cout << scenario_block_markdown(a.block);
+  return 0;
+}
+
 std::string version_text() {
   return std::string("tsuchi ") + TSUCHI_VERSION + " (ABI " + std::to_string(TSUCHI_ABI_VERSION) +
          ", " + TSUCHI_BUILD_MODE + " build, commit " + TSUCHI_COMMIT + ")";
@@ -342,6 +379,18 @@ int main(int argc, char** argv) {
   plugins_command->add_flag("--markdown", markdown, "as the scenario reference's tables");
   plugins_command->callback([&] { code = plugins(json, markdown); });
 
+  SchemaArguments sa;
+  CLI::App* schema_command = app.add_subcommand(
+      "schema", "the scenario's keys: a JSON Schema for editors, or the reference's tables");
+  schema_command->add_flag("--json-schema", sa.json_schema,
+                           "a JSON Schema (draft-07) with the plugins found, for editors");
+  schema_command->add_flag("--markdown", sa.markdown,
+                           "the scenario reference's table of BLOCK (none: the top level)");
+  schema_command->add_flag("--list", sa.list, "the blocks' paths, for --markdown");
+  schema_command->add_option("BLOCK", sa.block, "a block's path: grid, bodies.rigid, ...")
+      ->type_name("BLOCK");
+  schema_command->callback([&] { code = schema(sa); });
+
   std::string test_file, test_out;
   bool no_plot = false;
   CLI::App* element_command =
@@ -385,7 +434,7 @@ int main(int argc, char** argv) {
   for (const CLI::App* c : app.get_subcommands({})) known = known || c->get_name() == argv[1];
   if (!known)
     return usage_error(std::string("unknown command '") + excerpt(argv[1]) +
-                           "' (run, check, plugins, element-test, bench)",
+                           "' (run, check, plugins, schema, element-test, bench)",
                        nullptr);
   try {
     app.parse(argc, argv);
