@@ -112,6 +112,13 @@ add_test(NAME Python.ResultsPackageReadsEveryOutput
                  ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/python_results)
 set_tests_properties(Python.ResultsPackageReadsEveryOutput PROPERTIES LABELS fast)
 
+# `tsuchi schema --json-schema` (python3-jsonschema): a draft-07 schema that accepts every
+# scenario shipped and rejects misspelt keys, unknown parameters, two regions, dt with courant.
+add_test(NAME Schema.JsonSchemaAcceptsTheShippedScenarios
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/schema/check_json_schema.py
+                 $<TARGET_FILE:tsuchi_app> ${PROJECT_SOURCE_DIR})
+set_tests_properties(Schema.JsonSchemaAcceptsTheShippedScenarios PROPERTIES LABELS fast)
+
 add_test(NAME Bench.SmallestCaseRuns
          COMMAND $<TARGET_FILE:tsuchi_app> bench --particles 20000 --steps 5 --repeat 2 --threads 1,2)
 set_tests_properties(Bench.SmallestCaseRuns PROPERTIES PASS_REGULAR_EXPRESSION "M particle-steps/s"

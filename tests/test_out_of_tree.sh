@@ -16,6 +16,9 @@ cmake --build "$work/clay" > "$work/build.log"
 test -f "$work/clay/libtsuchi_undrained_clay.so"
 export TSUCHI_PLUGIN_PATH="$work/clay" OMP_NUM_THREADS=1
 "$work/prefix/bin/tsuchi" plugins | grep "undrained_clay - Example out-of-tree law" > /dev/null
+# the JSON Schema for editors carries the plugin's parameters: the example's scenario is valid
+/usr/bin/python3 "$source/tests/schema/check_json_schema.py" "$work/prefix/bin/tsuchi" "$source" \
+  "$example/slope.yaml"
 "$work/prefix/bin/tsuchi" run "$example/slope.yaml" --out "$work/tall" --quiet
 sed 's/max: \[3, 3\]/max: [3, 1.5]/' "$example/slope.yaml" > "$work/low.yaml"
 "$work/prefix/bin/tsuchi" run "$work/low.yaml" --out "$work/low" --quiet
