@@ -328,8 +328,8 @@ TEST(Output, RigidBodyOutlinesAreInTheFields) {
     auto sim = load_scenario_text(text, dir + "/outline.yaml", registry);
     sim->run(test::quiet_run(dir));
     const std::string last = dir + "/fields_000002.h5";
-    const auto points = read_dataset(last, "rigid_body_0_points");
-    const auto cells = read_dataset(last, "rigid_body_0_cells");
+    const auto points = read_dataset(last, "outline_000_points");
+    const auto cells = read_dataset(last, "outline_000_cells");
     std::ifstream in(dir + "/bodies.xdmf");
     std::stringstream xdmf;
     xdmf << in.rdbuf();
@@ -383,6 +383,62 @@ TEST(Output, RigidBodyOutlinesAreInTheFields) {
          at = x.find("<Geometry", at + 1))
       ++count;
     EXPECT_EQ(count, 3u);
+  }
+}
+
+// Issue 20, part 1: a rigid wall's outline in bodies.xdmf is where the wall is: its corner moved
+// by the integral of its velocity. The verification wall driven by a table (0 to -0.005 m/s over
+// 0.12 s, then held) in 2-D, a segment; a 3-D wall moving at a constant -0.01 m/s, a rectangle.
+TEST(Output, WallOutlinesAreWhereTheWallsAre) {
+  {
+    const std::string dir = test::temporary_directory("wall_outline_2d");
+    YAML::Node s = test::read_yaml("share/scenarios/verification/wall_compression.yaml");
+    s["time"]["duration"] = 0.2;
+    s["output"]["field_interval"] = 0.1;
+    Registry registry;
+    auto sim = test::load(s, dir + "/wall.yaml", registry);
+    sim->run(test::quiet_run(dir));
+    const double t = test::as<2>(*sim).solver.time;
+    const double u = -0.005 * (0.12 / 2 + (t - 0.12));  // the table's integral
+    std::ifstream in(dir + "/bodies.xdmf");
+    std::stringstream xdmf;
+    xdmf << in.rdbuf();
+    const std::size_t own = xdmf.str().find("<Grid Name=\"rigid wall driven_wall\"");
+    ASSERT_NE(own, std::string::npos) << xdmf.str();
+    EXPECT_NE(xdmf.str().find("TopologyType=\"Polyline\" NumberOfElements=\"1\" "
+                              "NodesPerElement=\"2\"",
+                              own),
+              std::string::npos);
+    // the outlines' datasets, in bodies.xdmf's order: find the driven wall's
+    const std::size_t item = xdmf.str().find(":/outline_", own);
+    ASSERT_NE(item, std::string::npos);
+    const std::string dataset = xdmf.str().substr(item + 2, 11);  // outline_kkk
+    const auto points = read_dataset(dir + "/fields_000002.h5", dataset + "_points");
+    ASSERT_EQ(points.size(), 6u);
+    std::printf("2-D wall at t = %.4f s: x = %.12f against 0.24 + %.12f m\n", t, points[0], u);
+    EXPECT_NEAR(points[0], 0.24 + u, 1e-12);
+    EXPECT_NEAR(points[3], 0.24 + u, 1e-12);
+    EXPECT_EQ(points[1], 0.0);
+    EXPECT_NEAR(points[4], 0.2, 1e-15);
+  }
+  {
+    const std::string dir = test::temporary_directory("wall_outline_3d");
+    Registry registry;
+    auto sim = test::load(test::read_yaml("tests/scenarios/block_pressed_by_wall_3d.yaml"),
+                          dir + "/press.yaml", registry);
+    sim->run(test::quiet_run(dir));
+    const double t = test::as<3>(*sim).solver.time;
+    const auto points = read_dataset(dir + "/fields_000004.h5", "outline_000_points");
+    const auto cells = read_dataset(dir + "/fields_000004.h5", "outline_000_cells");
+    ASSERT_EQ(points.size(), 12u);
+    EXPECT_EQ(cells, (std::vector<double>{0, 1, 2, 3}));
+    const double corners[4][3] = {
+        {0.05, 0, 0.05}, {0.35, 0, 0.05}, {0.35, 0, 0.35}, {0.05, 0, 0.35}};
+    for (int k = 0; k < 4; ++k) {
+      EXPECT_NEAR(points[3 * k], corners[k][0], 1e-15) << k;
+      EXPECT_NEAR(points[3 * k + 1], 0.25 - 0.01 * t, 1e-15) << k;
+      EXPECT_NEAR(points[3 * k + 2], corners[k][2], 1e-15) << k;
+    }
   }
 }
 

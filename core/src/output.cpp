@@ -268,8 +268,8 @@ void OutputWriter<Dim>::save_checkpoint(CheckpointWriter& w) const {
   w.put_text("output/series", series_text_);
   w.put_text("output/reactions", reactions_text_);
   w.put_text("output/xdmf_grids", xdmf_grids_);
-  w.put_texts("output/rigid_grids", rigid_grids_);
-  w.put_texts("output/rigid_names", rigid_names_);
+  w.put_texts("output/rigid_grids", outline_grids_);
+  w.put_texts("output/rigid_names", outline_names_);
   w.put_text("output/units", units_);
   std::vector<std::string> files;
   std::vector<double> numbers;  // time, step, count per snapshot
@@ -321,8 +321,8 @@ void OutputWriter<Dim>::restore_checkpoint(const CheckpointReader& r,
     reactions_text_ = rebuilt;
   }
   xdmf_grids_ = r.text("output/xdmf_grids");
-  rigid_grids_ = r.texts("output/rigid_grids");
-  rigid_names_ = r.texts("output/rigid_names");
+  outline_grids_ = r.texts("output/rigid_grids");
+  outline_names_ = r.texts("output/rigid_names");
   units_ = r.text("output/units");
   const std::vector<std::string> files = r.texts("output/snapshot_files");
   const std::vector<double> numbers = r.doubles("output/snapshots");
@@ -352,7 +352,7 @@ void OutputWriter<Dim>::restore_checkpoint(const CheckpointReader& r,
     fs::remove(later, ec);
   }
   // the files as they were at the checkpoint: its rows, its snapshots
-  if (rigid_grids_.size() != rigid_names_.size())
+  if (outline_grids_.size() != outline_names_.size())
     throw InputError("cannot restart from " + r.path() + ": its output state is damaged");
   if (!snapshots_.empty()) write_xdmf();
   flush_series();
@@ -440,21 +440,24 @@ void OutputWriter<Dim>::write_fields(const Solver<Dim>& solver) {
     std::vector<std::int32_t> vertices(n);
     for (Index p = 0; p < n; ++p) vertices[p] = static_cast<std::int32_t>(p);
     file.write("connectivity", vertices.data(), n);
-    rigid_outlines_.clear();
+    outlines_.clear();
     for (const ConditionEntry<Dim>& c : solver.conditions) {
-      if (c->kind() != ConditionKind::rigid_body) continue;
-      RigidOutlineSnapshot o;
-      o.name = c.name;
+      OutlineSnapshot o;
       std::vector<double> points;
       std::vector<std::int32_t> cells;
-      static_cast<const RigidBody<Dim>&>(*c).outline_now(points, cells, o.corners);
+      c->outline(points, cells, o.corners);
+      if (o.corners == 0 || cells.empty()) continue;  // a condition with no shape
+      o.name = (c->kind() == ConditionKind::rigid_body ? "rigid body " : "rigid wall ") + c.name;
       o.points = static_cast<Index>(points.size() / 3);
       o.cells = static_cast<Index>(cells.size()) / o.corners;
-      // by number (a body's name may hold '/', HDF5's path separator)
-      o.dataset = "rigid_body_" + std::to_string(rigid_outlines_.size());
+      // by number (a name may hold '/', HDF5's path separator), zero-padded so that the
+      // datasets sort in the order bodies.xdmf lists them
+      char number[16];
+      std::snprintf(number, sizeof number, "%03zu", outlines_.size());
+      o.dataset = std::string("outline_") + number;
       file.write(o.dataset + "_points", points.data(), o.points, 3);
       file.write(o.dataset + "_cells", cells.data(), o.cells, o.corners);
-      rigid_outlines_.push_back(o);
+      outlines_.push_back(o);
     }
     file.close();
   }
@@ -491,13 +494,15 @@ void OutputWriter<Dim>::write_fields(const Solver<Dim>& solver) {
     }
     x << "   </Grid>\n";
     xdmf_grids_ += x.str();
-    // each rigid body's outline, a collection of its own
-    rigid_grids_.resize(rigid_outlines_.size());
-    rigid_names_.resize(rigid_outlines_.size());
-    for (std::size_t b = 0; b < rigid_outlines_.size(); ++b) {
-      const RigidOutlineSnapshot& o = rigid_outlines_[b];
-      rigid_names_[b] = o.name;
-      const char* topology = Dim == 2 ? "Polygon" : o.corners == 8 ? "Hexahedron" : "Quadrilateral";
+    // each outline (a rigid body's, a wall's), a collection of its own
+    outline_grids_.resize(outlines_.size());
+    outline_names_.resize(outlines_.size());
+    for (std::size_t b = 0; b < outlines_.size(); ++b) {
+      const OutlineSnapshot& o = outlines_[b];
+      outline_names_[b] = o.name;
+      const char* topology = Dim == 2         ? (o.corners == 2 ? "Polyline" : "Polygon")
+                             : o.corners == 8 ? "Hexahedron"
+                                              : "Quadrilateral";
       std::ostringstream g;
       g << "   <Grid Name=\"step " << s.step << "\" GridType=\"Uniform\">\n"
         << "    <Time Value=\"" << std::setprecision(17) << s.time << "\"/>\n"
@@ -509,7 +514,7 @@ void OutputWriter<Dim>::write_fields(const Solver<Dim>& solver) {
         << " 3\" NumberType=\"Float\" Precision=\"8\" Format=\"HDF\">" << s.file << ":/"
         << o.dataset << "_points</DataItem></Geometry>\n"
         << "   </Grid>\n";
-      rigid_grids_[b] += g.str();
+      outline_grids_[b] += g.str();
     }
   }
   write_xdmf();
@@ -521,7 +526,8 @@ void OutputWriter<Dim>::write_fields(const Solver<Dim>& solver) {
 template <int Dim>
 void OutputWriter<Dim>::write_xdmf() const {
   // fields.xdmf: the particles alone (ParaView's default reader merges every grid of a file into
-  // one dataset, and meshio reads one collection); bodies.xdmf: each rigid body's outline.
+  // one dataset, and meshio reads one collection); bodies.xdmf: each rigid body's and wall's
+  // outline.
   std::string head = "<?xml version=\"1.0\" ?>\n<Xdmf Version=\"3.0\">\n <Domain>\n";
   for (const auto& [name, value] : {std::pair<std::string, std::string>{"scenario", title_},
                                     {"dimension", std::to_string(Dim)},
@@ -533,11 +539,11 @@ void OutputWriter<Dim>::write_xdmf() const {
       (fs::path(directory_) / "fields.xdmf").string(),
       head + "  <Grid Name=\"particles\" GridType=\"Collection\" CollectionType=\"Temporal\">\n" +
           xdmf_grids_ + "  </Grid>\n" + tail);
-  if (rigid_grids_.empty()) return;
+  if (outline_grids_.empty()) return;
   std::string bodies = head;
-  for (std::size_t b = 0; b < rigid_grids_.size(); ++b)
-    bodies += "  <Grid Name=\"rigid body " + xml_text(rigid_names_[b]) +
-              "\" GridType=\"Collection\" CollectionType=\"Temporal\">\n" + rigid_grids_[b] +
+  for (std::size_t b = 0; b < outline_grids_.size(); ++b)
+    bodies += "  <Grid Name=\"" + xml_text(outline_names_[b]) +
+              "\" GridType=\"Collection\" CollectionType=\"Temporal\">\n" + outline_grids_[b] +
               "  </Grid>\n";
   write_file_atomically((fs::path(directory_) / "bodies.xdmf").string(), bodies + tail);
 }

@@ -469,8 +469,8 @@ void RigidBody<Dim>::place_particles(Particles<Dim>& P) const {
 }
 
 template <int Dim>
-void RigidBody<Dim>::outline_now(std::vector<double>& points, std::vector<std::int32_t>& cells,
-                                 int& corners) const {
+void RigidBody<Dim>::outline(std::vector<double>& points, std::vector<std::int32_t>& cells,
+                             int& corners) const {
   constexpr double kPi = 3.14159265358979323846;
   std::vector<Vec<Dim>> at_start;  // in the frame at t = 0
   cells.clear();

@@ -112,7 +112,11 @@ def check_run(out, dimension, expected_units):
     bodies = os.path.join(out, "bodies.xdmf")
     if os.path.exists(bodies):
         for collection in ElementTree.parse(bodies).getroot().find("Domain").findall("Grid"):
-            body = r.bodies[collection.get("Name")[len("rigid body "):]]
+            full = collection.get("Name")
+            prefix = "rigid body " if full.startswith("rigid body ") else "rigid wall "
+            assert full.startswith(prefix), full
+            body = r.bodies[full[len(prefix):]]
+            assert body.kind == prefix.strip(), (body.kind, full)
             for k, grid in enumerate(collection.findall("Grid")):
                 points, cells = body.outline(index=k)
                 for got, element in ((points, grid.find("Geometry")), (cells, grid.find("Topology"))):

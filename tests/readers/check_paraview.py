@@ -48,7 +48,7 @@ for k, t in enumerate(times):
         assert np.array_equal(np.asarray(w.Points), f["position"][()]), "positions"
         shown = sorted(w.PointData.keys())
         stored = sorted(n for n in f if n not in ("position", "connectivity")
-                        and not n.startswith("rigid_body"))
+                        and not n.startswith("outline_"))
         assert shown == stored, (shown, stored)  # every dataset, as an array
         for name in w.PointData.keys():
             values = np.asarray(w.PointData[name]).reshape(f[name].shape)
@@ -81,8 +81,20 @@ if os.path.exists(bodies):
     for k, t in enumerate(body_times):
         outlines.UpdatePipeline(t)
         data = servermanager.Fetch(outlines)
+        # one outline: a dataset; several: a multiblock, one block per outline, in file order
+        def leaves(d):
+            if d.IsA("vtkMultiBlockDataSet"):
+                return [x for b in range(d.GetNumberOfBlocks()) for x in leaves(d.GetBlock(b))]
+            if d.IsA("vtkMultiPieceDataSet"):
+                return [x for b in range(d.GetNumberOfPieces()) for x in leaves(d.GetPiece(b))]
+            return [d]
+        blocks = leaves(data)
         with h5py.File(os.path.join(out, f"fields_{k:06d}.h5")) as f:
-            stored = np.concatenate([f[n][()] for n in sorted(f) if n.endswith("_points")])
-        assert np.array_equal(np.asarray(dsa.WrapDataObject(data).Points), stored), t
-        assert data.GetNumberOfCells() >= 1
-    print(f"ParaView: bodies.xdmf, the outlines at {len(body_times)} times as in the HDF5 files")
+            stored = [f[n][()] for n in sorted(f) if n.startswith("outline_") and n.endswith("_points")]
+            cells = [f[n][()] for n in sorted(f) if n.startswith("outline_") and n.endswith("_cells")]
+        assert len(blocks) == len(stored), (len(blocks), len(stored))
+        for block, points, cell in zip(blocks, stored, cells):
+            assert np.array_equal(np.asarray(dsa.WrapDataObject(block).Points), points), t
+            assert block.GetNumberOfCells() == cell.shape[0], (block.GetNumberOfCells(), cell.shape)
+    print(f"ParaView: bodies.xdmf, {len(blocks)} outlines at {len(body_times)} times as in the HDF5 "
+          f"files")

@@ -250,6 +250,16 @@ class Condition {
   // exactly as if it had not stopped (written after a step, read before the next one).
   virtual void save_state(ConditionState& state) const { (void)state; }
   virtual void restore_state(const ConditionState& state) { (void)state; }
+  // Optional: its shape where it is now, for the fields output (bodies.xdmf, so that ParaView
+  // shows the box around the soil): `points` (x, y, z each; z = 0 in 2-D) and `cells` of
+  // `corners` points each, indices into the points. 2-D: a segment (2 corners) or a polygon;
+  // 3-D: quadrilaterals (4) or a hexahedron (8). The default: no shape (corners 0).
+  virtual void outline(std::vector<double>& points, std::vector<std::int32_t>& cells,
+                       int& corners) const {
+    points.clear();
+    cells.clear();
+    corners = 0;
+  }
 };
 
 // ---- Loads --------------------------------------------------------------------------------

@@ -1,6 +1,6 @@
 #pragma once
 // Output: HDF5 particle fields at chosen times with XDMF indexes that ParaView and meshio open
-// (fields.xdmf: the particles; bodies.xdmf: the rigid bodies' outlines), and CSV
+// (fields.xdmf: the particles; bodies.xdmf: the outlines of rigid bodies and walls), and CSV
 // time series of global quantities and of the conditions' reactions, each with a CSVW
 // sidecar (<file>-metadata.json: every column's unit and meaning). Every file is written
 // under a temporary name and renamed, so an interrupted run never leaves a corrupt file.
@@ -104,14 +104,14 @@ class OutputWriter {
   // Each row and each snapshot's XDMF entry is formatted once, when it is recorded; a flush
   // writes the text so far (a rewrite that formats nothing again).
   std::string series_text_, reactions_text_, xdmf_grids_;
-  // The rigid bodies' outlines in the last snapshot, and each body's XDMF entries so far.
-  struct RigidOutlineSnapshot {
-    std::string name, dataset;  // the body's; rigid_body_<k> in the .h5
+  // The outlines (rigid bodies, walls) in the last snapshot, and each one's XDMF entries so far.
+  struct OutlineSnapshot {
+    std::string name, dataset;  // "rigid body <name>" or "rigid wall <name>"; outline_<kkk>
     Index points = 0, cells = 0;
     int corners = 0;
   };
-  std::vector<RigidOutlineSnapshot> rigid_outlines_;
-  std::vector<std::string> rigid_grids_, rigid_names_;
+  std::vector<OutlineSnapshot> outlines_;
+  std::vector<std::string> outline_grids_, outline_names_;
   void write_xdmf() const;  // fields.xdmf (and bodies.xdmf) of the snapshots so far
   std::vector<std::pair<std::size_t, std::size_t>> reaction_counts_;  // (columns, forces)
   std::vector<double> reaction_impulse_;  // per reaction column, since the last row

@@ -92,11 +92,10 @@ class RigidBody final : public Condition<Dim> {
   // where the body is, with its velocity.
   void end_step(double dt);
   void place_particles(Particles<Dim>& particles) const;
-  // The outline where the body is now, for the fields output: points (3 coordinates each, z = 0
-  // in 2-D) and cells of `corners` points each (indices into the points): 2-D one polygon (a
-  // circle as 64 sides); 3-D a box as one hexahedron, a sphere as 16 x 32 quadrilaterals.
-  void outline_now(std::vector<double>& points, std::vector<std::int32_t>& cells,
-                   int& corners) const;
+  // The outline where the body is now (Condition::outline): 2-D one polygon (a circle as 64
+  // sides); 3-D a box as one hexahedron, a sphere as 16 x 32 quadrilaterals.
+  void outline(std::vector<double>& points, std::vector<std::int32_t>& cells,
+               int& corners) const override;
 
   // force_x, force_y(, force_z), moment (2-D: moment_z; 3-D: moment_x, _y, _z): what the
   // contacts applied to the body in the last step [N, N m; per metre in 2-D]; then

@@ -153,6 +153,32 @@ class RigidWall final : public Constraint<Dim> {
     return units;
   }
   const double* reactions() const override { return record_.data(); }
+
+  // Where the wall is now: its corner where it started, placed and moved (the displacement
+  // recorded at the end of the last step), and its edges; a segment in 2-D, a rectangle in 3-D.
+  void outline(std::vector<double>& points, std::vector<std::int32_t>& cells,
+               int& corners) const override {
+    Vec<Dim> at{};
+    for (int d = 0; d < Dim; ++d) at[d] = corner_[d] + placement_[d] + record_[Dim + Dim + d];
+    points.clear();
+    auto add = [&](double a, double b) {  // at + a edge + b edge_2
+      for (int d = 0; d < 3; ++d) {
+        double x = 0.0;
+        if (d < Dim) x = at[d] + a * edge_[0][d];
+        if constexpr (Dim == 3) x += b * edge_[1][d];
+        points.push_back(x);
+      }
+    };
+    add(0, 0);
+    add(1, 0);
+    if (Dim == 3) {
+      add(1, 1);
+      add(0, 1);
+    }
+    corners = Dim == 2 ? 2 : 4;
+    cells.resize(static_cast<std::size_t>(corners));
+    for (int k = 0; k < corners; ++k) cells[k] = k;
+  }
   void renumber_particles(const std::vector<Index>& new_index) override {
     if (front_.empty()) return;
     Index kept = 0;

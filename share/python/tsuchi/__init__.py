@@ -8,7 +8,7 @@
     r.fields()                                          # {"position": "m", "stress": "Pa", ...}
     r.field("stress", time=0.5)                         # at the output nearest t = 0.5 s
     r.field("state_equivalent_plastic_strain", index=-1)  # at the last output
-    r.bodies["pile"].outline(index=-1)                  # a rigid body's (points, cells)
+    r.bodies["pile"].outline(index=-1)                  # a rigid body's or wall's (points, cells)
     tests = tsuchi.open("results/report_triaxial")      # a `tsuchi element-test` folder
     tests["triaxial_10kPa"]["q"]
 
@@ -17,6 +17,6 @@ written beside every CSV file); fields are read from the HDF5 files that `fields
 with their units from each dataset's `units` attribute. docs/user-guide.md, "Output",
 describes the files.
 """
-from .results import ElementTests, Run, RigidBody, Table, open, read_table
+from .results import ElementTests, Outline, Run, Table, open, read_table
 
-__all__ = ["open", "read_table", "Run", "ElementTests", "Table", "RigidBody"]
+__all__ = ["open", "read_table", "Run", "ElementTests", "Table", "Outline"]

@@ -1,6 +1,6 @@
 """Reading Tsuchi's output folders: the CSV tables with their CSVW sidecars, the particle
-fields through fields.xdmf and the HDF5 files it names, the rigid bodies' outlines through
-bodies.xdmf, and the CSV files of element tests."""
+fields through fields.xdmf and the HDF5 files it names, the outlines of rigid bodies and
+rigid walls through bodies.xdmf, and the CSV files of element tests."""
 import builtins
 import csv
 import json
@@ -10,7 +10,7 @@ from collections.abc import Mapping
 
 import numpy as np
 
-__all__ = ["open", "read_table", "Run", "ElementTests", "Table", "RigidBody"]
+__all__ = ["open", "read_table", "Run", "ElementTests", "Table", "Outline"]
 
 SIDECAR = "-metadata.json"  # <file>.csv-metadata.json, the W3C CSVW name
 
@@ -148,12 +148,14 @@ def _parse_xdmf(xdmf):
     return info, domain.findall("Grid")
 
 
-class RigidBody:
-    """A rigid body's outline at each field output (bodies.xdmf): ``name``, ``times``,
-    ``steps``, ``topology`` ("Polygon" in 2-D, "Hexahedron" or "Quadrilateral" in 3-D)."""
+class Outline:
+    """A rigid body's or a rigid wall's outline at each field output (bodies.xdmf): ``name``,
+    ``kind`` ("rigid body" or "rigid wall"), ``times``, ``steps``, ``topology`` (2-D:
+    "Polygon" for a body, "Polyline" for a wall's segment; 3-D: "Hexahedron" or
+    "Quadrilateral")."""
 
-    def __init__(self, name, grids, folder, xdmf):
-        self.name = name
+    def __init__(self, name, kind, grids, folder, xdmf):
+        self.name, self.kind = name, kind
         self._folder, self._xdmf = folder, xdmf
         self._grids = grids
         self.times = np.array([t for t, _, _ in grids])
@@ -163,15 +165,15 @@ class RigidBody:
     def outline(self, time=None, index=None):
         """(points, cells) at the output `index` or nearest `time` (default: the last):
         points [m], one row of x, y, z each (z = 0 in 2-D); cells, one row of point indices
-        each (2-D: one polygon)."""
-        k = _index(self.times, time, index, f"rigid body {self.name!r}")
+        each (2-D: one polygon, or a wall's segment)."""
+        k = _index(self.times, time, index, f"{self.kind} {self.name!r}")
         grid = self._grids[k][2]
         points = _read_dataset(*_data_item(grid.find("Geometry"), self._folder, self._xdmf))
         cells = _read_dataset(*_data_item(grid.find("Topology"), self._folder, self._xdmf))
         return points, cells
 
     def __repr__(self):
-        return f"<tsuchi.RigidBody {self.name!r}: {len(self.times)} outputs, {self.topology}>"
+        return f"<tsuchi.Outline {self.kind} {self.name!r}: {len(self.times)} outputs, {self.topology}>"
 
 
 class Run:
@@ -258,16 +260,19 @@ class Run:
 
     @property
     def bodies(self):
-        """{name: RigidBody} of bodies.xdmf (empty where the run has no rigid bodies)."""
+        """{name: Outline} of bodies.xdmf, the rigid bodies and rigid walls (empty where the run
+        has neither)."""
         if self._bodies is None:
             self._bodies = {}
             xdmf = os.path.join(self.path, "bodies.xdmf")
             if os.path.isfile(xdmf):
                 _, grids = _parse_xdmf(xdmf)
                 for g in grids:
-                    name = g.get("Name", "")
-                    name = name[len("rigid body "):] if name.startswith("rigid body ") else name
-                    self._bodies[name] = RigidBody(name, _temporal_grids(g), self.path, xdmf)
+                    name, kind = g.get("Name", ""), ""
+                    for prefix in ("rigid body ", "rigid wall "):
+                        if name.startswith(prefix):
+                            name, kind = name[len(prefix):], prefix.strip()
+                    self._bodies[name] = Outline(name, kind, _temporal_grids(g), self.path, xdmf)
         return self._bodies
 
     def __repr__(self):
