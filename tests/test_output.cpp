@@ -207,6 +207,7 @@ TEST(Output, ASecondRunIntoAUsedFolderIsRefusedUnlessOverwrite) {
     YAML::Node s = test::read_yaml("share/scenarios/verification/vibrating_bar.yaml");
     s["time"]["duration"] = 0.2;
     s["output"]["field_interval"] = 0.1;
+    s["output"]["grid"] = true;  // and the background grid: P2G keeps the mass on it
     Registry registry;
     auto sim = test::load(s, "verification/vibrating_bar.yaml", registry);
     RunOptions options = test::quiet_run(dir);
@@ -387,14 +388,16 @@ TEST(Output, RigidBodyOutlinesAreInTheFields) {
 }
 
 // Issue 20, part 1: a rigid wall's outline in bodies.xdmf is where the wall is: its corner moved
-// by the integral of its velocity. The verification wall driven by a table (0 to -0.005 m/s over
-// 0.12 s, then held) in 2-D, a segment; a 3-D wall moving at a constant -0.01 m/s, a rectangle.
+// by the integral of its velocity; with output.grid the nodal masses sum to the particles'. The
+// verification wall driven by a table (0 to -0.005 m/s over 0.12 s, then held) in 2-D, a segment; a
+// 3-D wall moving at a constant -0.01 m/s, a rectangle.
 TEST(Output, WallOutlinesAreWhereTheWallsAre) {
   {
     const std::string dir = test::temporary_directory("wall_outline_2d");
     YAML::Node s = test::read_yaml("share/scenarios/verification/wall_compression.yaml");
     s["time"]["duration"] = 0.2;
     s["output"]["field_interval"] = 0.1;
+    s["output"]["grid"] = true;  // and the background grid: P2G keeps the mass on it
     Registry registry;
     auto sim = test::load(s, dir + "/wall.yaml", registry);
     sim->run(test::quiet_run(dir));
@@ -420,6 +423,23 @@ TEST(Output, WallOutlinesAreWhereTheWallsAre) {
     EXPECT_NEAR(points[3], 0.24 + u, 1e-12);
     EXPECT_EQ(points[1], 0.0);
     EXPECT_NEAR(points[4], 0.2, 1e-15);
+    const auto grid_mass = read_dataset(dir + "/fields_000002.h5", "grid_mass");
+    const auto particle_mass = read_dataset(dir + "/fields_000002.h5", "mass");
+    const auto& geometry = test::as<2>(*sim).solver.grid.geometry;
+    ASSERT_EQ(grid_mass.size(), static_cast<std::size_t>(geometry.node_count()));
+    double on_nodes = 0.0, on_particles = 0.0;
+    for (double m : grid_mass) on_nodes += m;
+    for (double m : particle_mass) on_particles += m;
+    EXPECT_NEAR(on_nodes, on_particles, 1e-12 * on_particles);
+    EXPECT_EQ(read_dataset(dir + "/fields_000002.h5", "grid_x").size(),
+              static_cast<std::size_t>(geometry.nodes[0]));
+    std::ifstream grid_in(dir + "/grid.xdmf");
+    std::stringstream grid_xdmf;
+    grid_xdmf << grid_in.rdbuf();
+    EXPECT_NE(grid_xdmf.str().find("TopologyType=\"2DRectMesh\" Dimensions=\"" +
+                                   std::to_string(geometry.nodes[1]) + " " +
+                                   std::to_string(geometry.nodes[0]) + "\""),
+              std::string::npos);
   }
   {
     const std::string dir = test::temporary_directory("wall_outline_3d");

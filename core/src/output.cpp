@@ -37,7 +37,8 @@ namespace {
 bool is_run_output(std::string name) {
   if (name.ends_with(".tmp")) name.resize(name.size() - 4);
   if (name == "series.csv" || name == "reactions.csv" || name == "series.csv-metadata.json" ||
-      name == "reactions.csv-metadata.json" || name == "fields.xdmf" || name == "bodies.xdmf")
+      name == "reactions.csv-metadata.json" || name == "fields.xdmf" || name == "bodies.xdmf" ||
+      name == "grid.xdmf")
     return true;
   return name.size() > 10 && (name.starts_with("fields_") || name.starts_with("checkpoint_")) &&
          name.ends_with(".h5");
@@ -268,6 +269,7 @@ void OutputWriter<Dim>::save_checkpoint(CheckpointWriter& w) const {
   w.put_text("output/series", series_text_);
   w.put_text("output/reactions", reactions_text_);
   w.put_text("output/xdmf_grids", xdmf_grids_);
+  w.put_text("output/grid_xdmf", grid_xdmf_);
   w.put_texts("output/rigid_grids", outline_grids_);
   w.put_texts("output/rigid_names", outline_names_);
   w.put_text("output/units", units_);
@@ -321,6 +323,7 @@ void OutputWriter<Dim>::restore_checkpoint(const CheckpointReader& r,
     reactions_text_ = rebuilt;
   }
   xdmf_grids_ = r.text("output/xdmf_grids");
+  grid_xdmf_ = r.text("output/grid_xdmf");
   outline_grids_ = r.texts("output/rigid_grids");
   outline_names_ = r.texts("output/rigid_names");
   units_ = r.text("output/units");
@@ -459,6 +462,7 @@ void OutputWriter<Dim>::write_fields(const Solver<Dim>& solver) {
       file.write(o.dataset + "_cells", cells.data(), o.cells, o.corners);
       outlines_.push_back(o);
     }
+    if (grid_output_) write_grid(file, solver, name);
     file.close();
   }
   rename_into_place(path + ".tmp", path);
@@ -523,22 +527,92 @@ void OutputWriter<Dim>::write_fields(const Solver<Dim>& solver) {
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
+// The background grid as a rectilinear grid: node coordinates per axis (grid_x, grid_y(,
+// grid_z)) and per node, x fastest as XDMF's RectMesh orders them, the nodal mass (all velocity
+// fields together), velocity and force (3 columns, z = 0 in 2-D) as the last step left them.
+template <int Dim>
+template <class File>
+void OutputWriter<Dim>::write_grid(File& file, const Solver<Dim>& solver,
+                                   const std::string& h5_name) {
+  const Grid<Dim>& grid = solver.grid;
+  const GridGeometry<Dim>& g = grid.geometry;
+  const Index nodes = g.node_count();
+  const bool plane = Dim == 2;
+  for (int d = 0; d < Dim; ++d) {
+    std::vector<double> x(static_cast<std::size_t>(g.nodes[d]));
+    for (int i = 0; i < g.nodes[d]; ++i) x[i] = g.node_coordinate(d, i);
+    const std::string dataset = std::string("grid_") + "xyz"[d];
+    file.write(dataset, x.data(), g.nodes[d]);
+    file.attribute(dataset, "units", std::string("m"));
+  }
+  const bool filled = static_cast<Index>(grid.mass.size()) == nodes;  // not before a step
+  std::vector<double> mass(nodes, 0.0), buffer(nodes * 3, 0.0);
+  if (filled) std::copy(grid.mass.begin(), grid.mass.end(), mass.begin());
+  file.write("grid_mass", mass.data(), nodes);
+  file.attribute("grid_mass", "units", std::string(plane ? "kg/m" : "kg"));
+  auto vectors = [&](const std::vector<double>& v, const char* dataset, const char* unit) {
+    std::fill(buffer.begin(), buffer.end(), 0.0);
+    if (filled && static_cast<Index>(v.size()) == nodes * Dim)
+      for (Index i = 0; i < nodes; ++i)
+        for (int d = 0; d < Dim; ++d) buffer[i * 3 + d] = v[i * Dim + d];
+    file.write(dataset, buffer.data(), nodes, 3);
+    file.attribute(dataset, "units", std::string(unit));
+  };
+  vectors(grid.velocity, "grid_velocity", "m/s");
+  vectors(grid.force, "grid_force", plane ? "N/m" : "N");
+
+  std::string shape;  // XDMF's order: slowest first
+  for (int d = Dim - 1; d >= 0; --d) shape += std::to_string(g.nodes[d]) + (d ? " " : "");
+  std::ostringstream x;
+  auto item = [&](const std::string& dims, const char* dataset) {
+    return "<DataItem Dimensions=\"" + dims +
+           "\" NumberType=\"Float\" Precision=\"8\" Format=\"HDF\">" + h5_name + ":/" + dataset +
+           "</DataItem>";
+  };
+  x << "   <Grid Name=\"step " << solver.step << "\" GridType=\"Uniform\">\n"
+    << "    <Time Value=\"" << std::setprecision(17) << solver.time << "\"/>\n"
+    << "    <Topology TopologyType=\"" << Dim << "DRectMesh\" Dimensions=\"" << shape << "\"/>\n"
+    << "    <Geometry GeometryType=\"" << (Dim == 2 ? "VXVY" : "VXVYVZ") << "\">";
+  for (int d = 0; d < Dim; ++d)
+    x << item(std::to_string(g.nodes[d]), (std::string("grid_") + "xyz"[d]).c_str());
+  x << "</Geometry>\n"
+    << "    <Attribute Name=\"nodal_mass\" AttributeType=\"Scalar\" Center=\"Node\">"
+    << item(std::to_string(nodes), "grid_mass") << "</Attribute>\n"
+    << "    <Attribute Name=\"nodal_velocity\" AttributeType=\"Vector\" Center=\"Node\">"
+    << item(std::to_string(nodes) + " 3", "grid_velocity") << "</Attribute>\n"
+    << "    <Attribute Name=\"nodal_force\" AttributeType=\"Vector\" Center=\"Node\">"
+    << item(std::to_string(nodes) + " 3", "grid_force") << "</Attribute>\n"
+    << "   </Grid>\n";
+  grid_xdmf_ += x.str();
+}
+
 template <int Dim>
 void OutputWriter<Dim>::write_xdmf() const {
   // fields.xdmf: the particles alone (ParaView's default reader merges every grid of a file into
   // one dataset, and meshio reads one collection); bodies.xdmf: each rigid body's and wall's
   // outline.
-  std::string head = "<?xml version=\"1.0\" ?>\n<Xdmf Version=\"3.0\">\n <Domain>\n";
-  for (const auto& [name, value] : {std::pair<std::string, std::string>{"scenario", title_},
-                                    {"dimension", std::to_string(Dim)},
-                                    {"conventions", conventions<Dim>()},
-                                    {"units", units_}})
-    head += "  <Information Name=\"" + name + "\" Value=\"" + xml_text(value) + "\"/>\n";
+  auto head_with = [&](const std::string& units) {
+    std::string head = "<?xml version=\"1.0\" ?>\n<Xdmf Version=\"3.0\">\n <Domain>\n";
+    for (const auto& [name, value] : {std::pair<std::string, std::string>{"scenario", title_},
+                                      {"dimension", std::to_string(Dim)},
+                                      {"conventions", conventions<Dim>()},
+                                      {"units", units}})
+      head += "  <Information Name=\"" + name + "\" Value=\"" + xml_text(value) + "\"/>\n";
+    return head;
+  };
+  const std::string head = head_with(units_);
   const std::string tail = " </Domain>\n</Xdmf>\n";
   write_file_atomically(
       (fs::path(directory_) / "fields.xdmf").string(),
       head + "  <Grid Name=\"particles\" GridType=\"Collection\" CollectionType=\"Temporal\">\n" +
           xdmf_grids_ + "  </Grid>\n" + tail);
+  if (!grid_xdmf_.empty())
+    write_file_atomically(
+        (fs::path(directory_) / "grid.xdmf").string(),
+        head_with(Dim == 2 ? "nodal_mass: kg/m; nodal_velocity: m/s; nodal_force: N/m"
+                           : "nodal_mass: kg; nodal_velocity: m/s; nodal_force: N") +
+            "  <Grid Name=\"grid\" GridType=\"Collection\" CollectionType=\"Temporal\">\n" +
+            grid_xdmf_ + "  </Grid>\n" + tail);
   if (outline_grids_.empty()) return;
   std::string bodies = head;
   for (std::size_t b = 0; b < outline_grids_.size(); ++b)

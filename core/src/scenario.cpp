@@ -1543,6 +1543,7 @@ class Builder {
     o.field_interval = p.has("field_interval") ? p.real("field_interval") : t.duration / 10.0;
     o.series_interval = p.has("series_interval") ? p.real("series_interval") : t.duration / 1000.0;
     o.checkpoint_interval = p.real("checkpoint_interval");
+    o.grid = p.boolean("grid");
     out.resolved()["directory"] = o.directory;
     out.resolved()["field_interval"] = real_node(o.field_interval);
     out.resolved()["series_interval"] = real_node(o.series_interval);

@@ -200,6 +200,10 @@ Schema output_schema() {
          "but one whenever the run is stopped")
       .at_least(0.0)
       .fallback(0.0);
+  s.boolean("grid",
+            "also write the background grid's nodal mass, velocity and force at each field "
+            "output (grid.xdmf, a rectilinear grid)")
+      .fallback(false);
   return s;
 }
 

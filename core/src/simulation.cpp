@@ -172,6 +172,7 @@ RunSummary SimulationOf<Dim>::run(const RunOptions& options,
     writer = std::make_unique<OutputWriter<Dim>>(summary.output_directory, solver,
                                                  options.overwrite, in_place);
   if (writer) writer->set_title(title);
+  if (writer) writer->set_grid_output(output.grid);
   if (writer && checkpoint) {
     writer->restore_checkpoint(*checkpoint, fs::path(checkpoint->path()).parent_path().string());
     for (const std::string& f : checkpoint_files(summary.output_directory)) {  // newest first

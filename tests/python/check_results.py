@@ -124,14 +124,28 @@ def check_run(out, dimension, expected_units):
                     with h5py.File(os.path.join(out, file), "r") as h5:
                         assert np.array_equal(got, h5[dataset][()]), (body.name, k, dataset)
                 outlines += 1
-    print(f"{os.path.basename(out)}: {rows} CSV rows, {arrays} field arrays, {outlines} outlines "
+    grids = 0
+    if os.path.exists(os.path.join(out, "grid.xdmf")):  # output.grid: the nodal arrays
+        for k in range(len(r.times)):
+            with h5py.File(os.path.join(out, f"fields_{k:06d}.h5"), "r") as h5:
+                for name in ("mass", "velocity", "force", "x", "y"):
+                    assert np.array_equal(r.grid(name, index=k), h5["grid_" + name][()]), name
+            grids += 1
+        try:
+            r.grid("pressure")
+            raise AssertionError("a grid array that is none was read")
+        except KeyError:
+            pass
+    print(f"{os.path.basename(out)}: {rows} CSV rows, {arrays} field arrays, {outlines} outlines, "
+          f"{grids} grids "
           f"as in the files; every column with a unit")
 
 
 # A 2-D shear box of rigid walls (share/scenarios/examples/shear_box.yaml), 0.01 s of each stage
 box = scenario("box", [(r"duration: 0.3$", "duration: 0.01"), (r"min_duration: 0.06", "min_duration: 0"),
                        (r"duration: 0.5$", "duration: 0.01"),
-                       (r"^output: .*", "output: {field_interval: 0.005, series_interval: 0.001}")],
+                       (r"^output: .*", "output: {field_interval: 0.005, series_interval: 0.001, "
+                                        "grid: true}")],
                "share/scenarios/examples/shear_box.yaml")
 check_run(run("box", box), 2, {
     "time": "s", "step": "1", "kinetic_energy": "J/m", "mass": "kg/m", "momentum_x": "kg m/s/m",

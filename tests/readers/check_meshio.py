@@ -20,7 +20,7 @@ with meshio.xdmf.TimeSeriesReader(os.path.join(out, "fields.xdmf")) as reader:
         t, point_data, _ = reader.read_data(k)
         with h5py.File(os.path.join(out, f"fields_{k:06d}.h5")) as f:
             assert t == f.attrs["time"], (t, f.attrs["time"])
-            names = [n for n in f if n not in ("connectivity",) and not n.startswith("outline_")]
+            names = [n for n in f if n not in ("connectivity",) and not n.startswith(("outline_", "grid_"))]
             assert sorted(point_data) == sorted(n for n in names if n != "position"), (
                 sorted(point_data), names)
             for name, values in point_data.items():

@@ -48,7 +48,7 @@ for k, t in enumerate(times):
         assert np.array_equal(np.asarray(w.Points), f["position"][()]), "positions"
         shown = sorted(w.PointData.keys())
         stored = sorted(n for n in f if n not in ("position", "connectivity")
-                        and not n.startswith("outline_"))
+                        and not n.startswith(("outline_", "grid_")))
         assert shown == stored, (shown, stored)  # every dataset, as an array
         for name in w.PointData.keys():
             values = np.asarray(w.PointData[name]).reshape(f[name].shape)
@@ -98,3 +98,31 @@ if os.path.exists(bodies):
             assert block.GetNumberOfCells() == cell.shape[0], (block.GetNumberOfCells(), cell.shape)
     print(f"ParaView: bodies.xdmf, {len(blocks)} outlines at {len(body_times)} times as in the HDF5 "
           f"files")
+
+# grid.xdmf (output.grid: true): the background grid as a rectilinear grid, its nodes the
+# product of grid_x, grid_y(, grid_z), its arrays the HDF5 datasets, and the nodal masses
+# summing to the particles' mass once a step has mapped them (P2G keeps the mass). (Fetch
+# garbles a vtkRectilinearGrid in this ParaView; the reader's own output is read instead.)
+grid_index = os.path.join(out, "grid.xdmf")
+if os.path.exists(grid_index):
+    grid = OpenDataFile(grid_index)
+    grid_times = list(grid.TimestepValues)
+    assert grid_times == times, (grid_times, times)
+    for k, t in enumerate(grid_times):
+        grid.UpdatePipeline(t)
+        data = grid.GetClientSideObject().GetOutputDataObject(0)
+        assert data.IsA("vtkRectilinearGrid"), data.GetClassName()
+        w = dsa.WrapDataObject(data)
+        with h5py.File(os.path.join(out, f"fields_{k:06d}.h5")) as f:
+            axes = [f[f"grid_{a}"][()] for a in "xyz" if f"grid_{a}" in f]
+            for name in ("mass", "velocity", "force"):
+                assert np.array_equal(np.asarray(w.PointData["nodal_" + name]), f["grid_" + name][()]), name
+            nodes = np.prod([len(a) for a in axes])
+            assert data.GetNumberOfPoints() == nodes, (data.GetNumberOfPoints(), nodes)
+            last = data.GetPoint(int(nodes) - 1)
+            assert all(last[d] == axes[d][-1] for d in range(len(axes))), last
+            if k > 0:
+                particles = f["mass"][()].sum()
+                assert abs(f["grid_mass"][()].sum() - particles) <= 1e-12 * particles
+    print(f"ParaView: grid.xdmf, {data.GetNumberOfPoints()} nodes at {len(grid_times)} times as in "
+          f"the HDF5 files, the nodal masses summing to the particles'")

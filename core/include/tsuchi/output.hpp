@@ -67,6 +67,8 @@ class OutputWriter {
   const std::string& directory() const { return directory_; }
   // The scenario's title, in every field file and in fields.xdmf.
   void set_title(std::string title) { title_ = std::move(title); }
+  // Also write the background grid at each field output (output.grid).
+  void set_grid_output(bool on) { grid_output_ = on; }
   // Restart: what the writer keeps (the CSV rows and XDMF entries so far, the snapshots, the
   // reaction impulses since the last row) into a checkpoint, and back. Restoring removes the
   // field files of later snapshots (written after the checkpoint) and, where this writer's
@@ -112,7 +114,12 @@ class OutputWriter {
   };
   std::vector<OutlineSnapshot> outlines_;
   std::vector<std::string> outline_grids_, outline_names_;
-  void write_xdmf() const;  // fields.xdmf (and bodies.xdmf) of the snapshots so far
+  void write_xdmf() const;  // fields.xdmf (and bodies.xdmf, grid.xdmf) of the snapshots so far
+  // The grid's node coordinates, nodal mass, velocity and force into `file`; its XDMF entry.
+  template <class File>
+  void write_grid(File& file, const Solver<Dim>& solver, const std::string& h5_name);
+  bool grid_output_ = false;
+  std::string grid_xdmf_;                                             // grid.xdmf's entries so far
   std::vector<std::pair<std::size_t, std::size_t>> reaction_counts_;  // (columns, forces)
   std::vector<double> reaction_impulse_;  // per reaction column, since the last row
   double reaction_time_ = 0.0;            // time summed into reaction_impulse_

@@ -35,6 +35,7 @@ struct OutputSettings {
   double field_interval = 0.0;       // [s] between HDF5 field outputs (always at start and end)
   double series_interval = 0.0;      // [s] between rows of the CSV time series; 0 = every step
   double checkpoint_interval = 0.0;  // [s] between restart checkpoints; 0 = none (but on a stop)
+  bool grid = false;  // also the background grid's nodal mass, velocity and force (grid.xdmf)
 };
 
 inline constexpr Index kDefaultMaxSteps = 100000000;  // 1e8

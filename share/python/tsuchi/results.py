@@ -258,6 +258,22 @@ class Run:
                            f"fields: {', '.join(data)}")
         return _read_dataset(*data[name])
 
+    def grid(self, name, time=None, index=None):
+        """The background grid at the output `index` or nearest `time` (output.grid: true;
+        grid.xdmf): ``name`` "mass" (one value per node [kg; kg/m in 2-D]), "velocity" or
+        "force" (3 columns, z = 0 in 2-D), nodes x fastest; or "x", "y", "z": the node
+        coordinates along that axis [m]."""
+        _, _, data = self._snapshot(time, index)
+        file = next(iter(data.values()))[0]  # the output's HDF5 file
+        import h5py
+
+        with h5py.File(file, "r") as h5:
+            if "grid_" + name not in h5:
+                raise KeyError(f"no grid {name!r} in {file}: the run wrote no grid (output.grid: "
+                               f"true writes it) or there is no such array (mass, velocity, force, "
+                               f"x, y, z)")
+            return h5["grid_" + name][()]
+
     @property
     def bodies(self):
         """{name: Outline} of bodies.xdmf, the rigid bodies and rigid walls (empty where the run
