@@ -65,12 +65,24 @@ TEST(TimeFunction, EachKindHasItsValueAndIntegral) {
 TEST(TimeFunction, ExpressionIntegralDoesNotDependOnTheOrderAsked) {
   const TimeFunction forward = TimeFunction::expression("cos(7 * t) * exp(-t)");
   const TimeFunction backward = forward;
-  std::vector<double> times;
-  for (int k = 0; k <= 400; ++k) times.push_back(k * 3.7e-4);
+  std::vector<double> times;  // past several of the sums kept every 1024 panels (1.024 s)
+  for (int k = 0; k <= 400; ++k) times.push_back(k * 9.1e-3);
   std::vector<double> a, b(times.size());
   for (const double t : times) a.push_back(forward.integral(t));
   for (std::size_t k = times.size(); k-- > 0;) b[k] = backward.integral(times[k]);
   for (std::size_t k = 0; k < times.size(); ++k) ASSERT_EQ(a[k], b[k]) << "at t = " << times[k];
+  // and in a step's order (its end, then its start), from a fresh copy
+  const TimeFunction stepping = TimeFunction::expression("cos(7 * t) * exp(-t)");
+  for (std::size_t k = times.size() - 1; k > 0; --k) {
+    ASSERT_EQ(stepping.integral(times[k]), a[k]);
+    ASSERT_EQ(stepping.integral(times[k - 1]), a[k - 1]);
+  }
+  // against the closed form of the integral of cos(7t) e^-t: (e^-t (7 sin 7t - cos 7t) + 1) / 50
+  const double t = times.back();
+  EXPECT_NEAR(a.back(), (std::exp(-t) * (7 * std::sin(7 * t) - std::cos(7 * t)) + 1) / 50, 1e-14);
+  // an expression without t is the constant it is
+  EXPECT_TRUE(TimeFunction::expression("2 * pi").is_constant());
+  EXPECT_EQ(TimeFunction::expression("2 * pi").value(3.0), 2 * kPi);
 }
 
 // A `velocity` condition on every node prescribes x velocity 0.1 cos(5 t): the material moves

@@ -196,11 +196,20 @@ std::string contradiction_text(const GridGeometry<Dim>& g,
                                const typename ConstraintRows<Dim>::Fixed& f,
                                const std::function<std::string(int)>& name_of) {
   std::ostringstream msg;
+  const bool varies = std::isnan(e.value) || std::isnan(f.value);  // emit_fixed's NaN
+  auto value = [&](double v) {
+    std::ostringstream text;
+    if (std::isnan(v))
+      text << "a time function";
+    else
+      text << v << (varies ? " m/s" : "");
+    return text.str();
+  };
   msg << "the conditions '" << name_of(e.owner) << "' and '" << name_of(f.owner)
       << "' prescribe velocity_"
-      << "xyz"[f.axis] << " of the node at " << node_text(g, f.node) << " differently (" << e.value
-      << " and " << f.value
-      << " m/s); make their node sets meet only where they agree (box_min, box_max), or give "
+      << "xyz"[f.axis] << " of the node at " << node_text(g, f.node) << " differently ("
+      << value(e.value) << " and " << value(f.value) << (varies ? "" : " m/s")
+      << "); make their node sets meet only where they agree (box_min, box_max), or give "
          "the node one of them";
   return msg.str();
 }

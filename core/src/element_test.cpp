@@ -317,8 +317,16 @@ std::vector<std::string> run_element_test_file(const std::string& file, const st
   columns.push_back({"t", "Pa", "(sigma1 - sigma3)/2 of the principal compressions"});
   columns.push_back({"axial_strain", "1", "-strain_yy (compression positive)"});
   columns.push_back({"volumetric_strain", "1", "-tr(strain) (compression positive)"});
-  for (const auto& v : vars)
-    columns.push_back({v.name, v.unit, "state variable of law '" + law_name + "': " + v.doc});
+  // a law's state variable as a column: its name made a plain column name, once
+  for (const auto& v : vars) {
+    const std::string name = column_name(v.name);
+    for (const CsvColumn& c : columns)
+      if (c.name == name)
+        throw InputError(file + ": law '" + law_name + "' has a state variable '" + v.name +
+                         "' that would head the column '" + name +
+                         "', which another column has: rename the state variable in the law");
+    columns.push_back({name, v.unit, "state variable of law '" + law_name + "': " + v.doc});
+  }
   std::string header;
   for (const CsvColumn& c : columns) header += (header.empty() ? "" : ",") + c.name;
   std::vector<std::string> written;

@@ -232,7 +232,10 @@ Json properties(const Schema& schema, const Registry& registry) {
   for (const ParameterSpec& s : schema.specs()) {
     Json p = Json::object().set("description", Json::str(description(s)));
     p.merge(value_schema(s, registry));
-    if (s.default_value) p.set("default", Json::raw(format_value(*s.default_value)));
+    // a default of one value for every axis ([0] for a list of Dim) is the reader's to spread:
+    // written as it is it would not validate
+    const bool per_axis = s.list_length == -1;
+    if (s.default_value && !per_axis) p.set("default", Json::raw(format_value(*s.default_value)));
     j.set(s.name, p);
   }
   return j;

@@ -256,7 +256,6 @@ OutputWriter<Dim>::OutputWriter(std::string directory, const Solver<Dim>& solver
   for (const CsvColumn& c : reaction_meta_) reaction_columns_.push_back(c.name);
   for (std::size_t c = 0; c < solver.conditions.size(); ++c) {
     const auto names = solver.conditions[c]->reaction_names();
-    for (const auto& r : names) legacy_columns_.push_back(solver.conditions[c].name + "." + r);
     reaction_counts_.push_back({names.size(), solver.conditions[c]->force_count()});
   }
   reaction_impulse_.assign(reaction_columns_.size(), 0.0);
@@ -300,8 +299,6 @@ void OutputWriter<Dim>::restore_checkpoint(const CheckpointReader& r,
   std::vector<int> saved_column(reaction_columns_.size(), -1);
   for (std::size_t c = 0; c < reaction_columns_.size(); ++c) {
     auto at = std::find(saved_columns.begin(), saved_columns.end(), reaction_columns_[c]);
-    if (at == saved_columns.end())  // a checkpoint of an earlier Tsuchi: <condition>.<value>
-      at = std::find(saved_columns.begin(), saved_columns.end(), legacy_columns_[c]);
     if (at != saved_columns.end()) saved_column[c] = static_cast<int>(at - saved_columns.begin());
     reaction_impulse_[c] = saved_column[c] >= 0 ? saved_impulse[saved_column[c]] : 0.0;
   }

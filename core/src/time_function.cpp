@@ -13,10 +13,10 @@ constexpr double kPi = 3.14159265358979323846;
 constexpr double kPanel = 1e-3;  // [s]: the panels an expression is integrated on
 
 // 8-point Gauss-Legendre on [-1, 1]: nodes +-x_k, weights w_k
-constexpr double kNode[4] = {0.1834346424956498, 0.5255324099163290, 0.7966664774136267,
-                             0.9602898564975363};
-constexpr double kWeight[4] = {0.3626837833783620, 0.3137066458778873, 0.2223810344533745,
-                               0.1012285362903763};
+constexpr double kNode[4] = {0.18343464249564980494, 0.52553240991632898582, 0.79666647741362673959,
+                             0.96028985649753623168};
+constexpr double kWeight[4] = {0.36268378337836198297, 0.31370664587788728734,
+                               0.22238103445337447054, 0.10122853629037625915};
 
 double gauss_legendre(const Expression& f, double a, double b) {
   const double mid = 0.5 * (a + b), half = 0.5 * (b - a);
@@ -62,6 +62,7 @@ TimeFunction TimeFunction::expression(const std::string& text) {
   f.kind_ = Kind::expression;
   f.expression_ = Expression::parse(text, Expression::Variables::time);
   f.text_ = text;
+  if (f.expression_.is_constant()) return constant(f.expression_.at_time(0.0));  // "2 * pi"
   return f;
 }
 
@@ -94,20 +95,34 @@ double TimeFunction::integral(double t) const {
       return value_ * 0.5 * (t - duration_ / kPi * std::sin(kPi * t / duration_));
     case Kind::expression: {
       if (t <= 0.0) return 0.0;
-      // whole panels from the cache (extended in order, so the same sums whatever asked),
-      // then the part of the last one
+      // the whole panels, then the part of the last one
       const auto whole = static_cast<std::size_t>(std::floor(t / kPanel));
-      if (panel_integral_.empty()) panel_integral_.push_back(0.0);
-      while (panel_integral_.size() <= whole) {
-        const double k = static_cast<double>(panel_integral_.size() - 1);
-        panel_integral_.push_back(panel_integral_.back() +
-                                  gauss_legendre(expression_, k * kPanel, (k + 1.0) * kPanel));
-      }
       const double start = static_cast<double>(whole) * kPanel;
-      return panel_integral_[whole] + (t > start ? gauss_legendre(expression_, start, t) : 0.0);
+      return panel_sum(whole) + (t > start ? gauss_legendre(expression_, start, t) : 0.0);
     }
   }
   return 0.0;
+}
+
+double TimeFunction::panel_sum(std::size_t panels) const {
+  constexpr std::size_t kEvery = 1024;
+  if (every_1024_.empty()) every_1024_.push_back(0.0);
+  // start from the nearest sum kept at or before `panels`
+  std::size_t at = std::min(panels / kEvery, every_1024_.size() - 1) * kEvery;
+  double sum = every_1024_[at / kEvery];
+  for (const auto& [index, value] : recent_)
+    if (index <= panels && index > at) {
+      at = index;
+      sum = value;
+    }
+  for (std::size_t k = at; k < panels; ++k) {
+    sum += gauss_legendre(expression_, static_cast<double>(k) * kPanel,
+                          static_cast<double>(k + 1) * kPanel);
+    if ((k + 1) % kEvery == 0 && (k + 1) / kEvery == every_1024_.size()) every_1024_.push_back(sum);
+  }
+  recent_[older_] = {panels, sum};
+  older_ = 1 - older_;
+  return sum;
 }
 
 double TimeFunction::mean(double t0, double t1) const {

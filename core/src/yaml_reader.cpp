@@ -387,10 +387,6 @@ std::string MapReader::name(const std::string& key) {
   return v;
 }
 
-std::string MapReader::name(const std::string& key, const std::string& fallback) {
-  return has(key) ? name(key) : string(key, fallback);
-}
-
 std::string MapReader::choice(const std::string& key, const std::vector<std::string>& allowed,
                               const std::string& fallback) {
   const std::string v = string(key, fallback);
@@ -442,9 +438,10 @@ TimeFunction read_time_function(const YAML::Node& v, const std::string& file,
                        what + ": " + e.what() + " (" + kTimeFunctionForms + ")");
     }
     if (!std::isfinite(f.value(0.0)))
-      throw InputError(location_of(v, file), what + ": the expression is " +
-                                                 shortest_real(f.value(0.0)) +
-                                                 " at t = 0; it must be finite from t = 0 on");
+      throw InputError(location_of(v, file),
+                       what + ": the expression is " + shortest_real(f.value(0.0)) +
+                           " at t = 0; it must be finite there (a value that is not finite "
+                           "later stops the run at that step)");
     return f;
   }
   if (!v.IsMap())
@@ -586,6 +583,19 @@ void refuse_unknown_keys(MapReader& block, const Schema& schema, const BlockRead
       block.fail(key, "exists in " + std::to_string(spec->dimension) + "-D only; this is a " +
                           std::to_string(how.dimension) + "-D scenario");
     if (spec || how.other_keys) continue;
+    // keys of earlier versions, with what replaced them
+    static const std::pair<const char*, const char*> replaced[] = {
+        {"ramp_time", "amplitude: {half_cosine_ramp: T}"},
+        {"table_time", "velocity: [{time: [...], value: [...]}, 0] (one time function per axis)"},
+        {"table_velocity_x", "velocity: [{time: [...], value: [...]}, 0]"},
+        {"table_velocity_y", "velocity: [0, {time: [...], value: [...]}]"},
+        {"table_velocity_z", "velocity: [0, 0, {time: [...], value: [...]}]"},
+        {"table", "drive: {velocity_x: {time: [...], value: [...]}, ...}"}};
+    for (const auto& [old_key, now] : replaced)
+      if (key == old_key &&
+          (schema.find("amplitude") || schema.find("velocity") || schema.find("drive")))
+        block.fail(key, std::string("was replaced by ") + now +
+                            " (docs/scenario-reference.md, \"Time functions\")");
     if (how.plugin.empty()) block.only(names);  // at the key, with the nearest and the list
     const std::string nearest = nearest_name(key, names);
     std::string list;

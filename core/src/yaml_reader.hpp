@@ -40,7 +40,6 @@ class MapReader {
   // none of them a comma, a double quote or a control character (names head the columns of
   // reactions.csv and appear in messages), no space at either end.
   std::string name(const std::string& key);
-  std::string name(const std::string& key, const std::string& fallback);
   std::vector<double> reals(const std::string& key, std::size_t length);  // 0 = any
   std::vector<std::string> strings(const std::string& key);               // optional, [] default
   // A time function (tsuchi/time_function.hpp): a number, an expression in t, a table

@@ -337,7 +337,8 @@ class Constraint : public Condition<Dim> {
   ConditionKind kind() const final { return ConditionKind::constraint; }
   // Once per step, after P2G: add this step's rows.
   virtual void emit(const ConstraintView<Dim>& view, ConstraintRows<Dim>& rows) = 0;
-  // Optional: the prescribed components it emits in every step whatever the state (node sets
+  // Optional: the prescribed components it emits in every step whatever the state (a
+  // component that varies in time with the value NaN, which contradicts any other; node sets
   // chosen in validate), so that loading the scenario (and `tsuchi check`) finds two
   // conditions that contradict each other before anything runs.
   virtual void emit_fixed(const GridGeometry<Dim>& grid, ConstraintRows<Dim>& rows) const {

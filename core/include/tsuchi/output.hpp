@@ -102,7 +102,6 @@ class OutputWriter {
   std::vector<std::string> reaction_columns_;
   std::vector<CsvColumn> reaction_meta_;  // the same columns, with units
   // their names as earlier Tsuchi wrote them into checkpoints: <condition>.<value>
-  std::vector<std::string> legacy_columns_;
   // Each row and each snapshot's XDMF entry is formatted once, when it is recorded; a flush
   // writes the text so far (a rewrite that formats nothing again).
   std::string series_text_, reactions_text_, xdmf_grids_;
@@ -131,9 +130,9 @@ class OutputWriter {
 void write_file_atomically(const std::string& path, const std::string& text);
 
 // Create the output directory, or find in it the files of an earlier run (series.csv,
-// reactions.csv and their -metadata.json sidecars, fields.xdmf, bodies.xdmf, fields_*.h5,
-// checkpoint_*.h5, and their *.tmp left by a stopped run): an InputError saying so unless
-// `overwrite`, which removes them (and nothing else) first.
+// reactions.csv and their -metadata.json sidecars, fields.xdmf, bodies.xdmf, grid.xdmf,
+// fields_*.h5, checkpoint_*.h5, and their *.tmp left by a stopped run): an InputError saying so
+// unless `overwrite`, which removes them (and nothing else) first.
 void prepare_output_directory(const std::string& directory, bool overwrite);
 
 }  // namespace tsuchi

@@ -90,7 +90,8 @@ class Schema {
     Entry& below(double v);
     Entry& fallback(ParamValue v);  // the default value
     Entry& one_of(std::vector<std::string> choices);
-    Entry& length(int n);  // for real_list; -1 = the problem's dimension
+    Entry& length(int n);  // for a list (of reals, time functions, strings or expressions); -1 =
+                           // the problem's dimension
     Entry& optional();     // may be left out, with no default
     Entry& loads_code();   // names a library whose code the plugin runs (see ParameterSpec)
     Entry& is_name();      // a name: 1 to 100 characters, no comma, double quote or control

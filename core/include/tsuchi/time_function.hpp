@@ -14,7 +14,10 @@
 // for the first three kinds; for an expression, 8-point Gauss-Legendre on fixed panels of
 // 1 ms (exact for polynomials of degree 15 on each panel), the same whatever the time step,
 // so that a restarted run integrates exactly as an uninterrupted one.
+#include <array>
+#include <cstddef>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "tsuchi/expression.hpp"
@@ -33,7 +36,8 @@ class TimeFunction {
   static TimeFunction table(std::vector<double> time, std::vector<double> value);
   // Rises from 0 at t = 0 to `value` at t = duration [s] (duration 0: `value` at once).
   static TimeFunction half_cosine_ramp(double duration, double value);
-  // An expression in t (no x, y, z): std::invalid_argument naming what is wrong.
+  // An expression in t (no x, y, z): std::invalid_argument naming what is wrong. One without t
+  // ("2 * pi") is the constant it evaluates to.
   static TimeFunction expression(const std::string& text);
 
   Kind kind() const { return kind_; }
@@ -62,8 +66,13 @@ class TimeFunction {
   TimeTable table_;
   Expression expression_;
   std::string text_;
-  // expression: the integral at the panels' ends k * kPanel, k = 0, 1, ..., extended as t grows
-  mutable std::vector<double> panel_integral_;
+  // expression: S_k, the integral over the first k panels, always added up in order from
+  // S_0 = 0, so that it has the same bits whatever was asked before; kept at every 1024th
+  // panel (8 bytes per 1.024 s) and at the last two panels asked (a step's two ends)
+  double panel_sum(std::size_t panels) const;
+  mutable std::vector<double> every_1024_;
+  mutable std::array<std::pair<std::size_t, double>, 2> recent_{};
+  mutable int older_ = 0;
 };
 
 }  // namespace tsuchi

@@ -59,11 +59,13 @@ class VelocityCondition final : public Constraint<Dim> {
     for (const NodeId n : nodes_)
       for (const int d : components_) rows.fix(n, d, v[d]);
   }
-  // the constant components (a varying one is checked against the others in each step)
+  // every component, a varying one as NaN: "varies in time" (another condition prescribing the
+  // same component of a node then contradicts it)
   void emit_fixed(const GridGeometry<Dim>&, ConstraintRows<Dim>& rows) const override {
-    for (const int d : components_)
-      if (value_[d].is_constant())
-        for (const NodeId n : nodes_) rows.fix(n, d, value_[d].constant_value());
+    for (const int d : components_) {
+      const double v = value_[d].is_constant() ? value_[d].constant_value() : NAN;
+      for (const NodeId n : nodes_) rows.fix(n, d, v);
+    }
   }
   void record(const double* force) override { std::copy_n(force, Dim, reaction_.begin()); }
   void set_active(bool active) override {

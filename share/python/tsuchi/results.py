@@ -288,6 +288,7 @@ class Run:
                     for prefix in ("rigid body ", "rigid wall "):
                         if name.startswith(prefix):
                             name, kind = name[len(prefix):], prefix.strip()
+                            break
                     self._bodies[name] = Outline(name, kind, _temporal_grids(g), self.path, xdmf)
         return self._bodies
 

@@ -1,6 +1,6 @@
 # bad input: a velocity expression that is -inf at t = 0
 # exit: 2
-# message: {file}:12:34: bodies[1].rigid.drive.velocity_y: the expression is -inf at t = 0; it must be finite from t = 0 on
+# message: {file}:12:34: bodies[1].rigid.drive.velocity_y: the expression is -inf at t = 0; it must be finite there (a value that is not finite later stops the run at that step)
 tsuchi: 1
 grid: {origin: [0, 0], extent: [1, 1], cell_size: 0.1}
 materials:
