@@ -438,8 +438,8 @@ TEST(Constraints, APluginFloorSlidesABlockByCoulombsLaw) {
   // M g sin(theta) t less mu times the normal impulse.
   const double theta = 30.0 * M_PI / 180.0, mu = 0.1, g = 9.81;
   // The floor is the plugin guide's example, built as a plugin (tests/plugins/coulomb_floor.cpp).
-  const std::string text =
-      "tsuchi: 1\nplugin_path: [" + test::binary_path("tests/plugins/coulomb_floor") + R"(]
+  const std::string text = "tsuchi: 1\nplugin_path: [" +
+                           test::binary_path("tests/plugins/coulomb_floor") + R"(]
 dimension: 2
 grid: {origin: [0, 0], extent: [3.0, 0.6], cell_size: 0.05}
 shape_function: linear
@@ -449,9 +449,10 @@ bodies:
   - {material: soil, box: {min: [0.2, 0.0], max: [0.6, 0.2]}}
 conditions:
   - {type: gravity, acceleration: [)" +
-      exact(g * std::sin(theta)) + ", " + exact(-g * std::cos(theta)) + R"(], amplitude: {half_cosine_ramp: 0.1}}
+                           exact(g * std::sin(theta)) + ", " + exact(-g * std::cos(theta)) +
+                           R"(], amplitude: {half_cosine_ramp: 0.1}}
   - {name: floor, type: coulomb_floor, friction_coefficient: )" +
-      exact(mu) + R"(}
+                           exact(mu) + R"(}
 time: {duration: 0.3}
 )";
   Registry registry;

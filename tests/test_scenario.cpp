@@ -660,7 +660,7 @@ TEST(Scenario, GeostaticInitialStress) {
   const double rho = 1000, g = 9.81, H = 1.0;
   auto run = [&](bool geostatic, double& worst, double& kinetic) {
     YAML::Node s = test::read_yaml("share/scenarios/verification/elastic_column.yaml");
-    s["conditions"][3]["amplitude"]["half_cosine_ramp"] = 0.0;                           // gravity at once
+    s["conditions"][3]["amplitude"]["half_cosine_ramp"] = 0.0;       // gravity at once
     s["time"]["duration"] = 0.1;                                     // 2.5 periods
     if (geostatic) s["bodies"][0]["initial_stress"]["surface"] = H;  // K0 from the law
     Registry registry;

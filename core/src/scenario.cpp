@@ -999,28 +999,22 @@ class Builder {
   template <int Dim>
   void read_rigid_drive(MapReader& r, BodySpec<Dim>& body) {
     MapReader t(r.node("drive"), file_, r.context() + ".drive");
+    const Schema& drive = scenario_block("bodies.rigid.drive");
     const ParameterSet p = core_block<Dim>(t, "bodies.rigid.drive");
-    std::vector<std::string> velocity_keys, displacement_keys;
-    for (int d = 0; d < Dim; ++d) {
-      velocity_keys.push_back(std::string("velocity_") + "xyz"[d]);
-      displacement_keys.push_back(std::string("displacement_") + "xyz"[d]);
-    }
-    if (Dim == 2) {
-      velocity_keys.push_back("angular_velocity");
-      displacement_keys.push_back("rotation");
-    } else {
-      for (const char* a : {"_x", "_y", "_z"}) {
-        velocity_keys.push_back(std::string("angular_velocity") + a);
-        displacement_keys.push_back(std::string("rotation") + a);
-      }
+    // the schema's key groups, one per degree of freedom in order (translations, then
+    // rotations): {its velocity, its displacement}, at most one of them given
+    std::vector<std::pair<std::string, std::string>> dofs;
+    for (const Schema::KeyGroup& g : drive.groups()) {
+      const int only = drive.find(g.names[0])->dimension;
+      if (only == 0 || only == Dim) dofs.emplace_back(g.names[0], g.names[1]);
     }
     bool any = false;
-    for (std::size_t k = 0; k < velocity_keys.size(); ++k) {
-      // at most one of the two: the schema's key group
-      const bool by_displacement = p.has(displacement_keys[k]);
-      if (!p.has(velocity_keys[k]) && !by_displacement) continue;
+    for (std::size_t k = 0; k < dofs.size(); ++k) {
+      const auto& [velocity_key, displacement_key] = dofs[k];
+      const bool by_displacement = p.has(displacement_key);
+      if (!p.has(velocity_key) && !by_displacement) continue;
       any = true;
-      const std::string& key = by_displacement ? displacement_keys[k] : velocity_keys[k];
+      const std::string& key = by_displacement ? displacement_key : velocity_key;
       body.driven[k] = true;
       body.drive[k] = p.time_function(key);
       body.drive_displacement[k] = by_displacement;

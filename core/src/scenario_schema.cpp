@@ -59,6 +59,7 @@ Schema body_schema() {
     const char* displacement;
     int dimension;
   };
+  // in the rigid body's order of degrees of freedom: the reader takes them from the groups
   const Dof dofs[] = {
       {"velocity_x", "displacement_x", 0},     {"velocity_y", "displacement_y", 0},
       {"velocity_z", "displacement_z", 3},     {"angular_velocity", "rotation", 2},

@@ -196,19 +196,22 @@ Schema::Entry Schema::block(const std::string& name, Schema keys, const std::str
 Schema::Entry Schema::block_list(const std::string& name, Schema keys, const std::string& doc) {
   return add(nested_spec(name, ParamType::block_list, std::move(keys), doc));
 }
-Schema::Entry Schema::plugin(const std::string& name, const std::string& kind,
-                             const std::string& key, Schema common, const std::string& doc) {
-  ParameterSpec spec = nested_spec(name, ParamType::plugin, std::move(common), doc);
+namespace {
+ParameterSpec plugin_spec(const std::string& name, ParamType type, const std::string& kind,
+                          const std::string& key, Schema common, const std::string& doc) {
+  ParameterSpec spec = nested_spec(name, type, std::move(common), doc);
   spec.plugin_kind = kind;
   spec.plugin_key = key;
-  return add(std::move(spec));
+  return spec;
+}
+}  // namespace
+Schema::Entry Schema::plugin(const std::string& name, const std::string& kind,
+                             const std::string& key, Schema common, const std::string& doc) {
+  return add(plugin_spec(name, ParamType::plugin, kind, key, std::move(common), doc));
 }
 Schema::Entry Schema::plugin_list(const std::string& name, const std::string& kind,
                                   const std::string& key, Schema common, const std::string& doc) {
-  ParameterSpec spec = nested_spec(name, ParamType::plugin_list, std::move(common), doc);
-  spec.plugin_kind = kind;
-  spec.plugin_key = key;
-  return add(std::move(spec));
+  return add(plugin_spec(name, ParamType::plugin_list, kind, key, std::move(common), doc));
 }
 
 Schema::Entry Schema::time_function(const std::string& name, const std::string& unit,
@@ -263,45 +266,34 @@ double ParameterSet::real(const std::string& name) const {
   if (auto* i = std::get_if<long>(&v)) return static_cast<double>(*i);
   fail(name, "is not a real number");
 }
+template <class T>
+const T& ParameterSet::get_as(const std::string& name, const char* what) const {
+  if (auto* value = std::get_if<T>(&get(name))) return *value;
+  fail(name, std::string("is not ") + what);
+}
 long ParameterSet::integer(const std::string& name) const {
-  const ParamValue& v = get(name);
-  if (auto* i = std::get_if<long>(&v)) return *i;
-  fail(name, "is not an integer");
+  return get_as<long>(name, "an integer");
 }
 bool ParameterSet::boolean(const std::string& name) const {
-  const ParamValue& v = get(name);
-  if (auto* b = std::get_if<bool>(&v)) return *b;
-  fail(name, "is not a boolean");
+  return get_as<bool>(name, "a boolean");
 }
 const std::string& ParameterSet::string(const std::string& name) const {
-  const ParamValue& v = get(name);
-  if (auto* s = std::get_if<std::string>(&v)) return *s;
-  fail(name, "is not a string");
+  return get_as<std::string>(name, "a string");
 }
 const std::vector<double>& ParameterSet::real_list(const std::string& name) const {
-  const ParamValue& v = get(name);
-  if (auto* l = std::get_if<std::vector<double>>(&v)) return *l;
-  fail(name, "is not a list of reals");
+  return get_as<std::vector<double>>(name, "a list of reals");
 }
 const TimeFunction& ParameterSet::time_function(const std::string& name) const {
-  const ParamValue& v = get(name);
-  if (auto* f = std::get_if<TimeFunction>(&v)) return *f;
-  fail(name, "is not a time function");
+  return get_as<TimeFunction>(name, "a time function");
 }
 const std::vector<TimeFunction>& ParameterSet::time_function_list(const std::string& name) const {
-  const ParamValue& v = get(name);
-  if (auto* l = std::get_if<std::vector<TimeFunction>>(&v)) return *l;
-  fail(name, "is not a list of time functions");
+  return get_as<std::vector<TimeFunction>>(name, "a list of time functions");
 }
 const std::vector<std::string>& ParameterSet::string_list(const std::string& name) const {
-  const ParamValue& v = get(name);
-  if (auto* l = std::get_if<std::vector<std::string>>(&v)) return *l;
-  fail(name, "is not a list of strings");
+  return get_as<std::vector<std::string>>(name, "a list of strings");
 }
 const std::vector<Expression>& ParameterSet::expression_list(const std::string& name) const {
-  const ParamValue& v = get(name);
-  if (auto* l = std::get_if<std::vector<Expression>>(&v)) return *l;
-  fail(name, "is not a list of expressions");
+  return get_as<std::vector<Expression>>(name, "a list of expressions");
 }
 const SourceLocation& ParameterSet::where(const std::string& name) const {
   auto it = where_.find(name);

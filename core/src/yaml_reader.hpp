@@ -46,7 +46,7 @@ class MapReader {
   // {time, value} or a ramp {half_cosine_ramp, value}; a list of them, `length` long (0 = any).
   TimeFunction time_function(const std::string& key);
   std::vector<TimeFunction> time_functions(const std::string& key, std::size_t length);
-  YAML::Node node(const std::string& key);                                // required
+  YAML::Node node(const std::string& key);           // required
   YAML::Node optional_node(const std::string& key);  // undefined (false) when absent
 
   // Keys read so far and those to allow without reading (for plugin blocks).

@@ -180,6 +180,9 @@ class ParameterSet {
 
  private:
   const ParamValue& get(const std::string& name) const;
+  // The value of `name` as a T, or an error saying it is not `what` ("a list of reals").
+  template <class T>
+  const T& get_as(const std::string& name, const char* what) const;
   std::map<std::string, ParamValue> values_;
   std::map<std::string, SourceLocation> where_;
 };
