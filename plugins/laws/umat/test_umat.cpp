@@ -407,6 +407,35 @@ TEST(Umat, ElementTestFailureNamesMaterialLibraryAndIncrement) {
     EXPECT_NE(r.output.find(part), std::string::npos) << part;
 }
 
+// NPROPS = 0 or NSTATV = 0 (props or state_variables left out): the UMAT gets arrays of one
+// NaN, never a null pointer, so a UMAT that reads PROPS(1) anyway computes NaN and is named
+// for it; one that needs no state runs. (Null arrays crashed check, run and element-test.)
+TEST(Umat, LeftOutPropsAndStateVariablesArriveAsNaNNotNull) {
+  try {  // the adapter's own zero-increment call asks DDSDDE of a UMAT that reads props(1..5)
+    make_law("umat", {{"library", umat_library("drucker_prager")}});
+    ADD_FAILURE() << "a Drucker-Prager UMAT without props has no stiffness";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("gives no stiffness"), std::string::npos) << e.what();
+  }
+  const std::string dir = test::temporary_directory("umat_no_props");
+  std::ofstream(dir + "/no_props.yaml")
+      << "tsuchi: 1\nmaterial: {name: sand, law: umat, wave_modulus: 13.5e6, library: "
+      << umat_library("drucker_prager") << "}\n"
+      << "tests:\n  - {name: triaxial, path: triaxial_compression, confining_pressure: 50e3, "
+         "axial_strain: 0.05, steps: 50}\n";
+  const auto r =
+      test::run_app("element-test " + dir + "/no_props.yaml --out " + dir + "/out --no-plot");
+  std::printf("exit %d: %s", r.exit_code, r.output.c_str());
+  EXPECT_EQ(r.exit_code, 3);
+  EXPECT_NE(r.output.find("returned a non-finite stress"), std::string::npos);
+  // without state variables (NSTATV = 0) a UMAT that guards STATEV gives the native curve
+  auto stateless = make_law("umat", {{"library", umat_library("drucker_prager")},
+                                     {"props", std::vector<double>{kE, kNu, 33.0, 10.0, 2e3}}});
+  EXPECT_TRUE(stateless->state_variables().empty());
+  const auto expected = run_element_test(*native_drucker_prager(), triaxial(false));
+  EXPECT_LT(stress_difference(expected, run_element_test(*stateless, triaxial(false))), 1e-6);
+}
+
 // --- scenarios -------------------------------------------------------------------------------
 
 std::string column(int dimension, const std::string& material) {

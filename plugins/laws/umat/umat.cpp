@@ -332,13 +332,17 @@ class Umat final : public ConstitutiveLaw {
     std::memset(cmname, ' ', kNameLength);
     std::memcpy(cmname, cmname_.data(), cmname_.size());
     int ndi = 3, nshr = ntens - 3, nstatv = state_count_, nprops = static_cast<int>(props_.size());
+    // NPROPS or NSTATV = 0: arrays of one NaN (Fortran's dummy arrays must point somewhere), so
+    // that a UMAT reading PROPS(1) or STATEV(1) anyway computes NaN and is named for it
+    double no_props = NAN, no_state = NAN;
+    double* props = nprops > 0 ? const_cast<double*>(props_.data()) : &no_props;
+    double* statev = nstatv > 0 ? state : &no_state;
     int noel = static_cast<int>(element), npt = 1, layer = 1, kspt = 1, kinc = increment;
     int jstep[4] = {1, 0, 1, 0};  // step 1; NLGEOM on (the core rotates and supplies F)
-    umat_(point.stress, state, ddsdde, &sse, &spd, &scd, &rpl, ddsddt, drplde, &drpldt, point.stran,
-          point.dstran, time, &point.dtime, &temp, &dtemp, predef, dpred, cmname, &ndi, &nshr,
-          &ntens, &nstatv, const_cast<double*>(props_.data()), &nprops, point.coords, point.drot,
-          &pnewdt, &point.celent, point.dfgrd0, point.dfgrd1, &noel, &npt, &layer, &kspt, jstep,
-          &kinc, kNameLength);
+    umat_(point.stress, statev, ddsdde, &sse, &spd, &scd, &rpl, ddsddt, drplde, &drpldt,
+          point.stran, point.dstran, time, &point.dtime, &temp, &dtemp, predef, dpred, cmname, &ndi,
+          &nshr, &ntens, &nstatv, props, &nprops, point.coords, point.drot, &pnewdt, &point.celent,
+          point.dfgrd0, point.dfgrd1, &noel, &npt, &layer, &kspt, jstep, &kinc, kNameLength);
   }
 
   std::string material_, symbol_, library_, cmname_;
