@@ -11,6 +11,10 @@ tsuchi_add_plugin(test_load_marker SOURCES plugins/load_marker.cpp NO_INSTALL
 tsuchi_add_plugin(test_coulomb_floor SOURCES plugins/coulomb_floor.cpp NO_INSTALL
                   OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/plugins/coulomb_floor)
 
+# A law that goes wrong on purpose, for the messages a user sees then (test_law_errors).
+tsuchi_add_plugin(test_faulty_law SOURCES plugins/faulty_law.cpp NO_INSTALL
+                  OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/plugins/faulty_law)
+
 # A probe comparing the bodies' layout conditions validate against with the particles made.
 tsuchi_add_plugin(test_layout_probe SOURCES plugins/layout_probe.cpp NO_INSTALL
                   OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/plugins/layout_probe)
@@ -29,6 +33,7 @@ set(TSUCHI_TESTS
   test_kinematics
   test_output
   test_element_test
+  test_law_errors
   test_soil_scenarios
   test_conditions
   test_constraints
@@ -80,6 +85,9 @@ target_compile_options(tsuchi_test_other_mode PRIVATE $<IF:$<CONFIG:Debug>,-DNDE
 add_dependencies(test_plugin_loading tsuchi_test_other_mode)
 add_dependencies(test_constraints tsuchi_test_coulomb_floor)
 add_dependencies(test_scenario tsuchi_test_layout_probe)
+add_dependencies(test_law_errors tsuchi_test_faulty_law)
+target_compile_definitions(test_law_errors PRIVATE
+                           TSUCHI_TEST_FAULTY_LAW_DIR="${CMAKE_CURRENT_BINARY_DIR}/plugins/faulty_law")
 
 # Out-of-tree plugins: install into a temporary prefix, build share/examples/undrained_clay
 # against it with find_package(Tsuchi), run its scenario (needs the whole build first).

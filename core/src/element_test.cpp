@@ -9,6 +9,7 @@
 #include <iomanip>
 #include <sstream>
 
+#include "law_messages.hpp"
 #include "tsuchi/error.hpp"
 #include "tsuchi/output.hpp"
 #include "tsuchi/stress.hpp"
@@ -56,10 +57,23 @@ void update_point(const ConstitutiveLaw& law, std::array<double, kVoigt>& stress
   b.state = state.data();
   b.density = &density;
   b.dt = 1.0;  // element tests are rate-independent: one unit of time per increment
-  law.update(b);
-  if (b.failed >= 0)
-    throw RunError("the law failed at increment " + std::to_string(history.step + 1) + ": " +
-                   b.failure);
+  const std::string increment = " at increment " + std::to_string(history.step + 1);
+  try {
+    law.update(b);
+  } catch (...) {
+    throw RunError("the law threw" + increment + ": " +
+                   detail::exception_text(std::current_exception()));
+  }
+  if (b.failed >= 0) throw RunError("the law failed" + increment + ": " + b.failure);
+  const std::string non_finite = detail::non_finite_stress(stress.data());
+  if (!non_finite.empty()) throw RunError("the law " + non_finite + increment);
+  for (std::size_t k = 0; k < state.size(); ++k)
+    if (!std::isfinite(state[k])) {
+      const auto vars = law.state_variables();  // only to name it
+      throw RunError(
+          "the law returned a" + std::string(std::isnan(state[k]) ? " NaN" : "n infinite") +
+          " state variable '" + (k < vars.size() ? vars[k].name : "?") + "'" + increment);
+    }
 }
 
 std::vector<ElementRecord> run_element_test(const ConstitutiveLaw& law,

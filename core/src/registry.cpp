@@ -4,6 +4,7 @@
 #include <dlfcn.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -79,6 +80,25 @@ void Registry::add(PluginEntry e) {
       throw InputError(std::string(to_string(e.kind)) + " '" + e.name +
                        "' is registered twice: by " + other.file + " and by " + e.file +
                        "; remove one of the two files from the plugin search path");
+  if (e.kind == PluginKind::law && e.make_law) {
+    // Every law made through the registry states a stiffness the first time step can use: a
+    // zero, negative or infinite modulus would set the step wrongly (NaN: known at the run
+    // only, for a law whose code `check` does not call).
+    e.make_law = [make = std::move(e.make_law), name = e.name](const ParameterSet& p) {
+      std::unique_ptr<ConstitutiveLaw> law = make(p);
+      const double modulus = law->initial_wave_modulus();
+      if (!(modulus > 0.0 && std::isfinite(modulus)) && !(std::isnan(modulus) && !p.run_code)) {
+        std::ostringstream msg;
+        msg << "constitutive law '" << name << "'"
+            << (p.owner.empty() ? "" : " of material '" + p.owner + "'")
+            << " gives an initial wave modulus of " << modulus
+            << " Pa: its initial_wave_modulus() must return the p-wave modulus K + 4G/3 > 0 "
+               "[Pa] (a bug in the law, or parameters that give it no stiffness)";
+        throw InputError(p.block_location, msg.str());
+      }
+      return law;
+    };
+  }
   entries_.push_back(std::move(e));
 }
 

@@ -71,6 +71,7 @@ struct Region {
 
 struct MaterialSpec {
   std::string name;
+  std::string law_name;
   double density = 0.0;
   std::unique_ptr<ConstitutiveLaw> law;
 };
@@ -516,6 +517,7 @@ class Builder {
       const ParameterSet common = dimension_ == 2 ? core_block<2>(m, "materials", true)
                                                   : core_block<3>(m, "materials", true);
       spec.name = common.string("name");
+      spec.law_name = law;
       for (const auto& other : materials)
         if (other.name == spec.name)
           m.fail("name", "material '" + spec.name + "' is defined twice");
@@ -1320,7 +1322,8 @@ class Builder {
           return !constant;  // one point gives a constant velocity
         });
       }
-      for (MaterialSpec& m : materials) solver.materials.push_back({m.name, std::move(m.law)});
+      for (MaterialSpec& m : materials)
+        solver.materials.push_back({m.name, std::move(m.law), false, m.law_name});
       return;
     }
     struct Seed {
@@ -1389,7 +1392,8 @@ class Builder {
       for (Index q = r.begin; q < r.end; ++q)
         for (int k = 0; k < r.state_count; ++k)
           P.state[r.state_offset + (q - r.begin) * r.state_count + k] = vars[k].initial_value;
-      solver.materials.push_back({materials[m].name, std::move(materials[m].law)});
+      solver.materials.push_back(
+          {materials[m].name, std::move(materials[m].law), false, materials[m].law_name});
     }
   }
 

@@ -20,6 +20,11 @@ namespace tsuchi {
 
 using namespace detail;
 
+std::string Material::describe() const {
+  return law_name.empty() ? "the constitutive law of material '" + name + "'"
+                          : "constitutive law '" + law_name + "' of material '" + name + "'";
+}
+
 const char* to_string(Scheme scheme) {
   switch (scheme) {
     case Scheme::usf:

@@ -3,9 +3,11 @@
 
 #include <omp.h>
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
+#include "law_messages.hpp"
 #include "solver_internal.hpp"
 #include "tsuchi/kinematics.hpp"
 
@@ -190,14 +192,60 @@ bool Solver<Dim>::call_law(Index c, double dt, const LawScratch& s) {
   try {
     law.update(batch);
   } catch (...) {
-    chunk_errors_[c] = std::current_exception();
+    chunk_errors_[c] = std::make_exception_ptr(
+        RunError(batch_context(c) + ": " + exception_text(std::current_exception())));
     return false;
   }
-  chunk_modulus_[c] =
-      batch.max_wave_modulus > 0.0 ? batch.max_wave_modulus : law.initial_wave_modulus();
   chunk_failure_[c] = batch.failed >= 0 ? chunk.begin + batch.failed : -1;
-  if (batch.failed >= 0) chunk_message_[c] = batch.failure;
+  if (batch.failed >= 0) {
+    chunk_message_[c] = batch.failure;
+    return true;
+  }
+  // The largest K + 4G/3 of the batch sets the next time step: a law that leaves it at 0 (or
+  // gives NaN) would set it from nothing.
+  const double modulus = batch.max_wave_modulus;
+  if (!(modulus > 0.0 && std::isfinite(modulus))) {
+    std::ostringstream msg;
+    msg << materials[chunk.material].describe() << " set max_wave_modulus to " << modulus
+        << " Pa at step " << step << ", t = " << time << " s, for the batch of particles "
+        << chunk.begin << " to " << chunk.end - 1
+        << ": set it in update() to the batch's largest K + 4G/3 [Pa]";
+    chunk_errors_[c] = std::make_exception_ptr(RunError(msg.str()));
+    return false;
+  }
+  chunk_modulus_[c] = modulus;
   return true;
+}
+
+// "constitutive law 'L' of material 'M' threw at step S, t = T s, in the batch of particles a to
+// b (positions from (..) to (..) m)", for an exception from the law's update.
+template <int Dim>
+std::string Solver<Dim>::batch_context(Index c) const {
+  const Chunk& chunk = chunks_[c];
+  Vec<Dim> low, high;
+  for (int d = 0; d < Dim; ++d) {
+    low[d] = INFINITY;
+    high[d] = -INFINITY;
+  }
+  for (Index p = chunk.begin; p < chunk.end; ++p)
+    for (int d = 0; d < Dim; ++d) {
+      low[d] = std::min(low[d], particles.position[p * Dim + d]);
+      high[d] = std::max(high[d], particles.position[p * Dim + d]);
+    }
+  std::ostringstream msg;
+  auto point = [&](const Vec<Dim>& x) {
+    msg << "(";
+    for (int d = 0; d < Dim; ++d) msg << (d ? ", " : "") << x[d];
+    msg << ")";
+  };
+  msg << materials[chunk.material].describe() << " threw at step " << step << ", t = " << time
+      << " s, in the batch of particles " << chunk.begin << " to " << chunk.end - 1
+      << " (positions from ";
+  point(low);
+  msg << " to ";
+  point(high);
+  msg << " m)";
+  return msg.str();
 }
 
 // After the law: the accumulated strain, the volume (eq. 70: rho V = m kept), the stress work
@@ -223,7 +271,7 @@ void Solver<Dim>::book_stress_update(Index c, const LawScratch& s) {
     particles.internal_energy[p] += work * 0.5 * (volume_before + particles.volume[p]);
     if (!finite && chunk_failure_[c] < 0) {
       chunk_failure_[c] = p;
-      chunk_message_[c] = "the stress is not finite";
+      chunk_message_[c] = "it " + non_finite_stress(sv);
     }
     if (!(volume_ratio > 0.0) && chunk_failure_[c] < 0) {
       chunk_failure_[c] = p;
@@ -243,8 +291,8 @@ void Solver<Dim>::report_law_failures() {
     if (chunk_failure_[c] < 0) continue;
     const Index p = chunk_failure_[c];
     std::ostringstream msg;
-    msg << "the constitutive law of material '" << materials[chunks_[c].material].name
-        << "' failed at particle " << p << " (position (";
+    msg << materials[chunks_[c].material].describe() << " failed at particle " << p
+        << " (position (";
     for (int d = 0; d < Dim; ++d) msg << (d ? ", " : "") << particles.position[p * Dim + d];
     msg << ") m) at step " << step << ", t = " << time << " s: " << chunk_message_[c];
     throw RunError(msg.str());
@@ -256,6 +304,8 @@ template void Solver<3>::own_volumetric_strain(double dt);
 template void Solver<2>::average_volumetric_strain_at_nodes(double dt);
 template void Solver<3>::average_volumetric_strain_at_nodes(double dt);
 template void Solver<2>::update_stress(double dt);
+template std::string Solver<2>::batch_context(Index c) const;
+template std::string Solver<3>::batch_context(Index c) const;
 template void Solver<3>::update_stress(double dt);
 template Solver<2>::LawScratch Solver<2>::law_scratch(int thread);
 template Solver<3>::LawScratch Solver<3>::law_scratch(int thread);

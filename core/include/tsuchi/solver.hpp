@@ -41,7 +41,10 @@ const char* phase_name(int phase);
 struct Material {
   std::string name;
   std::unique_ptr<ConstitutiveLaw> law;
-  bool rigid = false;  // of rigid bodies only: its law is never called (tsuchi/rigid_body.hpp)
+  bool rigid = false;      // of rigid bodies only: its law is never called (tsuchi/rigid_body.hpp)
+  std::string law_name{};  // the law's plugin name, for messages
+  // "constitutive law 'L' of material 'M'" (or "the constitutive law of material 'M'")
+  std::string describe() const;
 };
 
 // A condition of the model: its name (reactions.csv), the condition, and the stage it belongs
@@ -189,7 +192,8 @@ class Solver {
   void batch_kinematics(Index c, double dt, const LawScratch& s);  // L, d_eps, d_W, F, rho
   bool call_law(Index c, double dt, const LawScratch& s);          // eqs. 68-69
   void book_stress_update(Index c, const LawScratch& s);           // strain, V, energy, checks
-  void report_law_failures();                                      // the first, in batch order
+  std::string batch_context(Index c) const;  // the law, material, particles, step and time
+  void report_law_failures();                // the first, in batch order
 
   struct Chunk {  // a batch for one constitutive-law call
     int material;

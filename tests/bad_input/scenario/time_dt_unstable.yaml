@@ -1,7 +1,7 @@
 # bad input: a fixed dt of 1e-2 s, about 9 times the stable step (h / c = 1.2e-3 s), under gravity: the run must stop cleanly
 # command: run
 # exit: 3
-# message: the constitutive law of material 'soil' failed at particle 0 (position (0.435213, 0.430134) m) at step 9, t = 0.09 s
+# message: constitutive law 'linear_elastic' of material 'soil' failed at particle 0 (position (0.435213, 0.430134) m) at step 9, t = 0.09 s
 # message: reduce the time step
 tsuchi: 1
 grid: {origin: [0, 0], extent: [1, 1], cell_size: 0.1}
