@@ -215,7 +215,9 @@ int check(const std::string& file, bool no_scenario_plugins) {
 int plugins(bool json, bool markdown) {
   if (json && markdown) throw UsageError("give --json or --markdown, not both");
   Registry registry;
-  registry.load_directories(Registry::default_search_path());
+  std::vector<std::string> refused;  // files that did not load: listed after the others
+  registry.load_directories(Registry::default_search_path(), markdown ? nullptr : &refused);
+  const int code = refused.empty() ? 0 : 2;
   const PluginKind kinds[] = {PluginKind::law, PluginKind::shape, PluginKind::condition};
   if (markdown) {  // the generated part of docs/scenario-reference.md
     for (PluginKind kind : kinds) {
@@ -243,8 +245,11 @@ int plugins(bool json, bool markdown) {
                   << "\",\n     \"parameters\": " << schema_to_json(e->schema, 5) << "}";
         first = false;
       }
-    std::cout << "\n  ]\n}\n";
-    return 0;
+    std::cout << "\n  ],\n  \"refused\": [";
+    for (std::size_t i = 0; i < refused.size(); ++i)
+      std::cout << (i ? ", " : "") << "\"" << json_escape(refused[i]) << "\"";
+    std::cout << "]\n}\n";
+    return code;
   }
   std::cout << "Plugin directories searched:\n";
   for (const auto& d : registry.searched()) std::cout << "  " << d << "\n";
@@ -267,7 +272,11 @@ int plugins(bool json, bool markdown) {
       }
     }
   }
-  return 0;
+  if (!refused.empty()) {
+    std::cout << "\nRefused plugin files (fix or remove them):\n";
+    for (const std::string& why : refused) std::cout << "  " << why << "\n";
+  }
+  return code;
 }
 
 struct SchemaArguments {

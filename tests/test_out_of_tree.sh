@@ -16,6 +16,19 @@ cmake --build "$work/clay" > "$work/build.log"
 test -f "$work/clay/libtsuchi_undrained_clay.so"
 export TSUCHI_PLUGIN_PATH="$work/clay" OMP_NUM_THREADS=1
 "$work/prefix/bin/tsuchi" plugins | grep "undrained_clay - Example out-of-tree law" > /dev/null
+# docs/plugin-guide.md's CMakeLists.txt, copied as written and configured with no build type
+# (an empty one used to build a debug plugin that this release Tsuchi refused)
+guide="$work/clay_guide_source"
+rm -rf "$guide" && cp -r "$example" "$guide"
+awk '/^3\. \*\*CMakeLists.txt\*\*/ {part = 1; next}
+     part && /```cmake/ {code = 1; next}
+     code && /```/ {exit}
+     code {sub(/^   /, ""); print}' "$source/docs/plugin-guide.md" > "$guide/CMakeLists.txt"
+grep -q "tsuchi_add_plugin(undrained_clay" "$guide/CMakeLists.txt"
+cmake -S "$guide" -B "$work/clay_guide" -DCMAKE_PREFIX_PATH="$work/prefix" > "$work/configure_guide.log"
+cmake --build "$work/clay_guide" > "$work/build_guide.log"
+TSUCHI_PLUGIN_PATH="$work/clay_guide" "$work/prefix/bin/tsuchi" plugins \
+  | grep "undrained_clay - Example out-of-tree law" > /dev/null
 # the JSON Schema for editors carries the plugin's parameters: the example's scenario is valid
 /usr/bin/python3 "$source/tests/schema/check_json_schema.py" "$work/prefix/bin/tsuchi" "$source" \
   "$example/slope.yaml"

@@ -171,6 +171,26 @@ TEST(PluginLoading, BuildModeMismatchIsRefused) {
   EXPECT_TRUE(registry.all().empty());
 }
 
+// One refused file in the search path (here a plugin of the other build mode) used to make
+// `tsuchi plugins` list nothing: it lists every plugin that loads, then the refused files with
+// why, and exits 2.
+TEST(PluginLoading, PluginsListsWhatLoadsAndNamesTheRefusedFile) {
+  const std::string other = test::binary_path("tests/plugins/other_mode");
+  const auto r = test::run_app(
+      "plugins", "TSUCHI_PLUGIN_PATH=" + other + " " + test::binary_path("bin/tsuchi"));
+  std::printf("exit %d\n%s", r.exit_code, r.output.c_str());
+  EXPECT_EQ(r.exit_code, 2);
+  for (const char* part :
+       {"  linear_elastic - ", "  drucker_prager - ", "  gimp - ",
+        "Refused plugin files (fix or remove them):", "libtsuchi_test_other_mode.so is a "})
+    EXPECT_NE(r.output.find(part), std::string::npos) << part;
+  const auto json = test::run_app(
+      "plugins --json", "TSUCHI_PLUGIN_PATH=" + other + " " + test::binary_path("bin/tsuchi"));
+  EXPECT_EQ(json.exit_code, 2);
+  EXPECT_NE(json.output.find("\"refused\": [\"plugin file "), std::string::npos) << json.output;
+  EXPECT_NE(json.output.find("\"name\": \"linear_elastic\""), std::string::npos);
+}
+
 TEST(PluginLoading, DuplicateNamesNameBothFiles) {
   // The same plugin under a second file name registers "linear_elastic" twice.
   const std::string dir = test::temporary_directory("plugins_duplicate");

@@ -163,9 +163,20 @@ void Registry::load_library(const std::string& file) {
   loading_.clear();
 }
 
-void Registry::load_directories(const std::vector<std::string>& directories) {
+void Registry::load_directories(const std::vector<std::string>& directories,
+                                std::vector<std::string>* refused) {
   for (const std::string& dir : directories)
-    for (const fs::path& f : plugin_files(dir)) load_library(f.string());
+    for (const fs::path& f : plugin_files(dir)) {
+      if (!refused) {
+        load_library(f.string());
+        continue;
+      }
+      try {
+        load_library(f.string());
+      } catch (const InputError& e) {
+        refused->push_back(e.what());
+      }
+    }
 }
 
 void Registry::inspect_directories(const std::vector<std::string>& directories) {

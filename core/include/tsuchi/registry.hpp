@@ -93,8 +93,10 @@ class Registry {
   void load_library(const std::string& file);
   // Load every plugin library (libtsuchi_*.so) in the directories, in order. A file name
   // found in an earlier directory shadows the same name in later ones, also across calls on
-  // one registry; a file already loaded is not loaded again.
-  void load_directories(const std::vector<std::string>& directories);
+  // one registry; a file already loaded is not loaded again. A file refused throws, unless
+  // `refused` is given: its message is added there and the others load (`tsuchi plugins`).
+  void load_directories(const std::vector<std::string>& directories,
+                        std::vector<std::string>* refused = nullptr);
   // Read the plugin libraries of the directories as files only (tsuchi check of a scenario's
   // plugin_path): each must be a shared library exporting tsuchi_plugin_entry, and none is
   // loaded; they shadow same-named files of later directories as loaded ones do. Their

@@ -5,8 +5,5 @@
 cmake_minimum_required(VERSION 3.22)
 project(undrained_clay LANGUAGES CXX)
 set(CMAKE_CXX_STANDARD 20)
-if(NOT CMAKE_BUILD_TYPE)  # the build mode must match Tsuchi's (the loader checks it)
-  set(CMAKE_BUILD_TYPE Release)
-endif()
 find_package(Tsuchi 0.1 REQUIRED)
 tsuchi_add_plugin(undrained_clay SOURCES undrained_clay.cpp)
