@@ -270,6 +270,15 @@ int plugins(bool json, bool markdown) {
         if (!range.empty()) std::cout << ", " << range;
         std::cout << ": " << s.doc << "\n";
       }
+      for (const Schema::KeyGroup& g : e->schema.groups()) {
+        std::cout << "    " << (g.required ? "exactly" : "at most") << " one of ";
+        for (std::size_t k = 0; k < g.names.size(); ++k) std::cout << (k ? ", " : "") << g.names[k];
+        std::cout << ": " << g.doc << "\n";
+      }
+      if (!e->state_variables.empty()) std::cout << "    state variables:\n";
+      for (const StateVariable& v : e->state_variables)
+        std::cout << "      " << v.name << " (" << (v.unit.empty() ? "no unit given" : v.unit)
+                  << ", initially " << v.initial_value << "): " << v.doc << "\n";
     }
   }
   if (!refused.empty()) {

@@ -191,6 +191,16 @@ TEST(PluginLoading, PluginsListsWhatLoadsAndNamesTheRefusedFile) {
   EXPECT_NE(json.output.find("\"name\": \"linear_elastic\""), std::string::npos);
 }
 
+// `tsuchi plugins` lists a law's state variables (name, unit, initial value, doc).
+TEST(PluginLoading, PluginsListsTheLawsStateVariables) {
+  const auto r = test::run_app("plugins");
+  EXPECT_EQ(r.exit_code, 0);
+  for (const char* part :
+       {"    state variables:\n      equivalent_plastic_strain (1, initially 0): sqrt(2/3",
+        "      yield_state (1, initially 0): last update: 0 elastic, 1 cone"})
+    EXPECT_NE(r.output.find(part), std::string::npos) << part;
+}
+
 TEST(PluginLoading, DuplicateNamesNameBothFiles) {
   // The same plugin under a second file name registers "linear_elastic" twice.
   const std::string dir = test::temporary_directory("plugins_duplicate");

@@ -22,6 +22,35 @@ TEST(Schema, NearestName) {
   EXPECT_EQ(nearest_name("zzz", {"drucker_prager", "linear_elastic"}), "");
 }
 
+// A parameter declared once: the builder's handle names it, carries its type, and reads the
+// value (default included) as the name does; a handle of another type is a plugin bug, refused
+// where it is made.
+TEST(Schema, HandlesReadWhatTheirDeclarationNamed) {
+  Schema s;
+  const Parameter<double> modulus = s.real("youngs_modulus", "Pa", "E").above(0.0);
+  const Parameter<long> steps = s.integer("steps", "n").fallback(4L);
+  const Parameter<std::string> cone = s.string("cone", "which").one_of({"a", "b"});
+  const Parameter<std::vector<double>> props = s.real_list("props", "", "p").optional();
+  EXPECT_EQ(modulus.name, "youngs_modulus");
+  ParameterSet p;
+  p.set("youngs_modulus", 2.5e7, {});
+  p.set("steps", *s.find("steps")->default_value, {});
+  p.set("cone", std::string("b"), {});
+  EXPECT_EQ(p[modulus], 2.5e7);
+  EXPECT_EQ(p[steps], 4L);
+  EXPECT_EQ(p[cone], "b");
+  EXPECT_FALSE(p.has(props));
+  EXPECT_THROW(p[props], InputError);  // optional and not given: as by name
+  try {
+    p.fail(modulus, "is too large");
+    ADD_FAILURE();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("parameter 'youngs_modulus' is too large"),
+              std::string::npos);
+  }
+  EXPECT_THROW(Parameter<long> wrong = s.real("friction_angle", "deg", "phi"), std::logic_error);
+}
+
 TEST(Schema, JsonListsEveryField) {
   Schema s;
   s.real("youngs_modulus", "Pa", "Young's modulus").above(0.0);

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 #include <sstream>
+#include <stdexcept>
 
 namespace tsuchi {
 
@@ -136,6 +137,43 @@ Schema::Entry& Schema::Entry::is_name() {
 Schema::Entry& Schema::Entry::only_in(int dimension) {
   spec().dimension = dimension;
   return *this;
+}
+
+const std::string& Schema::Entry::checked_name(std::size_t value_index) const {
+  const ParameterSpec& s = specs_[index_];
+  std::size_t expected = std::variant_npos;  // ParamValue's alternative of each type
+  switch (s.type) {
+    case ParamType::real:
+      expected = ParamValue(std::in_place_type<double>).index();
+      break;
+    case ParamType::integer:
+      expected = ParamValue(std::in_place_type<long>).index();
+      break;
+    case ParamType::boolean:
+      expected = ParamValue(std::in_place_type<bool>).index();
+      break;
+    case ParamType::string:
+      expected = ParamValue(std::in_place_type<std::string>).index();
+      break;
+    case ParamType::real_list:
+      expected = ParamValue(std::in_place_type<std::vector<double>>).index();
+      break;
+    case ParamType::time_function:
+      expected = ParamValue(std::in_place_type<TimeFunction>).index();
+      break;
+    case ParamType::time_function_list:
+      expected = ParamValue(std::in_place_type<std::vector<TimeFunction>>).index();
+      break;
+    case ParamType::string_list:
+      expected = ParamValue(std::in_place_type<std::vector<std::string>>).index();
+      break;
+    default:  // the core's own kinds: read by name
+      break;
+  }
+  if (value_index != expected)
+    throw std::logic_error("parameter '" + s.name + "' is declared as " + to_string(s.type) +
+                           " but its handle holds another type (a plugin bug)");
+  return s.name;
 }
 
 void Schema::exactly_one_of(std::vector<std::string> names, const std::string& doc) {

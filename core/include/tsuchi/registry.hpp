@@ -31,6 +31,7 @@ struct PluginEntry {
   std::string doc;   // one line
   std::string file;  // the shared library it came from
   Schema schema;
+  std::vector<StateVariable> state_variables;  // a law's, as declared (listed by `plugins`)
   std::function<std::unique_ptr<ConstitutiveLaw>(const ParameterSet&)> make_law;
   ShapeFactory<2> make_shape_2d;
   ShapeFactory<3> make_shape_3d;
@@ -64,9 +65,13 @@ class Registry {
  public:
   // --- Called by plugins from their entry point ---
   // Law: a class constructible from a ParameterSet.
+  // `state_variables`: the law's, for `tsuchi plugins` (the law's state_variables() returns
+  // the same list; a law whose list depends on its parameters, as a UMAT's, declares none).
   template <class Law>
-  void add_law(const std::string& name, const std::string& doc, Schema schema) {
+  void add_law(const std::string& name, const std::string& doc, Schema schema,
+               std::vector<StateVariable> state_variables = {}) {
     PluginEntry e = entry(PluginKind::law, name, doc, std::move(schema));
+    e.state_variables = std::move(state_variables);
     e.make_law = [](const ParameterSet& p) { return std::make_unique<Law>(p); };
     add(std::move(e));
   }

@@ -53,6 +53,18 @@ using ParamValue =
 
 class Schema;
 
+// A parameter's name with the C++ type of its value, kept from its declaration: the schema's
+// builders convert to it, and a ParameterSet reads by it, so that a plugin writes each name
+// once:
+//   const Parameter<double> E = schema.real("youngs_modulus", "Pa", "Young's modulus").above(0);
+//   ... youngs_modulus_(p[E]) ...
+// double for real, long for integer, bool, std::string, std::vector<double> for real_list,
+// TimeFunction, std::vector<TimeFunction>, std::vector<std::string> for string_list.
+template <class T>
+struct Parameter {
+  std::string name;
+};
+
 struct ParameterSpec {
   std::string name;
   ParamType type = ParamType::real;
@@ -97,8 +109,15 @@ class Schema {
     Entry& is_name();      // a name: 1 to 100 characters, no comma, double quote or control
                            // character, no space at either end
     Entry& only_in(int dimension);  // the key exists in 2-D or in 3-D only
+    // The handle of the parameter (a std::logic_error, at registration, where T is not the
+    // type of its value).
+    template <class T>
+    operator Parameter<T>() const {
+      return {checked_name(ParamValue(std::in_place_type<T>).index())};
+    }
 
    private:
+    const std::string& checked_name(std::size_t value_index) const;
     ParameterSpec& spec() { return specs_[index_]; }
     std::vector<ParameterSpec>& specs_;  // by index: stays valid when more are added
     std::size_t index_;
@@ -163,6 +182,32 @@ class ParameterSet {
   const std::vector<std::string>& string_list(const std::string& name) const;
   const std::vector<Expression>& expression_list(const std::string& name) const;
   bool has(const std::string& name) const { return values_.count(name) != 0; }
+
+  // By the handles a schema's builders give (Parameter above): the same as by name.
+  double operator[](const Parameter<double>& p) const { return real(p.name); }
+  long operator[](const Parameter<long>& p) const { return integer(p.name); }
+  bool operator[](const Parameter<bool>& p) const { return boolean(p.name); }
+  const std::string& operator[](const Parameter<std::string>& p) const { return string(p.name); }
+  const std::vector<double>& operator[](const Parameter<std::vector<double>>& p) const {
+    return real_list(p.name);
+  }
+  const TimeFunction& operator[](const Parameter<TimeFunction>& p) const {
+    return time_function(p.name);
+  }
+  const std::vector<TimeFunction>& operator[](const Parameter<std::vector<TimeFunction>>& p) const {
+    return time_function_list(p.name);
+  }
+  const std::vector<std::string>& operator[](const Parameter<std::vector<std::string>>& p) const {
+    return string_list(p.name);
+  }
+  template <class T>
+  bool has(const Parameter<T>& p) const {
+    return has(p.name);
+  }
+  template <class T>
+  [[noreturn]] void fail(const Parameter<T>& p, const std::string& message) const {
+    fail(p.name, message);
+  }
 
   // Location of the value (or of the block, for defaults): for errors raised by plugins.
   const SourceLocation& where(const std::string& name) const;

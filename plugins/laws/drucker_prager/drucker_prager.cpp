@@ -71,6 +71,11 @@ Cone cone_coefficients(ConeMatch match, double phi, double psi) {
   return {0.0, 1.0, 0.0};
 }
 
+const std::vector<StateVariable> kStateVariables = {
+    {"equivalent_plastic_strain", 0.0, "sqrt(2/3 e_p:e_p), accumulated", "1"},
+    {"volumetric_plastic_strain", 0.0, "tr(eps_p), accumulated (dilation positive)", "1"},
+    {"yield_state", 0.0, "last update: 0 elastic, 1 cone, 2 apex, 3 tension cut-off", "1"}};
+
 class DruckerPrager final : public ConstitutiveLaw {
  public:
   explicit DruckerPrager(const ParameterSet& p) {
@@ -104,11 +109,7 @@ class DruckerPrager final : public ConstitutiveLaw {
     residual_ = {cone_coefficients(match_, phi_residual_, psi_residual_), cohesion_residual_};
   }
 
-  std::vector<StateVariable> state_variables() const override {
-    return {{"equivalent_plastic_strain", 0.0, "sqrt(2/3 e_p:e_p), accumulated", "1"},
-            {"volumetric_plastic_strain", 0.0, "tr(eps_p), accumulated (dilation positive)", "1"},
-            {"yield_state", 0.0, "last update: 0 elastic, 1 cone, 2 apex, 3 tension cut-off", "1"}};
-  }
+  std::vector<StateVariable> state_variables() const override { return kStateVariables; }
   double initial_wave_modulus() const override { return bulk_ + 4.0 * shear_ / 3.0; }
   // Jaky (1944): K0 = 1 - sin(phi), with the peak friction angle.
   double at_rest_earth_pressure() const override { return 1.0 - std::sin(phi_); }
@@ -274,5 +275,5 @@ TSUCHI_PLUGIN("drucker_prager", registry) {
       "drucker_prager",
       "Drucker-Prager elasto-plasticity: cone matches, non-associated flow, apex, tension "
       "cut-off, regularised softening",
-      schema());
+      schema(), kStateVariables);
 }

@@ -7,11 +7,24 @@ namespace {
 
 using namespace tsuchi;
 
+// The parameters, each declared once: the schema, and the handles the constructor reads by.
+struct Parameters {
+  Schema schema;
+  Parameter<double> youngs_modulus =
+      schema.real("youngs_modulus", "Pa", "Young's modulus E").above(0.0);
+  Parameter<double> poisson_ratio =
+      schema.real("poisson_ratio", "1", "Poisson's ratio nu").at_least(-0.999).below(0.5);
+};
+const Parameters& parameters() {
+  static const Parameters declared;
+  return declared;
+}
+
 class LinearElastic final : public ConstitutiveLaw {
  public:
   explicit LinearElastic(const ParameterSet& p) {
-    const double E = p.real("youngs_modulus");
-    const double nu = p.real("poisson_ratio");
+    const double E = p[parameters().youngs_modulus];
+    const double nu = p[parameters().poisson_ratio];
     shear_modulus_ = E / (2.0 * (1.0 + nu));
     lame_lambda_ = E * nu / ((1.0 + nu) * (1.0 - 2.0 * nu));
   }
@@ -38,16 +51,9 @@ class LinearElastic final : public ConstitutiveLaw {
   double lame_lambda_ = 0.0;
 };
 
-Schema schema() {
-  Schema s;
-  s.real("youngs_modulus", "Pa", "Young's modulus E").above(0.0);
-  s.real("poisson_ratio", "1", "Poisson's ratio nu").at_least(-0.999).below(0.5);
-  return s;
-}
-
 }  // namespace
 
 TSUCHI_PLUGIN("linear_elastic", registry) {
   registry.add_law<LinearElastic>("linear_elastic", "Isotropic linear elasticity (rate form)",
-                                  schema());
+                                  parameters().schema);
 }

@@ -27,6 +27,14 @@ using namespace tsuchi;
 using Eigen::Matrix3d;
 using Eigen::Vector3d;
 
+const std::vector<StateVariable> kStateVariables = {
+    {"equivalent_plastic_strain", 0.0, "sqrt(2/3 e_p:e_p), accumulated", "1"},
+    {"volumetric_plastic_strain", 0.0, "tr(eps_p), accumulated (dilation positive)", "1"},
+    {"yield_state", 0.0,
+     "last update: 0 elastic, 1 plane, 2 compression edge (s1 = s2), 3 extension edge (s2 = "
+     "s3), 4 apex, 5 tension cut-off, 6 corner of both",
+     "1"}};
+
 class MohrCoulomb final : public ConstitutiveLaw {
  public:
   explicit MohrCoulomb(const ParameterSet& p) {
@@ -53,14 +61,7 @@ class MohrCoulomb final : public ConstitutiveLaw {
     flow_normal_[2] = Vector3d(1 + sin_psi_, -1 + sin_psi_, 0);
   }
 
-  std::vector<StateVariable> state_variables() const override {
-    return {{"equivalent_plastic_strain", 0.0, "sqrt(2/3 e_p:e_p), accumulated", "1"},
-            {"volumetric_plastic_strain", 0.0, "tr(eps_p), accumulated (dilation positive)", "1"},
-            {"yield_state", 0.0,
-             "last update: 0 elastic, 1 plane, 2 compression edge (s1 = s2), 3 extension edge "
-             "(s2 = s3), 4 apex, 5 tension cut-off, 6 corner of both",
-             "1"}};
-  }
+  std::vector<StateVariable> state_variables() const override { return kStateVariables; }
   double initial_wave_modulus() const override { return bulk_ + 4.0 * shear_ / 3.0; }
   // Jaky (1944): K0 = 1 - sin(phi).
   double at_rest_earth_pressure() const override { return 1.0 - sin_phi_; }
@@ -265,5 +266,5 @@ TSUCHI_PLUGIN("mohr_coulomb", registry) {
       "mohr_coulomb",
       "Mohr-Coulomb elasto-plasticity: principal-stress return to plane, edges and apex, "
       "non-associated flow, tension cut-off",
-      schema());
+      schema(), kStateVariables);
 }

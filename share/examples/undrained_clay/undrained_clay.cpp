@@ -12,16 +12,33 @@ namespace {
 
 using namespace tsuchi;
 
+// Each parameter declared once: the schema, and the handles the constructor reads by.
+struct Parameters {
+  Schema schema;
+  Parameter<double> shear_modulus =
+      schema.real("shear_modulus", "Pa", "shear modulus G").above(0.0);
+  Parameter<double> bulk_modulus =
+      schema.real("bulk_modulus", "Pa", "bulk modulus K (large: nearly incompressible)").above(0.0);
+  Parameter<double> strength =
+      schema.real("undrained_shear_strength", "Pa", "s_u: the largest shear stress").above(0.0);
+};
+const Parameters& parameters() {
+  static const Parameters declared;
+  return declared;
+}
+
+// name, initial value, doc, unit; listed by `tsuchi plugins`
+const std::vector<StateVariable> kStateVariables = {
+    {"equivalent_plastic_strain", 0.0, "sqrt(2/3 e_p:e_p), accumulated", "1"}};
+
 class UndrainedClay final : public ConstitutiveLaw {
  public:
   explicit UndrainedClay(const ParameterSet& p)
-      : shear_(p.real("shear_modulus")),
-        bulk_(p.real("bulk_modulus")),
-        strength_(p.real("undrained_shear_strength")) {}
+      : shear_(p[parameters().shear_modulus]),
+        bulk_(p[parameters().bulk_modulus]),
+        strength_(p[parameters().strength]) {}
 
-  std::vector<StateVariable> state_variables() const override {
-    return {{"equivalent_plastic_strain", 0.0, "sqrt(2/3 e_p:e_p), accumulated", "1"}};
-  }
+  std::vector<StateVariable> state_variables() const override { return kStateVariables; }
   double initial_wave_modulus() const override { return bulk_ + 4.0 * shear_ / 3.0; }
 
   void update(MaterialPointBatch& b) const override {
@@ -53,18 +70,10 @@ class UndrainedClay final : public ConstitutiveLaw {
   double shear_, bulk_, strength_;
 };
 
-Schema schema() {
-  Schema s;
-  s.real("shear_modulus", "Pa", "shear modulus G").above(0.0);
-  s.real("bulk_modulus", "Pa", "bulk modulus K (large: nearly incompressible)").above(0.0);
-  s.real("undrained_shear_strength", "Pa", "s_u: the largest shear stress").above(0.0);
-  return s;
-}
-
 }  // namespace
 
 TSUCHI_PLUGIN("undrained_clay", registry) {
   registry.add_law<UndrainedClay>(
       "undrained_clay", "Example out-of-tree law: undrained clay, von Mises perfect plasticity",
-      schema());
+      parameters().schema, kStateVariables);
 }
