@@ -15,6 +15,10 @@ tsuchi_add_plugin(test_coulomb_floor SOURCES plugins/coulomb_floor.cpp NO_INSTAL
 tsuchi_add_plugin(test_faulty_law SOURCES plugins/faulty_law.cpp NO_INSTALL
                   OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/plugins/faulty_law)
 
+# A law that sets its state from the start (test_law_errors, "initial state").
+tsuchi_add_plugin(test_initial_state_law SOURCES plugins/initial_state_law.cpp NO_INSTALL
+                  OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/plugins/initial_state_law)
+
 # A probe comparing the bodies' layout conditions validate against with the particles made.
 tsuchi_add_plugin(test_layout_probe SOURCES plugins/layout_probe.cpp NO_INSTALL
                   OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/plugins/layout_probe)
@@ -85,9 +89,10 @@ target_compile_options(tsuchi_test_other_mode PRIVATE $<IF:$<CONFIG:Debug>,-DNDE
 add_dependencies(test_plugin_loading tsuchi_test_other_mode)
 add_dependencies(test_constraints tsuchi_test_coulomb_floor)
 add_dependencies(test_scenario tsuchi_test_layout_probe)
-add_dependencies(test_law_errors tsuchi_test_faulty_law)
+add_dependencies(test_law_errors tsuchi_test_faulty_law tsuchi_test_initial_state_law)
 target_compile_definitions(test_law_errors PRIVATE
-                           TSUCHI_TEST_FAULTY_LAW_DIR="${CMAKE_CURRENT_BINARY_DIR}/plugins/faulty_law")
+  TSUCHI_TEST_FAULTY_LAW_DIR="${CMAKE_CURRENT_BINARY_DIR}/plugins/faulty_law"
+  TSUCHI_TEST_INITIAL_STATE_LAW_DIR="${CMAKE_CURRENT_BINARY_DIR}/plugins/initial_state_law")
 
 # Out-of-tree plugins: install into a temporary prefix, build share/examples/undrained_clay
 # against it with find_package(Tsuchi), run its scenario (needs the whole build first).

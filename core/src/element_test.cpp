@@ -82,6 +82,23 @@ std::vector<ElementRecord> run_element_test(const ConstitutiveLaw& law,
   ElementRecord now;
   now.stress = spec.initial_stress;
   for (const auto& v : law.state_variables()) now.state.push_back(v.initial_value);
+  {  // the law sets its state from the initial stress, as a run's particles at t = 0
+    const double position[3] = {};
+    InitialStateBatch b;
+    b.count = 1;
+    b.dimension = spec.plane_strain ? 2 : 3;
+    b.stress = now.stress.data();
+    b.position = position;
+    b.density = &spec.density;
+    b.state = now.state.data();
+    try {
+      law.set_initial_state(b);
+    } catch (...) {
+      throw RunError("the law threw setting its initial state: " +
+                     detail::exception_text(std::current_exception()));
+    }
+    if (b.refused >= 0) throw RunError("the law refused the initial stress: " + b.refusal);
+  }
   records.push_back(now);
   std::vector<int> unknown;  // stress-controlled components: their strain is solved for
   for (int k = 0; k < kVoigt; ++k)

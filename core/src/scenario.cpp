@@ -1500,6 +1500,7 @@ class Builder {
       if (!(st.min_duration <= st.duration))
         stage.fail("min_duration", "must lie between 0 and the stage's duration [s]");
       st.energy_ratio = p.real("energy_ratio");
+      st.set_initial_state = p.boolean("set_initial_state");
       read_conditions<Dim>(stage, solver, layout, static_cast<int>(i), context + ".");
       resolved.push_back(stage.resolved());
       stages.push_back(st);

@@ -164,6 +164,10 @@ Schema stage_schema() {
          "energy; 0: it runs its whole duration")
       .at_least(0.0)
       .fallback(0.0);
+  s.boolean("set_initial_state",
+            "at the stage's start the laws set their state variables from the stresses reached "
+            "(after a gravity stage: a preconsolidation pressure from the OCR)")
+      .fallback(false);
   s.plugin_list("conditions", "condition", "type", condition_common(),
                 "conditions that act only during this stage")
       .optional();

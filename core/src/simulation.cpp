@@ -65,7 +65,7 @@ RunSummary SimulationOf<Dim>::run(const RunOptions& options,
   if (estimated_dt > 0.0 && time.duration / estimated_dt > static_cast<double>(options.max_steps))
     throw InputError(
         step_limit_text(time.duration, estimated_dt, options.max_steps, time_step_note));
-  solver.initialize();
+  solver.initialize(!restarting);  // a restart's checkpoint holds the laws' state
   const std::string obstacle = solver.checkpoint_obstacle();
   if (output.checkpoint_interval > 0.0 && !obstacle.empty())  // asked for, and useless
     throw InputError("output.checkpoint_interval: " + obstacle);
@@ -249,6 +249,7 @@ RunSummary SimulationOf<Dim>::run(const RunOptions& options,
         at.stage_start = solver.time;
         if (staged) {
           solver.begin_stage(static_cast<int>(at.stage));
+          if (stage.set_initial_state) solver.set_initial_state();
           if (options.progress)
             spdlog::info("stage '{}' begins at t = {:.6g} s (at most {:.6g} s)", stage.name,
                          at.stage_start, stage.duration);

@@ -73,7 +73,7 @@ std::string Solver<Dim>::shape_misfit() const {
 }
 
 template <int Dim>
-void Solver<Dim>::initialize() {
+void Solver<Dim>::initialize(bool initial_state) {
   if (!shape) throw InputError("no shape function was set");
   if (materials.size() != particles.materials.size())
     throw InputError("each material needs one constitutive law and a name");
@@ -135,6 +135,7 @@ void Solver<Dim>::initialize() {
   gather_contacts();
   move_rigid_bodies();  // their particles with the bodies' velocities, rotation included
   initialized_ = true;
+  if (initial_state) set_initial_state();
 }
 
 // Arrays sized by the number of particles: at the start and after particles were removed.

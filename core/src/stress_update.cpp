@@ -192,8 +192,10 @@ bool Solver<Dim>::call_law(Index c, double dt, const LawScratch& s) {
   try {
     law.update(batch);
   } catch (...) {
+    std::ostringstream when;
+    when << "threw at step " << step << ", t = " << time << " s";
     chunk_errors_[c] = std::make_exception_ptr(
-        RunError(batch_context(c) + ": " + exception_text(std::current_exception())));
+        RunError(batch_context(c, when.str()) + ": " + exception_text(std::current_exception())));
     return false;
   }
   chunk_failure_[c] = batch.failed >= 0 ? chunk.begin + batch.failed : -1;
@@ -217,10 +219,19 @@ bool Solver<Dim>::call_law(Index c, double dt, const LawScratch& s) {
   return true;
 }
 
-// "constitutive law 'L' of material 'M' threw at step S, t = T s, in the batch of particles a to
-// b (positions from (..) to (..) m)", for an exception from the law's update.
 template <int Dim>
-std::string Solver<Dim>::batch_context(Index c) const {
+std::string Solver<Dim>::position_text(Index p) const {
+  std::ostringstream msg;
+  msg << "(";
+  for (int d = 0; d < Dim; ++d) msg << (d ? ", " : "") << particles.position[p * Dim + d];
+  msg << ")";
+  return msg.str();
+}
+
+// "constitutive law 'L' of material 'M' <what>, in the batch of particles a to b (positions
+// from (..) to (..) m)", for an exception from the law.
+template <int Dim>
+std::string Solver<Dim>::batch_context(Index c, const std::string& what) const {
   const Chunk& chunk = chunks_[c];
   Vec<Dim> low, high;
   for (int d = 0; d < Dim; ++d) {
@@ -238,9 +249,8 @@ std::string Solver<Dim>::batch_context(Index c) const {
     for (int d = 0; d < Dim; ++d) msg << (d ? ", " : "") << x[d];
     msg << ")";
   };
-  msg << materials[chunk.material].describe() << " threw at step " << step << ", t = " << time
-      << " s, in the batch of particles " << chunk.begin << " to " << chunk.end - 1
-      << " (positions from ";
+  msg << materials[chunk.material].describe() << " " << what << ", in the batch of particles "
+      << chunk.begin << " to " << chunk.end - 1 << " (positions from ";
   point(low);
   msg << " to ";
   point(high);
@@ -282,6 +292,65 @@ void Solver<Dim>::book_stress_update(Index c, const LawScratch& s) {
   }
 }
 
+// Each batch of each material's particles through its law's set_initial_state, in parallel
+// (the law is const; the batches are disjoint); the first refusal or exception in batch order
+// stops the run before it starts (InputError: the start comes from the scenario).
+template <int Dim>
+void Solver<Dim>::set_initial_state() {
+  const Index chunks = static_cast<Index>(chunks_.size());
+#pragma omp parallel for schedule(dynamic) if (parallel_)
+  for (Index c = 0; c < chunks; ++c) {
+    const Chunk& chunk = chunks_[c];
+    const Material& material = materials[chunk.material];
+    chunk_failure_[c] = -1;
+    if (material.rigid) continue;  // its law is never called
+    const MaterialRange& range = particles.materials[chunk.material];
+    double density[kLawChunk];
+    for (Index p = chunk.begin; p < chunk.end; ++p)
+      density[p - chunk.begin] = particles.mass[p] / particles.volume[p];
+    InitialStateBatch batch;
+    batch.count = chunk.end - chunk.begin;
+    batch.dimension = Dim;
+    batch.stress = &particles.stress[chunk.begin * kVoigt];
+    batch.position = &particles.position[chunk.begin * Dim];
+    batch.density = density;
+    batch.state = particles.state.data() + range.state_offset +
+                  (chunk.begin - range.begin) * range.state_count;
+    batch.first_point = chunk.begin;
+    batch.time = time;
+    try {
+      material.law->set_initial_state(batch);
+    } catch (...) {
+      std::ostringstream when;
+      when << "threw setting its initial state at t = " << time << " s";
+      chunk_errors_[c] = std::make_exception_ptr(InputError(
+          batch_context(c, when.str()) + ": " + exception_text(std::current_exception())));
+      continue;
+    }
+    if (batch.refused >= 0) {
+      chunk_failure_[c] = chunk.begin + batch.refused;
+      chunk_message_[c] = batch.refusal;
+    }
+  }
+  for (std::exception_ptr& e : chunk_errors_)
+    if (e) {
+      const std::exception_ptr first = e;
+      for (std::exception_ptr& other : chunk_errors_) other = nullptr;
+      std::rethrow_exception(first);
+    }
+  for (std::size_t c = 0; c < chunks_.size(); ++c) {
+    if (chunk_failure_[c] < 0) continue;
+    const Index p = chunk_failure_[c];
+    std::ostringstream msg;
+    msg << materials[chunks_[c].material].describe() << " refused the initial state of particle "
+        << p << " (position " << position_text(p) << " m, stress (";
+    for (int k = 0; k < kVoigt; ++k) msg << (k ? ", " : "") << particles.stress[p * kVoigt + k];
+    msg << ") Pa) at t = " << time << " s: " << chunk_message_[c];
+    for (Index& f : chunk_failure_) f = -1;
+    throw InputError(msg.str());
+  }
+}
+
 // The first law exception, or the first failed point, in batch order: a RunError naming the
 // material, the particle, its position, the step and the time.
 template <int Dim>
@@ -291,10 +360,9 @@ void Solver<Dim>::report_law_failures() {
     if (chunk_failure_[c] < 0) continue;
     const Index p = chunk_failure_[c];
     std::ostringstream msg;
-    msg << materials[chunks_[c].material].describe() << " failed at particle " << p
-        << " (position (";
-    for (int d = 0; d < Dim; ++d) msg << (d ? ", " : "") << particles.position[p * Dim + d];
-    msg << ") m) at step " << step << ", t = " << time << " s: " << chunk_message_[c];
+    msg << materials[chunks_[c].material].describe() << " failed at particle " << p << " (position "
+        << position_text(p) << " m) at step " << step << ", t = " << time
+        << " s: " << chunk_message_[c];
     throw RunError(msg.str());
   }
 }
@@ -304,8 +372,12 @@ template void Solver<3>::own_volumetric_strain(double dt);
 template void Solver<2>::average_volumetric_strain_at_nodes(double dt);
 template void Solver<3>::average_volumetric_strain_at_nodes(double dt);
 template void Solver<2>::update_stress(double dt);
-template std::string Solver<2>::batch_context(Index c) const;
-template std::string Solver<3>::batch_context(Index c) const;
+template std::string Solver<2>::batch_context(Index c, const std::string& what) const;
+template std::string Solver<3>::batch_context(Index c, const std::string& what) const;
+template std::string Solver<2>::position_text(Index p) const;
+template std::string Solver<3>::position_text(Index p) const;
+template void Solver<2>::set_initial_state();
+template void Solver<3>::set_initial_state();
 template void Solver<3>::update_stress(double dt);
 template Solver<2>::LawScratch Solver<2>::law_scratch(int thread);
 template Solver<3>::LawScratch Solver<3>::law_scratch(int thread);

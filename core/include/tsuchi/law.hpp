@@ -46,6 +46,25 @@ struct MaterialPointBatch {
   std::string failure;            // why (only read when failed >= 0)
 };
 
+// What a law's set_initial_state() sees: once per batch at t = 0, after the initial stresses
+// are set (a geostatic field, or none), never again on a restart; at the start of a stage that
+// asks for it (`set_initial_state: true`, after a gravity stage); and at the start of an
+// element test.
+struct InitialStateBatch {
+  Index count = 0;
+  int dimension = 3;                 // 2: plane strain
+  const double* stress = nullptr;    // 6 per point [Pa], tension positive
+  const double* position = nullptr;  // `dimension` per point [m] (zeros in element tests)
+  const double* density = nullptr;   // [kg/m^3]
+  double* state = nullptr;  // state_variables().size() per point, each at its initial_value
+  Index first_point = 0;    // index of the batch's first point among all particles of the run
+  double time = 0.0;        // [s]
+  // Set by the law: the first point it cannot start from (a stress outside its yield
+  // surface), and why. The run stops there, naming the particle and its position.
+  Index refused = -1;
+  std::string refusal;
+};
+
 class ConstitutiveLaw {
  public:
   virtual ~ConstitutiveLaw() = default;
@@ -62,6 +81,11 @@ class ConstitutiveLaw {
   // Files of code the law loaded itself, beyond its plugin (a UMAT's library): a checkpoint
   // records each by size and a hash of its bytes, and a restart with another is refused.
   virtual std::vector<std::string> code_files() const { return {}; }
+  // Set each point's state variables from its stress, position and density (a preconsolidation
+  // pressure from an overconsolidation ratio, a void ratio from the normal compression line);
+  // refuse an inadmissible start (InitialStateBatch::refused). Default: the constant
+  // initial_value of each state variable, and every start admissible.
+  virtual void set_initial_state(InitialStateBatch& /*batch*/) const {}
   // True if update() reads the batch's deformation gradients (they cost the core a copy).
   virtual bool needs_deformation_gradient() const { return false; }
   // Update stress and state of the batch. Must be safe to call concurrently on disjoint

@@ -91,8 +91,14 @@ class Solver {
   Index step = 0;
   StencilTable<Dim> stencils;
 
-  // Allocate scratch, check the model, initialise the conditions. Call once before stepping.
-  void initialize();
+  // Allocate scratch, check the model, initialise the conditions, and (initial_state: not
+  // for a restart, whose checkpoint holds the state) let the laws set their state variables
+  // from the initial stresses. Call once before stepping.
+  void initialize(bool initial_state = true);
+  // The laws set each particle's state variables from its current stress, position and
+  // density (ConstitutiveLaw::set_initial_state); a start a law refuses throws InputError
+  // naming the particle.
+  void set_initial_state();
   // What is wrong with the shape function on this grid (too few cells for its stencil, or a
   // graded grid it does not support), as "needs at least ..." / "does not support ..."; ""
   // when it fits. The loader says it at the shape_function's line, initialize() otherwise.
@@ -192,8 +198,10 @@ class Solver {
   void batch_kinematics(Index c, double dt, const LawScratch& s);  // L, d_eps, d_W, F, rho
   bool call_law(Index c, double dt, const LawScratch& s);          // eqs. 68-69
   void book_stress_update(Index c, const LawScratch& s);           // strain, V, energy, checks
-  std::string batch_context(Index c) const;  // the law, material, particles, step and time
-  void report_law_failures();                // the first, in batch order
+  // "<law> <what>, in the batch of particles a to b (positions from .. to .. m)"
+  std::string batch_context(Index c, const std::string& what) const;
+  std::string position_text(Index p) const;  // "(x, y)" of particle p
+  void report_law_failures();  // the first, in batch order
 
   struct Chunk {  // a batch for one constitutive-law call
     int material;
