@@ -1,4 +1,4 @@
-// The `tsuchi` command line: run, check, plugins, schema, element-test, bench.
+// The `tsuchi` command line: run, check, plugins, schema, element-test, law-check, bench.
 // Exit codes: 0 success, 2 bad input (scenario, plugin, parameters, usage), 3 the run failed,
 // 4 stopped before its end with a checkpoint (a signal, --stop-after-step).
 #include <signal.h>
@@ -178,6 +178,21 @@ int element_test(const std::string& file, const std::string& out, bool plot) {
           script.string(), dir);
   }
   return 0;
+}
+
+// The law test kit on a file's material: one line per check; exit 1 if any fails.
+int law_check(const std::string& file) {
+  Registry registry;
+  const LawCheckReport report = run_law_check_file(file, registry);
+  std::printf("law check of material '%s' (law '%s'):\n", report.material.c_str(),
+              report.law.c_str());
+  bool passed = true;
+  for (const LawCheckResult& r : report.results) {
+    std::printf("  %-4s %-15s %s\n", r.passed ? "ok" : "FAIL", r.check.c_str(), r.detail.c_str());
+    passed = passed && r.passed;
+  }
+  std::printf("%s\n", passed ? "every check passed" : "a check failed");
+  return passed ? 0 : 1;
 }
 
 int check(const std::string& file, bool no_scenario_plugins) {
@@ -420,6 +435,16 @@ int main(int argc, char** argv) {
   element_command->add_flag("--no-plot", no_plot, "no PNG plots");
   element_command->callback([&] { code = element_test(test_file, test_out, !no_plot); });
 
+  std::string law_check_file;
+  CLI::App* law_check_command = app.add_subcommand(
+      "law-check", "put a law through the test kit: objectivity, convergence, NaN, stiffness");
+  law_check_command
+      ->add_option("FILE", law_check_file,
+                   "an element-test file (its material; law_check: options)")
+      ->type_name("FILE")
+      ->required();
+  law_check_command->callback([&] { code = law_check(law_check_file); });
+
   tsuchi::app::BenchArguments b;
   CLI::App* bench_command =
       app.add_subcommand("bench", "particle-steps per second of a 2-D block (benchmark)");
@@ -452,7 +477,7 @@ int main(int argc, char** argv) {
   for (const CLI::App* c : app.get_subcommands({})) known = known || c->get_name() == argv[1];
   if (!known)
     return usage_error(std::string("unknown command '") + excerpt(argv[1]) +
-                           "' (run, check, plugins, schema, element-test, bench)",
+                           "' (run, check, plugins, schema, element-test, law-check, bench)",
                        nullptr);
   try {
     app.parse(argc, argv);

@@ -8,6 +8,7 @@ add_library(tsuchi SHARED
   src/g2p.cpp
   src/grid_update.cpp
   src/json_schema.cpp
+  src/law_check.cpp
   src/memory.cpp
   src/node_set.cpp
   src/output.cpp

@@ -38,6 +38,7 @@ set(TSUCHI_TESTS
   test_output
   test_element_test
   test_law_errors
+  test_law_kit
   test_soil_scenarios
   test_conditions
   test_constraints
@@ -90,6 +91,9 @@ add_dependencies(test_plugin_loading tsuchi_test_other_mode)
 add_dependencies(test_constraints tsuchi_test_coulomb_floor)
 add_dependencies(test_scenario tsuchi_test_layout_probe)
 add_dependencies(test_law_errors tsuchi_test_faulty_law tsuchi_test_initial_state_law)
+add_dependencies(test_law_kit tsuchi_test_faulty_law)
+target_compile_definitions(test_law_kit PRIVATE
+  TSUCHI_TEST_FAULTY_LAW_DIR="${CMAKE_CURRENT_BINARY_DIR}/plugins/faulty_law")
 target_compile_definitions(test_law_errors PRIVATE
   TSUCHI_TEST_FAULTY_LAW_DIR="${CMAKE_CURRENT_BINARY_DIR}/plugins/faulty_law"
   TSUCHI_TEST_INITIAL_STATE_LAW_DIR="${CMAKE_CURRENT_BINARY_DIR}/plugins/initial_state_law")

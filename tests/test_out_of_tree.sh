@@ -16,6 +16,9 @@ cmake --build "$work/clay" > "$work/build.log"
 test -f "$work/clay/libtsuchi_undrained_clay.so"
 export TSUCHI_PLUGIN_PATH="$work/clay" OMP_NUM_THREADS=1
 "$work/prefix/bin/tsuchi" plugins | grep "undrained_clay - Example out-of-tree law" > /dev/null
+# the law test kit on the third party's law, from its file
+"$work/prefix/bin/tsuchi" law-check "$example/law_check.yaml" > "$work/law_check.log"
+grep -q "every check passed" "$work/law_check.log"
 # docs/plugin-guide.md's CMakeLists.txt, copied as written and configured with no build type
 # (an empty one used to build a debug plugin that this release Tsuchi refused)
 guide="$work/clay_guide_source"

@@ -11,6 +11,7 @@
 
 #include "law_messages.hpp"
 #include "tsuchi/error.hpp"
+#include "tsuchi/law_check.hpp"
 #include "tsuchi/output.hpp"
 #include "tsuchi/stress.hpp"
 #include "yaml_reader.hpp"
@@ -27,9 +28,9 @@ std::array<double, 3> principal_stresses(const std::array<double, kVoigt>& s) {
   return {v[0], v[1], v[2]};
 }
 
-void update_point(const ConstitutiveLaw& law, std::array<double, kVoigt>& stress,
-                  std::vector<double>& state, const std::array<double, kVoigt>& d, double density,
-                  const PointHistory& history) {
+double update_point(const ConstitutiveLaw& law, std::array<double, kVoigt>& stress,
+                    std::vector<double>& state, const std::array<double, kVoigt>& d, double density,
+                    const PointHistory& history) {
   const double spin[kSpin] = {};
   const double position[3] = {};
   double F_old[9], F_new[9];  // small strain, no rotation: F = I + eps
@@ -74,6 +75,30 @@ void update_point(const ConstitutiveLaw& law, std::array<double, kVoigt>& stress
           "the law returned a" + std::string(std::isnan(state[k]) ? " NaN" : "n infinite") +
           " state variable '" + (k < vars.size() ? vars[k].name : "?") + "'" + increment);
     }
+  return b.max_wave_modulus;
+}
+
+std::vector<double> initial_state_of_point(const ConstitutiveLaw& law,
+                                           const std::array<double, kVoigt>& stress, int dimension,
+                                           double density) {
+  std::vector<double> state;
+  for (const auto& v : law.state_variables()) state.push_back(v.initial_value);
+  const double position[3] = {};
+  InitialStateBatch b;
+  b.count = 1;
+  b.dimension = dimension;
+  b.stress = stress.data();
+  b.position = position;
+  b.density = &density;
+  b.state = state.data();
+  try {
+    law.set_initial_state(b);
+  } catch (...) {
+    throw RunError("the law threw setting its initial state: " +
+                   detail::exception_text(std::current_exception()));
+  }
+  if (b.refused >= 0) throw RunError("the law refused the initial stress: " + b.refusal);
+  return state;
 }
 
 std::vector<ElementRecord> run_element_test(const ConstitutiveLaw& law,
@@ -81,24 +106,8 @@ std::vector<ElementRecord> run_element_test(const ConstitutiveLaw& law,
   std::vector<ElementRecord> records;
   ElementRecord now;
   now.stress = spec.initial_stress;
-  for (const auto& v : law.state_variables()) now.state.push_back(v.initial_value);
-  {  // the law sets its state from the initial stress, as a run's particles at t = 0
-    const double position[3] = {};
-    InitialStateBatch b;
-    b.count = 1;
-    b.dimension = spec.plane_strain ? 2 : 3;
-    b.stress = now.stress.data();
-    b.position = position;
-    b.density = &spec.density;
-    b.state = now.state.data();
-    try {
-      law.set_initial_state(b);
-    } catch (...) {
-      throw RunError("the law threw setting its initial state: " +
-                     detail::exception_text(std::current_exception()));
-    }
-    if (b.refused >= 0) throw RunError("the law refused the initial stress: " + b.refusal);
-  }
+  // the law sets its state from the initial stress, as a run's particles at t = 0
+  now.state = initial_state_of_point(law, now.stress, spec.plane_strain ? 2 : 3, spec.density);
   records.push_back(now);
   std::vector<int> unknown;  // stress-controlled components: their strain is solved for
   for (int k = 0; k < kVoigt; ++k)
@@ -286,10 +295,18 @@ std::string number(double v) {
 
 }  // namespace
 
-std::vector<std::string> run_element_test_file(const std::string& file, const std::string& out,
-                                               Registry& registry) {
-  const YAML::Node root = parse_yaml(read_input_file(file, "an element-test"), file);
-  MapReader top(root, file, "element test");
+namespace {
+
+// The material of an element-test or law-check file: its law built from the `material` block,
+// the plugins found on the file's plugin_path and the default search path.
+struct MaterialUnderTest {
+  std::string name, law_name;
+  double density = 1000.0;
+  std::unique_ptr<ConstitutiveLaw> law;
+};
+
+MaterialUnderTest read_material_under_test(MapReader& top, const std::string& file,
+                                           Registry& registry) {
   if (top.integer("tsuchi") != 1) top.fail("tsuchi", "this Tsuchi reads version 1");
   top.string("title", fs::path(file).stem().string());
   std::vector<std::string> dirs;
@@ -301,16 +318,86 @@ std::vector<std::string> run_element_test_file(const std::string& file, const st
   for (const auto& d : Registry::default_search_path()) dirs.push_back(d);
   registry.load_directories(dirs);
   MapReader material(top.node("material"), file, "material");
-  const std::string law_name = material.string("law");
-  const PluginEntry& entry = registry.find(PluginKind::law, law_name, material.where("law"));
-  const double density = material.real("density", 1000.0);  // handed to the law [kg/m^3]
-  if (!(density > 0.0)) material.fail("density", "must be positive [kg/m^3]");
-  const std::string material_name = material.string("name", "material");
+  MaterialUnderTest m;
+  m.law_name = material.string("law");
+  const PluginEntry& entry = registry.find(PluginKind::law, m.law_name, material.where("law"));
+  m.density = material.real("density", 1000.0);  // handed to the law [kg/m^3]
+  if (!(m.density > 0.0)) material.fail("density", "must be positive [kg/m^3]");
+  m.name = material.string("name", "material");
   ParameterSet params =
-      read_parameters(material, entry.schema, 3, "constitutive law '" + law_name + "'");
-  params.owner = material_name;
+      read_parameters(material, entry.schema, 3, "constitutive law '" + m.law_name + "'");
+  params.owner = m.name;
   params.dimension = 0;  // tests may be plane strain or 3-D
-  auto law = entry.make_law(params);
+  m.law = entry.make_law(params);
+  return m;
+}
+
+// The law_check block of a file (all optional): tsuchi/law_check.hpp's options.
+LawCheckOptions read_law_check(MapReader& top, const std::string& file, double density) {
+  LawCheckOptions o;
+  o.density = density;
+  const YAML::Node node = top.optional_node("law_check");
+  if (!node) return o;
+  MapReader c(node, file, "law_check");
+  o.dimension = c.boolean("plane_strain", false) ? 2 : 3;
+  if (c.has("start_stresses")) {
+    const YAML::Node list = c.node("start_stresses");
+    if (!list.IsSequence() || list.size() == 0)
+      c.fail("start_stresses", "expected a list of stresses, each [xx, yy, zz, yz, xz, xy] [Pa]");
+    for (std::size_t i = 0; i < list.size(); ++i) {
+      if (!list[i].IsSequence() || list[i].size() != kVoigt)
+        c.fail("start_stresses", "each stress is [xx, yy, zz, yz, xz, xy] [Pa], tension positive");
+      std::array<double, kVoigt> s{};
+      for (int k = 0; k < kVoigt; ++k) s[k] = list[i][k].as<double>();
+      o.start_stresses.push_back(s);
+    }
+  }
+  auto count = [&](const char* key, int fallback, int most) {
+    const long v = c.integer(key, fallback);
+    if (v < 1 || v > most) c.fail(key, "must be 1 to " + std::to_string(most));
+    return static_cast<int>(v);
+  };
+  auto positive = [&](const char* key, double fallback) {
+    const double v = c.real(key, fallback);
+    if (!(v > 0.0)) c.fail(key, "must be positive");
+    return v;
+  };
+  o.paths = count("paths", o.paths, 10000);
+  o.increments = count("increments", o.increments, 100000);
+  o.path_increments = count("path_increments", o.path_increments, 100000);
+  o.strain_increment = positive("strain_increment", o.strain_increment);
+  o.path_strain = positive("path_strain", o.path_strain);
+  o.order = positive("order", o.order);
+  o.tolerance = positive("tolerance", o.tolerance);
+  o.seed = static_cast<std::uint64_t>(count("seed", 1, 1 << 30));
+  c.finish({"plane_strain", "start_stresses", "paths", "increments", "path_increments",
+            "strain_increment", "path_strain", "order", "tolerance", "seed"});
+  return o;
+}
+
+}  // namespace
+
+LawCheckReport run_law_check_file(const std::string& file, Registry& registry) {
+  const YAML::Node root = parse_yaml(read_input_file(file, "a law-check"), file);
+  MapReader top(root, file, "law check");
+  MaterialUnderTest m = read_material_under_test(top, file, registry);
+  const LawCheckOptions options = read_law_check(top, file, m.density);
+  top.optional_node("tests");  // an element-test file checks as it is
+  top.optional_node("output");
+  top.finish({"tsuchi", "title", "plugin_path", "material", "tests", "output", "law_check"});
+  return {m.name, m.law_name, check_law(*m.law, options)};
+}
+
+std::vector<std::string> run_element_test_file(const std::string& file, const std::string& out,
+                                               Registry& registry) {
+  const YAML::Node root = parse_yaml(read_input_file(file, "an element-test"), file);
+  MapReader top(root, file, "element test");
+  MaterialUnderTest m = read_material_under_test(top, file, registry);
+  const std::string& law_name = m.law_name;
+  const std::string& material_name = m.name;
+  const double density = m.density;
+  const std::unique_ptr<ConstitutiveLaw>& law = m.law;
+  read_law_check(top, file, density);  // checked here too: the same file runs both
   const YAML::Node tests = top.node("tests");
   if (!tests.IsSequence() || tests.size() == 0) top.fail("tests", "expected a list of tests");
   std::vector<ElementTestSpec> specs;
@@ -330,7 +417,7 @@ std::vector<std::string> run_element_test_file(const std::string& file, const st
     o.finish({"directory"});
   }
   if (!out.empty()) directory = out;
-  top.finish({"tsuchi", "title", "plugin_path", "material", "tests", "output"});
+  top.finish({"tsuchi", "title", "plugin_path", "material", "tests", "output", "law_check"});
   fs::create_directories(directory);
   const auto vars = law->state_variables();
   // The columns of each test's CSV, as its sidecar <name>.csv-metadata.json describes them.

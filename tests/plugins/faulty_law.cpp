@@ -1,8 +1,9 @@
 // A law that goes wrong on purpose (tests/test_law_errors.cpp): linear elasticity that, from
 // step `from_step` on, at the particle `at_particle` (its index among all particles), throws,
 // returns a NaN stress, fails (batch.failed) or leaves max_wave_modulus at 0; or whose
-// initial wave modulus is 0. Kept out of the plugin directory (a scenario names it in
-// plugin_path).
+// initial wave modulus is 0; or whose max_wave_modulus is half its stiffness. Its stiffness acts
+// on the normal components only (no shear): it is not objective. Kept out of the plugin directory
+// (a scenario names it in plugin_path).
 #include <cmath>
 #include <stdexcept>
 
@@ -37,7 +38,9 @@ class FaultyLaw final : public ConstitutiveLaw {
     }
     const bool hit = b.step >= from_step_ && at_particle_ >= b.first_point &&
                      at_particle_ < b.first_point + b.count;
-    b.max_wave_modulus = fault_ == "zero_modulus" && hit ? 0.0 : modulus_;
+    b.max_wave_modulus = fault_ == "zero_modulus" && hit   ? 0.0
+                         : fault_ == "understated_modulus" ? 0.5 * modulus_
+                                                           : modulus_;
   }
 
  private:
@@ -51,7 +54,8 @@ TSUCHI_PLUGIN("test_faulty_law", registry) {
   Schema s;
   s.real("wave_modulus", "Pa", "the law's stiffness, K + 4G/3 (no shear)").above(0.0);
   s.string("fault", "what goes wrong")
-      .one_of({"throw", "nan_stress", "fail", "zero_modulus", "zero_initial_modulus"});
+      .one_of({"throw", "nan_stress", "fail", "zero_modulus", "zero_initial_modulus",
+               "understated_modulus"});
   s.integer("from_step", "the first step it goes wrong at").at_least(0).fallback(0L);
   s.integer("at_particle", "the particle it goes wrong at").at_least(0).fallback(0L);
   registry.add_law<FaultyLaw>("test_faulty_law", "a law that goes wrong on purpose", s);

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "tsuchi/law.hpp"
+#include "tsuchi/law_check.hpp"
 #include "tsuchi/registry.hpp"
 
 namespace tsuchi {
@@ -51,10 +52,17 @@ struct PointHistory {
 };
 
 // One constitutive update of a single point (stress and state in place); throws RunError if
-// the law reports a failure.
-void update_point(const ConstitutiveLaw& law, std::array<double, kVoigt>& stress,
-                  std::vector<double>& state, const std::array<double, kVoigt>& strain_increment,
-                  double density = 1000.0, const PointHistory& history = {});
+// the law reports a failure, throws, or returns a NaN or infinite stress or state. Returns the
+// max_wave_modulus the law set.
+double update_point(const ConstitutiveLaw& law, std::array<double, kVoigt>& stress,
+                    std::vector<double>& state, const std::array<double, kVoigt>& strain_increment,
+                    double density = 1000.0, const PointHistory& history = {});
+
+// The state variables of a point starting at `stress`: the law's initial values, then its
+// set_initial_state (position zero); throws RunError if the law refuses the start or throws.
+std::vector<double> initial_state_of_point(const ConstitutiveLaw& law,
+                                           const std::array<double, kVoigt>& stress,
+                                           int dimension = 3, double density = 1000.0);
 
 // Principal stresses, ascending (tension positive).
 std::array<double, 3> principal_stresses(const std::array<double, kVoigt>& s);
@@ -63,5 +71,14 @@ std::array<double, 3> principal_stresses(const std::array<double, kVoigt>& s);
 // runs every test and writes <out>/<test name>.csv. Returns the files written.
 std::vector<std::string> run_element_test_file(const std::string& file, const std::string& out,
                                                Registry& registry);
+
+// Reads a law-check file (an element-test file; `tests` may be left out, and an optional
+// `law_check` block sets tsuchi/law_check.hpp's options) and puts its material's law through
+// the kit's checks.
+struct LawCheckReport {
+  std::string material, law;
+  std::vector<LawCheckResult> results;
+};
+LawCheckReport run_law_check_file(const std::string& file, Registry& registry);
 
 }  // namespace tsuchi

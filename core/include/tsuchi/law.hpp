@@ -86,6 +86,12 @@ class ConstitutiveLaw {
   // refuse an inadmissible start (InitialStateBatch::refused). Default: the constant
   // initial_value of each state variable, and every start admissible.
   virtual void set_initial_state(InitialStateBatch& /*batch*/) const {}
+  // The law's yield function at a stress and state, for the law test kit
+  // (tsuchi/law_check.hpp): <= 0 inside or on the surface, in units of stress [Pa]; NaN (the
+  // default): the law declares none.
+  virtual double yield_function(const double* /*stress*/, const double* /*state*/) const {
+    return NAN;
+  }
   // True if update() reads the batch's deformation gradients (they cost the core a copy).
   virtual bool needs_deformation_gradient() const { return false; }
   // Update stress and state of the batch. Must be safe to call concurrently on disjoint

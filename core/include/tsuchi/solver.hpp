@@ -201,7 +201,7 @@ class Solver {
   // "<law> <what>, in the batch of particles a to b (positions from .. to .. m)"
   std::string batch_context(Index c, const std::string& what) const;
   std::string position_text(Index p) const;  // "(x, y)" of particle p
-  void report_law_failures();  // the first, in batch order
+  void report_law_failures();                // the first, in batch order
 
   struct Chunk {  // a batch for one constitutive-law call
     int material;

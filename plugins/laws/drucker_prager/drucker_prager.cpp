@@ -132,6 +132,14 @@ class DruckerPrager final : public ConstitutiveLaw {
     return {cone_coefficients(match_, phi, psi), cohesion_ + r * (cohesion_residual_ - cohesion_)};
   }
 
+  // For the law test kit: the cone at the point's softening (no grid: cell size 0) and the
+  // tension cut-off, the larger.
+  double yield_function(const double* s, const double* state) const override {
+    const Strength st = strength(state[0], 0.0);
+    const double p = mean_stress(s), q = std::sqrt(second_invariant(s));
+    return std::max(q + st.cone.eta * p - st.cone.xi * st.cohesion, p - tension_cutoff_);
+  }
+
   void update(MaterialPointBatch& b) const override {
     for (Index i = 0; i < b.count; ++i) {
       double* s = &b.stress[i * kVoigt];

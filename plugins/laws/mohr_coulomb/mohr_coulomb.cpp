@@ -70,6 +70,15 @@ class MohrCoulomb final : public ConstitutiveLaw {
     return (s[0] - s[2]) + (s[0] + s[2]) * sin_phi_ - 2.0 * cohesion_ * cos_phi_;
   }
 
+  // For the law test kit: the Mohr-Coulomb planes and the tension cut-off, the larger.
+  double yield_function(const double* s, const double* /*state*/) const override {
+    Matrix3d sigma;
+    sigma << s[XX], s[XY], s[XZ], s[XY], s[YY], s[YZ], s[XZ], s[YZ], s[ZZ];
+    Eigen::SelfAdjointEigenSolver<Matrix3d> values(sigma, Eigen::EigenvaluesOnly);
+    const Vector3d v(values.eigenvalues()[2], values.eigenvalues()[1], values.eigenvalues()[0]);
+    return std::max(yield(v), v[0] - tension_cutoff_);
+  }
+
   void update(MaterialPointBatch& b) const override {
     for (Index i = 0; i < b.count; ++i) {
       double* s = &b.stress[i * kVoigt];

@@ -17,6 +17,7 @@
 
 #include "support.hpp"
 #include "tsuchi/element_test.hpp"
+#include "tsuchi/law_check.hpp"
 
 namespace {
 
@@ -434,6 +435,18 @@ TEST(Umat, LeftOutPropsAndStateVariablesArriveAsNaNNotNull) {
   EXPECT_TRUE(stateless->state_variables().empty());
   const auto expected = run_element_test(*native_drucker_prager(), triaxial(false));
   EXPECT_LT(stress_difference(expected, run_element_test(*stateless, triaxial(false))), 1e-6);
+}
+
+// The law test kit passes both test UMATs, in 3-D and plane strain (NTENS 6 and 4).
+TEST(Umat, UmatsPassTheLawTestKit) {
+  for (int dimension : {3, 2})
+    for (auto* law : {umat_elastic().release(), umat_drucker_prager().release()}) {
+      const std::unique_ptr<ConstitutiveLaw> owned(law);
+      LawCheckOptions options;
+      options.dimension = dimension;
+      for (const LawCheckResult& r : check_law(*owned, options))
+        EXPECT_TRUE(r.passed) << dimension << "-D: " << r.check << ": " << r.detail;
+    }
 }
 
 // --- scenarios -------------------------------------------------------------------------------

@@ -40,6 +40,14 @@ class UndrainedClay final : public ConstitutiveLaw {
 
   std::vector<StateVariable> state_variables() const override { return kStateVariables; }
   double initial_wave_modulus() const override { return bulk_ + 4.0 * shear_ / 3.0; }
+  // For `tsuchi law-check`: |s| - sqrt(2) s_u, <= 0 inside [Pa].
+  double yield_function(const double* s, const double* /*state*/) const override {
+    const double p = (s[XX] + s[YY] + s[ZZ]) / 3.0;
+    double j2 = 0.0;
+    for (int k = 0; k < kVoigt; ++k)
+      j2 += (k < 3 ? 0.5 : 1.0) * (s[k] - (k < 3 ? p : 0.0)) * (s[k] - (k < 3 ? p : 0.0));
+    return std::sqrt(2.0 * j2) - std::sqrt(2.0) * strength_;
+  }
 
   void update(MaterialPointBatch& b) const override {
     for (Index i = 0; i < b.count; ++i) {
