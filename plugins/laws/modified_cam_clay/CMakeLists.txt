@@ -1,0 +1,2 @@
+tsuchi_add_plugin(modified_cam_clay SOURCES modified_cam_clay.cpp)
+tsuchi_add_plugin_test(modified_cam_clay SOURCES test_modified_cam_clay.cpp)
