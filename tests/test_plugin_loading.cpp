@@ -93,9 +93,9 @@ TEST(PluginLoading, UnknownNameAndOutOfRangeParameter) {
   EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_NE(r.output.find("unknown constitutive law 'druker_prager'"), std::string::npos)
       << r.output;
-  EXPECT_NE(
-      r.output.find("Registered constitutive laws: drucker_prager, linear_elastic, mohr_coulomb"),
-      std::string::npos)
+  EXPECT_NE(r.output.find("Registered constitutive laws: drucker_prager, linear_elastic, "
+                          "modified_cam_clay, mohr_coulomb"),
+            std::string::npos)
       << r.output;
   r = test::run_app(
       "run " +

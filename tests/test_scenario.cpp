@@ -515,7 +515,8 @@ TEST(Scenario, UnknownPluginNameListsRegisteredAndNearest) {
   EXPECT_NE(e.find("unknown constitutive law 'linear_elastc'; did you mean 'linear_elastic'?"),
             std::string::npos)
       << e;
-  EXPECT_NE(e.find("Registered constitutive laws: drucker_prager, linear_elastic, mohr_coulomb"),
+  EXPECT_NE(e.find("Registered constitutive laws: drucker_prager, linear_elastic, "
+                   "modified_cam_clay, mohr_coulomb"),
             std::string::npos)
       << e;
   EXPECT_NE(e.find("Plugin directories searched:"), std::string::npos) << e;
