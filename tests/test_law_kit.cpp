@@ -96,6 +96,15 @@ TEST(LawKit, MohrCoulombPassesEveryCheckWithEachCorner) {
   }
 }
 
+TEST(LawKit, ModifiedCamClayPassesEveryCheck) {
+  expect_all_pass("mcc_nc",
+                  "{law: modified_cam_clay, lambda: 0.2, kappa: 0.04, M: 1.2, "
+                  "poisson_ratio: 0.3, N: 2.8, OCR: 1}");
+  expect_all_pass("mcc_oc",
+                  "{law: modified_cam_clay, lambda: 0.15, kappa: 0.03, "
+                  "friction_angle_cs: 30, poisson_ratio: 0.25, e0: 0.8, OCR: 4}");
+}
+
 // The faulty law adds its stiffness to the normal components only: rotated, it answers
 // differently; and it reports half its stiffness as the wave modulus when told to.
 TEST(LawKit, FailsALawThatBreaksACheck) {

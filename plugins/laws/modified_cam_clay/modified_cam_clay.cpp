@@ -194,6 +194,11 @@ class ModifiedCamClay final : public ConstitutiveLaw {
   }
 
   std::vector<StateVariable> state_variables() const override { return kStateVariables; }
+  // For the law test kit: (q^2 / M^2 + p (p - p_c)) / p_c, in Pa, <= 0 inside the ellipse.
+  double yield_function(const double* s, const double* state) const override {
+    const double p = -mean_stress(s), q = std::sqrt(3.0 * second_invariant(s));
+    return yield_function(p, q, state[kPc]) / std::max(state[kPc], p_min_);
+  }
 
   // For the first time step only (later steps use the batch's max_wave_modulus): the modulus
   // at p = max(10 MPa, the given p_c) with the largest plausible specific volume (1 + e0, or
