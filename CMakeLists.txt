@@ -101,6 +101,8 @@ install(FILES ${PROJECT_BINARY_DIR}/TsuchiConfig.cmake ${PROJECT_BINARY_DIR}/Tsu
   share/cmake/TsuchiPlugin.cmake DESTINATION ${TSUCHI_CMAKE_DIR})
 install(DIRECTORY share/plots DESTINATION ${CMAKE_INSTALL_DATADIR}/tsuchi
   FILES_MATCHING PATTERN "*.py")
+# `tsuchi new-law`'s template project
+install(DIRECTORY share/templates DESTINATION ${CMAKE_INSTALL_DATADIR}/tsuchi)
 
 # The Python package `tsuchi` (share/python/tsuchi: reads result folders with numpy and h5py)
 # into a site directory of python3 under the prefix, so that `import tsuchi` works after

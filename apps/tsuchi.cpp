@@ -1,4 +1,5 @@
-// The `tsuchi` command line: run, check, plugins, schema, element-test, law-check, bench.
+// The `tsuchi` command line: run, check, plugins, schema, element-test, law-check, new-law,
+// bench.
 // Exit codes: 0 success, 2 bad input (scenario, plugin, parameters, usage), 3 the run failed,
 // 4 stopped before its end with a checkpoint (a signal, --stop-after-step).
 #include <signal.h>
@@ -7,12 +8,14 @@
 #include <sys/wait.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cerrno>
 #include <cmath>
 #include <csignal>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
 #include <iostream>
 #include <new>
 #include <string>
@@ -156,18 +159,24 @@ int run_program(const std::vector<std::string>& argv) {
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
 
+// The app's shared files of `kind` ("plots", "templates"): <prefix>/share/tsuchi/<kind> when
+// installed (beside bin/), else the source tree's share/<kind>.
+std::filesystem::path share_directory(const char* kind) {
+  std::error_code ec;
+  const std::filesystem::path exe = std::filesystem::read_symlink("/proc/self/exe", ec);
+  const std::filesystem::path installed =
+      exe.parent_path().parent_path() / "share" / "tsuchi" / kind;
+  if (!ec && std::filesystem::exists(installed)) return installed;
+  return std::filesystem::path(TSUCHI_SHARE_DIR) / kind;
+}
+
 int element_test(const std::string& file, const std::string& out, bool plot) {
   Registry registry;
   const auto files = run_element_test_file(file, out, registry);
   for (const std::string& csv : files) spdlog::info("wrote {}", csv);
   // PNG plots (stress-strain, p-q, s-t) with Debian's python3-matplotlib, when present.
   // The script installed beside the app (<prefix>/share/tsuchi/plots), else the source tree's.
-  std::error_code ec;
-  const std::filesystem::path exe = std::filesystem::read_symlink("/proc/self/exe", ec);
-  std::filesystem::path script =
-      exe.parent_path().parent_path() / "share" / "tsuchi" / "plots" / "plot_element_test.py";
-  if (ec || !std::filesystem::exists(script))
-    script = std::filesystem::path(TSUCHI_SHARE_DIR) / "plots" / "plot_element_test.py";
+  const std::filesystem::path script = share_directory("plots") / "plot_element_test.py";
   if (plot && !files.empty() && std::filesystem::exists(script) &&
       std::filesystem::exists("/usr/bin/python3")) {
     const std::string dir = std::filesystem::path(files.front()).parent_path().string();
@@ -177,6 +186,64 @@ int element_test(const std::string& file, const std::string& out, bool plot) {
           "complete",
           script.string(), dir);
   }
+  return 0;
+}
+
+// `tsuchi new-law NAME [DIR]`: a compilable law project from share/templates/new_law, with
+// NAME (snake_case) and its CamelCase class name filled in.
+int new_law(const std::string& name, std::string directory) {
+  const bool valid = !name.empty() && name.size() <= 64 &&
+                     std::islower(static_cast<unsigned char>(name[0])) &&
+                     std::all_of(name.begin(), name.end(), [](char c) {
+                       return std::islower(static_cast<unsigned char>(c)) ||
+                              std::isdigit(static_cast<unsigned char>(c)) || c == '_';
+                     });
+  if (!valid)
+    throw UsageError("law name '" + name +
+                     "': use lower-case letters, digits and '_', starting with a letter (it names "
+                     "the plugin, libtsuchi_" +
+                     name + ".so, and the scenario's `law:`)");
+  std::string class_name;
+  for (std::size_t k = 0; k < name.size(); ++k) {
+    if (name[k] == '_') continue;
+    const bool start = k == 0 || name[k - 1] == '_';
+    class_name +=
+        start ? static_cast<char>(std::toupper(static_cast<unsigned char>(name[k]))) : name[k];
+  }
+  if (directory.empty()) directory = name;
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  if (fs::exists(directory, ec) && !fs::is_empty(directory, ec))
+    throw UsageError("folder " + directory +
+                     " exists and is not empty: give another DIR (nothing was written)");
+  const fs::path templates = share_directory("templates") / "new_law";
+  const std::pair<const char*, std::string> files[] = {
+      {"law.cpp.in", name + ".cpp"},
+      {"test.cpp.in", "test_" + name + ".cpp"},
+      {"CMakeLists.txt.in", "CMakeLists.txt"},
+      {"element_tests.yaml.in", "element_tests.yaml"},
+      {"README.md.in", "README.md"}};
+  std::vector<std::pair<std::string, std::string>> contents;  // read all before writing any
+  for (const auto& [from, to] : files) {
+    std::ifstream in(templates / from);
+    if (!in)
+      throw RunError("cannot read the template " + (templates / from).string() +
+                     " (an incomplete installation?)");
+    std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    for (const auto& [key, value] :
+         {std::pair<std::string, std::string>{"@NAME@", name}, {"@CLASS@", class_name}})
+      for (std::size_t at = 0; (at = text.find(key, at)) != std::string::npos; at += value.size())
+        text.replace(at, key.size(), value);
+    contents.emplace_back(to, std::move(text));
+  }
+  fs::create_directories(directory);
+  for (const auto& [to, text] : contents) {
+    std::ofstream out(fs::path(directory) / to);
+    out << text;
+    if (!out) throw RunError("cannot write " + (fs::path(directory) / to).string());
+  }
+  std::printf("wrote %s/ (law '%s', class %s): see its README.md to build, test and run it\n",
+              directory.c_str(), name.c_str(), class_name.c_str());
   return 0;
 }
 
@@ -435,6 +502,16 @@ int main(int argc, char** argv) {
   element_command->add_flag("--no-plot", no_plot, "no PNG plots");
   element_command->callback([&] { code = element_test(test_file, test_out, !no_plot); });
 
+  std::string new_law_name, new_law_directory;
+  CLI::App* new_law_command = app.add_subcommand(
+      "new-law", "write a compilable law project (law, test with the kit, element tests)");
+  new_law_command->add_option("NAME", new_law_name, "the law's name, snake_case")
+      ->type_name("NAME")
+      ->required();
+  new_law_command->add_option("DIR", new_law_directory, "the folder to write (default: NAME)")
+      ->type_name("DIR");
+  new_law_command->callback([&] { code = new_law(new_law_name, new_law_directory); });
+
   std::string law_check_file;
   CLI::App* law_check_command = app.add_subcommand(
       "law-check", "put a law through the test kit: objectivity, convergence, NaN, stiffness");
@@ -476,9 +553,10 @@ int main(int argc, char** argv) {
   bool known = argc <= 1 || argv[1][0] == '-';
   for (const CLI::App* c : app.get_subcommands({})) known = known || c->get_name() == argv[1];
   if (!known)
-    return usage_error(std::string("unknown command '") + excerpt(argv[1]) +
-                           "' (run, check, plugins, schema, element-test, law-check, bench)",
-                       nullptr);
+    return usage_error(
+        std::string("unknown command '") + excerpt(argv[1]) +
+            "' (run, check, plugins, schema, element-test, law-check, new-law, bench)",
+        nullptr);
   try {
     app.parse(argc, argv);
     return code;

@@ -143,4 +143,28 @@ TEST(LawKit, TheCommandRunsOnAnElementTestFile) {
   EXPECT_NE(bad.output.find("bad.yaml:3:"), std::string::npos) << bad.output;
 }
 
+// `tsuchi new-law` writes the template's five files with the name filled in, and refuses a bad
+// name or a folder in use, writing nothing. (tests/test_out_of_tree.sh builds and tests what it
+// writes against an installed Tsuchi.)
+TEST(LawKit, NewLawWritesTheTemplateProject) {
+  const std::string dir = test::temporary_directory("law_kit_new_law");
+  const auto r = test::run_app("new-law wet_clay " + dir + "/wet_clay");
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  for (const char* file :
+       {"wet_clay.cpp", "test_wet_clay.cpp", "CMakeLists.txt", "element_tests.yaml", "README.md"})
+    EXPECT_TRUE(std::filesystem::exists(dir + "/wet_clay/" + file)) << file;
+  std::ifstream law(dir + "/wet_clay/wet_clay.cpp");
+  const std::string text((std::istreambuf_iterator<char>(law)), std::istreambuf_iterator<char>());
+  EXPECT_NE(text.find("class WetClay final : public ConstitutiveLaw"), std::string::npos);
+  EXPECT_NE(text.find("TSUCHI_PLUGIN(\"wet_clay\", registry)"), std::string::npos);
+  EXPECT_EQ(text.find("@"), std::string::npos);  // every placeholder filled
+  const auto again = test::run_app("new-law wet_clay " + dir + "/wet_clay");
+  EXPECT_EQ(again.exit_code, 2);
+  EXPECT_NE(again.output.find("exists and is not empty"), std::string::npos) << again.output;
+  const auto bad = test::run_app("new-law Wet-Clay " + dir + "/bad");
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_NE(bad.output.find("use lower-case letters, digits and '_'"), std::string::npos);
+  EXPECT_FALSE(std::filesystem::exists(dir + "/bad"));
+}
+
 }  // namespace

@@ -16,6 +16,16 @@ cmake --build "$work/clay" > "$work/build.log"
 test -f "$work/clay/libtsuchi_undrained_clay.so"
 export TSUCHI_PLUGIN_PATH="$work/clay" OMP_NUM_THREADS=1
 "$work/prefix/bin/tsuchi" plugins | grep "undrained_clay - Example out-of-tree law" > /dev/null
+# `tsuchi new-law`, as the plugin guide starts: the template builds against the installed
+# Tsuchi, its tests (the law test kit, a triaxial yield check) pass, its element tests run
+"$work/prefix/bin/tsuchi" new-law my_soil "$work/my_soil" > "$work/new_law.log"
+cmake -S "$work/my_soil" -B "$work/my_soil/build" -DCMAKE_PREFIX_PATH="$work/prefix" \
+  > "$work/my_soil_configure.log"
+cmake --build "$work/my_soil/build" > "$work/my_soil_build.log"
+ctest --test-dir "$work/my_soil/build" --output-on-failure > "$work/my_soil_test.log"
+(cd "$work/my_soil" && TSUCHI_PLUGIN_PATH=build "$work/prefix/bin/tsuchi" element-test \
+  element_tests.yaml --out "$work/my_soil/results" --no-plot > /dev/null)
+test -f "$work/my_soil/results/triaxial_100kPa.csv"
 # the law test kit on the third party's law, from its file
 "$work/prefix/bin/tsuchi" law-check "$example/law_check.yaml" > "$work/law_check.log"
 grep -q "every check passed" "$work/law_check.log"

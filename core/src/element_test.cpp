@@ -377,6 +377,15 @@ LawCheckOptions read_law_check(MapReader& top, const std::string& file, double d
 
 }  // namespace
 
+std::unique_ptr<ConstitutiveLaw> law_from_yaml(const std::string& material, Registry& registry) {
+  const std::string file = "(law_from_yaml)";
+  const YAML::Node root = parse_yaml("tsuchi: 1\nmaterial: " + material + "\n", file);
+  MapReader top(root, file, "law");
+  MaterialUnderTest m = read_material_under_test(top, file, registry);
+  top.finish({"tsuchi", "material"});
+  return std::move(m.law);
+}
+
 LawCheckReport run_law_check_file(const std::string& file, Registry& registry) {
   const YAML::Node root = parse_yaml(read_input_file(file, "a law-check"), file);
   MapReader top(root, file, "law check");

@@ -33,3 +33,28 @@ function(tsuchi_add_plugin name)
     install(TARGETS ${target} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/tsuchi/plugins)
   endif()
 endfunction()
+
+# tsuchi_add_law_test(<name> SOURCES <files...>)
+# A GoogleTest of the law plugin <name> (built by tsuchi_add_plugin(<name> ...)), registered
+# with CTest: it finds the plugin through TSUCHI_PLUGIN_PATH, set to the plugin's folder, and
+# may use tsuchi/law_test.hpp (law_from_yaml, expect_passes_law_kit). Needs GoogleTest
+# (Debian: libgtest-dev) and enable_testing() or include(CTest) in the project.
+function(tsuchi_add_law_test name)
+  cmake_parse_arguments(ARG "" "" "SOURCES" ${ARGN})
+  if(NOT ARG_SOURCES)
+    message(FATAL_ERROR "tsuchi_add_law_test(${name}): give SOURCES")
+  endif()
+  if(NOT TARGET GTest::gtest_main)
+    find_package(GTest REQUIRED)
+  endif()
+  set(test test_${name})
+  add_executable(${test} ${ARG_SOURCES})
+  target_link_libraries(${test} PRIVATE tsuchi::core GTest::gtest_main)
+  add_test(NAME ${name}.law_tests COMMAND ${test})
+  set(environment "OMP_NUM_THREADS=1")
+  if(TARGET tsuchi_${name})
+    add_dependencies(${test} tsuchi_${name})
+    list(APPEND environment "TSUCHI_PLUGIN_PATH=$<TARGET_FILE_DIR:tsuchi_${name}>")
+  endif()
+  set_tests_properties(${name}.law_tests PROPERTIES ENVIRONMENT "${environment}")
+endfunction()

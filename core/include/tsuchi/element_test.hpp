@@ -81,4 +81,10 @@ struct LawCheckReport {
 };
 LawCheckReport run_law_check_file(const std::string& file, Registry& registry);
 
+// A law from a material block in YAML ("{law: my_law, youngs_modulus: 1.0e7, ...}"), read as a
+// scenario reads it: the schema's defaults, ranges and key groups applied, the plugins found
+// on TSUCHI_PLUGIN_PATH and beside libtsuchi (for tests of a law: tsuchi/law_test.hpp).
+// Throws InputError with the block's line and column.
+std::unique_ptr<ConstitutiveLaw> law_from_yaml(const std::string& material, Registry& registry);
+
 }  // namespace tsuchi
