@@ -12,9 +12,14 @@ struct ElasticModuli {
   double shear = 0.0;  // G [Pa]
 };
 
+// The four parameters' handles (tsuchi/schema.hpp, Parameter).
+struct ElasticParameters {
+  Parameter<double> youngs_modulus, poisson_ratio, bulk_modulus, shear_modulus;
+};
 // Declares the four parameters, all optional; read_elastic_moduli requires one of the pairs.
-void add_elastic_parameters(Schema& schema);
-ElasticModuli read_elastic_moduli(const ParameterSet& params, const std::string& law);
+ElasticParameters add_elastic_parameters(Schema& schema);
+ElasticModuli read_elastic_moduli(const ParameterSet& params, const ElasticParameters& declared,
+                                  const std::string& law);
 
 // Frictional strength: friction_angle [deg, 0..90), dilatancy_angle [deg, <= phi] and
 // cohesion [Pa], as the Mohr-Coulomb family of laws declares them.
@@ -23,7 +28,11 @@ struct FrictionalStrength {
   double dilatancy_angle = 0.0;  // [rad]
   double cohesion = 0.0;         // [Pa]
 };
-void add_frictional_parameters(Schema& schema);
-FrictionalStrength read_frictional_strength(const ParameterSet& params);
+struct FrictionalParameters {
+  Parameter<double> friction_angle, dilatancy_angle, cohesion;
+};
+FrictionalParameters add_frictional_parameters(Schema& schema);
+FrictionalStrength read_frictional_strength(const ParameterSet& params,
+                                            const FrictionalParameters& declared);
 
 }  // namespace tsuchi

@@ -76,35 +76,86 @@ const std::vector<StateVariable> kStateVariables = {
     {"volumetric_plastic_strain", 0.0, "tr(eps_p), accumulated (dilation positive)", "1"},
     {"yield_state", 0.0, "last update: 0 elastic, 1 cone, 2 apex, 3 tension cut-off", "1"}};
 
+// The parameters, each declared once: the schema, and the handles the constructor reads by.
+struct Parameters {
+  Schema schema;
+  ElasticParameters elastic = add_elastic_parameters(schema);
+  FrictionalParameters peak = add_frictional_parameters(schema);
+  Parameter<std::string> cone =
+      schema.string("cone", "which Mohr-Coulomb match the cone is")
+          .one_of({"compression", "extension", "plane_strain", "inscribed"})
+          .fallback(std::string("compression"));
+  Parameter<double> tension_cutoff =
+      schema.real("tension_cutoff", "Pa", "largest mean stress p = tr(sigma)/3 (tension positive)")
+          .at_least(0.0)
+          .optional();
+  Parameter<double> residual_friction_angle =
+      schema.real("residual_friction_angle", "deg", "residual friction angle (default: the peak)")
+          .at_least(0.0)
+          .below(90.0)
+          .optional();
+  Parameter<double> residual_dilatancy_angle =
+      schema.real("residual_dilatancy_angle", "deg", "residual dilatancy angle (default: the peak)")
+          .at_least(0.0)
+          .below(90.0)
+          .optional();
+  Parameter<double> residual_cohesion =
+      schema.real("residual_cohesion", "Pa", "residual cohesion (default: the peak)")
+          .at_least(0.0)
+          .optional();
+  Parameter<double> softening_start =
+      schema.real("softening_start", "1", "equivalent plastic strain where softening starts")
+          .at_least(0.0)
+          .fallback(0.0);
+  Parameter<double> softening_end =
+      schema
+          .real("softening_end", "1",
+                "equivalent plastic strain where the residual state is reached")
+          .at_least(0.0)
+          .fallback(0.0);
+  Parameter<double> band_width =
+      schema
+          .real("band_width", "m",
+                "shear band width the softening strains refer to; scaled by band_width / cell "
+                "size (0 = no regularisation)")
+          .at_least(0.0)
+          .fallback(0.0);
+};
+const Parameters& parameters() {
+  static const Parameters declared;
+  return declared;
+}
+
 class DruckerPrager final : public ConstitutiveLaw {
  public:
   explicit DruckerPrager(const ParameterSet& p) {
-    const ElasticModuli moduli = read_elastic_moduli(p, "drucker_prager");
+    const Parameters& d = parameters();
+    const ElasticModuli moduli = read_elastic_moduli(p, d.elastic, "drucker_prager");
     bulk_ = moduli.bulk;
     shear_ = moduli.shear;
-    match_ = cone_match(p.string("cone"));
-    const FrictionalStrength peak = read_frictional_strength(p);
+    match_ = cone_match(p[d.cone]);
+    const FrictionalStrength peak = read_frictional_strength(p, d.peak);
     phi_ = peak.friction_angle;
     psi_ = peak.dilatancy_angle;
     cohesion_ = peak.cohesion;
     phi_residual_ =
-        p.has("residual_friction_angle") ? p.real("residual_friction_angle") * kDegree : phi_;
-    psi_residual_ = p.has("residual_dilatancy_angle")  // default: the peak, at most phi_r
-                        ? p.real("residual_dilatancy_angle") * kDegree
+        p.has(d.residual_friction_angle) ? p[d.residual_friction_angle] * kDegree : phi_;
+    psi_residual_ = p.has(d.residual_dilatancy_angle)  // default: the peak, at most phi_r
+                        ? p[d.residual_dilatancy_angle] * kDegree
                         : std::min(psi_, phi_residual_);
-    cohesion_residual_ = p.has("residual_cohesion") ? p.real("residual_cohesion") : cohesion_;
-    if (phi_residual_ > phi_) p.fail("residual_friction_angle", "must not exceed friction_angle");
+    cohesion_residual_ = p.has(d.residual_cohesion) ? p[d.residual_cohesion] : cohesion_;
+    if (phi_residual_ > phi_) p.fail(d.residual_friction_angle, "must not exceed friction_angle");
     if (psi_residual_ > phi_residual_)
-      p.fail("residual_dilatancy_angle", "must not exceed the residual friction angle");
-    if (cohesion_residual_ > cohesion_) p.fail("residual_cohesion", "must not exceed cohesion");
-    softening_start_ = p.real("softening_start");
-    softening_end_ = p.real("softening_end");
+      p.fail(d.residual_dilatancy_angle, "must not exceed the residual friction angle");
+    if (cohesion_residual_ > cohesion_) p.fail(d.residual_cohesion, "must not exceed cohesion");
+    softening_start_ = p[d.softening_start];
+    softening_end_ = p[d.softening_end];
     const bool softens =
         phi_residual_ != phi_ || psi_residual_ != psi_ || cohesion_residual_ != cohesion_;
     if (softens && !(softening_end_ > softening_start_))
-      p.fail("softening_end", "must exceed softening_start when residual values are given");
-    band_width_ = p.real("band_width");
-    tension_cutoff_ = p.has("tension_cutoff") ? p.real("tension_cutoff") : INFINITY;
+      p.fail(d.softening_end, "must exceed softening_start when residual values are given");
+    band_width_ = p[d.band_width];
+    tension_cutoff_ = p.has(d.tension_cutoff) ? p[d.tension_cutoff] : INFINITY;
     peak_ = {cone_coefficients(match_, phi_, psi_), cohesion_};  // no trigonometry per update
     residual_ = {cone_coefficients(match_, phi_residual_, psi_residual_), cohesion_residual_};
   }
@@ -241,41 +292,6 @@ class DruckerPrager final : public ConstitutiveLaw {
   Strength peak_{}, residual_{};
 };
 
-Schema schema() {
-  Schema s;
-  add_elastic_parameters(s);
-  add_frictional_parameters(s);
-  s.string("cone", "which Mohr-Coulomb match the cone is")
-      .one_of({"compression", "extension", "plane_strain", "inscribed"})
-      .fallback(std::string("compression"));
-  s.real("tension_cutoff", "Pa", "largest mean stress p = tr(sigma)/3 (tension positive)")
-      .at_least(0.0)
-      .optional();
-  s.real("residual_friction_angle", "deg", "residual friction angle (default: the peak)")
-      .at_least(0.0)
-      .below(90.0)
-      .optional();
-  s.real("residual_dilatancy_angle", "deg", "residual dilatancy angle (default: the peak)")
-      .at_least(0.0)
-      .below(90.0)
-      .optional();
-  s.real("residual_cohesion", "Pa", "residual cohesion (default: the peak)")
-      .at_least(0.0)
-      .optional();
-  s.real("softening_start", "1", "equivalent plastic strain where softening starts")
-      .at_least(0.0)
-      .fallback(0.0);
-  s.real("softening_end", "1", "equivalent plastic strain where the residual state is reached")
-      .at_least(0.0)
-      .fallback(0.0);
-  s.real("band_width", "m",
-         "shear band width the softening strains refer to; scaled by band_width / cell size "
-         "(0 = no regularisation)")
-      .at_least(0.0)
-      .fallback(0.0);
-  return s;
-}
-
 }  // namespace
 
 TSUCHI_PLUGIN("drucker_prager", registry) {
@@ -283,5 +299,5 @@ TSUCHI_PLUGIN("drucker_prager", registry) {
       "drucker_prager",
       "Drucker-Prager elasto-plasticity: cone matches, non-associated flow, apex, tension "
       "cut-off, regularised softening",
-      schema(), kStateVariables);
+      parameters().schema, kStateVariables);
 }

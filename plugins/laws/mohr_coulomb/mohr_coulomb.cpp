@@ -35,18 +35,34 @@ const std::vector<StateVariable> kStateVariables = {
      "s3), 4 apex, 5 tension cut-off, 6 corner of both",
      "1"}};
 
+// The parameters, each declared once: the schema, and the handles the constructor reads by.
+struct Parameters {
+  Schema schema;
+  ElasticParameters elastic = add_elastic_parameters(schema);
+  FrictionalParameters strength = add_frictional_parameters(schema);  // friction_angle 0: Tresca
+  Parameter<double> tension_cutoff =
+      schema.real("tension_cutoff", "Pa", "largest principal stress (tension positive)")
+          .at_least(0.0)
+          .optional();
+};
+const Parameters& parameters() {
+  static const Parameters declared;
+  return declared;
+}
+
 class MohrCoulomb final : public ConstitutiveLaw {
  public:
   explicit MohrCoulomb(const ParameterSet& p) {
-    const ElasticModuli m = read_elastic_moduli(p, "mohr_coulomb");
+    const Parameters& d = parameters();
+    const ElasticModuli m = read_elastic_moduli(p, d.elastic, "mohr_coulomb");
     bulk_ = m.bulk;
     shear_ = m.shear;
-    const FrictionalStrength strength = read_frictional_strength(p);
+    const FrictionalStrength strength = read_frictional_strength(p, d.strength);
     sin_phi_ = std::sin(strength.friction_angle);
     cos_phi_ = std::cos(strength.friction_angle);
     sin_psi_ = std::sin(strength.dilatancy_angle);
     cohesion_ = strength.cohesion;
-    tension_cutoff_ = p.has("tension_cutoff") ? p.real("tension_cutoff") : INFINITY;
+    tension_cutoff_ = p.has(d.tension_cutoff) ? p[d.tension_cutoff] : INFINITY;
     // D in principal space: lambda 1 (x) 1 + 2 G I
     const double lambda = bulk_ - 2.0 * shear_ / 3.0;
     elastic_ = Matrix3d::Constant(lambda) + 2.0 * shear_ * Matrix3d::Identity();
@@ -258,16 +274,6 @@ class MohrCoulomb final : public ConstitutiveLaw {
   static constexpr unsigned kMohrCoulomb = 0b000111, kRankine = 0b111000;
 };
 
-Schema schema() {
-  Schema s;
-  add_elastic_parameters(s);
-  add_frictional_parameters(s);  // friction_angle 0 is Tresca
-  s.real("tension_cutoff", "Pa", "largest principal stress (tension positive)")
-      .at_least(0.0)
-      .optional();
-  return s;
-}
-
 }  // namespace
 
 TSUCHI_PLUGIN("mohr_coulomb", registry) {
@@ -275,5 +281,5 @@ TSUCHI_PLUGIN("mohr_coulomb", registry) {
       "mohr_coulomb",
       "Mohr-Coulomb elasto-plasticity: principal-stress return to plane, edges and apex, "
       "non-associated flow, tension cut-off",
-      schema(), kStateVariables);
+      parameters().schema, kStateVariables);
 }

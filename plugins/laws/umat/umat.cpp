@@ -52,11 +52,71 @@ struct LibraryCloser {
   }
 };
 
+// The parameters, each declared once: the schema, and the handles the constructor reads by.
+struct Parameters {
+  Schema schema;
+  Parameter<std::string> library =
+      schema
+          .string("library",
+                  "the UMAT's shared library (.so), absolute or relative to the scenario file")
+          .loads_code();
+  Parameter<std::string> symbol =
+      schema.string("symbol", "the UMAT's symbol in the library").fallback(std::string("umat_"));
+  Parameter<std::vector<double>> props =
+      schema.real_list("props", "", "PROPS(1..NPROPS), as the UMAT documents them")
+          .fallback(std::vector<double>{});
+  Parameter<long> state_variables =
+      schema.integer("state_variables", "NSTATV: state variables per point (kept per particle)")
+          .at_least(0)
+          .at_most(10000)
+          .fallback(0L);
+  Parameter<std::vector<double>> initial_state =
+      schema.real_list("initial_state", "", "initial STATEV values (default: zeros)").optional();
+  Parameter<std::string> cmname =
+      schema
+          .string("cmname", "CMNAME handed to the UMAT (default: the material's name, in capitals)")
+          .fallback(std::string(""));
+  Parameter<long> ntens =
+      schema
+          .integer(
+              "ntens",
+              "4 (plane strain) or 6 (3-D; plane strain embedded for 3-D-only UMATs); default: "
+              "4 in 2-D, 6 in 3-D")
+          .optional();
+  Parameter<bool> thread_safe =
+      schema
+          .boolean("thread_safe",
+                   "the UMAT may run on several threads at once (no SAVE or COMMON state); false "
+                   "calls it one point at a time")
+          .fallback(false);
+  Parameter<long> max_substeps =
+      schema
+          .integer("max_substeps",
+                   "PNEWDT < 1 divides a point's increment; the pieces may become 1/max_substeps "
+                   "of it at the smallest")
+          .at_least(1)
+          .at_most(1e6)
+          .fallback(64L);
+  Parameter<double> wave_modulus =
+      schema
+          .real(
+              "wave_modulus", "Pa",
+              "p-wave modulus for the first time step (default: the largest direct term of DDSDDE "
+              "at zero stress)")
+          .above(0.0)
+          .optional();
+};
+const Parameters& parameters() {
+  static const Parameters declared;
+  return declared;
+}
+
 class Umat final : public ConstitutiveLaw {
  public:
   explicit Umat(const ParameterSet& p)
-      : material_(p.owner.empty() ? "?" : p.owner), symbol_(p.string("symbol")) {
-    if (p.string("library").empty()) p.fail("library", "is empty: give the UMAT's .so file");
+      : material_(p.owner.empty() ? "?" : p.owner), symbol_(p[parameters().symbol]) {
+    if (p[parameters().library].empty())
+      p.fail(parameters().library, "is empty: give the UMAT's .so file");
     library_ = resolve_library(p);
     // p.fail writes "parameter 'name' " before this
     const std::string context = "of material '" + material_ + "' (UMAT " + library_ + "): ";
@@ -64,31 +124,34 @@ class Umat final : public ConstitutiveLaw {
       open_library(p, context);
     else  // tsuchi check: the file is read, nothing in it runs
       inspect_library(p, context);
-    props_ = p.real_list("props");
-    state_count_ = static_cast<int>(p.integer("state_variables"));
+    props_ = p[parameters().props];
+    state_count_ = static_cast<int>(p[parameters().state_variables]);
     initial_state_.assign(state_count_, 0.0);
-    if (p.has("initial_state")) {
-      initial_state_ = p.real_list("initial_state");
+    if (p.has(parameters().initial_state)) {
+      initial_state_ = p[parameters().initial_state];
       if (static_cast<int>(initial_state_.size()) != state_count_)
-        p.fail("initial_state", context + "needs one value per state variable (" +
-                                    std::to_string(state_count_) + ")");
+        p.fail(parameters().initial_state, context + "needs one value per state variable (" +
+                                               std::to_string(state_count_) + ")");
     }
-    cmname_ = p.string("cmname").empty() ? material_ : p.string("cmname");
+    cmname_ = p[parameters().cmname].empty() ? material_ : p[parameters().cmname];
     for (char& c : cmname_) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
-    if (cmname_.size() > kNameLength) p.fail("cmname", context + "longer than 80 characters");
-    if (p.has("ntens")) {
-      ntens_ = static_cast<int>(p.integer("ntens"));
+    if (cmname_.size() > kNameLength)
+      p.fail(parameters().cmname, context + "longer than 80 characters");
+    if (p.has(parameters().ntens)) {
+      ntens_ = static_cast<int>(p[parameters().ntens]);
       if (ntens_ != 4 && ntens_ != 6)
-        p.fail("ntens", context +
-                            "must be 4 (plane strain: 11, 22, 33, 12) or 6 (3-D, or plane "
-                            "strain embedded for UMATs that support 3-D only)");
+        p.fail(parameters().ntens,
+               context +
+                   "must be 4 (plane strain: 11, 22, 33, 12) or 6 (3-D, or plane "
+                   "strain embedded for UMATs that support 3-D only)");
       if (ntens_ == 4 && p.dimension == 3)
-        p.fail("ntens", context + "4 is plane strain; a 3-D scenario needs 6 (or leave ntens out)");
+        p.fail(parameters().ntens,
+               context + "4 is plane strain; a 3-D scenario needs 6 (or leave ntens out)");
     }
-    thread_safe_ = p.boolean("thread_safe");
-    max_substeps_ = static_cast<int>(p.integer("max_substeps"));
-    if (p.has("wave_modulus")) {
-      initial_modulus_ = p.real("wave_modulus");
+    thread_safe_ = p[parameters().thread_safe];
+    max_substeps_ = static_cast<int>(p[parameters().max_substeps]);
+    if (p.has(parameters().wave_modulus)) {
+      initial_modulus_ = p[parameters().wave_modulus];
     } else if (!p.run_code) {
       initial_modulus_ = NAN;  // the UMAT's own stiffness is asked for at the run
     } else {  // ask the UMAT: its DDSDDE for a zero increment from the unstressed state
@@ -102,9 +165,9 @@ class Umat final : public ConstitutiveLaw {
       call(point, state.data(), ddsdde, ntens_for(dimension), 1, 0, pnewdt);
       initial_modulus_ = wave_modulus(ddsdde, ntens_for(dimension));
       if (!(initial_modulus_ > 0.0) || !std::isfinite(initial_modulus_))
-        p.fail("library", context +
-                              "DDSDDE of a zero increment from zero stress gives no "
-                              "stiffness; give the p-wave modulus as wave_modulus [Pa]");
+        p.fail(parameters().library, context +
+                                         "DDSDDE of a zero increment from zero stress gives no "
+                                         "stiffness; give the p-wave modulus as wave_modulus [Pa]");
     }
   }
 
@@ -168,12 +231,13 @@ class Umat final : public ConstitutiveLaw {
     handle_.reset(dlopen(library_.c_str(), RTLD_NOW | RTLD_LOCAL));  // helpers stay private
     if (!handle_) {
       const char* why = dlerror();
-      p.fail("library", context + "the library cannot be loaded (" + std::string(why ? why : "?") +
-                            "); give its path, absolute or relative to the scenario file");
+      p.fail(parameters().library,
+             context + "the library cannot be loaded (" + std::string(why ? why : "?") +
+                 "); give its path, absolute or relative to the scenario file");
     }
     dlerror();
     umat_ = reinterpret_cast<UmatFunction>(dlsym(handle_.get(), symbol_.c_str()));
-    if (!umat_) p.fail("symbol", context + no_symbol_text());
+    if (!umat_) p.fail(parameters().symbol, context + no_symbol_text());
   }
 
   // What open_library checks, from the file alone. A bare name (libumat.so) that is not beside
@@ -185,14 +249,16 @@ class Umat final : public ConstitutiveLaw {
     if (!fs::path(file).has_parent_path()) {
       std::unique_ptr<void, LibraryCloser> loaded(dlopen(file.c_str(), RTLD_NOW | RTLD_NOLOAD));
       if (loaded && !dlsym(loaded.get(), symbol_.c_str()))
-        p.fail("symbol", context + no_symbol_text());
+        p.fail(parameters().symbol, context + no_symbol_text());
       return;
     }
     const LibraryInspection look = inspect_shared_library(file, symbol_);
-    if (look.problem == LibraryProblem::no_symbol) p.fail("symbol", context + no_symbol_text());
+    if (look.problem == LibraryProblem::no_symbol)
+      p.fail(parameters().symbol, context + no_symbol_text());
     if (look.problem != LibraryProblem::none && look.problem != LibraryProblem::no_symbols)
-      p.fail("library", context + "the library cannot be loaded: " + file + " " + look.text +
-                            "; give its path, absolute or relative to the scenario file");
+      p.fail(parameters().library,
+             context + "the library cannot be loaded: " + file + " " + look.text +
+                 "; give its path, absolute or relative to the scenario file");
   }
 
   std::string no_symbol_text() const {
@@ -207,8 +273,8 @@ class Umat final : public ConstitutiveLaw {
   };
 
   static std::string resolve_library(const ParameterSet& p) {
-    fs::path path(p.string("library"));
-    const std::string scenario = p.where("library").file;
+    fs::path path(p[parameters().library]);
+    const std::string scenario = p.where(parameters().library.name).file;
     if (path.is_relative() && !scenario.empty()) {
       const fs::path beside = fs::path(scenario).parent_path() / path;
       if (fs::exists(beside) || path.has_parent_path()) path = beside;
@@ -354,47 +420,11 @@ class Umat final : public ConstitutiveLaw {
   double initial_modulus_ = 0.0;
 };
 
-Schema schema() {
-  Schema s;
-  s.string("library", "the UMAT's shared library (.so), absolute or relative to the scenario file")
-      .loads_code();
-  s.string("symbol", "the UMAT's symbol in the library").fallback(std::string("umat_"));
-  s.real_list("props", "", "PROPS(1..NPROPS), as the UMAT documents them")
-      .fallback(std::vector<double>{});
-  s.integer("state_variables", "NSTATV: state variables per point (kept per particle)")
-      .at_least(0)
-      .at_most(10000)
-      .fallback(0L);
-  s.real_list("initial_state", "", "initial STATEV values (default: zeros)").optional();
-  s.string("cmname", "CMNAME handed to the UMAT (default: the material's name, in capitals)")
-      .fallback(std::string(""));
-  s.integer("ntens",
-            "4 (plane strain) or 6 (3-D; plane strain embedded for 3-D-only UMATs); default: "
-            "4 in 2-D, 6 in 3-D")
-      .optional();
-  s.boolean("thread_safe",
-            "the UMAT may run on several threads at once (no SAVE or COMMON state); false "
-            "calls it one point at a time")
-      .fallback(false);
-  s.integer("max_substeps",
-            "PNEWDT < 1 divides a point's increment; the pieces may become 1/max_substeps "
-            "of it at the smallest")
-      .at_least(1)
-      .at_most(1e6)
-      .fallback(64L);
-  s.real("wave_modulus", "Pa",
-         "p-wave modulus for the first time step (default: the largest direct term of DDSDDE "
-         "at zero stress)")
-      .above(0.0)
-      .optional();
-  return s;
-}
-
 }  // namespace
 
 TSUCHI_PLUGIN("umat", registry) {
   registry.add_law<Umat>("umat",
                          "An Abaqus-style UMAT (Fortran or C) from a shared library, "
                          "following the Abaqus argument conventions",
-                         schema());
+                         parameters().schema);
 }
