@@ -218,11 +218,9 @@ int new_law(const std::string& name, std::string directory) {
                      " exists and is not empty: give another DIR (nothing was written)");
   const fs::path templates = share_directory("templates") / "new_law";
   const std::pair<const char*, std::string> files[] = {
-      {"law.cpp.in", name + ".cpp"},
-      {"test.cpp.in", "test_" + name + ".cpp"},
-      {"CMakeLists.txt.in", "CMakeLists.txt"},
-      {"element_tests.yaml.in", "element_tests.yaml"},
-      {"README.md.in", "README.md"}};
+      {"law.cpp.in", name + ".cpp"},           {"test.cpp.in", "test_" + name + ".cpp"},
+      {"CMakeLists.txt.in", "CMakeLists.txt"}, {"element_tests.yaml.in", "element_tests.yaml"},
+      {"scenario.yaml.in", "scenario.yaml"},   {"README.md.in", "README.md"}};
   std::vector<std::pair<std::string, std::string>> contents;  // read all before writing any
   for (const auto& [from, to] : files) {
     std::ifstream in(templates / from);

@@ -150,8 +150,8 @@ TEST(LawKit, NewLawWritesTheTemplateProject) {
   const std::string dir = test::temporary_directory("law_kit_new_law");
   const auto r = test::run_app("new-law wet_clay " + dir + "/wet_clay");
   EXPECT_EQ(r.exit_code, 0) << r.output;
-  for (const char* file :
-       {"wet_clay.cpp", "test_wet_clay.cpp", "CMakeLists.txt", "element_tests.yaml", "README.md"})
+  for (const char* file : {"wet_clay.cpp", "test_wet_clay.cpp", "CMakeLists.txt",
+                           "element_tests.yaml", "scenario.yaml", "README.md"})
     EXPECT_TRUE(std::filesystem::exists(dir + "/wet_clay/" + file)) << file;
   std::ifstream law(dir + "/wet_clay/wet_clay.cpp");
   const std::string text((std::istreambuf_iterator<char>(law)), std::istreambuf_iterator<char>());

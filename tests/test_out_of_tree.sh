@@ -26,6 +26,9 @@ ctest --test-dir "$work/my_soil/build" --output-on-failure > "$work/my_soil_test
 (cd "$work/my_soil" && TSUCHI_PLUGIN_PATH=build "$work/prefix/bin/tsuchi" element-test \
   element_tests.yaml --out "$work/my_soil/results" --no-plot > /dev/null)
 test -f "$work/my_soil/results/triaxial_100kPa.csv"
+(cd "$work/my_soil" && TSUCHI_PLUGIN_PATH=build "$work/prefix/bin/tsuchi" run scenario.yaml \
+  --out "$work/my_soil/cut" --quiet)
+test -f "$work/my_soil/cut/series.csv"
 # the law test kit on the third party's law, from its file
 "$work/prefix/bin/tsuchi" law-check "$example/law_check.yaml" > "$work/law_check.log"
 grep -q "every check passed" "$work/law_check.log"
