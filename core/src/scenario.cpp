@@ -140,6 +140,10 @@ class Builder {
                                std::to_string(kScenarioVersion) + ", the file says " +
                                std::to_string(version));
     }
+    if (top.has("material") && top.has("tests") && !top.has("materials"))
+      top.fail("material",
+               "this is an element-test file (a material and its tests), not a scenario: run "
+               "`tsuchi element-test FILE`, or `tsuchi law-check FILE` for the law test kit");
     if (top.has("dimension")) {
       const long dimension = top.integer("dimension");
       if (dimension != 2 && dimension != 3) top.fail("dimension", "must be 2 (plane strain) or 3");
