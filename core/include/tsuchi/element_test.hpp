@@ -1,11 +1,14 @@
 #pragma once
 // Element tests: one material point of any constitutive-law plugin driven through a
-// laboratory stress path (docs/user-guide.md, `tsuchi element-test`). The law sees dt = 1 per
-// increment and no grid (cell_size 0: softening is not regularised). Each of the six Voigt
-// components is either strain-controlled or stress-controlled per increment; the strains of
-// the stress-controlled components are found by Newton iteration with a finite-difference
-// Jacobian of the law.
+// laboratory stress path (docs/user-guide.md, `tsuchi element-test`), or through a sequence of
+// stages, each from where the previous one ended (load, unload, reload, cycles). The law sees
+// dt = 1 per increment and no grid (cell_size 0: softening is not regularised). Each of the
+// six Voigt components is either strain-controlled or stress-controlled per increment (or, in
+// undrained triaxial compression, the lateral strains are solved for constant volume and equal
+// lateral stresses); the strains of the stress-controlled components are found by Newton
+// iteration with a finite-difference Jacobian of the law.
 #include <array>
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -18,7 +21,25 @@ namespace tsuchi {
 
 struct ElementControl {
   std::array<bool, kVoigt> stress_controlled{};  // false: strain-controlled
-  std::array<double, kVoigt> total_change{};     // over the whole test [Pa] or [1]
+  std::array<double, kVoigt> total_change{};     // over the whole test or stage [Pa] or [1]
+  // Undrained triaxial compression (mixed control): total_change[YY] drives the axial strain;
+  // the xx and zz strains are solved so that the volume stays what it was at the start (an
+  // incompressible pore fluid, no drainage) and sigma_xx - sigma_zz keeps its start value
+  // (zero from an axisymmetric start). A plane-strain point: eps_xx = -eps_yy, eps_zz = 0.
+  // stress_controlled[XX], [ZZ] are ignored then.
+  bool undrained = false;
+};
+
+struct ElementRecord;
+
+// One stage of a multi-stage test: `control` gives the stage's control from the record where
+// the previous stage ended (the test's start for the first), so that a target (a total
+// strain, a stress, p and q) becomes the change over the stage.
+struct ElementStage {
+  std::string path;  // what the file calls it (triaxial_compression, ..., stress_target)
+  int steps = 200;
+  bool log_spacing = false;
+  std::function<ElementControl(const ElementRecord& start)> control;
 };
 
 struct ElementTestSpec {
@@ -31,12 +52,16 @@ struct ElementTestSpec {
   double density = 1000.0;   // handed to the law [kg/m^3]
   // A plane-strain point (the law sees dimension 2): the zz, yz and xz strains stay zero.
   bool plane_strain = false;
+  // Run in sequence, each from where the previous ended; empty: one stage of `steps`
+  // increments (`log_spacing`) with `control`.
+  std::vector<ElementStage> stages;
 };
 
 struct ElementRecord {
   std::array<double, kVoigt> strain{};  // total, tensor shear components
   std::array<double, kVoigt> stress{};
   std::vector<double> state;
+  int stage = 0;  // 1, 2, ... (0: the start)
 };
 
 // Runs one test. Throws RunError if the law fails or the mixed control does not converge.
@@ -66,6 +91,18 @@ std::vector<double> initial_state_of_point(const ConstitutiveLaw& law,
 
 // Principal stresses, ascending (tension positive).
 std::array<double, 3> principal_stresses(const std::array<double, kVoigt>& s);
+
+// An element-test file as read (and checked): its material's law, its tests and the output
+// folder (`out` where given, else the file's output.directory or results/<file stem>). The
+// law's plugin stays loaded while `registry` lives: keep it longer than the law.
+struct ElementTestFile {
+  std::string material, law_name;
+  std::unique_ptr<ConstitutiveLaw> law;
+  std::vector<ElementTestSpec> tests;
+  std::string directory;
+};
+ElementTestFile read_element_test_file(const std::string& file, const std::string& out,
+                                       Registry& registry);
 
 // Reads an element-test file (YAML, `tsuchi: 1`, a `material` block and a list of `tests`),
 // runs every test and writes <out>/<test name>.csv. Returns the files written.

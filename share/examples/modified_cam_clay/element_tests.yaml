@@ -5,7 +5,8 @@
 #   tsuchi element-test share/examples/modified_cam_clay/element_tests.yaml --out results/mcc
 # Expected (docs/validation.md, "Modified Cam Clay"): de/d ln p = -0.2 on the NCL and -0.04 on
 # the swelling line; drained q/p -> M at p = 3 p0 / (3 - M) = 166.7 kPa; undrained
-# p -> 2^(-0.8) p0 = 57.4 kPa with q/p -> M.
+# p -> 2^(-0.8) p0 = 57.4 kPa with q/p -> M. The plots (element_tests.png) have e-ln p and
+# eps_v-eps_a beside the stress paths.
 tsuchi: 1
 title: Modified Cam Clay element tests
 material:
@@ -19,19 +20,19 @@ material:
   OCR: 1
   density: 1800
 tests:
-  # the NCL: 100 kPa -> 1 MPa, stress-controlled, log-spaced
-  - {name: isotropic_ncl, path: isotropic_compression, initial_pressure: 100.0e3, final_pressure: 1.0e6, steps: 100}
-  # a swelling line: normally consolidated at 1 MPa (p_c = 1 MPa), unloaded to 100 kPa
-  - {name: isotropic_unloading, path: isotropic_compression, initial_pressure: 1.0e6, final_pressure: 100.0e3, steps: 100}
+  # isotropic load, unload and reload, stress-controlled (q stays 0): the NCL from 100 kPa to
+  # 1 MPa, a swelling line back to 100 kPa, then the swelling line up to 1 MPa (p_c) and the
+  # NCL beyond, to 2 MPa
+  - name: isotropic_load_unload_reload
+    initial_pressure: 100.0e3
+    steps: 100
+    stages:
+      - {p: 1.0e6}     # load: normally consolidated, de/d ln p = -lambda
+      - {p: 100.0e3}   # unload: overconsolidated (OCR 10 at the end), de/d ln p = -kappa
+      - {p: 2.0e6}     # reload: elastic to 1 MPa, then on the NCL again
   # drained triaxial compression at sigma_3 = 100 kPa; the critical state is approached
   # asymptotically (q/p 1.124 at 30 % axial strain, 1.192 at 60 %, 1.1996 at 100 %)
   - {name: drained_triaxial_100kPa, path: triaxial_compression, confining_pressure: 100.0e3, axial_strain: 1.0, steps: 1000}
-  # undrained triaxial compression: constant volume, eps_xx = eps_zz = -eps_yy / 2
-  - name: undrained_triaxial_100kPa
-    path: mixed
-    initial_stress: [-100.0e3, -100.0e3, -100.0e3, 0, 0, 0]
-    control:
-      xx: {strain: 0.15}
-      yy: {strain: -0.3}
-      zz: {strain: 0.15}
-    steps: 600
+  # undrained triaxial compression: constant volume (no drainage of an incompressible pore
+  # fluid), the lateral strains solved so that sigma_xx = sigma_zz; effective stresses
+  - {name: undrained_triaxial_100kPa, path: undrained_triaxial, confining_pressure: 100.0e3, axial_strain: 0.3, steps: 600}
