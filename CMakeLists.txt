@@ -103,6 +103,10 @@ install(DIRECTORY share/plots DESTINATION ${CMAKE_INSTALL_DATADIR}/tsuchi
   FILES_MATCHING PATTERN "*.py")
 # `tsuchi new-law`'s template project
 install(DIRECTORY share/templates DESTINATION ${CMAKE_INSTALL_DATADIR}/tsuchi)
+# The element-test files, the examples' YAML files and the shipped scenarios, to run and to
+# copy from: <prefix>/share/tsuchi/element_tests, examples/<example>, scenarios/<group>.
+install(DIRECTORY share/element_tests share/examples share/scenarios
+  DESTINATION ${CMAKE_INSTALL_DATADIR}/tsuchi FILES_MATCHING PATTERN "*.yaml")
 
 # The Python package `tsuchi` (share/python/tsuchi: reads result folders with numpy and h5py)
 # into a site directory of python3 under the prefix, so that `import tsuchi` works after

@@ -3,12 +3,21 @@
 # this build of Tsuchi into a temporary prefix, build the example law against it with
 # find_package(Tsuchi), and run its scenario with the installed app. Physics: a vertical cut
 # in undrained clay stands below Taylor's critical height H_c = 3.83 s_u / (rho g) = 2.17 m
-# and fails above it: in 1 s the 1.5 m cut's face moves < 2 cm, the 3 m cut's > 30 cm.
+# and fails above it: in 1 s the 1.5 m cut's face moves < 2 cm, the 3 m cut's > 30 cm. Also:
+# the installed element-test file of share/element_tests runs with the installed app.
 # Usage: test_out_of_tree.sh BUILD_DIR SOURCE_DIR WORK_DIR
 set -euo pipefail
 build=$1 source=$2 work=$3
 rm -rf "$work" && mkdir -p "$work"
 cmake --install "$build" --prefix "$work/prefix" > "$work/install.log"
+# the element-test files and examples installed with it (<prefix>/share/tsuchi) run with the
+# installed app and its installed plugins
+shared="$work/prefix/share/tsuchi"
+test -f "$shared/examples/modified_cam_clay/element_tests.yaml"
+test -f "$shared/scenarios/verification/vibrating_bar.yaml"
+OMP_NUM_THREADS=1 "$work/prefix/bin/tsuchi" element-test "$shared/element_tests/report_triaxial.yaml" \
+  --out "$work/installed_triaxial" --no-plot > "$work/element_test.log" 2>&1
+for sigma3 in 10 20 30; do test -s "$work/installed_triaxial/triaxial_${sigma3}kPa.csv"; done
 example="$source/share/examples/undrained_clay"
 cmake -S "$example" -B "$work/clay" -DCMAKE_PREFIX_PATH="$work/prefix" -DCMAKE_BUILD_TYPE=Release \
   > "$work/configure.log"
