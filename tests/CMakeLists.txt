@@ -60,7 +60,7 @@ foreach(t ${TSUCHI_TESTS})
   target_link_libraries(${t} PRIVATE tsuchi::core tsuchi_test_support tsuchi_warnings
                         GTest::gtest_main)
   add_dependencies(${t} tsuchi_app tsuchi_linear tsuchi_linear_elastic tsuchi_velocity
-                   tsuchi_gravity tsuchi_drucker_prager tsuchi_mohr_coulomb tsuchi_gimp tsuchi_bspline tsuchi_local_damping tsuchi_traction tsuchi_rigid_wall tsuchi_shear_plane tsuchi_test_bad_abi
+                   tsuchi_gravity tsuchi_drucker_prager tsuchi_mohr_coulomb tsuchi_modified_cam_clay tsuchi_gimp tsuchi_bspline tsuchi_local_damping tsuchi_traction tsuchi_rigid_wall tsuchi_shear_plane tsuchi_test_bad_abi
                    tsuchi_test_load_marker)
   # one OpenMP thread per test process: ctest runs two processes on the two cores (the
   # thread-count test asks for its two threads itself)

@@ -120,7 +120,9 @@ TEST(LawKit, FailsALawThatBreaksACheck) {
       check("nan", "{law: test_faulty_law, wave_modulus: 1.0e7, from_step: 0, fault: nan_stress}");
   EXPECT_FALSE(passed(nan, "random paths"));
   for (const LawCheckResult& r : nan.results)
-    if (r.check == "random paths") EXPECT_NE(r.detail.find("NaN stress (yy)"), std::string::npos);
+    if (r.check == "random paths") {
+      EXPECT_NE(r.detail.find("NaN stress (yy)"), std::string::npos);
+    }
 }
 
 TEST(LawKit, TheCommandRunsOnAnElementTestFile) {
