@@ -89,7 +89,7 @@ int bench_checkpoint(const std::string& text, int repeat) {
     Registry again;
     auto fresh = load_scenario_text(text, "bench.yaml", again);
     auto& restored = dynamic_cast<SimulationOf<2>&>(*fresh).solver;
-    restored.initialize();
+    restored.initialize(false);  // a restart: the checkpoint holds the laws' state
     start = std::chrono::steady_clock::now();
     restored.restore_checkpoint(CheckpointReader(path));
     read = std::min(

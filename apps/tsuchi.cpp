@@ -1,7 +1,8 @@
 // The `tsuchi` command line: run, check, plugins, schema, element-test, law-check, new-law,
 // bench.
 // Exit codes: 0 success, 2 bad input (scenario, plugin, parameters, usage), 3 the run failed,
-// 4 stopped before its end with a checkpoint (a signal, --stop-after-step).
+// 4 stopped before its end with a checkpoint (a signal, --stop-after-step); law-check: 1 when a
+// check of the law test kit fails.
 #include <signal.h>
 #include <spawn.h>
 #include <spdlog/spdlog.h>

@@ -373,7 +373,7 @@ void Solver<Dim>::save_checkpoint(CheckpointWriter& w) const {
 
 template <int Dim>
 void Solver<Dim>::restore_checkpoint(const CheckpointReader& r) {
-  if (!initialized_) initialize();
+  if (!initialized_) initialize(false);  // the checkpoint holds the laws' state
   const std::string& file = r.path();
   auto refuse = [&](const std::string& what) {
     throw InputError("cannot restart from " + file + ": " + what);

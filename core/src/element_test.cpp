@@ -659,7 +659,13 @@ LawCheckOptions read_law_check(MapReader& top, const std::string& file, double d
       if (!list[i].IsSequence() || list[i].size() != kVoigt)
         c.fail("start_stresses", "each stress is [xx, yy, zz, yz, xz, xy] [Pa], tension positive");
       std::array<double, kVoigt> s{};
-      for (int k = 0; k < kVoigt; ++k) s[k] = list[i][k].as<double>();
+      for (int k = 0; k < kVoigt; ++k) {
+        try {
+          s[k] = list[i][k].as<double>();
+        } catch (const YAML::Exception&) {
+          c.fail("start_stresses", "each component is a number [Pa], tension positive");
+        }
+      }
       o.start_stresses.push_back(s);
     }
   }

@@ -302,9 +302,15 @@ class Checker {
       const Stress d = random_increment(random, o_.dimension, 10.0 * o_.strain_increment);
       std::copy(d.begin(), d.end(), &increment[i * kVoigt]);
     }
-    std::vector<double> F(count * 9, 0.0);
+    // F = I at the start of the increment and I + d_eps at its end (small strain, no rotation)
+    std::vector<double> F_old(count * 9, 0.0), F_new(count * 9, 0.0);
+    const int voigt[3][3] = {{XX, XY, XZ}, {XY, YY, YZ}, {XZ, YZ, ZZ}};
     for (std::size_t i = 0; i < count; ++i)
-      for (int a = 0; a < 3; ++a) F[i * 9 + a * 4] = 1.0;
+      for (int a = 0; a < 3; ++a)
+        for (int b = 0; b < 3; ++b) {
+          F_old[i * 9 + a * 3 + b] = a == b;
+          F_new[i * 9 + a * 3 + b] = (a == b) + increment[i * kVoigt + voigt[a][b]];
+        }
     auto run = [&](std::vector<double>& s, std::vector<double>& st, std::size_t begin,
                    std::size_t end, std::string& why) {
       MaterialPointBatch b;
@@ -319,8 +325,8 @@ class Checker {
       b.strain = &strain[begin * kVoigt];
       b.position = &position[begin * o_.dimension];
       if (law_.needs_deformation_gradient()) {
-        b.deformation_gradient_old = &F[begin * 9];
-        b.deformation_gradient = &F[begin * 9];
+        b.deformation_gradient_old = &F_old[begin * 9];
+        b.deformation_gradient = &F_new[begin * 9];
       }
       b.first_point = static_cast<Index>(begin);
       try {

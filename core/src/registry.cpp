@@ -156,9 +156,13 @@ void Registry::load_library(const std::string& file) {
   loading_ = file;
   try {
     d->register_plugin(this);
-  } catch (...) {
+  } catch (const InputError&) {
     loading_.clear();
     throw;
+  } catch (const std::exception& e) {  // a plugin bug (a handle of the wrong type, ...)
+    loading_.clear();
+    throw InputError("plugin file " + file + " failed to register its plugins: " + e.what() +
+                     " (a bug in the plugin: rebuild it fixed, or remove it)");
   }
   loading_.clear();
 }

@@ -165,8 +165,8 @@ Schema stage_schema() {
       .at_least(0.0)
       .fallback(0.0);
   s.boolean("set_initial_state",
-            "at the stage's start the laws set their state variables from the stresses reached "
-            "(after a gravity stage: a preconsolidation pressure from the OCR)")
+            "at the stage's start the laws set their state variables afresh (from their initial "
+            "values) from the stresses reached (after a gravity stage: p_c from the OCR)")
       .fallback(false);
   s.plugin_list("conditions", "condition", "type", condition_common(),
                 "conditions that act only during this stage")

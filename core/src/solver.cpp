@@ -134,8 +134,8 @@ void Solver<Dim>::initialize(bool initial_state) {
   }
   gather_contacts();
   move_rigid_bodies();  // their particles with the bodies' velocities, rotation included
+  if (initial_state) set_initial_state();  // may refuse the start: not initialised then
   initialized_ = true;
-  if (initial_state) set_initial_state();
 }
 
 // Arrays sized by the number of particles: at the start and after particles were removed.

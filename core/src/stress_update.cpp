@@ -198,11 +198,14 @@ bool Solver<Dim>::call_law(Index c, double dt, const LawScratch& s) {
         RunError(batch_context(c, when.str()) + ": " + exception_text(std::current_exception())));
     return false;
   }
-  chunk_failure_[c] = batch.failed >= 0 ? chunk.begin + batch.failed : -1;
   if (batch.failed >= 0) {
-    chunk_message_[c] = batch.failure;
+    const bool inside = batch.failed < batch.count;  // else a bug in the law: its first point
+    chunk_failure_[c] = chunk.begin + (inside ? batch.failed : 0);
+    chunk_message_[c] =
+        batch.failure + (inside ? "" : " (the law named a point outside its batch)");
     return true;
   }
+  chunk_failure_[c] = -1;
   // The largest K + 4G/3 of the batch sets the next time step: a law that leaves it at 0 (or
   // gives NaN) would set it from nothing.
   const double modulus = batch.max_wave_modulus;
@@ -281,7 +284,11 @@ void Solver<Dim>::book_stress_update(Index c, const LawScratch& s) {
     particles.internal_energy[p] += work * 0.5 * (volume_before + particles.volume[p]);
     if (!finite && chunk_failure_[c] < 0) {
       chunk_failure_[c] = p;
-      chunk_message_[c] = "it " + non_finite_stress(sv);
+      bool increment_finite = true;
+      for (int k = 0; k < kVoigt; ++k) increment_finite = increment_finite && std::isfinite(de[k]);
+      chunk_message_[c] = increment_finite ? "it " + non_finite_stress(sv)
+                                           : "its strain increment is not finite (from the grid "
+                                             "velocities: the step diverged before the law)";
     }
     if (!(volume_ratio > 0.0) && chunk_failure_[c] < 0) {
       chunk_failure_[c] = p;
@@ -308,14 +315,20 @@ void Solver<Dim>::set_initial_state() {
     double density[kLawChunk];
     for (Index p = chunk.begin; p < chunk.end; ++p)
       density[p - chunk.begin] = particles.mass[p] / particles.volume[p];
+    // every variable at its initial value (at a stage's start too: the law starts afresh)
+    const std::vector<StateVariable> vars = material.law->state_variables();
+    double* state = particles.state.data() + range.state_offset +
+                    (chunk.begin - range.begin) * range.state_count;
+    for (Index p = 0; p < chunk.end - chunk.begin; ++p)
+      for (int k = 0; k < range.state_count; ++k)
+        state[p * range.state_count + k] = vars[static_cast<std::size_t>(k)].initial_value;
     InitialStateBatch batch;
     batch.count = chunk.end - chunk.begin;
     batch.dimension = Dim;
     batch.stress = &particles.stress[chunk.begin * kVoigt];
     batch.position = &particles.position[chunk.begin * Dim];
     batch.density = density;
-    batch.state = particles.state.data() + range.state_offset +
-                  (chunk.begin - range.begin) * range.state_count;
+    batch.state = state;
     batch.first_point = chunk.begin;
     batch.time = time;
     try {
@@ -328,17 +341,19 @@ void Solver<Dim>::set_initial_state() {
       continue;
     }
     if (batch.refused >= 0) {
-      chunk_failure_[c] = chunk.begin + batch.refused;
-      chunk_message_[c] = batch.refusal;
+      const bool inside = batch.refused < batch.count;  // else a bug in the law: its first point
+      chunk_failure_[c] = chunk.begin + (inside ? batch.refused : 0);
+      chunk_message_[c] =
+          batch.refusal + (inside ? "" : " (the law refused a point outside its batch)");
     }
   }
-  for (std::exception_ptr& e : chunk_errors_)
-    if (e) {
-      const std::exception_ptr first = e;
+  for (std::size_t c = 0; c < chunks_.size(); ++c) {  // the first in batch order
+    if (chunk_errors_[c]) {
+      const std::exception_ptr first = chunk_errors_[c];
       for (std::exception_ptr& other : chunk_errors_) other = nullptr;
+      for (Index& f : chunk_failure_) f = -1;
       std::rethrow_exception(first);
     }
-  for (std::size_t c = 0; c < chunks_.size(); ++c) {
     if (chunk_failure_[c] < 0) continue;
     const Index p = chunk_failure_[c];
     std::ostringstream msg;
