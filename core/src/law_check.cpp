@@ -345,8 +345,10 @@ class Checker {
     other.join();
     for (const std::string* why : {&why1, &why2, &why3})
       if (!why->empty()) return {r.check, false, *why};
-    const bool same = std::memcmp(s1.data(), s2.data(), s1.size() * sizeof(double)) == 0 &&
-                      std::memcmp(st1.data(), st2.data(), st1.size() * sizeof(double)) == 0;
+    // bit for bit (memcmp: NaN == NaN too); a law without state variables has no st arrays
+    const bool same =
+        std::memcmp(s1.data(), s2.data(), s1.size() * sizeof(double)) == 0 &&
+        (st1.empty() || std::memcmp(st1.data(), st2.data(), st1.size() * sizeof(double)) == 0);
     r.passed = same;
     r.detail = same ? std::to_string(count) +
                           " points: one batch on one thread and two halves "
