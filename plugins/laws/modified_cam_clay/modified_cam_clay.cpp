@@ -224,30 +224,21 @@ class ModifiedCamClay final : public ConstitutiveLaw {
       const double f = yield_function(p, q, pc);
       const double scale = std::max({pc, std::fabs(p), q / M_});
       if (!(f <= 1e-9 * scale * scale)) {
-        if (b.refused < 0) {
-          b.refused = i;
-          char text[200];
-          std::snprintf(text, sizeof text,
-                        "p = %.6g Pa, q = %.6g Pa lies outside the yield surface of p_c = %.6g Pa "
-                        "(M = %.6g)",
-                        p, q, pc, M_);
-          b.refusal = text;
-        }
+        refuse(b, i,
+               "p = %.6g Pa, q = %.6g Pa lies outside the yield surface of p_c = %.6g Pa (M = "
+               "%.6g)",
+               p, q, pc, M_);
         continue;
       }
       double e = e0_;
       if (!has_e0_) {
         e = N_ - lambda_ * std::log(pc / kKilopascal) +
             kappa_ * std::log(pc / std::max(p, p_min_)) - 1.0;
-        if (!(e > 0.0) && b.refused < 0) {
-          b.refused = i;
-          char text[200];
-          std::snprintf(text, sizeof text,
-                        "the normal compression line gives a void ratio of %.6g at p = %.6g Pa, "
-                        "p_c = %.6g Pa (N = %.6g is too small)",
-                        e, p, pc, N_);
-          b.refusal = text;
-        }
+        if (!(e > 0.0))
+          refuse(b, i,
+                 "the normal compression line gives a void ratio of %.6g at p = %.6g Pa, p_c = "
+                 "%.6g Pa (N = %.6g is too small)",
+                 e, p, pc, N_);
       }
       state[kPc] = pc;
       state[kVoid] = e;
@@ -280,6 +271,15 @@ class ModifiedCamClay final : public ConstitutiveLaw {
   }
 
  private:
+  // The batch's first refused point, and why (printf-formatted); later ones are not kept.
+  template <class... Values>
+  static void refuse(InitialStateBatch& b, Index i, const char* format, Values... values) {
+    if (b.refused >= 0) return;
+    char text[200];
+    std::snprintf(text, sizeof text, format, values...);
+    b.refused = i;
+    b.refusal = text;
+  }
   double yield_function(double p, double q, double pc) const {
     return q * q / (M_ * M_) + p * (p - pc);
   }

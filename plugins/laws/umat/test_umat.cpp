@@ -392,16 +392,23 @@ TEST(Umat, ElementTestCommandGivesTheNativeCurves) {
 
 // A UMAT that fails in `tsuchi element-test`: the message names the test, the material, the
 // library and the increment; the exit code is the app's for a failed run (3).
-TEST(Umat, ElementTestFailureNamesMaterialLibraryAndIncrement) {
-  const std::string dir = test::temporary_directory("umat_element_test_failure");
-  std::ofstream(dir + "/broken.yaml")
-      << "tsuchi: 1\nmaterial: {name: sand, law: umat, library: " << umat_library("elastic")
-      << ", props: [10e6, 0.3, 0, 1e-3]}\n"
+// `tsuchi element-test` of a triaxial test of material `material` (a YAML flow map's inside).
+test::AppResult triaxial_through_the_app(const std::string& name, const std::string& material) {
+  const std::string dir = test::temporary_directory("umat_" + name);
+  std::ofstream(dir + "/" + name + ".yaml")
+      << "tsuchi: 1\nmaterial: {name: sand, law: umat, " << material << "}\n"
       << "tests:\n  - {name: triaxial, path: triaxial_compression, confining_pressure: 50e3, "
          "axial_strain: 0.05, steps: 50}\n";
   const auto r =
-      test::run_app("element-test " + dir + "/broken.yaml --out " + dir + "/out --no-plot");
+      test::run_app("element-test " + dir + "/" + name + ".yaml --out " + dir + "/out --no-plot");
   std::printf("exit %d: %s", r.exit_code, r.output.c_str());
+  return r;
+}
+
+TEST(Umat, ElementTestFailureNamesMaterialLibraryAndIncrement) {
+  const auto r =
+      triaxial_through_the_app("element_test_failure", "library: " + umat_library("elastic") +
+                                                           ", props: [10e6, 0.3, 0, 1e-3]");
   EXPECT_EQ(r.exit_code, 3);
   for (const char* part : {"element test 'triaxial' of material 'sand'", "at increment ",
                            "elastic_umat.so (umat_): returned a non-finite"})
@@ -418,15 +425,8 @@ TEST(Umat, LeftOutPropsAndStateVariablesArriveAsNaNNotNull) {
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("gives no stiffness"), std::string::npos) << e.what();
   }
-  const std::string dir = test::temporary_directory("umat_no_props");
-  std::ofstream(dir + "/no_props.yaml")
-      << "tsuchi: 1\nmaterial: {name: sand, law: umat, wave_modulus: 13.5e6, library: "
-      << umat_library("drucker_prager") << "}\n"
-      << "tests:\n  - {name: triaxial, path: triaxial_compression, confining_pressure: 50e3, "
-         "axial_strain: 0.05, steps: 50}\n";
-  const auto r =
-      test::run_app("element-test " + dir + "/no_props.yaml --out " + dir + "/out --no-plot");
-  std::printf("exit %d: %s", r.exit_code, r.output.c_str());
+  const auto r = triaxial_through_the_app(
+      "no_props", "wave_modulus: 13.5e6, library: " + umat_library("drucker_prager"));
   EXPECT_EQ(r.exit_code, 3);
   EXPECT_NE(r.output.find("returned a non-finite stress"), std::string::npos);
   // without state variables (NSTATV = 0) a UMAT that guards STATEV gives the native curve
