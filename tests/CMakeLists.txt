@@ -53,11 +53,13 @@ set(TSUCHI_TESTS
   test_direct_shear
   test_velocity_transfer
   test_separation
-  test_energy_ledger)
+  test_energy_ledger
+  test_symmetry_face)
 # Labels (ctest -L fast / -L slow): the suites whose cases take seconds to minutes are slow
-# (the direct shear models, the thread-count runs, the footing); every other case is fast.
+# (the direct shear models, the thread-count runs, the footing, the collapses of the symmetry
+# face); every other case is fast.
 set(TSUCHI_SLOW_TESTS test_direct_shear test_threads test_footing test_contact_slow
-                      test_restart_slow)
+                      test_restart_slow test_symmetry_face)
 foreach(t ${TSUCHI_TESTS})
   add_executable(${t} ${t}.cpp)
   target_link_libraries(${t} PRIVATE tsuchi::core tsuchi_test_support tsuchi_warnings

@@ -8,8 +8,9 @@
 //  - a block dropped from a gap onto a slab never passes into it, and rests at most 2h - 2 l0
 //    (linear) or 2h (GIMP) short of it: how far the two fields' supports reach;
 //  - a rigid plate dragged over an elastic block under its own weight
-//    (rigid_plate_drag.yaml, mu = 0.3), in 2-D and 3-D: while it slides the friction on it,
-//    over 0.1-0.2 s, is mu times the normal force (1 %), and the normal force its weight (2 %);
+//    (rigid_plate_drag.yaml, mu = 0.3, gravity and drag ramped over 23 periods), in 2-D and
+//    3-D: while it slides the friction on it, over 0.35-0.6 s, is mu times the normal force
+//    (1 %), and the normal force its weight (2 %);
 //    pressed by an applied force onto Drucker-Prager sand (rigid_plate_drag_dp.yaml) with mu
 //    below the sand's Davis ratio, the same over 0.2-0.5 s;
 //  - contact between MPM bodies on a surface cut across the grid
@@ -210,7 +211,7 @@ void drag_plate(YAML::Node s, double from = 0.1, double pressed = 0.0) {
 TEST(ContactSlow, PlateDraggedOverABlockFeelsMuTimesItsWeight) {
   YAML::Node s = test::read_yaml("share/scenarios/verification/rigid_plate_drag.yaml");
   s.remove("output");
-  drag_plate<2>(s);
+  drag_plate<2>(s, 0.35);
 }
 
 // Issue 18: the plate pressed by 1000 N/m onto a Drucker-Prager sand layer (phi = 33 deg,
@@ -234,13 +235,12 @@ TEST(ContactSlow, PlateDraggedOverABlockIn3D) {
   s["bodies"][1]["box"]["min"].push_back(0.02);  // 3 cells wide, a block cell each side
   s["bodies"][1]["box"]["max"].push_back(0.08);
   s["bodies"][1]["box"]["max"][1] = 0.14;  // 2 cells thick
-  s["bodies"][1]["velocity"].push_back(0.0);
-  YAML::Node hold;
-  for (const char* h : {"x", "z", "rotation_x", "rotation_y", "rotation_z"}) hold.push_back(h);
+  YAML::Node hold;                         // x driven
+  for (const char* h : {"z", "rotation_x", "rotation_y", "rotation_z"}) hold.push_back(h);
   s["bodies"][1]["rigid"]["hold"] = hold;
   s["conditions"][0]["velocity_z"] = 0.0;
   s["conditions"][1]["acceleration"].push_back(0.0);
-  drag_plate<3>(s);
+  drag_plate<3>(s, 0.35);
 }
 
 TEST(ContactSlow, BlockSlidesDownAnInclineCutAcrossTheGridWithinFivePercent) {

@@ -355,8 +355,14 @@ void ConstraintSolver<Dim>::constrain_grid_velocity(Grid<Dim>& grid, double dt) 
   for (std::size_t k = 0; k < fixed_.size(); ++k) {
     const Fixed& f = fixed_[k];
     if (k > 0 && fixed_[k - 1].node == f.node && fixed_[k - 1].axis == f.axis) continue;
-    const double reaction =
-        grid.prescribe_velocity(f.node, f.axis, f.value, start_velocity_[k], dt);
+    // a mirror among the rows that agree on the component makes it one (a symmetry face
+    // meeting a support: the material beside the shared node is mirrored there)
+    bool mirror = f.mirror;
+    for (std::size_t j = k + 1;
+         j < fixed_.size() && fixed_[j].node == f.node && fixed_[j].axis == f.axis; ++j)
+      mirror = mirror || fixed_[j].mirror;
+    const double reaction = grid.prescribe_velocity(
+        f.node, f.axis, f.value, mirror ? f.value - f.change : start_velocity_[k], dt);
     force_[static_cast<std::size_t>(f.owner) * Dim + f.axis] += reaction;
     Impulse& j = impulses_.emplace_back();
     j.node = f.node;

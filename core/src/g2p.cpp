@@ -121,9 +121,13 @@ void Solver<Dim>::update_particles(double dt) {
 // v^k = v^L - dt a the velocity mapped from the particles, and S+ S the map grid -> particles
 // -> grid. Then S (v* + dt a) = v_p - (I - S S+)^m v_p + dt S a: the FLIP update less the part
 // of the particles' velocities that the grid does not see, filtered to order m (m = 1: PIC).
-// With several velocity fields each field's values go through the same series (a particle
-// reads its own field where fields are apart, as in G2P). The constraints, and the contacts
-// between bodies, hold the result as they hold MUSL's re-mapped velocity.
+// A mirror's component (ConstraintRows::Fixed::mirror) is the prescription's in every term: v^k
+// there is its value at the start of the step (v^L - dt a, docs/theory.md, "Constraints"), and
+// each (S+ S)^(k-1) v^k is held to it, so that v* is the prescription's there (the
+// coefficients sum to one) and a symmetry face is the mirror (tests/test_symmetry_face.cpp). With
+// several velocity fields each field's values go through the same series (a particle reads its own
+// field where fields are apart, as in G2P). The constraints, and the contacts between bodies, hold
+// the result as they hold MUSL's re-mapped velocity.
 template <int Dim>
 void Solver<Dim>::extend_pic_velocity(double dt) {
   const int m = xpic_order;
@@ -149,9 +153,12 @@ void Solver<Dim>::extend_pic_velocity(double dt) {
         sum[k] = term[k];
       }
   });
+  double coefficient = m;  // C(m, k - 1)
   for (int k = 2; k <= m; ++k) {
     project_through_particles(xpic_term_, xpic_field_term_);  // (S+ S) term
+    hold_prescribed_components(coefficient);
     const double ratio = static_cast<double>(m - k + 1) / k;  // C(m, k) / C(m, k - 1)
+    coefficient *= ratio;
     const double sign = k % 2 == 0 ? -1.0 : 1.0;
     for_each_part([&](const std::vector<double>&, const std::vector<double>&,
                       const std::vector<double>&, std::vector<double>& term,
@@ -181,6 +188,23 @@ void Solver<Dim>::extend_pic_velocity(double dt) {
   constrain_remapped_velocity();
   std::swap(grid.velocity, xpic_velocity_);
   std::swap(grid.field_velocity, xpic_field_velocity_);
+}
+
+// XPIC's terms at the mirrors' components: C(m, k - 1) times the prescription's velocity at
+// the start of the step, v^L - dt a = value - change, on every field.
+template <int Dim>
+void Solver<Dim>::hold_prescribed_components(double coefficient) {
+  const bool fields = grid.fields > 1;
+  for (const auto& f : constraints_.fixed_rows()) {
+    if (!f.mirror) continue;  // a support's v^k is the mapped velocity (v^L - dt a) already
+    // (at a component a mirror shares with a support, the grid update treated it as the
+    // mirror: its row sets it here)
+    const double start = coefficient * (f.value - f.change);
+    xpic_term_[static_cast<Index>(f.node) * Dim + f.axis] = start;
+    if (fields)
+      for (int field = 0; field < grid.fields; ++field)
+        xpic_field_term_[grid.field_node(field, f.node) * Dim + f.axis] = start;
+  }
 }
 
 template <int Dim>
@@ -243,6 +267,8 @@ template void Solver<2>::project_through_particles(std::vector<double>& u,
                                                    std::vector<double>& u_field);
 template void Solver<3>::project_through_particles(std::vector<double>& u,
                                                    std::vector<double>& u_field);
+template void Solver<2>::hold_prescribed_components(double coefficient);
+template void Solver<3>::hold_prescribed_components(double coefficient);
 template void Solver<2>::update_particles(double dt);
 template void Solver<3>::update_particles(double dt);
 template void Solver<2>::remap_velocity();

@@ -12,7 +12,7 @@
 #include "tsuchi/shape.hpp"
 
 // Bump whenever an interface in core/include/tsuchi changes in a way that breaks plugins.
-#define TSUCHI_ABI_VERSION 19u
+#define TSUCHI_ABI_VERSION 20u
 
 #ifndef TSUCHI_PLUGIN_ABI_VERSION  // overridable only to build the ABI-mismatch test plugin
 #define TSUCHI_PLUGIN_ABI_VERSION TSUCHI_ABI_VERSION

@@ -288,11 +288,18 @@ enum class ContactRule : std::uint8_t { frictionless, coulomb, no_slip };
 template <int Dim>
 class ConstraintRows {
  public:
-  // Velocity component `axis` of node `node` is `value` [m/s], on every velocity field.
+  // Velocity component `axis` of node `node` is `value` [m/s] over the step (the mean of a
+  // time-varying prescription), on every velocity field. What the particles beside it take
+  // (eq. 65; docs/theory.md, "Constraints"): with `mirror` false (a support) the whole change
+  // from the velocity mapped to the node, (value - v^k); with `mirror` true (a symmetry plane
+  // or a frictionless support: the face's normal component) only the prescription's own
+  // change over the step, `change` = v(t + dt) - v(t) [m/s] (0 for a constant).
   struct Fixed {
     NodeId node;
     int axis;
     double value;
+    double change;
+    bool mirror;
     int owner;  // the constraint that asked (its index among the model's conditions)
   };
   // A contact between the material at `node` and a body: the material may not approach the
@@ -310,7 +317,9 @@ class ConstraintRows {
     int owner;
   };
 
-  void fix(NodeId node, int axis, double value) { fixed_.push_back({node, axis, value, owner_}); }
+  void fix(NodeId node, int axis, double value, double change = 0.0, bool mirror = false) {
+    fixed_.push_back({node, axis, value, change, mirror, owner_});
+  }
   void contact(NodeId node, int field, const Vec<Dim>& normal, const Vec<Dim>& body_velocity,
                ContactRule rule, double friction = 0.0) {
     contacts_.push_back({node, field, normal, body_velocity, rule, friction, owner_});

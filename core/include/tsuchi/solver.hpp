@@ -205,6 +205,7 @@ class Solver {
   // same per field in u_field (several velocity fields; a particle reads its own where they
   // are apart)
   void project_through_particles(std::vector<double>& u, std::vector<double>& u_field);
+  void hold_prescribed_components(double coefficient);     // XPIC's terms
   void map_momentum() { scatter(false, true, false); }     // eq. 66's sums
   StepContext context_of(std::size_t c, double dt) const;  // on condition c's clock
   // Where fields move apart (held, or bodies in contact): welded fields together, contact

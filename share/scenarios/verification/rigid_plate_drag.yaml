@@ -1,7 +1,12 @@
-# A rigid plate (0.2 x 0.02 m, 200 kg/m) dragged at 0.05 m/s over an elastic block under its
-# own weight (gravity ramped over 0.05 s): x and rotation held (driven), y free. Coulomb
-# contact with mu = 0.3: once it slides, the friction on the plate is mu times the normal
-# force, and the normal force is the plate's weight, 1962 N/m (tests/test_contact_slow.cpp).
+# A rigid plate (0.2 x 0.02 m, 200 kg/m) on an elastic block under its own weight (gravity
+# ramped over 0.15 s, 23 of the block's first shear periods), then dragged: its x velocity
+# ramps from 0 at 0.15 s to 0.05 m/s at 0.3 s (the issue's rule for loads: ramped over at
+# least 20 periods); rotation held, y free. Coulomb contact with mu = 0.3: while it slides,
+# the friction on the plate is mu times the normal force, and the normal force the plate's
+# weight, 1962 N/m (tests/test_contact_slow.cpp, over 0.35-0.6 s). XPIC(5): under FLIP the
+# contact reads the particles' noise (single steps scatter by 15-67 %, the mean moves by up to
+# 5 % with the treatment of the far base, and the plate rises; docs/validation.md, "Rigid
+# bodies"); with XPIC(5), PIC or a 1 % PIC blend every step gives mu to 1e-5.
 tsuchi: 1
 title: rigid plate dragged over an elastic block
 dimension: 2
@@ -15,12 +20,12 @@ bodies:
   - name: plate
     material: plate
     box: {min: [0.1, 0.1], max: [0.3, 0.12]}
-    velocity: [0.05, 0]
-    rigid: {hold: [x, rotation]}
+    rigid: {hold: [rotation], drive: {velocity_x: {time: [0, 0.15, 0.3], value: [0, 0, 0.05]}}}
 contact:
   - {bodies: [plate, block], friction: 0.3}
 conditions:
   - {name: base, type: velocity, face: y_min, velocity_x: 0, velocity_y: 0}
-  - {name: gravity, type: gravity, acceleration: [0, -9.81], amplitude: {half_cosine_ramp: 0.05}}
-time: {duration: 0.2}
+  - {name: gravity, type: gravity, acceleration: [0, -9.81], amplitude: {half_cosine_ramp: 0.15}}
+velocity_transfer: {scheme: xpic, order: 5}
+time: {duration: 0.6}
 output: {field_interval: 0.1, series_interval: 0.005}
