@@ -323,38 +323,37 @@ TEST(Constraints, AComponentPrescribedTwiceIsBookedOnce) {
   EXPECT_EQ(solver.force(1)[0], 0.0);
 }
 
-// A mirror (a face holding only its normal component): the particles beside it take only the
-// prescription's own change over the step, not the jump from the velocity mapped to the node
-// (docs/theory.md, "Supports and mirrors"); the reaction is the force that gives that. Where a
+// A mirror (a face holding only its normal component at 0): the particles beside it keep their
+// velocity, a = 0, not the jump from the velocity mapped to the node (docs/theory.md, "Supports
+// and mirrors"); the reaction is the force that stops the node's acceleration. Where a
 // support prescribes the same component too, it is the mirror's.
-TEST(Constraints, AMirrorGivesTheParticlesOnlyThePrescriptionsChange) {
-  const double change = 0.04;
+TEST(Constraints, AMirrorLeavesTheParticlesTheirVelocity) {
   for (const bool with_support : {false, true}) {
     OneNode c({0.3, -0.5}, {0.5, -1.0});
     ConstraintSolver<2> solver;
     solver.begin(3);
-    if (with_support) solver.rows_of(0).fix(c.node, 0, 0.1, change);  // listed first
-    solver.rows_of(1).fix(c.node, 0, 0.1, change, true);
+    if (with_support) solver.rows_of(0).fix(c.node, 0, 0.0);  // listed first
+    solver.rows_of(1).fix(c.node, 0, 0.0, true);
     solver.prepare(c.grid, kNames);
     c.grid_update();
     solver.constrain_grid_velocity(c.grid, c.dt);
-    EXPECT_EQ(c.velocity()[0], 0.1);
-    EXPECT_NEAR(c.grid.acceleration[c.node * 2], change / c.dt, 1e-12);
+    EXPECT_EQ(c.velocity()[0], 0.0);
+    EXPECT_EQ(c.grid.acceleration[c.node * 2], 0.0);
     // the grid update's acceleration was (0.5 - 0.3) / dt
     const int booked = with_support ? 0 : 1;
-    EXPECT_NEAR(solver.force(booked)[0], c.m * (change - 0.2) / c.dt, 1e-9);
+    EXPECT_NEAR(solver.force(booked)[0], -c.m * 0.2 / c.dt, 1e-9);
     EXPECT_EQ(c.velocity()[1], -1.0);  // the free component untouched
   }
   // the same row as a support: the jump from the mapped 0.3
   OneNode c({0.3, -0.5}, {0.5, -1.0});
   ConstraintSolver<2> solver;
   solver.begin(3);
-  solver.rows_of(0).fix(c.node, 0, 0.1, change);
+  solver.rows_of(0).fix(c.node, 0, 0.0);
   solver.prepare(c.grid, kNames);
   c.grid_update();
   solver.constrain_grid_velocity(c.grid, c.dt);
-  EXPECT_NEAR(c.grid.acceleration[c.node * 2], (0.1 - 0.3) / c.dt, 1e-12);
-  EXPECT_NEAR(solver.force(0)[0], c.m * (0.1 - 0.3 - 0.2) / c.dt, 1e-9);
+  EXPECT_NEAR(c.grid.acceleration[c.node * 2], -0.3 / c.dt, 1e-12);
+  EXPECT_NEAR(solver.force(0)[0], c.m * (-0.3 - 0.2) / c.dt, 1e-9);
 }
 
 TEST(Constraints, SeveralContactsOnANodeGiveOneResultInAnyOrder) {

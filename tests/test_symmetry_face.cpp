@@ -4,10 +4,11 @@
 // v_x = 0 at x = 0) collapses as the right half of the full column, mirrored about x = 0, does:
 //  - with linear shapes every particle's position, velocity and stress after the 0.5 s of the
 //    collapse equal those of its twin in the full model to round-off grown by the plastic
-//    decisions (positions within 1e-4 h; measured 1e-6 h), with FLIP, PIC and XPIC(5);
+//    decisions (positions within 1e-4 h, velocities within 1e-6 m/s; measured 2e-11 h and
+//    2e-11 m/s), with FLIP, PIC and XPIC(5);
 //  - with cpGIMP, whose domains are clipped at the face (no mirror there), the top of the
 //    particle column beside the face is the full model's within a tenth of a cell (measured
-//    0.01 h).
+//    0.005 h).
 // Under the old rule for prescribed components (a = (v - v^k) / dt) the column beside the face
 // ended two cells above its twin (0.1425 against 0.1218 m with cpGIMP, 0.1531 against 0.1335 m
 // with linear shapes): the needle of issue 22.
@@ -104,12 +105,13 @@ Twin compare(const std::string& shape, const std::string& transfer = "{scheme: f
   return t;
 }
 
-// With every transfer that runs on linear shapes: XPIC's series starts from the velocity P2G
-// mapped, held components included (with v^L - dt a there it blew up beside held faces).
+// With every transfer that runs on linear shapes: XPIC's series holds the face's component in
+// every term (with it held in the first term only, XPIC(5) blew up beside a fixed base).
 TEST(SymmetryFace, HalfColumnIsTheFullColumnToRoundOffWithLinearShapes) {
   for (const char* transfer : {"{scheme: flip}", "{scheme: pic}", "{scheme: xpic, order: 5}"}) {
     const Twin t = compare("linear", transfer);
     EXPECT_LT(t.max_position, 1e-4 * kCell) << transfer;
+    EXPECT_LT(t.max_velocity, 1e-6) << transfer;
     EXPECT_LT(t.max_stress, 1e-4 * t.stress_scale) << transfer;
     EXPECT_LT(std::fabs(t.face_top - t.twin_top), 1e-4 * kCell) << transfer;
   }

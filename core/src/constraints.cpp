@@ -361,8 +361,8 @@ void ConstraintSolver<Dim>::constrain_grid_velocity(Grid<Dim>& grid, double dt) 
     for (std::size_t j = k + 1;
          j < fixed_.size() && fixed_[j].node == f.node && fixed_[j].axis == f.axis; ++j)
       mirror = mirror || fixed_[j].mirror;
-    const double reaction = grid.prescribe_velocity(
-        f.node, f.axis, f.value, mirror ? f.value - f.change : start_velocity_[k], dt);
+    const double reaction =
+        grid.prescribe_velocity(f.node, f.axis, f.value, mirror ? f.value : start_velocity_[k], dt);
     force_[static_cast<std::size_t>(f.owner) * Dim + f.axis] += reaction;
     Impulse& j = impulses_.emplace_back();
     j.node = f.node;

@@ -122,8 +122,8 @@ void Solver<Dim>::update_particles(double dt) {
 // -> grid. Then S (v* + dt a) = v_p - (I - S S+)^m v_p + dt S a: the FLIP update less the part
 // of the particles' velocities that the grid does not see, filtered to order m (m = 1: PIC).
 // A mirror's component (ConstraintRows::Fixed::mirror) is the prescription's in every term: v^k
-// there is its value at the start of the step (v^L - dt a, docs/theory.md, "Constraints"), and
-// each (S+ S)^(k-1) v^k is held to it, so that v* is the prescription's there (the
+// there is the prescription (v^L - dt a with a = 0, docs/theory.md, "Supports and mirrors"),
+// and each (S+ S)^(k-1) v^k is held to it, so that v* is the prescription's there (the
 // coefficients sum to one) and a symmetry face is the mirror (tests/test_symmetry_face.cpp). With
 // several velocity fields each field's values go through the same series (a particle reads its own
 // field where fields are apart, as in G2P). The constraints, and the contacts between bodies, hold
@@ -190,8 +190,8 @@ void Solver<Dim>::extend_pic_velocity(double dt) {
   std::swap(grid.field_velocity, xpic_field_velocity_);
 }
 
-// XPIC's terms at the mirrors' components: C(m, k - 1) times the prescription's velocity at
-// the start of the step, v^L - dt a = value - change, on every field.
+// XPIC's terms at the mirrors' components: C(m, k - 1) times the prescription (v^L - dt a
+// there), on every field.
 template <int Dim>
 void Solver<Dim>::hold_prescribed_components(double coefficient) {
   const bool fields = grid.fields > 1;
@@ -199,7 +199,7 @@ void Solver<Dim>::hold_prescribed_components(double coefficient) {
     if (!f.mirror) continue;  // a support's v^k is the mapped velocity (v^L - dt a) already
     // (at a component a mirror shares with a support, the grid update treated it as the
     // mirror: its row sets it here)
-    const double start = coefficient * (f.value - f.change);
+    const double start = coefficient * f.value;
     xpic_term_[static_cast<Index>(f.node) * Dim + f.axis] = start;
     if (fields)
       for (int field = 0; field < grid.fields; ++field)

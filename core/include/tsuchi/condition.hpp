@@ -290,15 +290,14 @@ class ConstraintRows {
  public:
   // Velocity component `axis` of node `node` is `value` [m/s] over the step (the mean of a
   // time-varying prescription), on every velocity field. What the particles beside it take
-  // (eq. 65; docs/theory.md, "Constraints"): with `mirror` false (a support) the whole change
-  // from the velocity mapped to the node, (value - v^k); with `mirror` true (a symmetry plane
-  // or a frictionless support: the face's normal component) only the prescription's own
-  // change over the step, `change` = v(t + dt) - v(t) [m/s] (0 for a constant).
+  // (eq. 65; docs/theory.md, "Supports and mirrors"): at a support (`mirror` false) the whole
+  // change from the velocity mapped to the node, value - v^k; at a mirror (`mirror` true: a
+  // symmetry plane or a fixed frictionless support, the normal component of a face held at a
+  // constant 0) none: the velocity mapped there is the artefact of material on one side.
   struct Fixed {
     NodeId node;
     int axis;
     double value;
-    double change;
     bool mirror;
     int owner;  // the constraint that asked (its index among the model's conditions)
   };
@@ -317,8 +316,8 @@ class ConstraintRows {
     int owner;
   };
 
-  void fix(NodeId node, int axis, double value, double change = 0.0, bool mirror = false) {
-    fixed_.push_back({node, axis, value, change, mirror, owner_});
+  void fix(NodeId node, int axis, double value, bool mirror = false) {
+    fixed_.push_back({node, axis, value, mirror, owner_});
   }
   void contact(NodeId node, int field, const Vec<Dim>& normal, const Vec<Dim>& body_velocity,
                ContactRule rule, double friction = 0.0) {

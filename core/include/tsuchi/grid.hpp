@@ -198,8 +198,8 @@ struct Grid {
   // Impose velocity component `d` of node `n` to `value` after the grid update (eq. 63), with
   // the acceleration from the velocity v_start the node is taken to have had after P2G
   // (eq. 65 uses it): a = (value - v_start) / dt. v_start is the velocity mapped from the
-  // particles at a support, the prescription's own start value at a mirror
-  // (ConstraintRows::Fixed::mirror). Returns the force the constraint applied to
+  // particles at a support, the prescription itself at a mirror (a = 0 there;
+  // ConstraintRows::Fixed::mirror). Returns the force the constraint applied to
   // the node, m_i (a_new - a_old) [N].
   // With several fields every field's component is prescribed too, with the node's
   // acceleration (so that the fields' impulses sum to the reaction), so that the constraint

@@ -2,13 +2,13 @@
 // supports (value 0), rollers (one component) or a driven boundary, each component a time
 // function (a number, a table, a ramp or an expression in t): over a step from t to t + dt
 // the nodes move at the function's mean over the step, so that the boundary is where the
-// function's integral puts it whatever the step. A face holding only its normal component is a
-// mirror (a symmetry plane or a frictionless support): the particles beside it take only the
-// prescription's change; any other prescription is a support, which gives them the change from
-// the velocity mapped to its nodes (docs/theory.md, "Constraints"). A constraint: it asks the
-// core to fix the components of its nodes each step, and the core imposes them wherever the
-// scheme needs them (docs/theory.md, "Constraints"). Reaction: the force the constraint
-// applied in the grid update, summed over its nodes.
+// function's integral puts it whatever the step. A face holding only its normal component at a
+// constant 0 is a mirror (a symmetry plane or a fixed frictionless support): the particles
+// beside it keep their velocity; any other prescription is a support, which gives them the
+// change from the velocity mapped to its nodes (docs/theory.md, "Supports and mirrors"). A
+// constraint: it asks the core to fix the components of its nodes each step, and the core imposes
+// them wherever the scheme needs them (docs/theory.md, "Constraints"). Reaction: the force the
+// constraint applied in the grid update, summed over its nodes.
 #include <algorithm>
 #include <array>
 
@@ -31,10 +31,12 @@ class VelocityCondition final : public Constraint<Dim> {
       value_[d] = p.time_function(names[d]);
       components_.push_back(d);
     }
-    // a face holding only its normal component: a symmetry plane or a frictionless support,
-    // the mirror of the material beside it
+    // a face holding only its normal component at a constant 0: a symmetry plane or a fixed
+    // frictionless support, the mirror of the material beside it (a moving or starting face
+    // is a support: the particles beside it take its impulse)
     mirror_ = selection_.face_axis >= 0 && components_.size() == 1 &&
-              components_[0] == selection_.face_axis;
+              components_[0] == selection_.face_axis && value_[components_[0]].is_constant() &&
+              value_[components_[0]].constant_value() == 0.0;
     if (components_.empty())
       throw InputError(p.block_location,
                        "velocity condition: give at least one of velocity_x, velocity_y" +
@@ -61,13 +63,10 @@ class VelocityCondition final : public Constraint<Dim> {
 
   void emit(const ConstraintView<Dim>& view, ConstraintRows<Dim>& rows) override {
     const double t = view.context.time, dt = view.context.dt;
-    std::array<double, 3> v{}, change{};
-    for (const int d : components_) {
-      v[d] = value_[d].mean(t, t + dt);
-      change[d] = value_[d].is_constant() ? 0.0 : value_[d].value(t + dt) - value_[d].value(t);
-    }
+    std::array<double, 3> v{};
+    for (const int d : components_) v[d] = value_[d].mean(t, t + dt);
     for (const NodeId n : nodes_)
-      for (const int d : components_) rows.fix(n, d, v[d], change[d], mirror_);
+      for (const int d : components_) rows.fix(n, d, v[d], mirror_);
   }
   // every component, a varying one as NaN: "varies in time" (another condition prescribing the
   // same component of a node then contradicts it)

@@ -4,9 +4,9 @@
 # least 20 periods); rotation held, y free. Coulomb contact with mu = 0.3: while it slides,
 # the friction on the plate is mu times the normal force, and the normal force the plate's
 # weight, 1962 N/m (tests/test_contact_slow.cpp, over 0.35-0.6 s). XPIC(5): under FLIP the
-# contact reads the particles' noise (single steps scatter by 15-67 %, the mean moves by up to
-# 5 % with the treatment of the far base, and the plate rises; docs/validation.md, "Rigid
-# bodies"); with XPIC(5), PIC or a 1 % PIC blend every step gives mu to 1e-5.
+# contact reads the particles' noise (single steps scatter by up to 67 %, the mean is 4.6 %
+# low and moves with the treatment of the far base, and the plate rises; docs/validation.md,
+# "Rigid bodies"); XPIC(5), PIC and a 1 % PIC blend give mu within 0.05 %.
 tsuchi: 1
 title: rigid plate dragged over an elastic block
 dimension: 2
