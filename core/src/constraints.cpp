@@ -322,11 +322,17 @@ void ConstraintSolver<Dim>::prepare(Grid<Dim>& grid,
   acted_.assign(contacts_.size(), 0);
   stuck_.assign(contacts_.size(), 0);
 
-  for (std::size_t k = 0; k < fixed_.size(); ++k) {
+  for (std::size_t k = 0, first = 0; k < fixed_.size(); ++k) {
     const Fixed& f = fixed_[k];
-    if (k > 0 && fixed_[k - 1].node == f.node && fixed_[k - 1].axis == f.axis &&
-        fixed_[k - 1].value != f.value)
+    const bool repeated = k > 0 && fixed_[k - 1].node == f.node && fixed_[k - 1].axis == f.axis;
+    if (repeated && fixed_[k - 1].value != f.value)
       throw InputError(contradiction_text(grid.geometry, fixed_[k - 1], f, name_of));
+    // the rows that agree act once, as the first; a mirror among them makes it one (a
+    // symmetry face meeting a support: the material beside the shared node is mirrored there)
+    if (repeated)
+      fixed_[first].mirror = fixed_[first].mirror || f.mirror;
+    else
+      first = k;
     start_velocity_[k] = grid.velocity[static_cast<Index>(f.node) * Dim + f.axis];
   }
   for (std::size_t k = 0, j = 0; k < contacts_.size(); ++k) {
@@ -355,14 +361,8 @@ void ConstraintSolver<Dim>::constrain_grid_velocity(Grid<Dim>& grid, double dt) 
   for (std::size_t k = 0; k < fixed_.size(); ++k) {
     const Fixed& f = fixed_[k];
     if (k > 0 && fixed_[k - 1].node == f.node && fixed_[k - 1].axis == f.axis) continue;
-    // a mirror among the rows that agree on the component makes it one (a symmetry face
-    // meeting a support: the material beside the shared node is mirrored there)
-    bool mirror = f.mirror;
-    for (std::size_t j = k + 1;
-         j < fixed_.size() && fixed_[j].node == f.node && fixed_[j].axis == f.axis; ++j)
-      mirror = mirror || fixed_[j].mirror;
-    const double reaction =
-        grid.prescribe_velocity(f.node, f.axis, f.value, mirror ? f.value : start_velocity_[k], dt);
+    const double reaction = grid.prescribe_velocity(
+        f.node, f.axis, f.value, f.mirror ? f.value : start_velocity_[k], dt);  // prepare()
     force_[static_cast<std::size_t>(f.owner) * Dim + f.axis] += reaction;
     Impulse& j = impulses_.emplace_back();
     j.node = f.node;
@@ -405,34 +405,31 @@ void ConstraintSolver<Dim>::resolve_contacts(Grid<Dim>& grid, double dt, bool bo
         const Action action = project<Dim>(c, fixed, v, best_u, change);
         change_velocity(grid, c.node, field, v, change, book ? dt : 0.0);
         if (!book) continue;
-        Impulse own;  // on this target, for the energy ledger
+        // The body's impulse is m (dv + N n_prescribed): along n, the part on prescribed axes
+        // taken by the prescription, which books its opposite; the forces are the impulses
+        // over dt, and the impulses (on this target) go to the energy ledger.
+        Impulse own;
         own.node = c.node;
         own.field = field;
         own.owner = c.owner;
-        for (int d = 0; d < Dim; ++d) {  // split between the owners as the forces are (below)
+        double* f = force(c.owner);
+        for (int d = 0; d < Dim; ++d) {
           const bool prescribed = fixed >> d & 1u;
           own.impulse[d] = m * (change[d] + (prescribed ? action.normal * c.normal[d] : 0.0));
+          f[d] += own.impulse[d] / dt;
           if (!prescribed) continue;
-          Impulse moved;
+          Impulse moved;  // every prescribed axis has its first listed owner (prepare)
           moved.node = c.node;
           moved.field = field;
           moved.owner = fixed_owner_[best * Dim + d];
           moved.impulse[d] = -m * action.normal * c.normal[d];
+          force(moved.owner)[d] += moved.impulse[d] / dt;
           impulses_.push_back(moved);
         }
         impulses_.push_back(own);
         const std::uint64_t bit = target_bit(field);
         acted_[best] |= bit;
         stuck_[best] = action.stuck ? stuck_[best] | bit : stuck_[best] & ~bit;  // the last action
-        // The body's impulse is m (dv + N n_prescribed): along n, the part on prescribed axes
-        // taken by the prescription, which books its opposite.
-        double* f = force(c.owner);
-        for (int d = 0; d < Dim; ++d) {
-          const bool prescribed = fixed >> d & 1u;
-          f[d] += m * (change[d] + (prescribed ? action.normal * c.normal[d] : 0.0)) / dt;
-          if (prescribed)  // every prescribed axis has its first listed owner (prepare)
-            force(fixed_owner_[best * Dim + d])[d] -= m * action.normal * c.normal[d] / dt;
-        }
       }
     });
     begin = end;

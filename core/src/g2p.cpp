@@ -197,8 +197,6 @@ void Solver<Dim>::hold_prescribed_components(double coefficient) {
   const bool fields = grid.fields > 1;
   for (const auto& f : constraints_.fixed_rows()) {
     if (!f.mirror) continue;  // a support's v^k is the mapped velocity (v^L - dt a) already
-    // (at a component a mirror shares with a support, the grid update treated it as the
-    // mirror: its row sets it here)
     const double start = coefficient * f.value;
     xpic_term_[static_cast<Index>(f.node) * Dim + f.axis] = start;
     if (fields)

@@ -80,7 +80,7 @@ double cgroup_room() {
 
 double energy_ledger_bytes(double nodes, int dimension, int loads, int fields) {
   const double node_vector = kDouble * dimension * nodes;
-  return (loads > 0 ? (loads + 1) * node_vector : 0.0) + (fields > 1 ? fields * node_vector : 0.0);
+  return loads * node_vector + (fields > 1 ? fields * node_vector : 0.0);
 }
 
 MemoryEstimate estimate_memory(const ModelSize& s, double program) {

@@ -15,6 +15,7 @@
 
 #include "solver_internal.hpp"
 #include "tsuchi/error.hpp"
+#include "tsuchi/output.hpp"
 
 namespace tsuchi {
 
@@ -170,15 +171,8 @@ void Solver<Dim>::initialize(bool initial_state) {
   load_applied_.assign(conditions.size(), 0);
   contact_work_ = 0.0;
   {
-    double kinetic = 0.0, internal = 0.0;
-    for (Index p = 0; p < particles.count; ++p) {
-      double v2 = 0.0;
-      for (int d = 0; d < Dim; ++d)
-        v2 += particles.velocity[p * Dim + d] * particles.velocity[p * Dim + d];
-      kinetic += 0.5 * particles.mass[p] * v2;
-      internal += particles.internal_energy[p];
-    }
-    start_energy_ = kinetic + internal;
+    const GlobalQuantities<Dim> q = global_quantities(particles);
+    start_energy_ = q.kinetic_energy + q.internal_energy;
   }
   removed_energy_ = 0.0;
   if (initial_state) set_initial_state();  // may refuse the start: not initialised then
@@ -380,8 +374,7 @@ MemoryEstimate Solver<Dim>::allocated_memory() const {
   m.working = bytes(sorted_) + bytes(volumetric_correction_) + bytes(node_volume_) +
               bytes(node_volumetric_) + bytes(xpic_velocity_) + bytes(xpic_term_) +
               bytes(xpic_sum_) + bytes(xpic_particle_) + bytes(xpic_field_velocity_) +
-              bytes(xpic_field_term_) + bytes(xpic_field_sum_) + bytes(force_before_) +
-              bytes(field_velocity_before_);
+              bytes(xpic_field_term_) + bytes(xpic_field_sum_) + bytes(field_velocity_before_);
   for (const std::vector<double>& f : load_force_) m.working += bytes(f);
   return m;
 }

@@ -46,11 +46,10 @@ void Solver<Dim>::apply_loads(LoadPoint point, double dt) {
     if (load.point() != point) continue;
     const LoadView<Dim> view{{grid, particles, stencils, context_of(c, dt), reducer_},
                              grid.force.data()};
-    force_before_.assign(grid.force.begin(), grid.force.end());
-    load.add_forces(view);
     std::vector<double>& added = load_force_[c];  // for the energy ledger
-    added.resize(grid.force.size());
-    for (std::size_t i = 0; i < added.size(); ++i) added[i] = grid.force[i] - force_before_[i];
+    added.assign(grid.force.begin(), grid.force.end());
+    load.add_forces(view);
+    for (std::size_t i = 0; i < added.size(); ++i) added[i] = grid.force[i] - added[i];
     load_applied_[c] = 1;
   }
 }

@@ -40,8 +40,7 @@ struct MemoryEstimate {
 // bytes already in use. Conditions' own arrays are not counted (node lists, a wall's nodal
 // mass): they are small beside these.
 // The energy ledger's working arrays (docs/theory.md, "Energy ledger"): a nodal force per
-// load and the grid's force before a load adds to it; with several velocity fields, their
-// velocities before the contacts act [bytes].
+// load; with several velocity fields, their velocities before the contacts act [bytes].
 double energy_ledger_bytes(double nodes, int dimension, int loads, int fields);
 MemoryEstimate estimate_memory(const ModelSize& size, double program);
 

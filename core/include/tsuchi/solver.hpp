@@ -289,14 +289,12 @@ class Solver {
   void find_rigid_touches();
   SerialReducer reducer_;
   // The energy ledger (condition_work()): per condition the force it added this step (loads,
-  // node_count x Dim each, empty for the others) and whether it did; the grid's force before
-  // a load added to it.
+  // node_count x Dim each, empty for the others) and whether it did.
   std::vector<double> condition_work_;
   double contact_work_ = 0.0, start_energy_ = 0.0, start_strain_energy_ = 0.0;
   double removed_energy_ = 0.0;
   std::vector<std::vector<double>> load_force_;
   std::vector<char> load_applied_;
-  std::vector<double> force_before_;
   std::vector<double> field_velocity_before_;    // the fields' velocities before contact
   double contact_work_of_step(double dt) const;  // the contacts' impulses' work this step
   void book_load_work(double dt);                // the loads' work in the energy ledger
