@@ -13,6 +13,8 @@
 //    tables put it at every step, to 1e-12; a free one under a force and moment at its
 //    centroid: the box's mass and inertia, and the exact symplectic-Euler motion; a 3-D box
 //    with a held rotation keeps the free rotations' angular momentum and energy.
+//  - A free rigid plate resting frictionlessly on an elastic layer under gravity (ramped):
+//    it settles as the layer's one-dimensional compression says and then stays where it is.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -388,6 +390,103 @@ TEST(RigidBody, AHeldRotationLeavesTheFreeOnesTheirMomentumAndEnergy) {
   EXPECT_EQ(largest_rz, 0.0);
   EXPECT_LT(worst_L, 1e-4 * scale);
   EXPECT_LT(worst_E, 1e-4 * E0);
+}
+
+// A free rigid plate resting on an elastic layer: rigid_plate_drag.yaml's plate (0.02 m thick)
+// lying frictionless on the layer, x and rotation held, y free, gravity ramped over 0.15 s.
+// `width` is the plate's; the layer is 0.6 m wide under the 0.2 m plate, or as wide as the
+// plate between rollers (one-dimensional compression). Returns the plate's mean settlement
+// over 0.2-0.45 s and writes the largest change of its height over that window (drift) and
+// its mean contact force against its weight (force_error, relative).
+double rested_plate(double width, double plate_density, const char* transfer, double& drift,
+                    double& force_error) {
+  YAML::Node s = test::read_yaml("share/scenarios/verification/rigid_plate_drag.yaml");
+  s.remove("output");
+  s["time"]["duration"] = 0.45;
+  s["velocity_transfer"] = YAML::Load(transfer);
+  s["contact"][0]["friction"] = 0.0;
+  s["materials"][1]["density"] = plate_density;
+  YAML::Node rigid;
+  rigid["hold"].push_back("x");
+  rigid["hold"].push_back("rotation");
+  s["bodies"][1]["rigid"] = rigid;
+  const bool layer = width > 0.0;
+  if (layer) {  // the layer as wide as the plate, rollers at both ends
+    s["grid"]["extent"][0] = width;
+    s["bodies"][0]["box"]["max"][0] = width;
+    s["bodies"][1]["box"]["min"][0] = 0.0;
+    s["bodies"][1]["box"]["max"][0] = width;
+    for (const char* face : {"x_min", "x_max"}) {
+      YAML::Node roller;
+      roller["type"] = "velocity";
+      roller["face"] = face;
+      roller["velocity_x"] = 0.0;
+      s["conditions"].push_back(roller);
+    }
+  } else {  // the block wider than the grid's edge cells
+    s["grid"]["origin"][0] = -0.05;
+    s["grid"]["extent"][0] = 0.7;
+  }
+  Registry registry;
+  auto sim = test::load(s, "verification/rigid_plate_drag.yaml", registry);
+  auto& solver = test::as<2>(*sim).solver;
+  const auto* plate = static_cast<const RigidBody<2>*>(test::condition_named(solver, "plate"));
+  EXPECT_NE(plate, nullptr);
+  if (!plate) return 0.0;
+  const double y0 = plate->centroid()[1], weight = plate->mass() * 9.81;
+  double low = INFINITY, high = -INFINITY, sum = 0.0, force = 0.0, steps = 0.0;
+  test::as<2>(*sim).run(test::quiet_run(), [&](const Solver<2>& sv) {
+    if (sv.time < 0.2) return;
+    const double y = plate->centroid()[1];
+    low = std::min(low, y);
+    high = std::max(high, y);
+    sum += y0 - y;
+    force += plate->reactions()[1];
+    steps += 1.0;
+  });
+  drift = high - low;
+  force_error = force / steps / weight - 1.0;
+  return sum / steps;
+}
+
+// The plate takes the impulses of the material it stops, and the material the plate's
+// velocity at the step's end (RigidBody::settle). With the plate's velocity before the
+// impulses, V* = V - g dt, the soil under it sank away from it by g dt every step: under PIC
+// the 0.2 m plate on the 0.2 m layer rose 0.057 mm over 0.2-0.6 s (0.0057 h), and under FLIP
+// the plate on the wider block rose 0.30 mm in 0.5 s. Now, after the ramp:
+//  - on the layer between rollers (PIC), the settlement is the layer's one-dimensional
+//    compression, q H / M + rho g H^2 / (2 M), M = E (1 - nu) / ((1 + nu)(1 - 2 nu)), within
+//    1 % (measured -0.2 %), and the plate's height changes by less than 1e-4 h over 0.25 s
+//    (measured 1e-8 m);
+//  - a light plate (the soil's density: 8 kg/m on 2 kg/m of soil at its nodes, the
+//    iteration's hard case) stays put too, its contact force its weight within 0.1 %;
+//  - on the wider block under FLIP, the plate stays put to 1e-4 h.
+TEST(RigidBody, PlateRestingOnAnElasticLayerSettlesAsTheLayerSaysAndStays) {
+  const double h = 0.01, H = 0.1, E = 2.0e7, nu = 0.3, rho = 2000.0, g = 9.81;
+  const double M = E * (1.0 - nu) / ((1.0 + nu) * (1.0 - 2.0 * nu));
+  const double q = 50000.0 * 0.02 * g;  // the plate's weight per unit width [Pa]
+  const double expected = q * H / M + rho * g * H * H / (2.0 * M);
+  double drift = 0.0, force_error = 0.0;
+  const double settlement = rested_plate(0.2, 50000.0, "{scheme: pic}", drift, force_error);
+  std::printf(
+      "plate on a layer (PIC): settlement %.5e m against %.5e (%+.2f %%), drift %.1e m, force "
+      "%+.3f %% of the weight\n",
+      settlement, expected, 100.0 * (settlement / expected - 1.0), drift, 100.0 * force_error);
+  EXPECT_NEAR(settlement, expected, 0.01 * expected);
+  EXPECT_LT(drift, 1e-4 * h);
+  EXPECT_NEAR(force_error, 0.0, 1e-3);
+
+  rested_plate(0.2, rho, "{scheme: pic}", drift, force_error);
+  std::printf("light plate on a layer (PIC): drift %.1e m, force %+.3f %% of the weight\n", drift,
+              100.0 * force_error);
+  EXPECT_LT(drift, 1e-4 * h);
+  EXPECT_NEAR(force_error, 0.0, 1e-3);
+
+  rested_plate(0.0, 50000.0, "{scheme: flip}", drift, force_error);
+  std::printf("plate on a wider block (FLIP): drift %.1e m, force %+.3f %% of the weight\n", drift,
+              100.0 * force_error);
+  EXPECT_LT(drift, 1e-4 * h);
+  EXPECT_NEAR(force_error, 0.0, 1e-3);
 }
 
 }  // namespace

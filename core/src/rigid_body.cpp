@@ -386,12 +386,21 @@ void RigidBody<Dim>::begin_step(const Grid<Dim>& grid, double time, double dt) {
     else
       angular_velocity_[k - Dim] = rate;
   }
-  for (int d = 0; d < Dim; ++d) impulse_[d] = 0.0;
-  for (double& a : angular_impulse_) a = 0.0;
+  predicted_velocity_ = velocity_;
+  predicted_angular_velocity_ = angular_velocity_;
+  clear_impulses();
 }
 
 template <int Dim>
-void RigidBody<Dim>::book(const Vec<Dim>& x, const double* impulse) {
+void RigidBody<Dim>::clear_impulses() {
+  for (int d = 0; d < Dim; ++d) impulse_[d] = 0.0;
+  for (double& a : angular_impulse_) a = 0.0;
+  contact_mass_ = 0.0;
+  for (double& i : contact_inertia_) i = 0.0;
+}
+
+template <int Dim>
+void RigidBody<Dim>::book(const Vec<Dim>& x, const double* impulse, double material_mass) {
   double r[3] = {}, J[3] = {}, rJ[3];
   for (int d = 0; d < Dim; ++d) {
     r[d] = x[d] - position_[d];
@@ -399,30 +408,78 @@ void RigidBody<Dim>::book(const Vec<Dim>& x, const double* impulse) {
     impulse_[d] += impulse[d];
   }
   cross(r, J, rJ);
-  if constexpr (Dim == 2)
+  const double r2 = r[0] * r[0] + r[1] * r[1] + r[2] * r[2];
+  contact_mass_ += material_mass;
+  if constexpr (Dim == 2) {
     angular_impulse_[0] += rJ[2];
-  else
-    for (int k = 0; k < 3; ++k) angular_impulse_[k] += rJ[k];
+    contact_inertia_[0] += material_mass * r2;
+  } else {
+    for (int k = 0; k < 3; ++k) {
+      angular_impulse_[k] += rJ[k];
+      contact_inertia_[k] += material_mass * (r2 - r[k] * r[k]);
+    }
+  }
 }
 
 template <int Dim>
-void RigidBody<Dim>::end_step(double dt) {
-  for (int d = 0; d < Dim; ++d) {
-    if (!held_[d]) velocity_[d] += impulse_[d] / mass_;
-    values_[d] = impulse_[d] / dt;
-  }
+void RigidBody<Dim>::end_velocity(Vec<Dim>& v, std::array<double, kRotations>& w) const {
+  for (int d = 0; d < Dim; ++d)
+    v[d] = predicted_velocity_[d] + (held_[d] ? 0.0 : impulse_[d] / mass_);
   if constexpr (Dim == 2) {
-    if (!held_[Dim]) angular_velocity_[0] += angular_impulse_[0] / inertia_[2][2];
-    values_[Dim] = angular_impulse_[0] / dt;
+    w[0] =
+        predicted_angular_velocity_[0] + (held_[Dim] ? 0.0 : angular_impulse_[0] / inertia_[2][2]);
   } else {
     double I[3][3], dw[3];
     world_inertia(I);
     solve_free(I, angular_impulse_.data(), dw);
-    for (int k = 0; k < 3; ++k) {
-      angular_velocity_[k] += dw[k];
-      values_[Dim + k] = angular_impulse_[k] / dt;
-    }
+    for (int k = 0; k < 3; ++k) w[k] = predicted_angular_velocity_[k] + dw[k];
   }
+}
+
+// The contacts resolved the material against the body moving with its trial velocity V; their
+// impulses give it V' = V* + J / M. The two agree when V is the fixed point, the velocity the
+// body and the material it stops share at the step's end. J(V) falls with V at the rate of the
+// material's mass in contact (at most sum m_i), so V += M (V' - V) / (M + sum m_i) converges
+// for any ratio of the masses; at once where every node sticks.
+template <int Dim>
+bool RigidBody<Dim>::settle() {
+  Vec<Dim> v;
+  std::array<double, kRotations> w;
+  end_velocity(v, w);
+  double I[3][3] = {};
+  if constexpr (Dim == 2)
+    I[2][2] = inertia_[2][2];
+  else
+    world_inertia(I);
+  const double gyration2 = (Dim == 2 ? I[2][2] : (I[0][0] + I[1][1] + I[2][2]) / 3.0) / mass_;
+  double residual = 0.0, change = 0.0, speed = 0.0;
+  for (int d = 0; d < Dim; ++d) {
+    residual += (v[d] - velocity_[d]) * (v[d] - velocity_[d]);
+    change += (v[d] - predicted_velocity_[d]) * (v[d] - predicted_velocity_[d]);
+    speed += v[d] * v[d];
+  }
+  for (int k = 0; k < kRotations; ++k) {
+    const double dw = w[k] - angular_velocity_[k], cw = w[k] - predicted_angular_velocity_[k];
+    residual += gyration2 * dw * dw;
+    change += gyration2 * cw * cw;
+    speed += gyration2 * w[k] * w[k];
+  }
+  if (std::sqrt(residual) <= 1e-9 * std::sqrt(change) + 1e-15 * std::sqrt(speed)) return true;
+  for (int d = 0; d < Dim; ++d)
+    velocity_[d] += mass_ / (mass_ + contact_mass_) * (v[d] - velocity_[d]);
+  for (int k = 0; k < kRotations; ++k) {
+    const double Ik = Dim == 2 ? I[2][2] : I[k][k];
+    angular_velocity_[k] += Ik / (Ik + contact_inertia_[k]) * (w[k] - angular_velocity_[k]);
+  }
+  clear_impulses();
+  return false;
+}
+
+template <int Dim>
+void RigidBody<Dim>::end_step(double dt) {
+  end_velocity(velocity_, angular_velocity_);
+  for (int d = 0; d < Dim; ++d) values_[d] = impulse_[d] / dt;
+  for (int k = 0; k < kRotations; ++k) values_[Dim + k] = angular_impulse_[k] / dt;
   // the motion over the step, with the velocities at its end (symplectic Euler)
   for (int d = 0; d < Dim; ++d) position_[d] += dt * velocity_[d];
   if constexpr (Dim == 2) {

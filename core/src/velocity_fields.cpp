@@ -340,11 +340,59 @@ void Solver<Dim>::resolve_velocity_fields(double dt) {
     for (FieldContact<Dim>* c : contacts_) c->begin_step();
     for (RigidBody<Dim>* r : rigid_bodies_) r->begin_step(grid, time, dt);  // loads: V*, omega*
   }
-  impose_rigid_motion();
-  for (const NodeId n : contact_nodes_) resolve_node_contacts(n, dt);  // in node order
+  if (dt > 0.0 && !rigid_bodies_.empty()) {
+    settle_rigid_contacts(dt);
+  } else {
+    impose_rigid_motion();
+    for (const NodeId n : contact_nodes_) resolve_node_contacts(n, dt);  // in node order
+  }
   if (dt > 0.0) {
     for (FieldContact<Dim>* c : contacts_) c->end_step(dt);
     for (RigidBody<Dim>* r : rigid_bodies_) r->end_step(dt);  // impulses; the motion
+  }
+}
+
+// The contacts of the grid update with rigid bodies: the material a body stops takes the
+// velocity the body has at the step's end, the one the impulses give it (RigidBody::settle).
+// Resolved with the body's predicted velocity V* alone, a body resting on material under its
+// weight ends each step at V* + J / M = V while the material under it took V* = V + dt g, and
+// the two drift apart by dt g per step (docs/theory.md, "Rigid bodies"). So the contacts are
+// resolved again from the same nodal velocities until every body's trial velocity settles
+// (at most kRigidPasses passes; the impulses stay those of the last pass, so momentum is kept
+// either way).
+template <int Dim>
+void Solver<Dim>::settle_rigid_contacts(double dt) {
+  constexpr int kRigidPasses = 100;
+  const int F = grid.fields;
+  contact_fields_before_.resize(2 * static_cast<std::size_t>(F) * Dim * contact_nodes_.size());
+  auto keep = [&](bool restore) {  // the fields' v and a at the contact nodes
+    double* kept = contact_fields_before_.data();
+    for (const NodeId n : contact_nodes_)
+      for (int f = 0; f < F; ++f) {
+        const Index k = grid.field_node(f, n);
+        for (int d = 0; d < Dim; ++d, kept += 2) {
+          double& v = grid.field_velocity[k * Dim + d];
+          double& a = grid.field_acceleration[k * Dim + d];
+          if (restore) {
+            v = kept[0];
+            a = kept[1];
+          } else {
+            kept[0] = v;
+            kept[1] = a;
+          }
+        }
+      }
+  };
+  keep(false);
+  for (int pass = 1;; ++pass) {
+    impose_rigid_motion();
+    for (const NodeId n : contact_nodes_) resolve_node_contacts(n, dt);  // in node order
+    bool settled = true;
+    for (RigidBody<Dim>* r : rigid_bodies_) settled = r->settle() && settled;
+    ++rigid_contact_passes_;
+    if (settled || pass == kRigidPasses) break;
+    for (FieldContact<Dim>* c : contacts_) c->begin_step();
+    keep(true);
   }
 }
 
@@ -465,8 +513,8 @@ void Solver<Dim>::resolve_node_contacts(Index n, double dt) {
           contact->book(a_first ? impulse_a : impulse_b,
                         m_ab * friction * normal_change * slip_left);
         }
-        if (rigid_a) rigid_a->book(x, impulse_a);
-        if (rigid_b) rigid_b->book(x, impulse_b);
+        if (rigid_a) rigid_a->book(x, impulse_a, m_ab);
+        if (rigid_b) rigid_b->book(x, impulse_b, m_ab);
       }
     }
   for (int h = 0; h < F; ++h)
@@ -485,6 +533,8 @@ template void Solver<2>::find_rigid_touches();
 template void Solver<3>::find_rigid_touches();
 template void Solver<2>::impose_rigid_motion();
 template void Solver<3>::impose_rigid_motion();
+template void Solver<2>::settle_rigid_contacts(double dt);
+template void Solver<3>::settle_rigid_contacts(double dt);
 template void Solver<2>::move_rigid_bodies();
 template void Solver<3>::move_rigid_bodies();
 

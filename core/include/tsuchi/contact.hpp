@@ -35,15 +35,19 @@ class FieldContact final : public Condition<Dim> {
 
   // For the core, in the grid update: start the step's sums; add the impulse body b gave body
   // a at one node [N s] and the work friction dissipated there [J]; end the step over dt.
+  // (begin_step again clears a pass the core repeats: with rigid bodies it resolves the
+  // contacts until their velocities settle.)
   void begin_step() {
     for (double& v : impulse_) v = 0.0;
+    step_friction_work_ = 0.0;
   }
   void book(const double* impulse_on_a, double friction_work) {
     for (int d = 0; d < Dim; ++d) impulse_[d] += impulse_on_a[d];
-    values_[Dim] += friction_work;
+    step_friction_work_ += friction_work;
   }
   void end_step(double dt) {
     for (int d = 0; d < Dim; ++d) values_[d] = impulse_[d] / dt;
+    values_[Dim] += step_friction_work_;
   }
 
   // force_x, force_y(, force_z) [N; N/m in 2-D]: on body a by body b in the last step;
@@ -73,6 +77,7 @@ class FieldContact final : public Condition<Dim> {
   int field_a_, field_b_, normal_from_, normal_reach_;
   double friction_;
   double impulse_[Dim] = {};
+  double step_friction_work_ = 0.0;
   double values_[Dim + 1] = {};
 };
 

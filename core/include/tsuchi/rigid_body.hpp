@@ -85,8 +85,15 @@ class RigidBody final : public Condition<Dim> {
   double signed_distance(const Vec<Dim>& x) const {
     return outline_.signed_distance(to_initial_frame(x));
   }
-  // An impulse the body received at point x in the grid update [N s].
-  void book(const Vec<Dim>& x, const double* impulse);
+  // An impulse the body received at point x in the grid update [N s], from material of mass
+  // m_i [kg; kg/m in 2-D] at that node.
+  void book(const Vec<Dim>& x, const double* impulse, double material_mass);
+  // After a pass of the contacts with the body at its trial velocity: whether that velocity is
+  // the one the pass's impulses give it, V* + J / M (and omega* + I^-1 J_omega), to 1e-9 of
+  // their change (docs/theory.md, "Rigid bodies"). If not, the trial velocity moves towards
+  // it, relaxed by the material's mass in contact, M / (M + sum m_i) (the moment of inertia
+  // likewise), and the impulses are cleared for another pass.
+  bool settle();
   // After the contacts: the impulses change the free velocities (held ones keep theirs), and
   // the body moves over dt (X += dt V, the rotation by dt omega); then its particles are put
   // where the body is, with its velocity.
@@ -131,8 +138,19 @@ class RigidBody final : public Condition<Dim> {
   // Rotation: 2-D the angle [rad]; 3-D a unit quaternion (w, x, y, z).
   double angle_ = 0.0;
   std::array<double, 4> quaternion_{1.0, 0.0, 0.0, 0.0};
+  // V* and omega* of begin_step; the contacts' impulses this
+  // pass, the mass of the material they acted on and that mass's moments of inertia about the
+  // centroid (per rotation axis)
+  Vec<Dim> predicted_velocity_{};
+  std::array<double, kRotations> predicted_angular_velocity_{};
   Vec<Dim> impulse_{};
   std::array<double, kRotations> angular_impulse_{};
+  double contact_mass_ = 0.0;
+  std::array<double, kRotations> contact_inertia_{};
+  void clear_impulses();
+  // V* + J / M and omega* + I^-1 J_omega on the free degrees of freedom; the predicted ones on
+  // the held ones
+  void end_velocity(Vec<Dim>& v, std::array<double, kRotations>& w) const;
   std::vector<double> values_ = std::vector<double>(2 * (Dim + kRotations), 0.0);
   struct Drive {
     bool driven = false;

@@ -283,6 +283,9 @@ class Solver {
   std::vector<RigidBody<Dim>*> rigid_bodies_;    // the model's rigid bodies
   std::vector<RigidBody<Dim>*> rigid_of_field_;  // per field: its rigid body, or null
   void impose_rigid_motion();                    // each rigid body's field moves with it
+  void settle_rigid_contacts(double dt);         // until the bodies' velocities settle
+  std::vector<double> contact_fields_before_;    // field v and a at the contact nodes
+  long long rigid_contact_passes_ = 0;           // passes of settle_rigid_contacts, all steps
   // per node: 1 where a particle whose domain meets a rigid body's outline maps (contact with
   // a rigid body acts only there: no contact before the material reaches it)
   std::vector<std::uint8_t> touches_rigid_;
