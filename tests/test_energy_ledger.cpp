@@ -7,7 +7,10 @@
 //   strain energy are q^2 H w / (2 E);
 // - the sliding block (sliding_block.yaml, mu = 0.3): the floor's work is -mu M g s over the
 //   distance s its centre of mass slid, and the block's kinetic energy goes into it;
-// - the colliding disks (no condition): the balance error is the drift of the total energy.
+// - the colliding disks (no condition): the balance error is the drift of the total energy;
+// - a rigid plate dragged over an elastic block (rigid_plate_drag.yaml, PIC): its drive's work
+//   is the plate's kinetic energy and the friction's dissipation, and the contacts' work (the
+//   plate's side and the block's) is that dissipation.
 // Tolerances: 2 % where the discretisation enters (32 cells, linear shapes: the stresses' L2
 // error is 0.8 % of rho0 g H, docs/validation.md, and an energy's relative error is at most
 // twice its stress's), 2 % for the block (the floor's contact resolves within
@@ -35,6 +38,7 @@ struct Ledger {
   double contact = 0.0, strain = 0.0, dissipation = 0.0, error = 0.0, kinetic = 0.0;
   double start_kinetic = 0.0, mass = 0.0, displacement_x = 0.0;  // mean, of the particles
   double csv_error = NAN;  // energy_balance_error in series.csv's last row
+  std::string directory;   // of the run's output
   double work_of(const std::string& name) const {
     for (std::size_t c = 0; c < names.size(); ++c)
       if (names[c] == name) return work[c];
@@ -86,6 +90,7 @@ Ledger run(const YAML::Node& scenario, const std::string& name) {
                         (sv.particles.position[2 * p] - sv.particles.reference_position[2 * p]);
   r.displacement_x /= q.mass;
   r.csv_error = last_value(dir + "/series.csv", "energy_balance_error");
+  r.directory = dir;
   return r;
 }
 
@@ -161,6 +166,34 @@ TEST(EnergyLedger, ClosedDisksBalanceIsTheirEnergyDrift) {
   EXPECT_EQ(r.contact, 0.0);
   EXPECT_LT(std::fabs(r.error), 0.05 * 2.6);  // MUSL keeps their 2.6 J/m to 5 %
   EXPECT_NEAR(r.csv_error, r.error, 1e-9);
+}
+
+// The plate (200 kg/m, rotation held, y free) dragged over the block at 0.05 m/s, mu = 0.3, PIC
+// (no transfer noise): the work its drive does on its held x is what the plate gains in
+// kinetic energy, M v^2 / 2, plus what friction dissipates (the contact's friction_work),
+// within 1 % (the block's elastic energy and the normal contact's losses are the rest:
+// measured +0.07 %); the work of the contacts' impulses, the plate's side and the block's, is
+// minus that dissipation within 1 % (measured 1e-4); and the balance closes to 1e-3 of the
+// drive's work (measured 3e-4). Unbooked, the drive's 11.3 J/m stood in the balance error.
+TEST(EnergyLedger, ADraggedPlatesDriveDoesItsEnergyAndTheFrictionsWork) {
+  YAML::Node s = test::read_yaml("share/scenarios/verification/rigid_plate_drag.yaml");
+  s["velocity_transfer"] = YAML::Load("{scheme: pic}");
+  s["output"] = YAML::Load("{field_interval: 1.0, series_interval: 0.05}");
+  const Ledger r = run(s, "verification/rigid_plate_drag.yaml");
+  const double drive = r.work_of("plate");
+  const double friction =
+      last_value(r.directory + "/reactions.csv", "contact_plate_block_friction_work");
+  const double plate_kinetic = 0.5 * 200.0 * 0.05 * 0.05;
+  std::printf(
+      "dragged plate: drive %.4f J/m, plate's kinetic energy %.4f + friction work %.4f = %.4f "
+      "(%+.3f %%); contacts' work %.4f; balance %.2e (%.1e of the drive's)\n",
+      drive, plate_kinetic, friction, plate_kinetic + friction,
+      100.0 * (drive / (plate_kinetic + friction) - 1.0), r.contact, r.error, r.error / drive);
+  EXPECT_GT(friction, 1.0);  // it slid
+  EXPECT_NEAR(drive, plate_kinetic + friction, 0.01 * drive);
+  EXPECT_NEAR(r.contact, -friction, 0.01 * friction);
+  EXPECT_LT(std::fabs(r.error), 1e-3 * drive);
+  EXPECT_NEAR(r.csv_error, r.error, 1e-9 * drive);
 }
 
 }  // namespace

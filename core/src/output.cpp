@@ -113,6 +113,12 @@ std::vector<CsvColumn> reaction_columns(const std::vector<ConditionEntry<Dim>>& 
   return columns;
 }
 
+// The conditions with a work_<name> column in series.csv (the energy ledger).
+static bool books_work(ConditionKind kind) {
+  return kind == ConditionKind::load || kind == ConditionKind::constraint ||
+         kind == ConditionKind::rigid_body;
+}
+
 template <int Dim>
 std::vector<CsvColumn> work_columns(const std::vector<ConditionEntry<Dim>>& conditions,
                                     std::size_t* clash) {
@@ -121,11 +127,14 @@ std::vector<CsvColumn> work_columns(const std::vector<ConditionEntry<Dim>>& cond
   const char* unit = Dim == 2 ? "J/m" : "J";
   for (std::size_t c = 0; c < conditions.size(); ++c) {
     const ConditionEntry<Dim>& entry = conditions[c];
-    if (entry->kind() != ConditionKind::load && entry->kind() != ConditionKind::constraint)
-      continue;
+    if (!books_work(entry->kind())) continue;
     CsvColumn column{"work_" + column_name(entry.name), unit,
-                     "work done on the grid by condition '" + entry.name +
-                         "' since the start (its forces, or its rows' reactions)",
+                     entry->kind() == ConditionKind::rigid_body
+                         ? "work done on rigid body '" + entry.name +
+                               "' by its drive (held degrees of freedom) and its applied force "
+                               "and moment since the start"
+                         : "work done on the grid by condition '" + entry.name +
+                               "' since the start (its forces, or its rows' reactions)",
                      "double"};
     const auto [at, added] = owner.emplace(column.name, c);
     if (!added) {
@@ -312,9 +321,7 @@ OutputWriter<Dim>::OutputWriter(std::string directory, const Solver<Dim>& solver
   const char* energy_unit = Dim == 2 ? "J/m" : "J";
   ledger_meta_ = work_columns(solver.conditions);
   for (std::size_t c = 0; c < solver.conditions.size(); ++c) {
-    const ConditionKind kind = solver.conditions[c]->kind();
-    if (kind == ConditionKind::load || kind == ConditionKind::constraint)
-      work_conditions_.push_back(c);
+    if (books_work(solver.conditions[c]->kind())) work_conditions_.push_back(c);
   }
   contact_column_ = solver.particles.field_count() > 1;
   if (contact_column_)

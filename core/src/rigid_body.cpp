@@ -251,14 +251,15 @@ Vec<Dim> RigidBody<Dim>::outward_normal(const Vec<Dim>& x, const Vec<Dim>& towar
 }
 
 template <int Dim>
-Vec<Dim> RigidBody<Dim>::velocity_at(const Vec<Dim>& x) const {
-  Vec<Dim> v = velocity_;
+Vec<Dim> RigidBody<Dim>::motion_at(const Vec<Dim>& x, const Vec<Dim>& velocity,
+                                   const std::array<double, kRotations>& angular) const {
+  Vec<Dim> v = velocity;
   double r[3] = {}, w[3] = {}, wr[3];
   for (int d = 0; d < Dim; ++d) r[d] = x[d] - position_[d];
   if constexpr (Dim == 2)
-    w[2] = angular_velocity_[0];
+    w[2] = angular[0];
   else
-    for (int d = 0; d < 3; ++d) w[d] = angular_velocity_[d];
+    for (int d = 0; d < 3; ++d) w[d] = angular[d];
   cross(w, r, wr);
   for (int d = 0; d < Dim; ++d) v[d] += wr[d];
   return v;
@@ -336,6 +337,8 @@ void RigidBody<Dim>::apply(const Vec<Dim>& force, const std::array<double, kRota
 
 template <int Dim>
 void RigidBody<Dim>::begin_step(const Grid<Dim>& grid, double time, double dt) {
+  start_velocity_ = velocity_;
+  start_angular_velocity_ = angular_velocity_;
   // the loads' share of each node's external force: (m_body / m) (f - sum_f f_f^int)
   double force[Dim] = {}, moment[3] = {};
   const Index nodes = grid.node_count();
@@ -361,6 +364,14 @@ void RigidBody<Dim>::begin_step(const Grid<Dim>& grid, double time, double dt) {
     moment[2] += factor * applied_moment_[0];
   else
     for (int k = 0; k < 3; ++k) moment[k] += factor * applied_moment_[k];
+  for (int d = 0; d < Dim; ++d) {
+    load_impulse_[d] = dt * force[d];
+    applied_impulse_[d] = dt * factor * applied_force_[d];
+  }
+  for (int k = 0; k < kRotations; ++k) {
+    load_impulse_[Dim + k] = dt * moment[Dim == 2 ? 2 : k];
+    applied_impulse_[Dim + k] = dt * factor * applied_moment_[k];
+  }
   for (int d = 0; d < Dim; ++d)
     if (!held_[d]) velocity_[d] += dt * force[d] / mass_;
   double dw[3] = {};
@@ -476,8 +487,41 @@ bool RigidBody<Dim>::settle() {
 }
 
 template <int Dim>
+void RigidBody<Dim>::book_work() {
+  double I[3][3] = {};
+  if constexpr (Dim == 2)
+    I[2][2] = inertia_[2][2];
+  else
+    world_inertia(I);
+  contact_work_of_step_ = drive_work_of_step_ = 0.0;
+  for (int k = 0; k < Dim + kRotations; ++k) {
+    const bool rotation = k >= Dim;
+    const int r = k - Dim;
+    const double start = rotation ? start_angular_velocity_[r] : start_velocity_[k];
+    const double end = rotation ? angular_velocity_[r] : velocity_[k];
+    const double mean = 0.5 * (start + end);
+    const double contact = rotation ? angular_impulse_[r] : impulse_[k];
+    contact_work_of_step_ += contact * mean;
+    if (!held_[k]) {
+      drive_work_of_step_ += applied_impulse_[k] * mean;
+      continue;
+    }
+    double momentum = 0.0;  // M dV, or the world I d(omega)'s component
+    if (!rotation)
+      momentum = mass_ * (end - start);
+    else if constexpr (Dim == 2)
+      momentum = I[2][2] * (end - start);
+    else
+      for (int j = 0; j < 3; ++j)
+        momentum += I[r][j] * (angular_velocity_[j] - start_angular_velocity_[j]);
+    drive_work_of_step_ += (momentum - load_impulse_[k] - contact) * mean;
+  }
+}
+
+template <int Dim>
 void RigidBody<Dim>::end_step(double dt) {
   end_velocity(velocity_, angular_velocity_);
+  book_work();
   for (int d = 0; d < Dim; ++d) values_[d] = impulse_[d] / dt;
   for (int k = 0; k < kRotations; ++k) values_[Dim + k] = angular_impulse_[k] / dt;
   // the motion over the step, with the velocities at its end (symplectic Euler)

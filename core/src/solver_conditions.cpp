@@ -107,6 +107,12 @@ void Solver<Dim>::constrain_grid_velocity(double dt) {
     field_velocity_before_.assign(grid.field_velocity.begin(), grid.field_velocity.end());
     resolve_velocity_fields(dt);
     contact_work_ += contact_work_of_step(dt);
+    for (std::size_t c = 0; c < conditions.size(); ++c) {  // the rigid bodies' side
+      if (conditions[c]->kind() != ConditionKind::rigid_body) continue;
+      const auto& body = static_cast<const RigidBody<Dim>&>(*conditions[c]);
+      contact_work_ += body.contact_work_of_step();
+      condition_work_[c] += body.drive_work_of_step();
+    }
   }
   // the energy ledger, with the step's final velocities v^L: every force at (v^k + v^L) / 2
   constraints_.book_work(grid, dt);

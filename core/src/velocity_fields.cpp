@@ -343,7 +343,7 @@ void Solver<Dim>::resolve_velocity_fields(double dt) {
   if (dt > 0.0 && !rigid_bodies_.empty()) {
     settle_rigid_contacts(dt);
   } else {
-    impose_rigid_motion();
+    impose_rigid_motion(dt);
     for (const NodeId n : contact_nodes_) resolve_node_contacts(n, dt);  // in node order
   }
   if (dt > 0.0) {
@@ -385,7 +385,7 @@ void Solver<Dim>::settle_rigid_contacts(double dt) {
   };
   keep(false);
   for (int pass = 1;; ++pass) {
-    impose_rigid_motion();
+    impose_rigid_motion(dt);
     for (const NodeId n : contact_nodes_) resolve_node_contacts(n, dt);  // in node order
     bool settled = true;
     for (RigidBody<Dim>* r : rigid_bodies_) settled = r->settle() && settled;
@@ -397,9 +397,11 @@ void Solver<Dim>::settle_rigid_contacts(double dt) {
 }
 
 // Each rigid body's field moves with the body at every node where it has mass,
-// v_i = V + omega x (x_i - X) (the node too where the body is alone there).
+// v_i = V + omega x (x_i - X) (the node too where the body is alone there). In the grid update
+// (dt > 0) its acceleration is the body's change over the step there, (v_i - v_i^k) / dt, so
+// that the loads' work on it is taken at the body's mean velocity (book_load_work).
 template <int Dim>
-void Solver<Dim>::impose_rigid_motion() {
+void Solver<Dim>::impose_rigid_motion(double dt) {
   const Index nodes = grid.node_count();
   for (RigidBody<Dim>* body : rigid_bodies_) {
     const int r = body->field();
@@ -407,11 +409,17 @@ void Solver<Dim>::impose_rigid_motion() {
     for (Index n = 0; n < nodes; ++n) {
       const Index k = grid.field_node(r, static_cast<NodeId>(n));
       if (!(grid.field_mass[k] > 0.0)) continue;
-      const Vec<Dim> v = body->velocity_at(grid.geometry.node_position(static_cast<NodeId>(n)));
+      const Vec<Dim> x = grid.geometry.node_position(static_cast<NodeId>(n));
+      const Vec<Dim> v = body->velocity_at(x);
       const bool alone = grid.field_mass[k] >= grid.mass[n];
+      Vec<Dim> start{};
+      if (dt > 0.0) start = body->start_velocity_at(x);
       for (int d = 0; d < Dim; ++d) {
         grid.field_velocity[k * Dim + d] = v[d];
-        if (alone) grid.velocity[n * Dim + d] = v[d];
+        if (dt > 0.0) grid.field_acceleration[k * Dim + d] = (v[d] - start[d]) / dt;
+        if (!alone) continue;
+        grid.velocity[n * Dim + d] = v[d];
+        if (dt > 0.0) grid.acceleration[n * Dim + d] = (v[d] - start[d]) / dt;
       }
     }
   }
@@ -531,8 +539,8 @@ template void Solver<2>::resolve_node_contacts(Index n, double dt);
 template void Solver<3>::resolve_node_contacts(Index n, double dt);
 template void Solver<2>::find_rigid_touches();
 template void Solver<3>::find_rigid_touches();
-template void Solver<2>::impose_rigid_motion();
-template void Solver<3>::impose_rigid_motion();
+template void Solver<2>::impose_rigid_motion(double dt);
+template void Solver<3>::impose_rigid_motion(double dt);
 template void Solver<2>::settle_rigid_contacts(double dt);
 template void Solver<3>::settle_rigid_contacts(double dt);
 template void Solver<2>::move_rigid_bodies();

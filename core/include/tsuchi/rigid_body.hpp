@@ -76,8 +76,14 @@ class RigidBody final : public Condition<Dim> {
   // end before contact: V* = V + dt F / M, omega* likewise.
   // Driven degrees of freedom take their mean velocity over [time, time + dt].
   void begin_step(const Grid<Dim>& grid, double time, double dt);
-  // The body's velocity at point x [m/s] (Dim values).
-  Vec<Dim> velocity_at(const Vec<Dim>& x) const;
+  // The body's velocity at point x [m/s] (Dim values); at the start of the step (before
+  // begin_step's loads and drives).
+  Vec<Dim> velocity_at(const Vec<Dim>& x) const {
+    return motion_at(x, velocity_, angular_velocity_);
+  }
+  Vec<Dim> start_velocity_at(const Vec<Dim>& x) const {
+    return motion_at(x, start_velocity_, start_angular_velocity_);
+  }
   // The outward unit normal of the body's outline at point x (in the current position), of
   // the faces within `reach` the one facing `towards` most (RigidOutline::outward_normal).
   Vec<Dim> outward_normal(const Vec<Dim>& x, const Vec<Dim>& towards, double reach) const;
@@ -99,6 +105,13 @@ class RigidBody final : public Condition<Dim> {
   // where the body is, with its velocity.
   void end_step(double dt);
   void place_particles(Particles<Dim>& particles) const;
+  // The energy ledger's share of the last step [J; J/m in 2-D], each degree of freedom at its
+  // mean velocity over the step, (start + end) / 2: the work of the contacts' impulses on the
+  // body; and that of its drive (on a held degree of freedom, the impulse that kept it on its
+  // course, M dV - the loads' and the contacts' impulses) and of its applied force and moment
+  // (on the free ones). The loads on its nodes (gravity) are booked as loads.
+  double contact_work_of_step() const { return contact_work_of_step_; }
+  double drive_work_of_step() const { return drive_work_of_step_; }
   // The outline where the body is now (Condition::outline): 2-D one polygon (a circle as 64
   // sides); 3-D a box as one hexahedron, a sphere as 16 x 32 quadrilaterals.
   void outline(std::vector<double>& points, std::vector<std::int32_t>& cells,
@@ -138,15 +151,22 @@ class RigidBody final : public Condition<Dim> {
   // Rotation: 2-D the angle [rad]; 3-D a unit quaternion (w, x, y, z).
   double angle_ = 0.0;
   std::array<double, 4> quaternion_{1.0, 0.0, 0.0, 0.0};
-  // V* and omega* of begin_step; the contacts' impulses this
+  Vec<Dim> motion_at(const Vec<Dim>& x, const Vec<Dim>& v,
+                     const std::array<double, kRotations>& w) const;  // v + w x (x - X)
+  // The velocities at the step's start; V* and omega* of begin_step; the contacts' impulses this
   // pass, the mass of the material they acted on and that mass's moments of inertia about the
   // centroid (per rotation axis)
-  Vec<Dim> predicted_velocity_{};
-  std::array<double, kRotations> predicted_angular_velocity_{};
+  Vec<Dim> start_velocity_{}, predicted_velocity_{};
+  std::array<double, kRotations> start_angular_velocity_{}, predicted_angular_velocity_{};
   Vec<Dim> impulse_{};
   std::array<double, kRotations> angular_impulse_{};
   double contact_mass_ = 0.0;
   std::array<double, kRotations> contact_inertia_{};
+  // begin_step's impulses per degree of freedom: all loads' (nodes' and applied), the applied
+  // force's and moment's alone
+  std::array<double, Dim + kRotations> load_impulse_{}, applied_impulse_{};
+  double contact_work_of_step_ = 0.0, drive_work_of_step_ = 0.0;
+  void book_work();
   void clear_impulses();
   // V* + J / M and omega* + I^-1 J_omega on the free degrees of freedom; the predicted ones on
   // the held ones

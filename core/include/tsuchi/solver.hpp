@@ -282,10 +282,12 @@ class Solver {
   std::vector<NodeId> contact_nodes_;            // this step's nodes with in_contact bits
   std::vector<RigidBody<Dim>*> rigid_bodies_;    // the model's rigid bodies
   std::vector<RigidBody<Dim>*> rigid_of_field_;  // per field: its rigid body, or null
-  void impose_rigid_motion();                    // each rigid body's field moves with it
-  void settle_rigid_contacts(double dt);         // until the bodies' velocities settle
-  std::vector<double> contact_fields_before_;    // field v and a at the contact nodes
-  long long rigid_contact_passes_ = 0;           // passes of settle_rigid_contacts, all steps
+  // each rigid body's field moves with it (dt > 0: and its acceleration is the body's over the
+  // step, for the ledger)
+  void impose_rigid_motion(double dt);
+  void settle_rigid_contacts(double dt);       // until the bodies' velocities settle
+  std::vector<double> contact_fields_before_;  // field v and a at the contact nodes
+  long long rigid_contact_passes_ = 0;         // passes of settle_rigid_contacts, all steps
   // per node: 1 where a particle whose domain meets a rigid body's outline maps (contact with
   // a rigid body acts only there: no contact before the material reaches it)
   std::vector<std::uint8_t> touches_rigid_;
