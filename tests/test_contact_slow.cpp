@@ -10,7 +10,7 @@
 //  - a rigid plate dragged over an elastic block under its own weight
 //    (rigid_plate_drag.yaml, mu = 0.3, gravity and drag ramped over 23 periods), in 2-D and
 //    3-D: while it slides the friction on it, over 0.35-0.6 s, is mu times the normal force
-//    (1 %), and the normal force its weight (2 %);
+//    (1 %), the normal force its weight (2 %), and its height changes by less than 0.01 h;
 //    pressed by an applied force onto Drucker-Prager sand (rigid_plate_drag_dp.yaml) with mu
 //    below the sand's Davis ratio, the same over 0.2-0.5 s;
 //  - contact between MPM bodies on a surface cut across the grid
@@ -181,7 +181,7 @@ time: {duration: 0.3}
 // its mean friction / normal is mu (1 %), and the normal force its weight plus `pressed` [N/m]
 // (2 %).
 template <int Dim>
-void drag_plate(YAML::Node s, double from = 0.1, double pressed = 0.0) {
+void drag_plate(YAML::Node s, double from = 0.1, double pressed = 0.0, bool keeps_height = false) {
   Registry registry;
   auto sim = test::load(s, "verification/rigid_plate_drag.yaml", registry);
   auto& solver = test::as<Dim>(*sim).solver;
@@ -189,9 +189,13 @@ void drag_plate(YAML::Node s, double from = 0.1, double pressed = 0.0) {
   ASSERT_NE(plate, nullptr);
   const double mu = 0.3,
                weight = static_cast<const RigidBody<Dim>*>(plate)->mass() * 9.81 + pressed;
+  const auto* body = static_cast<const RigidBody<Dim>*>(plate);
   double worst_ratio = 0.0, friction_sum = 0.0, normal_sum = 0.0, steps = 0.0;
+  double low = INFINITY, high = -INFINITY;
   test::as<Dim>(*sim).run(test::quiet_run(), [&](const Solver<Dim>& sv) {
     if (sv.time < from) return;
+    low = std::min(low, body->centroid()[1]);
+    high = std::max(high, body->centroid()[1]);
     const double* f = plate->reactions();
     worst_ratio = std::max(worst_ratio, std::fabs(-f[0] / f[1] / mu - 1.0));
     friction_sum -= f[0];
@@ -201,17 +205,21 @@ void drag_plate(YAML::Node s, double from = 0.1, double pressed = 0.0) {
   const double normal = normal_sum / steps, ratio = friction_sum / normal_sum;
   std::printf(
       "%d-D plate: mean friction / normal %.5f (mu %.2f, %+.2f %%; single steps within "
-      "%.1f %%); normal force %.2f N%s against the weight %.2f (%+.3f %%)\n",
+      "%.1f %%); normal force %.2f N%s against the weight %.2f (%+.3f %%); its height moved "
+      "by %.2e h\n",
       Dim, ratio, mu, 100.0 * (ratio / mu - 1.0), 100.0 * worst_ratio, normal, Dim == 2 ? "/m" : "",
-      weight, 100.0 * (normal / weight - 1.0));
+      weight, 100.0 * (normal / weight - 1.0), (high - low) / solver.grid.geometry.cell_size);
   EXPECT_NEAR(ratio, mu, 0.01 * mu);
   EXPECT_NEAR(normal, weight, 0.02 * weight);
+  if (keeps_height) {
+    EXPECT_LT(high - low, 0.01 * solver.grid.geometry.cell_size);
+  }
 }
 
 TEST(ContactSlow, PlateDraggedOverABlockFeelsMuTimesItsWeight) {
   YAML::Node s = test::read_yaml("share/scenarios/verification/rigid_plate_drag.yaml");
   s.remove("output");
-  drag_plate<2>(s, 0.35);
+  drag_plate<2>(s, 0.35, 0.0, true);
 }
 
 // Issue 18: the plate pressed by 1000 N/m onto a Drucker-Prager sand layer (phi = 33 deg,
@@ -240,7 +248,7 @@ TEST(ContactSlow, PlateDraggedOverABlockIn3D) {
   s["bodies"][1]["rigid"]["hold"] = hold;
   s["conditions"][0]["velocity_z"] = 0.0;
   s["conditions"][1]["acceleration"].push_back(0.0);
-  drag_plate<3>(s, 0.35);
+  drag_plate<3>(s, 0.35, 0.0, true);
 }
 
 TEST(ContactSlow, BlockSlidesDownAnInclineCutAcrossTheGridWithinFivePercent) {

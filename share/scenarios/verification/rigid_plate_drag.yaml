@@ -3,10 +3,11 @@
 # ramps from 0 at 0.15 s to 0.05 m/s at 0.3 s (the issue's rule for loads: ramped over at
 # least 20 periods); rotation held, y free. Coulomb contact with mu = 0.3: while it slides,
 # the friction on the plate is mu times the normal force, and the normal force the plate's
-# weight, 1962 N/m (tests/test_contact_slow.cpp, over 0.35-0.6 s). XPIC(5): under FLIP the
-# contact reads the particles' noise (single steps scatter by up to 67 %, the mean is 4.6 %
-# low and moves with the treatment of the far base, and the plate rises; docs/validation.md,
-# "Rigid bodies"); XPIC(5), PIC and a 1 % PIC blend give mu within 0.05 %.
+# weight, 1962 N/m, and the plate keeps its height (tests/test_contact_slow.cpp, over
+# 0.35-0.6 s). PIC: under FLIP, XPIC(5) or a 1 % PIC blend the one-sided contact after the
+# MUSL re-map rectifies the particles' noise and the plate climbs 0.24-0.71 mm over that
+# window; without the re-map the undamped block rings and its surface sticks to the plate
+# in part of each cycle (docs/validation.md, "Rigid bodies").
 tsuchi: 1
 title: rigid plate dragged over an elastic block
 dimension: 2
@@ -26,6 +27,6 @@ contact:
 conditions:
   - {name: base, type: velocity, face: y_min, velocity_x: 0, velocity_y: 0}
   - {name: gravity, type: gravity, acceleration: [0, -9.81], amplitude: {half_cosine_ramp: 0.15}}
-velocity_transfer: {scheme: xpic, order: 5}
+velocity_transfer: {scheme: pic}
 time: {duration: 0.6}
 output: {field_interval: 0.1, series_interval: 0.005}
