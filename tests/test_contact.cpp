@@ -446,6 +446,9 @@ double rested_plate(double width, double plate_density, const char* transfer, do
   });
   drift = high - low;
   force_error = force / steps / weight - 1.0;
+  std::printf(
+      "  contact passes per step %.3f\n",
+      static_cast<double>(solver.rigid_contact_passes()) / static_cast<double>(solver.step));
   return sum / steps;
 }
 

@@ -157,6 +157,9 @@ class Solver {
   // (per unit thickness in 2-D): the re-mapped v^{k+1} in MUSL, v^L in USL and USF; with
   // several velocity fields, each node's centre of mass. In node order (thread-independent).
   double grid_kinetic_energy() const;
+  // The passes over the contact nodes the grid updates made so far to settle the rigid bodies'
+  // velocities (docs/theory.md, "Rigid bodies"; at least one a step where a body is).
+  long long rigid_contact_passes() const { return rigid_contact_passes_; }
   // Particles removed so far because they left the grid.
   Index removed_particles() const { return removed_particles_; }
   // Threads used by the last parallel phase (to check thread-count independence).
