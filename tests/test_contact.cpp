@@ -5,7 +5,8 @@
 //    round-off, and each disk's momentum changes by the impulse the contact records, with the
 //    opposite sign for the other, to 1e-9 of the largest impulse.
 //  - A free rigid disk colliding with an elastic one (no boundary, no gravity): total momentum
-//    kept to round-off, and the rigid disk's momentum changes by the impulse it records.
+//    kept to round-off, and the rigid disk's momentum changes by the impulse it records; the
+//    same with a free and a driven rigid disk striking an elastic one from both sides at once.
 //  - A rigid body spun at a held rate, in 2-D and 3-D: after 0.25 s its particles are where
 //    the rotation by the rate times the time puts them (1e-9 m), and the body's recorded
 //    rotation is that angle.
@@ -28,6 +29,13 @@
 namespace {
 
 using namespace tsuchi;
+
+// The particles' total momentum along axis d (2-D) [kg m/s per m].
+double total_momentum(const Particles<2>& P, int d) {
+  double p = 0.0;
+  for (Index i = 0; i < P.count; ++i) p += P.mass[i] * P.velocity[i * 2 + d];
+  return p;
+}
 
 // Two disks colliding off-centre with friction, no boundary touched.
 TEST(Contact, CollidingDisksKeepMomentumAndTheContactImpulseIsWhatEachDiskReceives) {
@@ -96,12 +104,7 @@ TEST(RigidBody, FreeRigidDiskCollidingWithAnElasticOneKeepsMomentum) {
   auto& solver = test::as<2>(*sim).solver;
   const auto* disk = static_cast<const RigidBody<2>*>(test::condition_named(solver, "lower_left"));
   ASSERT_NE(disk, nullptr);
-  auto momentum = [&](int d) {
-    double p = 0.0;
-    for (Index i = 0; i < solver.particles.count; ++i)
-      p += solver.particles.mass[i] * solver.particles.velocity[i * 2 + d];
-    return p;
-  };
+  auto momentum = [&](int d) { return total_momentum(solver.particles, d); };
   const double start[2] = {momentum(0), momentum(1)};
   double drift = 0.0, misfit = 0.0, largest = 0.0, time_before = 0.0;
   double before[2] = {disk->mass() * disk->velocity()[0], disk->mass() * disk->velocity()[1]};
@@ -127,6 +130,69 @@ TEST(RigidBody, FreeRigidDiskCollidingWithAnElasticOneKeepsMomentum) {
   EXPECT_LT(drift, 1e-12);
   EXPECT_LT(misfit, 1e-9 * largest);
   EXPECT_GT(spin, 0.0);  // friction turned it
+}
+
+// A free rigid disk and a driven one (held at its velocity) striking an elastic disk from both
+// sides at once, off-centre, with friction (no boundary, no gravity): the contacts settle the
+// free disk's velocity while the driven one's is fixed. In every step the free disk's momentum
+// changes by the impulse it records, and the momentum of all the rest (the elastic disk and
+// the free one; the driven disk's is constant) by minus the impulse the driven disk records,
+// to 1e-9 of the largest. (A body that had settled, as a held one always has, kept booking its
+// impulses on the other's further passes before: the driven disk recorded a multiple of what
+// it gave the material.)
+TEST(RigidBody, AFreeAndADrivenRigidDiskStrikingAnElasticOneTogetherKeepTheirImpulses) {
+  const YAML::Node s = YAML::Load(R"(tsuchi: 1
+grid: {origin: [0, 0], extent: [1, 1], cell_size: 0.05}
+materials:
+  - {name: soft, law: linear_elastic, density: 1000, youngs_modulus: 1000, poisson_ratio: 0.3}
+  - {name: steel, law: linear_elastic, density: 3000, youngs_modulus: 1000, poisson_ratio: 0.3}
+bodies:
+  - {name: target, material: soft, circle: {centre: [0.5, 0.5], radius: 0.2}}
+  - {name: free, material: steel, circle: {centre: [0.15, 0.56], radius: 0.1},
+     velocity: [0.1, 0], rigid: {}}
+  - {name: driven, material: steel, circle: {centre: [0.8, 0.42], radius: 0.08},
+     velocity: [-0.1, 0.01], rigid: {hold: [x, y, rotation]}}
+contact:
+  - {bodies: [free, target], friction: 0.3}
+  - {bodies: [driven, target], friction: 0.3}
+time: {duration: 0.8}
+)");
+  Registry registry;
+  auto sim = test::load(s, "rigid_disks.yaml", registry);
+  auto& solver = test::as<2>(*sim).solver;
+  const auto* free = static_cast<const RigidBody<2>*>(test::condition_named(solver, "free"));
+  const auto* driven = static_cast<const RigidBody<2>*>(test::condition_named(solver, "driven"));
+  ASSERT_NE(free, nullptr);
+  ASSERT_NE(driven, nullptr);
+  auto momentum = [&](int d) { return total_momentum(solver.particles, d); };
+  double total[2] = {momentum(0), momentum(1)};
+  double own[2] = {free->mass() * free->velocity()[0], free->mass() * free->velocity()[1]};
+  double misfit = 0.0, largest = 0.0, time_before = 0.0;
+  int both = 0;  // steps in which both disks took an impulse
+  test::as<2>(*sim).run(test::quiet_run(), [&](const Solver<2>& sv) {
+    const double dt = sv.time - time_before;
+    time_before = sv.time;
+    bool touching[2] = {false, false};
+    for (int d = 0; d < 2; ++d) {
+      const double on_free = free->reactions()[d] * dt, on_driven = driven->reactions()[d] * dt;
+      touching[0] = touching[0] || on_free != 0.0;
+      touching[1] = touching[1] || on_driven != 0.0;
+      const double p = free->mass() * free->velocity()[d], all = momentum(d);
+      largest = std::max({largest, std::fabs(on_free), std::fabs(on_driven)});
+      misfit = std::max(
+          {misfit, std::fabs(p - own[d] - on_free), std::fabs(all - total[d] + on_driven)});
+      own[d] = p;
+      total[d] = all;
+    }
+    both += touching[0] && touching[1];
+  });
+  std::printf(
+      "free and driven rigid disks: %d steps with both in contact, impulse misfit %.2e of the "
+      "largest step impulse %.3e; contact passes per step %.3f\n",
+      both, misfit / largest, largest,
+      static_cast<double>(solver.rigid_contact_passes()) / static_cast<double>(solver.step));
+  EXPECT_GT(both, 10);
+  EXPECT_LT(misfit, 1e-9 * largest);
 }
 
 // A rigid square (cube) with an elastic block far from it, no gravity, a fixed step: the
@@ -453,14 +519,14 @@ double rested_plate(double width, double plate_density, const char* transfer, do
 }
 
 // The plate takes the impulses of the material it stops, and the material the plate's
-// velocity at the step's end (RigidBody::settle). With the plate's velocity before the
+// velocity at the step's end (RigidBody::settled, retry). With the plate's velocity before the
 // impulses, V* = V - g dt, the soil under it sank away from it by g dt every step: under PIC
 // the 0.2 m plate on the 0.2 m layer rose 0.057 mm over 0.2-0.6 s (0.0057 h), and under FLIP
 // the plate on the wider block rose 0.30 mm in 0.5 s. Now, after the ramp:
 //  - on the layer between rollers (PIC), the settlement is the layer's one-dimensional
 //    compression, q H / M + rho g H^2 / (2 M), M = E (1 - nu) / ((1 + nu)(1 - 2 nu)), within
-//    1 % (measured -0.2 %), and the plate's height changes by less than 1e-4 h over 0.25 s
-//    (measured 1e-8 m);
+//    1 % (measured -0.15 %), and the plate's height changes by less than 1e-4 h over 0.25 s
+//    (measured 1.4e-7 m);
 //  - a light plate (the soil's density: 8 kg/m on 2 kg/m of soil at its nodes, the
 //    iteration's hard case) stays put too, its contact force its weight within 0.1 %;
 //  - on the wider block under FLIP, the plate stays put to 1e-4 h.

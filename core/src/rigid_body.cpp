@@ -59,6 +59,36 @@ bool walk_edges(const std::vector<std::array<double, 2>>& vertices, const double
   return inside;
 }
 
+// A x = b on the unknowns k < n with free[k] (the others x_k = 0): Gaussian elimination with
+// partial pivoting on that block (at most 6 unknowns). A is n x n, row-major.
+void solve_free_block(int n, const double* A, const double* b, const bool* free, double* x) {
+  int index[6], m = 0;
+  for (int k = 0; k < n; ++k) {
+    x[k] = 0.0;
+    if (free[k]) index[m++] = k;
+  }
+  double M[6][7];
+  for (int i = 0; i < m; ++i) {
+    for (int j = 0; j < m; ++j) M[i][j] = A[index[i] * n + index[j]];
+    M[i][m] = b[index[i]];
+  }
+  for (int c = 0; c < m; ++c) {
+    int pivot = c;
+    for (int r = c + 1; r < m; ++r)
+      if (std::fabs(M[r][c]) > std::fabs(M[pivot][c])) pivot = r;
+    for (int j = 0; j <= m; ++j) std::swap(M[c][j], M[pivot][j]);
+    for (int r = c + 1; r < m; ++r) {
+      const double f = M[r][c] / M[c][c];
+      for (int j = c; j <= m; ++j) M[r][j] -= f * M[c][j];
+    }
+  }
+  for (int i = m - 1; i >= 0; --i) {
+    double v = M[i][m];
+    for (int j = i + 1; j < m; ++j) v -= M[i][j] * x[index[j]];
+    x[index[i]] = v / M[i][i];
+  }
+}
+
 }  // namespace
 
 template <int Dim>
@@ -265,35 +295,12 @@ Vec<Dim> RigidBody<Dim>::motion_at(const Vec<Dim>& x, const Vec<Dim>& velocity,
   return v;
 }
 
-// I dw = b on the free rotations only (held ones: dw = 0): the free block of I, solved by
-// Gaussian elimination with partial pivoting (at most 3 unknowns).
+// I dw = b on the free rotations only (held ones: dw = 0): the free block of I.
 template <int Dim>
 void RigidBody<Dim>::solve_free(const double (&I)[3][3], const double* b, double* dw) const {
-  int free[3], n = 0;
-  for (int k = 0; k < 3; ++k) {
-    dw[k] = 0.0;
-    if (!held_[Dim + k]) free[n++] = k;
-  }
-  double A[3][4];
-  for (int i = 0; i < n; ++i) {
-    for (int j = 0; j < n; ++j) A[i][j] = I[free[i]][free[j]];
-    A[i][n] = b[free[i]];
-  }
-  for (int c = 0; c < n; ++c) {
-    int pivot = c;
-    for (int r = c + 1; r < n; ++r)
-      if (std::fabs(A[r][c]) > std::fabs(A[pivot][c])) pivot = r;
-    for (int j = 0; j <= n; ++j) std::swap(A[c][j], A[pivot][j]);
-    for (int r = c + 1; r < n; ++r) {
-      const double f = A[r][c] / A[c][c];
-      for (int j = c; j <= n; ++j) A[r][j] -= f * A[c][j];
-    }
-  }
-  for (int i = n - 1; i >= 0; --i) {
-    double x = A[i][n];
-    for (int j = i + 1; j < n; ++j) x -= A[i][j] * dw[free[j]];
-    dw[free[i]] = x / A[i][i];
-  }
+  bool free[3];
+  for (int k = 0; k < 3; ++k) free[k] = !held_[Dim + k];
+  solve_free_block(3, &I[0][0], b, free, dw);
 }
 
 // The inertia about the centroid in the current frame, R I0 R^T (3-D).
@@ -384,7 +391,10 @@ void RigidBody<Dim>::begin_step(const Grid<Dim>& grid, double time, double dt) {
     double Iw[3], gyro[3], rhs[3];
     for (int i = 0; i < 3; ++i) Iw[i] = I[i][0] * w[0] + I[i][1] * w[1] + I[i][2] * w[2];
     cross(w, Iw, gyro);
-    for (int i = 0; i < 3; ++i) rhs[i] = dt * (moment[i] - gyro[i]);
+    for (int i = 0; i < 3; ++i) {
+      rhs[i] = dt * (moment[i] - gyro[i]);
+      gyroscopic_impulse_[i] = dt * gyro[i];
+    }
     solve_free(I, rhs, dw);
     for (int k = 0; k < 3; ++k) angular_velocity_[k] += dw[k];
   }
@@ -406,8 +416,8 @@ template <int Dim>
 void RigidBody<Dim>::clear_impulses() {
   for (int d = 0; d < Dim; ++d) impulse_[d] = 0.0;
   for (double& a : angular_impulse_) a = 0.0;
-  contact_mass_ = 0.0;
-  for (double& i : contact_inertia_) i = 0.0;
+  for (auto& row : contact_stiffness_)
+    for (double& k : row) k = 0.0;
 }
 
 template <int Dim>
@@ -419,17 +429,25 @@ void RigidBody<Dim>::book(const Vec<Dim>& x, const double* impulse, double mater
     impulse_[d] += impulse[d];
   }
   cross(r, J, rJ);
-  const double r2 = r[0] * r[0] + r[1] * r[1] + r[2] * r[2];
-  contact_mass_ += material_mass;
-  if constexpr (Dim == 2) {
+  if constexpr (Dim == 2)
     angular_impulse_[0] += rJ[2];
-    contact_inertia_[0] += material_mass * r2;
+  else
+    for (int k = 0; k < 3; ++k) angular_impulse_[k] += rJ[k];
+  // B maps (V, omega) to the body's velocity at x, V + omega x r: 2-D [1 0 -r_y; 0 1 r_x], 3-D
+  // [1, -[r]x]; K += m B^T B
+  double B[Dim][kFreedoms] = {};
+  for (int d = 0; d < Dim; ++d) B[d][d] = 1.0;
+  if constexpr (Dim == 2) {
+    B[0][2] = -r[1];
+    B[1][2] = r[0];
   } else {
-    for (int k = 0; k < 3; ++k) {
-      angular_impulse_[k] += rJ[k];
-      contact_inertia_[k] += material_mass * (r2 - r[k] * r[k]);
-    }
+    const double cross_matrix[3][3] = {{0, -r[2], r[1]}, {r[2], 0, -r[0]}, {-r[1], r[0], 0}};
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) B[i][3 + j] = -cross_matrix[i][j];
   }
+  for (int i = 0; i < kFreedoms; ++i)
+    for (int j = 0; j < kFreedoms; ++j)
+      for (int d = 0; d < Dim; ++d) contact_stiffness_[i][j] += material_mass * B[d][i] * B[d][j];
 }
 
 template <int Dim>
@@ -447,22 +465,39 @@ void RigidBody<Dim>::end_velocity(Vec<Dim>& v, std::array<double, kRotations>& w
   }
 }
 
-// The contacts resolved the material against the body moving with its trial velocity V; their
-// impulses give it V' = V* + J / M. The two agree when V is the fixed point, the velocity the
-// body and the material it stops share at the step's end. J(V) falls with V at the rate of the
-// material's mass in contact (at most sum m_i), so V += M (V' - V) / (M + sum m_i) converges
-// for any ratio of the masses; at once where every node sticks.
+// The body's mass matrix over (V, omega): M on the translations, I (2-D: I_zz; 3-D: R I0 R^T)
+// on the rotations.
 template <int Dim>
-bool RigidBody<Dim>::settle() {
+void RigidBody<Dim>::mass_matrix(double (&Mb)[kFreedoms][kFreedoms]) const {
+  for (auto& row : Mb)
+    for (double& m : row) m = 0.0;
+  for (int d = 0; d < Dim; ++d) Mb[d][d] = mass_;
+  if constexpr (Dim == 2) {
+    Mb[2][2] = inertia_[2][2];
+  } else {
+    double I[3][3];
+    world_inertia(I);
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) Mb[3 + i][3 + j] = I[i][j];
+  }
+}
+
+// The contacts resolved the material against the body moving with its trial velocity u; their
+// impulses give it u' = u* + M_b^-1 J. The two agree at the fixed point, the velocity the body
+// and the material it stops share at the step's end. Where the material sticks J = -K (u - u_m)
+// exactly (u_m the material's velocity), so the step (M_b + K)^-1 M_b (u' - u) lands on the
+// fixed point at once; where it only may not approach (or slips) the impulse falls with u more
+// slowly than K says, and the step is shorter than Newton's: it still converges.
+template <int Dim>
+bool RigidBody<Dim>::settled() const {
   Vec<Dim> v;
   std::array<double, kRotations> w;
   end_velocity(v, w);
-  double I[3][3] = {};
-  if constexpr (Dim == 2)
-    I[2][2] = inertia_[2][2];
-  else
-    world_inertia(I);
-  const double gyration2 = (Dim == 2 ? I[2][2] : (I[0][0] + I[1][1] + I[2][2]) / 3.0) / mass_;
+  double Mb[kFreedoms][kFreedoms];
+  mass_matrix(Mb);
+  double trace = 0.0;
+  for (int k = Dim; k < kFreedoms; ++k) trace += Mb[k][k];
+  const double gyration2 = trace / kRotations / mass_;  // the radius of gyration, squared
   double residual = 0.0, change = 0.0, speed = 0.0;
   for (int d = 0; d < Dim; ++d) {
     residual += (v[d] - velocity_[d]) * (v[d] - velocity_[d]);
@@ -475,15 +510,30 @@ bool RigidBody<Dim>::settle() {
     change += gyration2 * cw * cw;
     speed += gyration2 * w[k] * w[k];
   }
-  if (std::sqrt(residual) <= 1e-9 * std::sqrt(change) + 1e-15 * std::sqrt(speed)) return true;
-  for (int d = 0; d < Dim; ++d)
-    velocity_[d] += mass_ / (mass_ + contact_mass_) * (v[d] - velocity_[d]);
-  for (int k = 0; k < kRotations; ++k) {
-    const double Ik = Dim == 2 ? I[2][2] : I[k][k];
-    angular_velocity_[k] += Ik / (Ik + contact_inertia_[k]) * (w[k] - angular_velocity_[k]);
-  }
+  return std::sqrt(residual) <= 1e-9 * std::sqrt(change) + 1e-15 * std::sqrt(speed);
+}
+
+template <int Dim>
+void RigidBody<Dim>::retry() {
+  Vec<Dim> v;
+  std::array<double, kRotations> w;
+  end_velocity(v, w);
+  double Mb[kFreedoms][kFreedoms], A[kFreedoms][kFreedoms], du[kFreedoms], rhs[kFreedoms] = {};
+  mass_matrix(Mb);
+  for (int i = 0; i < kFreedoms; ++i)
+    du[i] = i < Dim ? v[i] - velocity_[i] : w[i - Dim] - angular_velocity_[i - Dim];
+  for (int i = 0; i < kFreedoms; ++i)
+    for (int j = 0; j < kFreedoms; ++j) {
+      rhs[i] += Mb[i][j] * du[j];
+      A[i][j] = Mb[i][j] + contact_stiffness_[i][j];
+    }
+  bool free[kFreedoms];
+  for (int k = 0; k < kFreedoms; ++k) free[k] = !held_[k];
+  double step[kFreedoms];
+  solve_free_block(kFreedoms, &A[0][0], rhs, free, step);
+  for (int d = 0; d < Dim; ++d) velocity_[d] += step[d];
+  for (int k = 0; k < kRotations; ++k) angular_velocity_[k] += step[Dim + k];
   clear_impulses();
-  return false;
 }
 
 template <int Dim>
@@ -506,15 +556,20 @@ void RigidBody<Dim>::book_work() {
       drive_work_of_step_ += applied_impulse_[k] * mean;
       continue;
     }
-    double momentum = 0.0;  // M dV, or the world I d(omega)'s component
-    if (!rotation)
+    // held: the drive's impulse and the applied one together, M dV (or I d(omega) + dt omega x
+    // I omega) less the nodes' loads and the contacts
+    double momentum = 0.0;
+    if (!rotation) {
       momentum = mass_ * (end - start);
-    else if constexpr (Dim == 2)
+    } else if constexpr (Dim == 2) {
       momentum = I[2][2] * (end - start);
-    else
+    } else {
       for (int j = 0; j < 3; ++j)
         momentum += I[r][j] * (angular_velocity_[j] - start_angular_velocity_[j]);
-    drive_work_of_step_ += (momentum - load_impulse_[k] - contact) * mean;
+      momentum += gyroscopic_impulse_[r];
+    }
+    const double nodal_loads = load_impulse_[k] - applied_impulse_[k];
+    drive_work_of_step_ += (momentum - nodal_loads - contact) * mean;
   }
 }
 

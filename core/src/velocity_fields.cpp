@@ -343,7 +343,7 @@ void Solver<Dim>::resolve_velocity_fields(double dt) {
   if (dt > 0.0 && !rigid_bodies_.empty()) {
     settle_rigid_contacts(dt);
   } else {
-    impose_rigid_motion(dt);
+    impose_rigid_motion(dt, false);
     for (const NodeId n : contact_nodes_) resolve_node_contacts(n, dt);  // in node order
   }
   if (dt > 0.0) {
@@ -353,13 +353,14 @@ void Solver<Dim>::resolve_velocity_fields(double dt) {
 }
 
 // The contacts of the grid update with rigid bodies: the material a body stops takes the
-// velocity the body has at the step's end, the one the impulses give it (RigidBody::settle).
-// Resolved with the body's predicted velocity V* alone, a body resting on material under its
-// weight ends each step at V* + J / M = V while the material under it took V* = V + dt g, and
-// the two drift apart by dt g per step (docs/theory.md, "Rigid bodies"). So the contacts are
-// resolved again from the same nodal velocities until every body's trial velocity settles
-// (at most kRigidPasses passes; the impulses stay those of the last pass, so momentum is kept
-// either way).
+// velocity the body has at the step's end, the one the impulses give it. Resolved with the
+// body's predicted velocity V* alone, a body resting on material under its weight ends each
+// step at V* + J / M = V while the material under it took V* = V + dt g, and the two drift
+// apart by dt g per step (docs/theory.md, "Rigid bodies"). So the contacts are resolved again
+// from the same nodal velocities, every body's trial velocity moved (RigidBody::retry) and its
+// impulses cleared, until every body has settled (RigidBody::settled); at most kRigidPasses
+// passes. The impulses stay those of the last pass, booked on both sides, so momentum is kept
+// either way.
 template <int Dim>
 void Solver<Dim>::settle_rigid_contacts(double dt) {
   constexpr int kRigidPasses = 100;
@@ -385,12 +386,16 @@ void Solver<Dim>::settle_rigid_contacts(double dt) {
   };
   keep(false);
   for (int pass = 1;; ++pass) {
-    impose_rigid_motion(dt);
+    impose_rigid_motion(dt, pass > 1);  // after the first pass only the contact nodes change
     for (const NodeId n : contact_nodes_) resolve_node_contacts(n, dt);  // in node order
-    bool settled = true;
-    for (RigidBody<Dim>* r : rigid_bodies_) settled = r->settle() && settled;
     ++rigid_contact_passes_;
-    if (settled || pass == kRigidPasses) break;
+    bool settled = true;
+    for (const RigidBody<Dim>* r : rigid_bodies_) settled = settled && r->settled();
+    if (settled || pass == kRigidPasses) {
+      if (pass > 1) impose_rigid_motion(dt, false);  // every node with the final velocity
+      break;
+    }
+    for (RigidBody<Dim>* r : rigid_bodies_) r->retry();  // every body, settled or not
     for (FieldContact<Dim>* c : contacts_) c->begin_step();
     keep(true);
   }
@@ -401,12 +406,14 @@ void Solver<Dim>::settle_rigid_contacts(double dt) {
 // (dt > 0) its acceleration is the body's change over the step there, (v_i - v_i^k) / dt, so
 // that the loads' work on it is taken at the body's mean velocity (book_load_work).
 template <int Dim>
-void Solver<Dim>::impose_rigid_motion(double dt) {
-  const Index nodes = grid.node_count();
+void Solver<Dim>::impose_rigid_motion(double dt, bool contact_nodes_only) {
+  const Index nodes =
+      contact_nodes_only ? static_cast<Index>(contact_nodes_.size()) : grid.node_count();
   for (RigidBody<Dim>* body : rigid_bodies_) {
     const int r = body->field();
 #pragma omp parallel for schedule(static) if (parallel_)
-    for (Index n = 0; n < nodes; ++n) {
+    for (Index i = 0; i < nodes; ++i) {
+      const Index n = contact_nodes_only ? static_cast<Index>(contact_nodes_[i]) : i;
       const Index k = grid.field_node(r, static_cast<NodeId>(n));
       if (!(grid.field_mass[k] > 0.0)) continue;
       const Vec<Dim> x = grid.geometry.node_position(static_cast<NodeId>(n));
@@ -539,8 +546,8 @@ template void Solver<2>::resolve_node_contacts(Index n, double dt);
 template void Solver<3>::resolve_node_contacts(Index n, double dt);
 template void Solver<2>::find_rigid_touches();
 template void Solver<3>::find_rigid_touches();
-template void Solver<2>::impose_rigid_motion(double dt);
-template void Solver<3>::impose_rigid_motion(double dt);
+template void Solver<2>::impose_rigid_motion(double dt, bool contact_nodes_only);
+template void Solver<3>::impose_rigid_motion(double dt, bool contact_nodes_only);
 template void Solver<2>::settle_rigid_contacts(double dt);
 template void Solver<3>::settle_rigid_contacts(double dt);
 template void Solver<2>::move_rigid_bodies();

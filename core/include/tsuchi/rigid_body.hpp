@@ -76,8 +76,8 @@ class RigidBody final : public Condition<Dim> {
   // end before contact: V* = V + dt F / M, omega* likewise.
   // Driven degrees of freedom take their mean velocity over [time, time + dt].
   void begin_step(const Grid<Dim>& grid, double time, double dt);
-  // The body's velocity at point x [m/s] (Dim values); at the start of the step (before
-  // begin_step's loads and drives).
+  // The body's velocity at point x [m/s] (Dim values): now (in the grid update, the contacts'
+  // trial velocity), and at the start of the step (before begin_step's loads and drives).
   Vec<Dim> velocity_at(const Vec<Dim>& x) const {
     return motion_at(x, velocity_, angular_velocity_);
   }
@@ -96,10 +96,13 @@ class RigidBody final : public Condition<Dim> {
   void book(const Vec<Dim>& x, const double* impulse, double material_mass);
   // After a pass of the contacts with the body at its trial velocity: whether that velocity is
   // the one the pass's impulses give it, V* + J / M (and omega* + I^-1 J_omega), to 1e-9 of
-  // their change (docs/theory.md, "Rigid bodies"). If not, the trial velocity moves towards
-  // it, relaxed by the material's mass in contact, M / (M + sum m_i) (the moment of inertia
-  // likewise), and the impulses are cleared for another pass.
-  bool settle();
+  // their change (docs/theory.md, "Rigid bodies").
+  bool settled() const;
+  // For another pass: the trial velocity u = (V, omega) moves by (M_b + K)^-1 M_b (u' - u) on
+  // the free degrees of freedom, M_b the body's mass and inertia, K = sum m_i B_i^T B_i of the
+  // material the contacts acted on (B_i u the body's velocity at node i), u' the velocity the
+  // impulses gave; the impulses are cleared.
+  void retry();
   // After the contacts: the impulses change the free velocities (held ones keep theirs), and
   // the body moves over dt (X += dt V, the rotation by dt omega); then its particles are put
   // where the body is, with its velocity.
@@ -160,11 +163,13 @@ class RigidBody final : public Condition<Dim> {
   std::array<double, kRotations> start_angular_velocity_{}, predicted_angular_velocity_{};
   Vec<Dim> impulse_{};
   std::array<double, kRotations> angular_impulse_{};
-  double contact_mass_ = 0.0;
-  std::array<double, kRotations> contact_inertia_{};
+  static constexpr int kFreedoms = Dim + kRotations;
+  double contact_stiffness_[kFreedoms][kFreedoms] = {};  // K = sum m_i B_i^T B_i this pass
+  void mass_matrix(double (&Mb)[kFreedoms][kFreedoms]) const;
   // begin_step's impulses per degree of freedom: all loads' (nodes' and applied), the applied
   // force's and moment's alone
   std::array<double, Dim + kRotations> load_impulse_{}, applied_impulse_{};
+  std::array<double, kRotations> gyroscopic_impulse_{};  // dt omega x I omega (3-D)
   double contact_work_of_step_ = 0.0, drive_work_of_step_ = 0.0;
   void book_work();
   void clear_impulses();
