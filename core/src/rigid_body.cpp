@@ -298,8 +298,11 @@ Vec<Dim> RigidBody<Dim>::motion_at(const Vec<Dim>& x, const Vec<Dim>& velocity,
 // I dw = b on the free rotations only (held ones: dw = 0): the free block of I.
 template <int Dim>
 void RigidBody<Dim>::solve_free(const double (&I)[3][3], const double* b, double* dw) const {
-  bool free[3];
-  for (int k = 0; k < 3; ++k) free[k] = !held_[Dim + k];
+  bool free[3] = {false, false, false};
+  if constexpr (Dim == 3)
+    for (int k = 0; k < 3; ++k) free[k] = !held_[Dim + k];
+  else
+    free[2] = !held_[Dim];  // 2-D: the rotation about z
   solve_free_block(3, &I[0][0], b, free, dw);
 }
 

@@ -343,7 +343,7 @@ void Solver<Dim>::resolve_velocity_fields(double dt) {
   if (dt > 0.0 && !rigid_bodies_.empty()) {
     settle_rigid_contacts(dt);
   } else {
-    impose_rigid_motion(dt, false);
+    impose_rigid_motion(dt, RigidNodes::all);
     for (const NodeId n : contact_nodes_) resolve_node_contacts(n, dt);  // in node order
   }
   if (dt > 0.0) {
@@ -386,13 +386,15 @@ void Solver<Dim>::settle_rigid_contacts(double dt) {
   };
   keep(false);
   for (int pass = 1;; ++pass) {
-    impose_rigid_motion(dt, pass > 1);  // after the first pass only the contact nodes change
+    impose_rigid_motion(dt, pass > 1 ? RigidNodes::contact : RigidNodes::all);
     for (const NodeId n : contact_nodes_) resolve_node_contacts(n, dt);  // in node order
     ++rigid_contact_passes_;
     bool settled = true;
     for (const RigidBody<Dim>* r : rigid_bodies_) settled = settled && r->settled();
     if (settled || pass == kRigidPasses) {
-      if (pass > 1) impose_rigid_motion(dt, false);  // every node with the final velocity
+      // the other nodes with the final velocity (the contact nodes have it, as the last pass
+      // left them)
+      if (pass > 1) impose_rigid_motion(dt, RigidNodes::not_contact);
       break;
     }
     for (RigidBody<Dim>* r : rigid_bodies_) r->retry();  // every body, settled or not
@@ -406,7 +408,8 @@ void Solver<Dim>::settle_rigid_contacts(double dt) {
 // (dt > 0) its acceleration is the body's change over the step there, (v_i - v_i^k) / dt, so
 // that the loads' work on it is taken at the body's mean velocity (book_load_work).
 template <int Dim>
-void Solver<Dim>::impose_rigid_motion(double dt, bool contact_nodes_only) {
+void Solver<Dim>::impose_rigid_motion(double dt, RigidNodes which) {
+  const bool contact_nodes_only = which == RigidNodes::contact;
   const Index nodes =
       contact_nodes_only ? static_cast<Index>(contact_nodes_.size()) : grid.node_count();
   for (RigidBody<Dim>* body : rigid_bodies_) {
@@ -414,6 +417,7 @@ void Solver<Dim>::impose_rigid_motion(double dt, bool contact_nodes_only) {
 #pragma omp parallel for schedule(static) if (parallel_)
     for (Index i = 0; i < nodes; ++i) {
       const Index n = contact_nodes_only ? static_cast<Index>(contact_nodes_[i]) : i;
+      if (which == RigidNodes::not_contact && grid.in_contact[n] != 0) continue;
       const Index k = grid.field_node(r, static_cast<NodeId>(n));
       if (!(grid.field_mass[k] > 0.0)) continue;
       const Vec<Dim> x = grid.geometry.node_position(static_cast<NodeId>(n));
@@ -546,8 +550,8 @@ template void Solver<2>::resolve_node_contacts(Index n, double dt);
 template void Solver<3>::resolve_node_contacts(Index n, double dt);
 template void Solver<2>::find_rigid_touches();
 template void Solver<3>::find_rigid_touches();
-template void Solver<2>::impose_rigid_motion(double dt, bool contact_nodes_only);
-template void Solver<3>::impose_rigid_motion(double dt, bool contact_nodes_only);
+template void Solver<2>::impose_rigid_motion(double dt, RigidNodes which);
+template void Solver<3>::impose_rigid_motion(double dt, RigidNodes which);
 template void Solver<2>::settle_rigid_contacts(double dt);
 template void Solver<3>::settle_rigid_contacts(double dt);
 template void Solver<2>::move_rigid_bodies();

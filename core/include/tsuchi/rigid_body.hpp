@@ -110,9 +110,10 @@ class RigidBody final : public Condition<Dim> {
   void place_particles(Particles<Dim>& particles) const;
   // The energy ledger's share of the last step [J; J/m in 2-D], each degree of freedom at its
   // mean velocity over the step, (start + end) / 2: the work of the contacts' impulses on the
-  // body; and that of its drive (on a held degree of freedom, the impulse that kept it on its
-  // course, M dV - the loads' and the contacts' impulses) and of its applied force and moment
-  // (on the free ones). The loads on its nodes (gravity) are booked as loads.
+  // body; and that of its drive and applied loads (on a held degree of freedom the impulse that
+  // kept it on its course, M dV (3-D rotations: I d(omega) + dt omega x I omega) less the nodal
+  // loads' and the contacts' impulses; on a free one the applied force's and moment's). The loads
+  // on its nodes (gravity) are booked as loads.
   double contact_work_of_step() const { return contact_work_of_step_; }
   double drive_work_of_step() const { return drive_work_of_step_; }
   // The outline where the body is now (Condition::outline): 2-D one polygon (a circle as 64
@@ -157,8 +158,7 @@ class RigidBody final : public Condition<Dim> {
   Vec<Dim> motion_at(const Vec<Dim>& x, const Vec<Dim>& v,
                      const std::array<double, kRotations>& w) const;  // v + w x (x - X)
   // The velocities at the step's start; V* and omega* of begin_step; the contacts' impulses this
-  // pass, the mass of the material they acted on and that mass's moments of inertia about the
-  // centroid (per rotation axis)
+  // pass (and K of the material they acted on, below)
   Vec<Dim> start_velocity_{}, predicted_velocity_{};
   std::array<double, kRotations> start_angular_velocity_{}, predicted_angular_velocity_{};
   Vec<Dim> impulse_{};

@@ -287,7 +287,8 @@ class Solver {
   std::vector<RigidBody<Dim>*> rigid_of_field_;  // per field: its rigid body, or null
   // each rigid body's field moves with it (dt > 0: and its acceleration is the body's over the
   // step, for the ledger)
-  void impose_rigid_motion(double dt, bool contact_nodes_only);
+  enum class RigidNodes { all, contact, not_contact };  // of contact_nodes_, or not
+  void impose_rigid_motion(double dt, RigidNodes which);
   void settle_rigid_contacts(double dt);       // until the bodies' velocities settle
   std::vector<double> contact_fields_before_;  // field v and a at the contact nodes
   long long rigid_contact_passes_ = 0;         // passes of settle_rigid_contacts, all steps
