@@ -295,6 +295,13 @@ Vec<Dim> RigidBody<Dim>::motion_at(const Vec<Dim>& x, const Vec<Dim>& velocity,
   return v;
 }
 
+template <int Dim>
+void RigidBody<Dim>::freedoms(const Vec<Dim>& v, const std::array<double, kRotations>& w,
+                              double (&u)[kFreedoms]) {
+  for (int d = 0; d < Dim; ++d) u[d] = v[d];
+  for (int k = 0; k < kRotations; ++k) u[Dim + k] = w[k];
+}
+
 // I dw = b on the free rotations only (held ones: dw = 0): the free block of I.
 template <int Dim>
 void RigidBody<Dim>::solve_free(const double (&I)[3][3], const double* b, double* dw) const {
@@ -375,12 +382,12 @@ void RigidBody<Dim>::begin_step(const Grid<Dim>& grid, double time, double dt) {
   else
     for (int k = 0; k < 3; ++k) moment[k] += factor * applied_moment_[k];
   for (int d = 0; d < Dim; ++d) {
-    load_impulse_[d] = dt * force[d];
     applied_impulse_[d] = dt * factor * applied_force_[d];
+    nodal_load_impulse_[d] = dt * force[d] - applied_impulse_[d];
   }
   for (int k = 0; k < kRotations; ++k) {
-    load_impulse_[Dim + k] = dt * moment[Dim == 2 ? 2 : k];
     applied_impulse_[Dim + k] = dt * factor * applied_moment_[k];
+    nodal_load_impulse_[Dim + k] = dt * moment[Dim == 2 ? 2 : k] - applied_impulse_[Dim + k];
   }
   for (int d = 0; d < Dim; ++d)
     if (!held_[d]) velocity_[d] += dt * force[d] / mass_;
@@ -489,29 +496,28 @@ void RigidBody<Dim>::mass_matrix(double (&Mb)[kFreedoms][kFreedoms]) const {
 // impulses give it u' = u* + M_b^-1 J. The two agree at the fixed point, the velocity the body
 // and the material it stops share at the step's end. Where the material sticks J = -K (u - u_m)
 // exactly (u_m the material's velocity), so the step (M_b + K)^-1 M_b (u' - u) lands on the
-// fixed point at once; where it only may not approach (or slips) the impulse falls with u more
-// slowly than K says, and the step is shorter than Newton's: it still converges.
+// fixed point at once; where it may only not approach (or slips) the impulse falls with u more
+// slowly than K says, and the step is shorter than Newton's. Convergence is not proven (nodes
+// that start touching, slip, material two bodies share): the core stops after 100 passes.
 template <int Dim>
 bool RigidBody<Dim>::settled() const {
   Vec<Dim> v;
   std::array<double, kRotations> w;
   end_velocity(v, w);
-  double Mb[kFreedoms][kFreedoms];
+  double Mb[kFreedoms][kFreedoms], end[kFreedoms], trial[kFreedoms], predicted[kFreedoms];
   mass_matrix(Mb);
+  freedoms(v, w, end);
+  freedoms(velocity_, angular_velocity_, trial);
+  freedoms(predicted_velocity_, predicted_angular_velocity_, predicted);
   double trace = 0.0;
   for (int k = Dim; k < kFreedoms; ++k) trace += Mb[k][k];
   const double gyration2 = trace / kRotations / mass_;  // the radius of gyration, squared
   double residual = 0.0, change = 0.0, speed = 0.0;
-  for (int d = 0; d < Dim; ++d) {
-    residual += (v[d] - velocity_[d]) * (v[d] - velocity_[d]);
-    change += (v[d] - predicted_velocity_[d]) * (v[d] - predicted_velocity_[d]);
-    speed += v[d] * v[d];
-  }
-  for (int k = 0; k < kRotations; ++k) {
-    const double dw = w[k] - angular_velocity_[k], cw = w[k] - predicted_angular_velocity_[k];
-    residual += gyration2 * dw * dw;
-    change += gyration2 * cw * cw;
-    speed += gyration2 * w[k] * w[k];
+  for (int k = 0; k < kFreedoms; ++k) {
+    const double weight = k < Dim ? 1.0 : gyration2;  // rotations as speeds at that radius
+    residual += weight * (end[k] - trial[k]) * (end[k] - trial[k]);
+    change += weight * (end[k] - predicted[k]) * (end[k] - predicted[k]);
+    speed += weight * end[k] * end[k];
   }
   return std::sqrt(residual) <= 1e-9 * std::sqrt(change) + 1e-15 * std::sqrt(speed);
 }
@@ -521,13 +527,14 @@ void RigidBody<Dim>::retry() {
   Vec<Dim> v;
   std::array<double, kRotations> w;
   end_velocity(v, w);
-  double Mb[kFreedoms][kFreedoms], A[kFreedoms][kFreedoms], du[kFreedoms], rhs[kFreedoms] = {};
+  double Mb[kFreedoms][kFreedoms], A[kFreedoms][kFreedoms], end[kFreedoms], trial[kFreedoms];
+  double rhs[kFreedoms] = {};
   mass_matrix(Mb);
-  for (int i = 0; i < kFreedoms; ++i)
-    du[i] = i < Dim ? v[i] - velocity_[i] : w[i - Dim] - angular_velocity_[i - Dim];
+  freedoms(v, w, end);
+  freedoms(velocity_, angular_velocity_, trial);
   for (int i = 0; i < kFreedoms; ++i)
     for (int j = 0; j < kFreedoms; ++j) {
-      rhs[i] += Mb[i][j] * du[j];
+      rhs[i] += Mb[i][j] * (end[j] - trial[j]);
       A[i][j] = Mb[i][j] + contact_stiffness_[i][j];
     }
   bool free[kFreedoms];
@@ -541,38 +548,24 @@ void RigidBody<Dim>::retry() {
 
 template <int Dim>
 void RigidBody<Dim>::book_work() {
-  double I[3][3] = {};
-  if constexpr (Dim == 2)
-    I[2][2] = inertia_[2][2];
-  else
-    world_inertia(I);
+  double Mb[kFreedoms][kFreedoms], start[kFreedoms], end[kFreedoms], contact[kFreedoms];
+  mass_matrix(Mb);
+  freedoms(start_velocity_, start_angular_velocity_, start);
+  freedoms(velocity_, angular_velocity_, end);
+  freedoms(impulse_, angular_impulse_, contact);
   contact_work_of_step_ = drive_work_of_step_ = 0.0;
-  for (int k = 0; k < Dim + kRotations; ++k) {
-    const bool rotation = k >= Dim;
-    const int r = k - Dim;
-    const double start = rotation ? start_angular_velocity_[r] : start_velocity_[k];
-    const double end = rotation ? angular_velocity_[r] : velocity_[k];
-    const double mean = 0.5 * (start + end);
-    const double contact = rotation ? angular_impulse_[r] : impulse_[k];
-    contact_work_of_step_ += contact * mean;
+  for (int k = 0; k < kFreedoms; ++k) {
+    const double mean = 0.5 * (start[k] + end[k]);
+    contact_work_of_step_ += contact[k] * mean;
     if (!held_[k]) {
       drive_work_of_step_ += applied_impulse_[k] * mean;
       continue;
     }
-    // held: the drive's impulse and the applied one together, M dV (or I d(omega) + dt omega x
-    // I omega) less the nodes' loads and the contacts
-    double momentum = 0.0;
-    if (!rotation) {
-      momentum = mass_ * (end - start);
-    } else if constexpr (Dim == 2) {
-      momentum = I[2][2] * (end - start);
-    } else {
-      for (int j = 0; j < 3; ++j)
-        momentum += I[r][j] * (angular_velocity_[j] - start_angular_velocity_[j]);
-      momentum += gyroscopic_impulse_[r];
-    }
-    const double nodal_loads = load_impulse_[k] - applied_impulse_[k];
-    drive_work_of_step_ += (momentum - nodal_loads - contact) * mean;
+    // held: the drive's impulse and the applied one together, M_b du (3-D rotations: plus
+    // dt omega x I omega) less the nodes' loads and the contacts
+    double momentum = k >= Dim ? gyroscopic_impulse_[k - Dim] : 0.0;
+    for (int j = 0; j < kFreedoms; ++j) momentum += Mb[k][j] * (end[j] - start[j]);
+    drive_work_of_step_ += (momentum - nodal_load_impulse_[k] - contact[k]) * mean;
   }
 }
 

@@ -166,9 +166,12 @@ class RigidBody final : public Condition<Dim> {
   static constexpr int kFreedoms = Dim + kRotations;
   double contact_stiffness_[kFreedoms][kFreedoms] = {};  // K = sum m_i B_i^T B_i this pass
   void mass_matrix(double (&Mb)[kFreedoms][kFreedoms]) const;
-  // begin_step's impulses per degree of freedom: all loads' (nodes' and applied), the applied
-  // force's and moment's alone
-  std::array<double, Dim + kRotations> load_impulse_{}, applied_impulse_{};
+  // (V, omega) as one vector over the degrees of freedom
+  static void freedoms(const Vec<Dim>& v, const std::array<double, kRotations>& w,
+                       double (&u)[kFreedoms]);
+  // begin_step's impulses per degree of freedom: the loads' on the body's nodes (gravity), and
+  // the applied force's and moment's
+  std::array<double, Dim + kRotations> nodal_load_impulse_{}, applied_impulse_{};
   std::array<double, kRotations> gyroscopic_impulse_{};  // dt omega x I omega (3-D)
   double contact_work_of_step_ = 0.0, drive_work_of_step_ = 0.0;
   void book_work();
